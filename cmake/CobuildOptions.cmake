@@ -1,0 +1,19 @@
+# Compiler flags shared by every cobuild target, through the INTERFACE target
+# cobuild_flags. Determinism across builds: no fast-math, no -march=native,
+# no fused multiply-add contraction.
+
+add_library(cobuild_flags INTERFACE)
+target_compile_options(cobuild_flags INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  -ffp-contract=off -fno-fast-math)
+if(COBUILD_WERROR)
+  target_compile_options(cobuild_flags INTERFACE -Werror)
+endif()
+if(COBUILD_SANITIZE)
+  target_compile_options(cobuild_flags INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(cobuild_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Every project header is included by its folder: #include "models/blueprint.h".
+target_include_directories(cobuild_flags INTERFACE ${PROJECT_SOURCE_DIR})

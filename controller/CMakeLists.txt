@@ -1,0 +1,7 @@
+# controller: the paper's algorithms (ordering, partitioning, agents).
+# Depends on models and Eigen only: no Bullet, no OpenGL.
+add_library(cobuild_controller
+  demanding_mass.cc
+  log_mass.cc)
+add_library(cobuild::controller ALIAS cobuild_controller)
+target_link_libraries(cobuild_controller PUBLIC cobuild::models Eigen3::Eigen)

@@ -1,0 +1,527 @@
+#include "controller/demanding_mass.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "models/error.h"
+
+namespace cobuild::controller {
+namespace {
+
+constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// Histogram
+
+void DemandingMass::Histogram::Add(int value) {
+  if (value >= static_cast<int>(count_.size())) count_.resize(static_cast<std::size_t>(value) + 1, 0);
+  ++count_[value];
+  max_ = std::max(max_, value);
+}
+
+void DemandingMass::Histogram::Remove(int value) {
+  COBUILD_DEMAND(value < static_cast<int>(count_.size()) && count_[value] > 0);
+  --count_[value];
+  while (max_ > 0 && count_[max_] == 0) --max_;
+}
+
+// ---------------------------------------------------------------------------
+// construction and full recomputation
+
+DemandingMass::DemandingMass(const models::Blueprint& blueprint, OrderingOptions options)
+    : bp_(&blueprint), options_(options) {
+  COBUILD_DEMAND(options.gamma >= -1 && options.gamma <= 1);
+  std::vector<PartStatus> all(static_cast<std::size_t>(blueprint.size()), PartStatus::kUnplaced);
+  InitFrom(all);
+}
+
+DemandingMass DemandingMass::FromStatuses(const models::Blueprint& blueprint, OrderingOptions options,
+                                          std::span<const PartStatus> statuses) {
+  DemandingMass state(blueprint, options);
+  state.InitFrom(statuses);
+  return state;
+}
+
+void DemandingMass::InitFrom(std::span<const PartStatus> statuses) {
+  const models::Blueprint& bp = *bp_;
+  const PartIndex n = bp.size();
+  COBUILD_DEMAND(static_cast<PartIndex>(statuses.size()) == n);
+  c_ = bp.candidate_bound();
+  // ε below every score term: a term is at least kdist·2^(-c·f) >= 2^(-c·f_max - 1),
+  // with f <= max(2·D_in, D_out + 1) for the static degrees D (SPEC §4, eq. 23)
+  std::size_t d_in = 0, d_out = 0;
+  for (PartIndex v = 0; v < n; ++v) {
+    d_in = std::max(d_in, bp.GpParents(v).size());
+    d_out = std::max(d_out, bp.AccessFrom(v).size());
+  }
+  const double f_max = static_cast<double>(std::max(2 * d_in, d_out + 1));
+  log2_epsilon_ = -static_cast<double>(c_) * (f_max + 1.0) - 2.0;
+
+  status_.assign(statuses.begin(), statuses.end());
+  deg_in_.assign(n, 0);
+  dist_.assign(n, kUnreachable);
+  deg_out_.assign(n, 0);
+  deg_in_hist_ = {};
+  deg_out_hist_ = {};
+  dist_hist_ = {};
+  unplaced_ = claimed_ = 0;
+  for (PartIndex v = 0; v < n; ++v) {
+    if (status_[v] == PartStatus::kUnplaced) ++unplaced_;
+    if (status_[v] == PartStatus::kClaimed) ++claimed_;
+    if (status_[v] == PartStatus::kPlaced) continue;
+    for (PartIndex u : bp.GpParents(v)) deg_in_[v] += status_[u] != PartStatus::kPlaced;
+    deg_in_hist_.Add(deg_in_[v]);
+  }
+
+  // Algorithm 4 as a breadth-first search from the entries; claimed parts get
+  // a distance but relay none (nobody stands where a claimed part goes)
+  std::vector<PartIndex> queue;
+  for (PartIndex v = 0; v < n; ++v) {
+    if (status_[v] != PartStatus::kPlaced && bp.part(v).entry) {
+      dist_[v] = 1;
+      queue.push_back(v);
+    }
+  }
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const PartIndex w = queue[head];
+    if (!Relays(w)) continue;
+    for (PartIndex z : bp.Accessors(w)) {
+      if (status_[z] != PartStatus::kPlaced && dist_[z] == kUnreachable) {
+        dist_[z] = dist_[w] + 1;
+        queue.push_back(z);
+      }
+    }
+  }
+  for (PartIndex v = 0; v < n; ++v) {
+    if (status_[v] == PartStatus::kPlaced) continue;
+    deg_out_[v] = CountDegOut(v);
+    if (InReachHistograms(v)) {
+      deg_out_hist_.Add(deg_out_[v]);
+      if (dist_[v] != kUnreachable) dist_hist_.Add(dist_[v]);
+    }
+  }
+
+  cache_log2_.assign(n, kNegInf);
+  cache_epoch_.assign(n, 0);
+  epoch_ = 1;
+  cached_max_in_ = deg_in_hist_.max();
+  cached_max_out_ = deg_out_hist_.max();
+  cached_max_dist_ = dist_hist_.max();
+  mark_.assign(n, 0);
+}
+
+std::vector<int> AccessDistance(const models::Blueprint& blueprint) {
+  const DemandingMass state(blueprint, {});
+  std::vector<int> dist(static_cast<std::size_t>(blueprint.size()));
+  for (PartIndex v = 0; v < blueprint.size(); ++v) dist[v] = state.dist(v);
+  return dist;
+}
+
+// ---------------------------------------------------------------------------
+// local quantities
+
+// dist of v from its relaying neighbours (Algorithm 4 lines 4-8), ignoring
+// neighbours whose mark is 2 (their distance is being recomputed).
+int DemandingMass::SinkDist(PartIndex v, const std::vector<std::uint8_t>* excluded) const {
+  if (bp_->part(v).entry) return 1;
+  int best = kUnreachable;
+  for (PartIndex w : bp_->AccessFrom(v)) {
+    if (!Relays(w) || dist_[w] == kUnreachable) continue;
+    if (excluded != nullptr && (*excluded)[w] == 2) continue;
+    best = std::min(best, dist_[w] + 1);
+  }
+  return best;
+}
+
+// deg⁺_G'r(u): the unplaced w in AccessFrom(u) that are nearer the exit (eq. 7)
+int DemandingMass::CountDegOut(PartIndex u) const {
+  int count = 0;
+  for (PartIndex w : bp_->AccessFrom(u)) count += Relays(w) && dist_[w] < dist_[u];
+  return count;
+}
+
+void DemandingMass::SetDist(PartIndex v, int d) {
+  if (InReachHistograms(v)) {
+    if (dist_[v] != kUnreachable) dist_hist_.Remove(dist_[v]);
+    if (d != kUnreachable) dist_hist_.Add(d);
+  }
+  dist_[v] = d;
+}
+
+void DemandingMass::SetDegOut(PartIndex u, int d) {
+  if (InReachHistograms(u)) {
+    deg_out_hist_.Remove(deg_out_[u]);
+    deg_out_hist_.Add(d);
+  }
+  deg_out_[u] = d;
+}
+
+void DemandingMass::TouchReach(PartIndex z) { touched_reach_.push_back(z); }
+void DemandingMass::TouchPhysics(PartIndex x) { touched_physics_.push_back(x); }
+
+// v stopped relaying (claimed or placed): the parts whose every shortest
+// access chain went through v get their distance recomputed, and no others.
+void DemandingMass::RemoveRelay(PartIndex v) {
+  const models::Blueprint& bp = *bp_;
+  if (dist_[v] == kUnreachable) return;  // nothing reached anyone through v
+  std::vector<PartIndex> queue, invalid;
+  auto depends_on = [&](PartIndex y, PartIndex z) {
+    return mark_[z] == 0 && status_[z] != PartStatus::kPlaced && !bp.part(z).entry &&
+           dist_[y] != kUnreachable && dist_[z] == dist_[y] + 1;
+  };
+  for (PartIndex z : bp.Accessors(v)) {
+    if (depends_on(v, z)) {
+      mark_[z] = 1;
+      queue.push_back(z);
+    }
+  }
+  // breadth-first by level: a part keeps its distance if another relay one
+  // level nearer the exit still supports it
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const PartIndex y = queue[head];
+    bool supported = false;
+    for (PartIndex w : bp.AccessFrom(y)) {
+      if (Relays(w) && mark_[w] != 2 && dist_[w] != kUnreachable && dist_[w] + 1 == dist_[y]) {
+        supported = true;
+        break;
+      }
+    }
+    if (supported) continue;
+    mark_[y] = 2;
+    invalid.push_back(y);
+    if (!Relays(y)) continue;
+    for (PartIndex z : bp.Accessors(y)) {
+      if (depends_on(y, z)) {
+        mark_[z] = 1;
+        queue.push_back(z);
+      }
+    }
+  }
+  // the invalidated parts: distances from their still-valid neighbours, then
+  // shortest paths among themselves (Dijkstra with unit steps)
+  std::vector<int> old(invalid.size());
+  using Item = std::pair<int, PartIndex>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  std::vector<int> fresh(invalid.size());
+  for (std::size_t k = 0; k < invalid.size(); ++k) fresh[k] = SinkDist(invalid[k], &mark_);
+  for (std::size_t k = 0; k < invalid.size(); ++k) {
+    const PartIndex y = invalid[k];
+    old[k] = dist_[y];
+    SetDist(y, fresh[k]);
+    if (fresh[k] != kUnreachable) heap.push({fresh[k], y});
+  }
+  while (!heap.empty()) {
+    const auto [d, y] = heap.top();
+    heap.pop();
+    if (d != dist_[y] || mark_[y] != 2) continue;
+    mark_[y] = 3;  // final
+    if (!Relays(y)) continue;
+    for (PartIndex z : bp.Accessors(y)) {
+      if (mark_[z] == 2 && d + 1 < dist_[z]) {
+        SetDist(z, d + 1);
+        heap.push({d + 1, z});
+      }
+    }
+  }
+  for (std::size_t k = 0; k < invalid.size(); ++k) {
+    if (dist_[invalid[k]] != old[k]) TouchReach(invalid[k]);
+  }
+  for (PartIndex y : queue) mark_[y] = 0;
+}
+
+// v relays again (unclaimed): distances shrink outward from it.
+void DemandingMass::AddRelay(PartIndex v) {
+  const models::Blueprint& bp = *bp_;
+  std::vector<PartIndex> queue{v};
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const PartIndex w = queue[head];
+    if (!Relays(w) || dist_[w] == kUnreachable) continue;
+    for (PartIndex z : bp.Accessors(w)) {
+      if (status_[z] != PartStatus::kPlaced && dist_[w] + 1 < dist_[z]) {
+        SetDist(z, dist_[w] + 1);
+        TouchReach(z);
+        queue.push_back(z);
+      }
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------
+// the three state changes
+
+void DemandingMass::Place(PartIndex v) {
+  COBUILD_DEMAND(status_[v] != PartStatus::kPlaced);
+  const models::Blueprint& bp = *bp_;
+  const PartStatus was = status_[v];
+  deg_in_hist_.Remove(deg_in_[v]);
+  if (was == PartStatus::kUnplaced) {
+    deg_out_hist_.Remove(deg_out_[v]);
+    if (dist_[v] != kUnreachable) dist_hist_.Remove(dist_[v]);
+    --unplaced_;
+  } else {
+    --claimed_;
+  }
+  status_[v] = PartStatus::kPlaced;
+  // placing removes v and its edges from Gp
+  for (PartIndex x : bp.GpChildren(v)) {
+    if (status_[x] == PartStatus::kPlaced) continue;
+    deg_in_hist_.Remove(deg_in_[x]);
+    --deg_in_[x];
+    deg_in_hist_.Add(deg_in_[x]);
+    TouchPhysics(x);
+  }
+  TouchPhysics(v);
+  // ... and from Gr (a claimed part already left it as a relay)
+  if (was == PartStatus::kUnplaced) RemoveRelay(v);
+  TouchReach(v);
+  dist_[v] = kUnreachable;
+  deg_out_[v] = 0;
+  FinishUpdate();
+}
+
+void DemandingMass::Claim(PartIndex v) {
+  COBUILD_DEMAND(status_[v] == PartStatus::kUnplaced);
+  deg_out_hist_.Remove(deg_out_[v]);
+  if (dist_[v] != kUnreachable) dist_hist_.Remove(dist_[v]);
+  status_[v] = PartStatus::kClaimed;
+  --unplaced_;
+  ++claimed_;
+  RemoveRelay(v);
+  TouchReach(v);
+  FinishUpdate();
+}
+
+void DemandingMass::Unclaim(PartIndex v) {
+  COBUILD_DEMAND(status_[v] == PartStatus::kClaimed);
+  status_[v] = PartStatus::kUnplaced;
+  --claimed_;
+  ++unplaced_;
+  deg_out_hist_.Add(deg_out_[v]);
+  if (dist_[v] != kUnreachable) dist_hist_.Add(dist_[v]);
+  AddRelay(v);
+  TouchReach(v);
+  FinishUpdate();
+}
+
+// Recomputes deg⁺_G'r where a distance or status changed, then φ where any of
+// its inputs changed: a part's φ reads its own dist and deg⁻, the dist, status
+// and deg⁺ of its Accessors and the deg⁻ of its Gp children (paper IV-A).
+void DemandingMass::FinishUpdate() {
+  const models::Blueprint& bp = *bp_;
+  std::vector<PartIndex> changed;  // parts whose reach quantities changed
+  auto add_changed = [&](PartIndex q) {
+    if (mark_[q] & 1) return;
+    mark_[q] |= 1;
+    changed.push_back(q);
+  };
+  for (PartIndex z : touched_reach_) {
+    add_changed(z);
+    if (status_[z] != PartStatus::kPlaced) SetDegOut(z, CountDegOut(z));
+    for (PartIndex u : bp.Accessors(z)) {
+      if (status_[u] == PartStatus::kPlaced) continue;
+      const int d = CountDegOut(u);
+      if (d != deg_out_[u]) {
+        SetDegOut(u, d);
+        add_changed(u);
+      }
+    }
+  }
+  std::vector<PartIndex> dirty;
+  auto add_dirty = [&](PartIndex q) {
+    if (mark_[q] & 2) return;
+    mark_[q] |= 2;
+    dirty.push_back(q);
+  };
+  for (PartIndex q : changed) {
+    add_dirty(q);
+    for (PartIndex y : bp.AccessFrom(q)) add_dirty(y);
+  }
+  for (PartIndex x : touched_physics_) {
+    add_dirty(x);
+    for (PartIndex y : bp.GpParents(x)) add_dirty(y);
+  }
+  for (PartIndex q : changed) mark_[q] = 0;
+  for (PartIndex q : dirty) mark_[q] = 0;
+  touched_reach_.clear();
+  touched_physics_.clear();
+
+  // a changed maximum changes every φ (β, g and kdist are global): let the
+  // cache go stale at once and recompute on demand; else update locally
+  const int max_in = deg_in_hist_.max(), max_out = deg_out_hist_.max(), max_dist = dist_hist_.max();
+  if (max_in != cached_max_in_ || max_out != cached_max_out_ || max_dist != cached_max_dist_) {
+    cached_max_in_ = max_in;
+    cached_max_out_ = max_out;
+    cached_max_dist_ = max_dist;
+    ++epoch_;
+    return;
+  }
+  for (PartIndex q : dirty) {
+    if (status_[q] != PartStatus::kUnplaced) continue;
+    cache_log2_[q] = ComputeLog2Mass(q, nullptr);
+    cache_epoch_[q] = epoch_;
+    ++evaluations_;
+  }
+}
+
+// ---------------------------------------------------------------------------
+// the mass function
+
+// φ(v) of eq. 23 (or φc for uniform ordering), as log2; fills `terms` if given.
+double DemandingMass::ComputeLog2Mass(PartIndex v, MassTerms* terms) const {
+  const models::Blueprint& bp = *bp_;
+  MassTerms t;
+  t.dist = dist_[v];
+  if (status_[v] != PartStatus::kUnplaced) {
+    if (terms != nullptr) *terms = t;
+    return kNegInf;
+  }
+  const int d = dist_[v];
+  t.xi_p = deg_in_[v] != 0;  // eq. 8
+  for (PartIndex u : bp.Accessors(v)) {
+    // eq. 9: (u, v) in E'r and v is u's only way out
+    if (status_[u] != PartStatus::kPlaced && dist_[u] > d && deg_out_[u] == 1) {
+      t.xi_r = true;
+      break;
+    }
+  }
+  t.phi_c = (d != kUnreachable && !t.xi_p && !t.xi_r) ? 1 : 0;  // eq. 10
+  t.placeable = t.phi_c == 1;
+  double log2_phi = t.phi_c ? 0.0 : kNegInf;
+  if (options_.ordering == models::Ordering::kMass) {
+    const double c = static_cast<double>(c_);
+    // eq. 15: φp(v) = score(deg⁻_Gp, children of v in Gp), score as in eq. 11
+    Log2SumAccumulator phi_p;
+    for (PartIndex x : bp.GpChildren(v)) {
+      if (status_[x] != PartStatus::kPlaced) phi_p.Add(-c * deg_in_[x]);
+    }
+    t.phi_p = LogMass::FromLog2(phi_p.log2());
+    if (d != kUnreachable) {
+      const int max_out = deg_out_hist_.max();
+      const int max_in = deg_in_hist_.max();
+      // eq. 20: β rescales G'r degrees to Gp's (1 when either graph is empty)
+      const double beta = (max_in == 0 || max_out == 0)
+                              ? 1.0
+                              : static_cast<double>(max_in) / static_cast<double>(max_out);
+      // eq. 18 with the 1/2 offset of SPEC §4: kdist in [1/2, 1]
+      const int max_dist = std::max(dist_hist_.max(), 2);
+      t.kdist = 0.5 + static_cast<double>(d - 1) / (2.0 * static_cast<double>(max_dist - 1));
+      // eq. 22: φ'r(v) = kdist(v) · score(g', {u : (u, v) in E'r}),
+      // g(u) = max_w deg⁺(w) - deg⁺(u) (eq. 16), g'(u) = β (g(u) + γ)
+      Log2SumAccumulator score_r;
+      for (PartIndex u : bp.Accessors(v)) {
+        if (status_[u] != PartStatus::kUnplaced || dist_[u] <= d) continue;
+        const double g = static_cast<double>(max_out - deg_out_[u]);
+        score_r.Add(-c * beta * (g + options_.gamma));
+      }
+      t.phi_r = LogMass::FromLog2(std::log2(t.kdist) + score_r.log2());
+    }
+    if (t.phi_c) {
+      // eq. 23: φ = φc (φ'r + φp + ε)
+      Log2SumAccumulator sum;
+      sum.Add(t.phi_r.log2());
+      sum.Add(t.phi_p.log2());
+      sum.Add(log2_epsilon_);
+      log2_phi = sum.log2();
+    }
+  }
+  t.phi = LogMass::FromLog2(log2_phi);
+  if (terms != nullptr) *terms = t;
+  return log2_phi;
+}
+
+LogMass DemandingMass::Mass(PartIndex v) const {
+  if (status_[v] != PartStatus::kUnplaced) return {};
+  if (cache_epoch_[v] != epoch_) {
+    cache_log2_[v] = ComputeLog2Mass(v, nullptr);
+    cache_epoch_[v] = epoch_;
+    ++evaluations_;
+  }
+  return LogMass::FromLog2(cache_log2_[v]);
+}
+
+MassTerms DemandingMass::Terms(PartIndex v) const {
+  MassTerms t;
+  ComputeLog2Mass(v, &t);
+  return t;
+}
+
+bool DemandingMass::Placeable(PartIndex v) const {
+  switch (status_[v]) {
+    case PartStatus::kUnplaced: return Mass(v).is_positive();
+    case PartStatus::kClaimed: return deg_in_[v] == 0 && SinkDist(v, nullptr) != kUnreachable;
+    case PartStatus::kPlaced: return false;
+  }
+  return false;
+}
+
+std::optional<PartIndex> DemandingMass::HighestMassUnclaimed(std::span<const PartIndex> parts) const {
+  std::optional<PartIndex> best;
+  LogMass best_mass;
+  for (PartIndex v : parts) {
+    if (status_[v] != PartStatus::kUnplaced) continue;
+    const LogMass m = Mass(v);
+    if (m.is_zero()) continue;
+    if (!best || m > best_mass || (m == best_mass && v < *best)) {
+      best = v;
+      best_mass = m;
+    }
+  }
+  return best;
+}
+
+PartIndex DemandingMass::PositiveMassCount() const {
+  PartIndex count = 0;
+  for (PartIndex v = 0; v < bp_->size(); ++v) count += Mass(v).is_positive();
+  return count;
+}
+
+std::vector<Blocker> DemandingMass::FindDeadlock() const {
+  if (unplaced_ == 0 || claimed_ > 0) return {};
+  const models::Blueprint& bp = *bp_;
+  for (PartIndex v = 0; v < bp.size(); ++v) {
+    if (Mass(v).is_positive()) return {};
+  }
+  std::vector<Blocker> blockers;
+  for (PartIndex v = 0; v < bp.size(); ++v) {
+    if (status_[v] != PartStatus::kUnplaced) continue;
+    Blocker b;
+    b.part = v;
+    if (dist_[v] == kUnreachable) {
+      b.rule = Blocker::Rule::kNoAccess;
+    } else if (deg_in_[v] != 0) {
+      b.rule = Blocker::Rule::kNeedsParent;
+      for (PartIndex u : bp.GpParents(v)) {
+        if (status_[u] != PartStatus::kPlaced) {
+          b.other = u;
+          break;
+        }
+      }
+    } else {
+      b.rule = Blocker::Rule::kWouldShutIn;
+      for (PartIndex u : bp.Accessors(v)) {
+        if (status_[u] != PartStatus::kPlaced && dist_[u] > dist_[v] && deg_out_[u] == 1) {
+          b.other = u;
+          break;
+        }
+      }
+    }
+    blockers.push_back(b);
+  }
+  return blockers;
+}
+
+std::string DescribeBlocker(const models::Blueprint& blueprint, const Blocker& blocker) {
+  const std::string& id = blueprint.part(blocker.part).id;
+  const std::string other = blocker.other >= 0 ? blueprint.part(blocker.other).id : "?";
+  switch (blocker.rule) {
+    case Blocker::Rule::kNeedsParent: return id + " needs " + other + ", which is not placed";
+    case Blocker::Rule::kWouldShutIn: return "placing " + id + " would shut in " + other;
+    case Blocker::Rule::kNoAccess: return id + " is unreachable: no access chain to an entry";
+  }
+  return id;
+}
+
+}  // namespace cobuild::controller

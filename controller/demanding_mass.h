@@ -1,0 +1,171 @@
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "controller/log_mass.h"
+#include "models/blueprint.h"
+#include "models/world.h"
+
+namespace cobuild::controller {
+
+using models::PartIndex;
+
+/// Where a part is in its life. A claimed part is on its way (a delivery robot
+/// carries it): for reachability it already counts as placed, for physics it
+/// does not (SPEC §6).
+enum class PartStatus : std::uint8_t { kUnplaced, kClaimed, kPlaced };
+
+/// dist of a part that no access chain connects to an entry.
+inline constexpr int kUnreachable = std::numeric_limits<int>::max();
+
+/// Settings of the mass function.
+struct OrderingOptions {
+  models::Ordering ordering{models::Ordering::kMass};  ///< eq. 23, or the uniform eq. 10
+  int gamma{0};  ///< γ of eq. 21, in {-1, 0, 1}
+};
+
+/// Every piece of φ(v) for one part, for `cobuild inspect` and tests.
+struct MassTerms {
+  int dist{kUnreachable};  ///< access distance (Algorithm 4); kUnreachable for ∞
+  bool xi_p{false};        ///< eq. 8: a Gp parent is not placed
+  bool xi_r{false};        ///< eq. 9: placing v would shut a deeper part in
+  int phi_c{0};            ///< eq. 10
+  double kdist{0.0};       ///< eq. 18 (with the 1/2 offset)
+  LogMass phi_p;           ///< eq. 15
+  LogMass phi_r;           ///< eq. 22 (φ'r)
+  LogMass phi;             ///< eq. 23 (or φc for uniform ordering)
+  bool placeable{false};   ///< may be placed now
+};
+
+/// Why an unplaced part cannot be placed (for deadlock reports).
+struct Blocker {
+  enum class Rule { kNeedsParent, kWouldShutIn, kNoAccess };
+  PartIndex part{-1};
+  Rule rule{Rule::kNoAccess};
+  PartIndex other{-1};  ///< the unplaced parent, or the part that would be shut in; -1 if none
+};
+
+/// The incremental state of the demanding mass (paper section IV, SPEC §4)
+/// over one blueprint: which parts are placed or claimed, the access distance
+/// dist, the degrees of Gp and G'r, and φ for every part. After Place, Claim
+/// or Unclaim only the quantities that change are recomputed: degrees within
+/// two hops (paper IV-A) and dist as far as its change propagates.
+class DemandingMass {
+ public:
+  /// The state with nothing placed. `blueprint` must outlive this object.
+  DemandingMass(const models::Blueprint& blueprint, OrderingOptions options);
+
+  /// A state recomputed from scratch for the given statuses (one per part);
+  /// the reference against which the incremental updates are tested.
+  static DemandingMass FromStatuses(const models::Blueprint& blueprint, OrderingOptions options,
+                                    std::span<const PartStatus> statuses);
+
+  /// Marks v placed. Precondition: v is not placed. Placing a part that is not
+  /// placeable is allowed (it is how tests build arbitrary states).
+  void Place(PartIndex v);
+  /// Marks an unplaced part claimed. Precondition: status(v) == kUnplaced.
+  void Claim(PartIndex v);
+  /// Returns a claimed part to unplaced. Precondition: status(v) == kClaimed.
+  void Unclaim(PartIndex v);
+
+  PartStatus status(PartIndex v) const { return status_[v]; }
+  /// Access distance of v; kUnreachable for ∞ and for placed parts.
+  int dist(PartIndex v) const { return dist_[v]; }
+  /// The demanding mass φ(v); zero for claimed and placed parts.
+  LogMass Mass(PartIndex v) const;
+  /// All the terms of φ(v) (computed afresh, not from the cache).
+  MassTerms Terms(PartIndex v) const;
+  /// An unplaced part: φc(v) = 1. A claimed part (checked on arrival): its Gp
+  /// parents are placed and it is still reachable, so it may be placed now.
+  bool Placeable(PartIndex v) const;
+  /// The unplaced part of `parts` with the highest positive mass, ties to the
+  /// lowest index; none if no part there has positive mass.
+  std::optional<PartIndex> HighestMassUnclaimed(std::span<const PartIndex> parts) const;
+
+  /// Number of parts that are not placed (unplaced or claimed).
+  PartIndex remaining() const { return unplaced_ + claimed_; }
+  PartIndex unplaced_count() const { return unplaced_; }
+  PartIndex claimed_count() const { return claimed_; }
+  /// Number of unplaced parts with positive mass (availability, paper Fig. 5).
+  PartIndex PositiveMassCount() const;
+
+  /// When unplaced parts remain, none has positive mass and nothing is claimed,
+  /// the reasons every unplaced part is blocked; otherwise empty.
+  std::vector<Blocker> FindDeadlock() const;
+
+  /// The largest candidate-set size c (SPEC §4), fixed per blueprint.
+  int c() const { return c_; }
+  /// log2 of ε, the floor of eq. 23 (smaller than any score term).
+  double log2_epsilon() const { return log2_epsilon_; }
+  /// Number of φ evaluations so far (cache misses), for benchmarks.
+  std::uint64_t mass_evaluations() const { return evaluations_; }
+  const models::Blueprint& blueprint() const { return *bp_; }
+
+ private:
+  // A count of parts per integer value, with its maximum kept up to date.
+  class Histogram {
+   public:
+    void Add(int value);
+    void Remove(int value);
+    int max() const { return max_; }  // 0 when empty
+
+   private:
+    std::vector<PartIndex> count_;
+    int max_{0};
+  };
+
+  void InitFrom(std::span<const PartStatus> statuses);
+  bool Relays(PartIndex w) const { return status_[w] == PartStatus::kUnplaced; }
+  int SinkDist(PartIndex v, const std::vector<std::uint8_t>* excluded) const;
+  int CountDegOut(PartIndex u) const;
+  void RemoveRelay(PartIndex v);
+  void AddRelay(PartIndex v);
+  void SetDist(PartIndex v, int d);
+  void SetDegOut(PartIndex u, int d);
+  void TouchReach(PartIndex z);
+  void TouchPhysics(PartIndex x);
+  void FinishUpdate();
+  double ComputeLog2Mass(PartIndex v, MassTerms* terms) const;
+  bool InReachHistograms(PartIndex v) const { return status_[v] == PartStatus::kUnplaced; }
+
+  const models::Blueprint* bp_;
+  OrderingOptions options_;
+  int c_{1};
+  double log2_epsilon_{0.0};
+  PartIndex unplaced_{0};
+  PartIndex claimed_{0};
+
+  std::vector<PartStatus> status_;
+  std::vector<int> deg_in_;   // deg⁻_Gp: Gp parents not placed
+  std::vector<int> dist_;     // Algorithm 4; kUnreachable when ∞ or placed
+  std::vector<int> deg_out_;  // deg⁺_G'r: unplaced w in AccessFrom(u) with dist(w) < dist(u)
+  Histogram deg_in_hist_;     // over parts not placed
+  Histogram deg_out_hist_;    // over unplaced parts
+  Histogram dist_hist_;       // over unplaced parts with finite dist
+
+  // φ cache: valid when cache_epoch_[v] == epoch_; the epoch moves when a
+  // global quantity (max deg, max dist) changes, which changes every φ.
+  mutable std::vector<double> cache_log2_;
+  mutable std::vector<std::uint32_t> cache_epoch_;
+  mutable std::uint64_t evaluations_{0};
+  std::uint32_t epoch_{1};
+  int cached_max_in_{-1}, cached_max_out_{-1}, cached_max_dist_{-1};  // globals of the cache
+
+  // scratch for one update
+  std::vector<PartIndex> touched_reach_, touched_physics_;
+  std::vector<std::uint8_t> mark_;
+};
+
+/// Access distance of every part with nothing placed (Algorithm 4): 1 for
+/// entries, else 1 + min over AccessFrom; kUnreachable for ∞.
+std::vector<int> AccessDistance(const models::Blueprint& blueprint);
+
+/// A human-readable reason for a blocker ("needs b3", "would shut in h7", ...).
+std::string DescribeBlocker(const models::Blueprint& blueprint, const Blocker& blocker);
+
+}  // namespace cobuild::controller

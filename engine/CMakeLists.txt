@@ -1,0 +1,15 @@
+# engine: the Bullet world, the checks, the reports and the event loop.
+# Depends on controller and models; Bullet is linked PRIVATE.
+add_library(cobuild_engine
+  validation.cc)
+add_library(cobuild::engine ALIAS cobuild_engine)
+target_link_libraries(cobuild_engine
+  PUBLIC cobuild::controller cobuild::models
+  PRIVATE cobuild::bullet)
+
+# The command-line tool: the only target that sees every module.
+add_executable(cobuild
+  cli/main.cc
+  cli/commands.cc)
+target_link_libraries(cobuild PRIVATE cobuild::engine cobuild::controller cobuild::models cobuild::render)
+target_compile_definitions(cobuild PRIVATE COBUILD_VERSION="${PROJECT_VERSION}")

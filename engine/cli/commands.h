@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace cobuild::cli {
+
+/// Exit codes (SPEC §8).
+enum ExitCode : int { kOk = 0, kFailed = 1, kBadInput = 2, kInternal = 3 };
+
+using Args = std::vector<std::string>;
+
+/// `cobuild validate BLUEPRINT|WORLD [--report FILE.json]`.
+int Validate(const Args& args);
+/// `cobuild inspect BLUEPRINT [--placed ID,ID,...] [--json]`.
+int Inspect(const Args& args);
+
+/// The help text of a command, or of the tool for "".
+std::string HelpText(const std::string& command);
+
+}  // namespace cobuild::cli

@@ -1,0 +1,113 @@
+#include "models/mesh_loader.h"
+
+#include <algorithm>
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+
+namespace cobuild::models {
+namespace {
+
+std::string Lower(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  return text;
+}
+
+// Appends the meshes of `node` and its children, transformed to the root frame.
+void Collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, double scale,
+             TriangleMesh& out, const std::string& path, const SourceLocation& where) {
+  const aiMatrix4x4 transform = parent * node.mTransformation;
+  for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[k]];
+    if (out.vertices.size() + mesh.mNumVertices > MeshLimits::kMaxVertices) {
+      throw InputError(where, "mesh '" + path + "' has more than " +
+                                  std::to_string(MeshLimits::kMaxVertices) + " vertices");
+    }
+    const auto base = static_cast<std::uint32_t>(out.vertices.size());
+    for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
+      const aiVector3D p = transform * mesh.mVertices[i];
+      const Eigen::Vector3d v = scale * Eigen::Vector3d(p.x, p.y, p.z);
+      if (!v.allFinite()) throw InputError(where, "mesh '" + path + "' has a non-finite vertex");
+      out.vertices.push_back(v.cast<float>());
+      out.bounds.extend(v);
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
+      out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) {
+    Collect(scene, *node.mChildren[c], transform, scale, out, path, where);
+  }
+}
+
+}  // namespace
+
+TriangleMesh LoadMesh(const std::string& path, double scale, const SourceLocation& where) {
+  const std::string ext = Lower(std::filesystem::path(path).extension().string());
+  if (ext != ".stl" && ext != ".obj" && ext != ".ply" && ext != ".gltf" && ext != ".glb") {
+    throw InputError(where, "mesh '" + path + "' has an unsupported format '" + ext +
+                                "' (supported: .stl .obj .ply .gltf .glb)");
+  }
+  if (!(scale > 0.0) || !std::isfinite(scale)) {
+    throw InputError(where, "mesh scale must be positive, got " + std::to_string(scale));
+  }
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError(where, "cannot read mesh '" + path + "': " + ec.message());
+  if (bytes > MeshLimits::kMaxFileBytes) {
+    throw InputError(where, "mesh '" + path + "' is " + std::to_string(bytes) + " bytes (limit " +
+                                std::to_string(MeshLimits::kMaxFileBytes) + ")");
+  }
+
+  Assimp::Importer importer;
+  // keep only what we use, so that post-processing has less to do
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
+                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                  aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                  aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+                                  aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS |
+                                  aiComponent_MATERIALS);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_RemoveComponent |
+                         aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                         aiProcess_FindDegenerates | aiProcess_FindInvalidData |
+                         aiProcess_SortByPType;
+  const aiScene* scene = importer.ReadFile(path, flags);
+  if (scene == nullptr || scene->mRootNode == nullptr ||
+      (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
+    std::string reason = importer.GetErrorString();
+    if (reason.empty()) reason = "the file holds no complete scene";
+    throw InputError(where, "cannot load mesh '" + path + "': " + reason);
+  }
+  TriangleMesh mesh;
+  mesh.path = path;
+  mesh.scale = scale;
+  Collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, mesh, path, where);
+  if (mesh.triangles.empty()) {
+    throw InputError(where, "mesh '" + path + "' has no triangles");
+  }
+  const Eigen::Vector3d size = mesh.bounds.sizes();
+  if (size.maxCoeff() > MeshLimits::kMaxExtent) {
+    throw InputError(where, "mesh '" + path + "' is " + std::to_string(size.maxCoeff()) +
+                                " m across (limit " + std::to_string(MeshLimits::kMaxExtent) +
+                                " m); check 'scale'");
+  }
+  // a mesh is degenerate when it has no extent in two directions (a point or a line)
+  std::array<double, 3> sides{size.x(), size.y(), size.z()};
+  std::sort(sides.begin(), sides.end());
+  if (sides[2] < MeshLimits::kMinExtent || sides[1] < MeshLimits::kMinExtent) {
+    throw InputError(where, "mesh '" + path + "' is degenerate (extent " + std::to_string(size.x()) +
+                                " x " + std::to_string(size.y()) + " x " +
+                                std::to_string(size.z()) + " m)");
+  }
+  return mesh;
+}
+
+}  // namespace cobuild::models

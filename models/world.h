@@ -1,0 +1,79 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "models/blueprint.h"
+
+namespace cobuild::models {
+
+/// The construction region Q: a floor rectangle.
+struct SiteRect {
+  Eigen::Vector2d min{0.0, 0.0};  ///< m
+  Eigen::Vector2d max{2.0, 2.0};  ///< m
+};
+
+/// Static world geometry: a box.
+struct Wall {
+  Eigen::Vector3d extents{1.0, 0.1, 1.0};  ///< full extents, m
+  Eigen::Vector3d position{Eigen::Vector3d::Zero()};  ///< centre, m
+  Eigen::Quaterniond rotation{Eigen::Quaterniond::Identity()};
+};
+
+/// The robot teams and their timing (SPEC §3).
+struct RobotsConfig {
+  int assembly{3};          ///< number of assembly robots, >= 1
+  int delivery{2};          ///< number of delivery robots, >= 1
+  double radius{0.15};      ///< footprint radius, m
+  double speed{0.5};        ///< driving speed, m/s
+  double place_time{4.0};   ///< s an assembly robot needs to attach one part
+  double load_time{1.0};    ///< s a delivery robot needs to pick one part up
+  double reach{0.6};        ///< horizontal reach from a robot's centre, m
+  double comm_radius{3.0};  ///< messages reach robots this close, m
+};
+
+/// Which mass function orders the placements.
+enum class Ordering { kMass, kUniform };
+/// Where hull vertex swap partitions: the floor (x, y) or 3-D tangent cones.
+enum class PartitionSpace { kFloor, kCones3d };
+
+/// Controller settings (SPEC §3-5).
+struct ControllerConfig {
+  Ordering ordering{Ordering::kMass};  ///< mass (eq. 23) or uniform (eq. 10)
+  int gamma{0};                        ///< γ of eq. 21, in {-1, 0, 1}
+  PartitionSpace partition_space{PartitionSpace::kFloor};
+};
+
+/// Physics settings (SPEC §7).
+struct PhysicsConfig {
+  double dt{1.0 / 240.0};        ///< fixed step, s
+  double settle{0.5};            ///< s simulated after each placement
+  double tol_position{0.002};    ///< m a placed part may move
+  double tol_angle_deg{1.0};     ///< degrees a placed part may turn
+};
+
+/// A blueprint plus its environment (SPEC §3). Every field has a default;
+/// the site and depot defaults are derived from the blueprint when absent.
+struct World {
+  std::string name;
+  std::string source;  ///< the file this world came from
+  std::shared_ptr<const Blueprint> blueprint;
+  std::uint64_t seed{1};
+  SiteRect site;               ///< default: the parts' floor bounds + 0.5 m
+  Eigen::Vector2d depot{0, 0}; ///< default: 2 m past the site's max x, centred in y
+  std::vector<Wall> walls;
+  RobotsConfig robots;
+  ControllerConfig controller;
+  PhysicsConfig physics;
+};
+
+/// The site a world gets when its file does not give one: the floor bounds of
+/// the parts, grown by 0.5 m on each side.
+SiteRect DefaultSite(const Blueprint& blueprint);
+/// The depot a world gets when its file does not give one.
+Eigen::Vector2d DefaultDepot(const SiteRect& site);
+
+}  // namespace cobuild::models

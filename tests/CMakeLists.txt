@@ -1,0 +1,37 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(cobuild_tests
+  models/blueprint_test.cc
+  controller/demanding_mass_test.cc)
+target_link_libraries(cobuild_tests PRIVATE cobuild::engine cobuild::controller cobuild::models
+  GTest::gtest GTest::gtest_main)
+target_compile_definitions(cobuild_tests PRIVATE
+  COBUILD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  COBUILD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(cobuild_tests DISCOVERY_TIMEOUT 60)
+
+# The command-line tool, end to end: exit codes and messages (SPEC §8).
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
+set(cli $<TARGET_FILE:cobuild>)
+set(bad ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
+set(examples ${PROJECT_SOURCE_DIR}/worlds/examples)
+function(cli_test name code regex)
+  add_test(NAME cli.${name} COMMAND ${expect} ${code} ${regex} ${cli} ${ARGN})
+endfunction()
+cli_test(help 0 "commands:" --help)
+cli_test(version 0 "^cobuild [0-9]+\\.[0-9]+" --version)
+cli_test(validate_help 0 "usage: cobuild validate" validate --help)
+cli_test(inspect_help 0 "usage: cobuild inspect" inspect --help)
+cli_test(unknown_command 2 "unknown command 'bogus'" bogus)
+cli_test(unknown_option 2 "unknown option '--frobnicate'" validate ${examples}/tower3.yaml --frobnicate)
+cli_test(not_built_run 2 "'run' is not built yet" run ${examples}/tower3.yaml)
+cli_test(validate_tower 0 "^ok$" validate ${examples}/tower3.yaml)
+cli_test(validate_default_world 0 "^ok$" validate ${PROJECT_SOURCE_DIR}/worlds/default.yaml)
+cli_test(validate_missing_file 2 "nothere.yaml: error: no such file" validate ${bad}/nothere.yaml)
+cli_test(validate_unknown_key 2 "unknown_key.yaml:6:5: error: unknown key 'colour'" validate ${bad}/unknown_key.yaml)
+cli_test(validate_wrong_type 2 "wrong_type.yaml:3:39: error: expected a number for 'mass'" validate ${bad}/wrong_type.yaml)
+cli_test(validate_cycle 2 "cycle.yaml:5:52: error: dependency cycle in Gp: a -> b -> a" validate ${bad}/cycle.yaml)
+cli_test(validate_unknown_ref 2 "unknown_ref.yaml:5:72: error: unknown part id 'b9' in 'access_from'" validate ${bad}/unknown_ref.yaml)
+cli_test(validate_malformed 2 "malformed.yaml:[0-9]+:[0-9]+: error: malformed YAML" validate ${bad}/malformed.yaml)
+cli_test(validate_unreachable 1 "unreachable: island" validate ${bad}/unreachable.yaml)
+cli_test(inspect_tower 0 "b0 +unplaced +1 +1 +0.5 +0 +0.53125 +yes" inspect ${examples}/tower3.yaml)

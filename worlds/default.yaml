@@ -1,0 +1,15 @@
+# The quick start's default world: the five-tile hallway of examples/, walled
+# on both sides, with the depot at its mouth. (The paper's model airplane
+# replaces it once the shipped worlds exist: issue #7.)
+format_version: 1
+name: hallway-default
+blueprint: examples/hallway.yaml
+seed: 1
+site: {min: [-0.3, -0.4], max: [1.5, 0.4]}
+depot: [-1.0, 0.0]
+walls:
+  - {box: [1.8, 0.05, 0.5], at: [0.6, -0.4, 0.25]}
+  - {box: [1.8, 0.05, 0.5], at: [0.6, 0.4, 0.25]}
+robots: {assembly: 2, delivery: 2, radius: 0.15, speed: 0.5, place_time: 4.0, load_time: 1.0, reach: 0.6, comm_radius: 3.0}
+controller: {ordering: mass, gamma: 0, partition_space: floor}
+physics: {dt: 0.004166667, settle: 0.5, tol_position: 0.002, tol_angle_deg: 1.0}
