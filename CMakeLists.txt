@@ -30,6 +30,7 @@ add_subdirectory(models)
 add_subdirectory(controller)
 add_subdirectory(engine)
 add_subdirectory(render)
+add_subdirectory(worlds)
 
 if(COBUILD_BUILD_TESTS)
   enable_testing()

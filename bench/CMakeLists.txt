@@ -1,1 +1,6 @@
-
+find_package(benchmark REQUIRED)
+function(cobuild_bench name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark)
+endfunction()
+cobuild_bench(load_bench cobuild::models cobuild::worlds)

@@ -7,7 +7,8 @@ add_library(cobuild_models
   json_writer.cc
   mesh_loader.cc
   world.cc
-  yaml_loader.cc)
+  yaml_loader.cc
+  yaml_tree.cc)
 add_library(cobuild::models ALIAS cobuild_models)
 target_link_libraries(cobuild_models
   PUBLIC cobuild_flags Eigen3::Eigen

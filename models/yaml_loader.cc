@@ -1,7 +1,5 @@
-// The one place where yaml-cpp is used: blueprint and world files (SPEC §2-3).
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/yaml.h>
-
+// Blueprint and world files (SPEC §2-3): from the parsed tree to the model.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -9,351 +7,358 @@
 #include <initializer_list>
 #include <numbers>
 #include <optional>
-#include <sstream>
 
 #include "models/load.h"
 #include "models/mesh_loader.h"
+#include "models/yaml_tree.h"
 
 namespace cobuild::models {
 namespace {
 
 namespace fs = std::filesystem;
+using yaml::Kind;
+using YNode = yaml::Node;
 
-// Reads typed values out of yaml-cpp nodes and turns every problem into an
-// InputError at the node's line and column (yaml-cpp marks are 0-based).
+// What a value is, for messages: "'mass' of part type 'block'". Built only
+// when a message needs it, so that loading 10^5 parts builds no messages.
+struct What {
+  std::string_view key;      // a key name (quoted in messages) or a description
+  std::string_view owner{};  // "part 'b0'", or empty
+  bool quote{true};
+  std::string str() const {
+    std::string out = quote ? "'" + std::string(key) + "'" : std::string(key);
+    if (!owner.empty()) out += " of " + std::string(owner);
+    return out;
+  }
+};
+
+What Described(std::string_view description) { return {description, {}, false}; }
+
+// Reads typed values out of the parsed tree and turns every problem into an
+// InputError at the node's line and column.
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  Reader(const std::string& file, const yaml::Tree& tree) : file_(file), tree_(tree) {}
 
   const std::string& file() const { return file_; }
+  const YNode& Item(const YNode& node, std::size_t i) const { return tree_.node(node.items[i]); }
+  SourceLocation At(const YNode& node) const { return {file_, node.line, node.column}; }
 
-  SourceLocation At(const YAML::Node& node) const {
-    const YAML::Mark mark = node.Mark();
-    if (mark.is_null()) return {file_, 0, 0};
-    return {file_, mark.line + 1, mark.column + 1};
-  }
-
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& message) const {
+  [[noreturn]] void Fail(const YNode& node, const std::string& message) const {
     throw InputError(At(node), message);
   }
 
-  void ExpectMap(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsMap()) Fail(node, what + " must be a mapping, got " + KindName(node));
+  void ExpectMap(const YNode& node, const What& what) const {
+    if (node.kind != Kind::kMap) Fail(node, what.str() + " must be a mapping, got " + KindName(node));
   }
-  void ExpectSeq(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsSequence()) Fail(node, what + " must be a list, got " + KindName(node));
+  void ExpectSeq(const YNode& node, const What& what) const {
+    if (node.kind != Kind::kSequence) Fail(node, what.str() + " must be a list, got " + KindName(node));
   }
 
   // Calls f(key, value) for each entry of `map`, refusing unknown and
-  // repeated keys. `what` names the mapping in messages.
+  // repeated keys.
   template <class F>
-  void ForEach(const YAML::Node& map, const std::string& what,
-               std::initializer_list<std::string_view> allowed, F&& f) const {
+  void ForEach(const YNode& map, const What& what, std::initializer_list<std::string_view> allowed,
+               F&& f) const {
     ExpectMap(map, what);
-    std::vector<std::string> seen;
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      const YAML::Node key = it->first;
-      if (!key.IsScalar()) Fail(key, "keys of " + what + " must be plain names");
-      const std::string& name = key.Scalar();
+    for (std::size_t i = 0; i + 1 < map.items.size(); i += 2) {
+      const YNode& key = Item(map, i);
+      if (key.kind != Kind::kScalar) Fail(key, "keys of " + what.str() + " must be plain names");
+      const std::string& name = key.text;
       if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
         std::string list;
         for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        Fail(key, "unknown key '" + name + "' in " + what + " (allowed: " + list + ")");
+        Fail(key, "unknown key '" + name + "' in " + what.str() + " (allowed: " + list + ")");
       }
-      if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
-        Fail(key, "duplicate key '" + name + "' in " + what);
+      for (std::size_t j = 0; j < i; j += 2) {
+        if (Item(map, j).text == name) Fail(key, "duplicate key '" + name + "' in " + what.str());
       }
-      seen.push_back(name);
-      f(name, it->second);
+      f(name, Item(map, i + 1));
     }
   }
 
-  void Require(const std::vector<std::string>& seen, const YAML::Node& map, const std::string& key,
-               const std::string& what) const {
-    if (std::find(seen.begin(), seen.end(), key) == seen.end()) {
-      Fail(map, "missing required key '" + key + "' in " + what);
+  bool Has(const YNode& map, std::string_view key) const {
+    for (std::size_t i = 0; i + 1 < map.items.size(); i += 2) {
+      if (Item(map, i).text == key) return true;
     }
+    return false;
   }
 
-  double Number(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) Fail(node, "expected a number for " + what + ", got " + KindName(node));
-    const std::string& text = node.Scalar();
+  // A missing key has no place of its own: report its parent mapping's.
+  void Require(const YNode& map, std::string_view key, const What& what) const {
+    if (!Has(map, key)) Fail(map, "missing required key '" + std::string(key) + "' in " + what.str());
+  }
+
+  double Number(const YNode& node, const What& what) const {
+    if (node.kind != Kind::kScalar) Fail(node, "expected a number for " + what.str() + ", got " + KindName(node));
+    const std::string& text = node.text;
     double value = 0.0;
     const char* begin = text.data();
     const char* end = text.data() + text.size();
     if (!text.empty() && *begin == '+') ++begin;
     auto [ptr, ec] = std::from_chars(begin, end, value);
-    if (node.Tag() == "!" || ec != std::errc() || ptr != end || text.empty()) {
-      Fail(node, "expected a number for " + what + ", got '" + text + "'");
+    if (node.quoted || ec != std::errc() || ptr != end || text.empty()) {
+      Fail(node, "expected a number for " + what.str() + ", got '" + text + "'");
     }
-    if (!std::isfinite(value)) Fail(node, what + " must be finite");
+    if (!std::isfinite(value)) Fail(node, what.str() + " must be finite");
     return value;
   }
 
-  double Positive(const YAML::Node& node, const std::string& what) const {
+  double Positive(const YNode& node, const What& what) const {
     const double value = Number(node, what);
-    if (!(value > 0.0)) Fail(node, what + " must be positive, got " + node.Scalar());
+    if (!(value > 0.0)) Fail(node, what.str() + " must be positive, got " + node.text);
     return value;
   }
 
-  long Integer(const YAML::Node& node, const std::string& what, long lo, long hi) const {
-    if (!node.IsScalar()) Fail(node, "expected an integer for " + what + ", got " + KindName(node));
-    const std::string& text = node.Scalar();
+  long Integer(const YNode& node, const What& what, long lo, long hi) const {
+    if (node.kind != Kind::kScalar) Fail(node, "expected an integer for " + what.str() + ", got " + KindName(node));
+    const std::string& text = node.text;
     long value = 0;
     auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (node.Tag() == "!" || ec != std::errc() || ptr != text.data() + text.size() || text.empty()) {
-      Fail(node, "expected an integer for " + what + ", got '" + text + "'");
+    if (node.quoted || ec != std::errc() || ptr != text.data() + text.size() || text.empty()) {
+      Fail(node, "expected an integer for " + what.str() + ", got '" + text + "'");
     }
     if (value < lo || value > hi) {
-      Fail(node, what + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                     "], got " + text);
+      Fail(node, what.str() + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + text);
     }
     return value;
   }
 
-  bool Bool(const YAML::Node& node, const std::string& what) const {
-    if (node.IsScalar() && node.Tag() != "!") {
-      const std::string& t = node.Scalar();
+  bool Bool(const YNode& node, const What& what) const {
+    if (node.kind == Kind::kScalar && !node.quoted) {
+      const std::string& t = node.text;
       if (t == "true" || t == "True" || t == "TRUE") return true;
       if (t == "false" || t == "False" || t == "FALSE") return false;
     }
-    Fail(node, "expected true or false for " + what);
+    Fail(node, "expected true or false for " + what.str());
   }
 
-  std::string String(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) Fail(node, "expected a string for " + what + ", got " + KindName(node));
-    return node.Scalar();
+  const std::string& String(const YNode& node, const What& what) const {
+    if (node.kind != Kind::kScalar) Fail(node, "expected a string for " + what.str() + ", got " + KindName(node));
+    return node.text;
   }
 
-  Eigen::VectorXd Numbers(const YAML::Node& node, const std::string& what, int count) const {
-    if (!node.IsSequence() || static_cast<int>(node.size()) != count) {
-      Fail(node, what + " must be a list of " + std::to_string(count) + " numbers");
+  template <int N>
+  Eigen::Matrix<double, N, 1> Numbers(const YNode& node, const What& what) const {
+    if (node.kind != Kind::kSequence || node.items.size() != N) {
+      Fail(node, what.str() + " must be a list of " + std::to_string(N) + " numbers");
     }
-    Eigen::VectorXd out(count);
-    for (int i = 0; i < count; ++i) out[i] = Number(node[i], what);
+    Eigen::Matrix<double, N, 1> out;
+    for (int i = 0; i < N; ++i) out[i] = Number(Item(node, i), what);
     return out;
   }
-
-  Eigen::Vector3d Vec3(const YAML::Node& node, const std::string& what) const {
-    return Numbers(node, what, 3);
-  }
-  Eigen::Vector2d Vec2(const YAML::Node& node, const std::string& what) const {
-    return Numbers(node, what, 2);
-  }
+  Eigen::Vector3d Vec3(const YNode& node, const What& what) const { return Numbers<3>(node, what); }
+  Eigen::Vector2d Vec2(const YNode& node, const What& what) const { return Numbers<2>(node, what); }
 
   // `rot: [roll, pitch, yaw]` in degrees, applied as Rz(yaw) Ry(pitch) Rx(roll).
-  Eigen::Quaterniond Rpy(const YAML::Node& node, const std::string& what) const {
-    const Eigen::Vector3d deg = Vec3(node, what);
-    const Eigen::Vector3d rad = deg * (std::numbers::pi / 180.0);
+  Eigen::Quaterniond Rpy(const YNode& node, const What& what) const {
+    const Eigen::Vector3d rad = Vec3(node, what) * (std::numbers::pi / 180.0);
     return Eigen::AngleAxisd(rad.z(), Eigen::Vector3d::UnitZ()) *
            Eigen::AngleAxisd(rad.y(), Eigen::Vector3d::UnitY()) *
            Eigen::AngleAxisd(rad.x(), Eigen::Vector3d::UnitX());
   }
 
   // `quat: [w, x, y, z]`, normalized; must not be zero.
-  Eigen::Quaterniond Quat(const YAML::Node& node, const std::string& what) const {
-    const Eigen::VectorXd q = Numbers(node, what, 4);
-    if (q.norm() < 1e-9) Fail(node, what + " must not be the zero quaternion");
+  Eigen::Quaterniond Quat(const YNode& node, const What& what) const {
+    const Eigen::Vector4d q = Numbers<4>(node, what);
+    if (q.norm() < 1e-9) Fail(node, what.str() + " must not be the zero quaternion");
     return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
   }
 
-  static std::string KindName(const YAML::Node& node) {
-    switch (node.Type()) {
-      case YAML::NodeType::Null: return "nothing";
-      case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
-      case YAML::NodeType::Sequence: return "a list";
-      case YAML::NodeType::Map: return "a mapping";
-      default: return "an undefined value";
+  static std::string KindName(const YNode& node) {
+    switch (node.kind) {
+      case Kind::kNull: return "nothing";
+      case Kind::kScalar: return "'" + node.text + "'";
+      case Kind::kSequence: return "a list";
+      case Kind::kMap: return "a mapping";
     }
+    return "?";
   }
+
+  const std::string& tree_file() const { return file_; }
+  const yaml::Tree& tree() const { return tree_; }
 
  private:
-  std::string file_;
+  const std::string& file_;
+  const yaml::Tree& tree_;
 };
 
-YAML::Node ParseYaml(std::string_view text, const std::string& file) {
-  try {
-    std::string owned(text);
-    YAML::Node root = YAML::Load(owned);
-    if (root.IsNull()) throw InputError({file, 1, 1}, "file is empty; expected a mapping");
-    return root;
-  } catch (const YAML::DeepRecursion& e) {
-    throw InputError({file, e.mark.line + 1, e.mark.column + 1},
-                     "nesting is too deep (more than " + std::to_string(e.depth()) +
-                         " levels); cobuild files need only a few");
-  } catch (const YAML::Exception& e) {
-    SourceLocation where{file, 0, 0};
-    if (!e.mark.is_null()) where = {file, e.mark.line + 1, e.mark.column + 1};
-    throw InputError(where, "malformed YAML: " + e.msg);
-  }
+void CheckFormatVersion(const Reader& r, const YNode& node) {
+  r.Integer(node, {"format_version"}, 1, 1);
 }
 
-void CheckFormatVersion(const Reader& r, const YAML::Node& node) {
-  r.Integer(node, "'format_version'", 1, 1);
+fs::path Resolve(const std::string& rel, const fs::path& base_dir) {
+  return fs::path(rel).is_absolute() ? fs::path(rel) : base_dir / rel;
 }
 
-PartType ReadType(const Reader& r, const std::string& name, const YAML::Node& node,
-                  const fs::path& base_dir) {
+PartType ReadType(const Reader& r, const std::string& name, const YNode& node, const fs::path& base_dir) {
   PartType type;
   type.name = name;
-  const std::string what = "part type '" + name + "'";
+  const std::string owner = "part type '" + name + "'";
   int shapes = 0;
   double scale = 1.0;
-  std::optional<YAML::Node> mesh_node;
-  std::vector<std::string> seen;
-  r.ForEach(node, what, {"box", "cylinder", "mesh", "scale", "mass", "friction", "color"},
-            [&](const std::string& key, const YAML::Node& value) {
-              seen.push_back(key);
+  const YNode* mesh_node = nullptr;
+  r.ForEach(node, Described(owner), {"box", "cylinder", "mesh", "scale", "mass", "friction", "color"},
+            [&](const std::string& key, const YNode& value) {
+              const What what{key, owner};
               if (key == "box") {
                 ++shapes;
-                type.shape = Box{r.Vec3(value, "'box' of " + what)};
+                type.shape = Box{r.Vec3(value, what)};
               } else if (key == "cylinder") {
                 ++shapes;
                 Cylinder c;
-                std::vector<std::string> cseen;
-                r.ForEach(value, "'cylinder' of " + what, {"radius", "length"},
-                          [&](const std::string& ck, const YAML::Node& cv) {
-                            cseen.push_back(ck);
-                            (ck == "radius" ? c.radius : c.length) =
-                                r.Number(cv, "'" + ck + "' of " + what);
+                const std::string cylinder_owner = "'cylinder' of " + owner;
+                r.ForEach(value, Described(cylinder_owner), {"radius", "length"},
+                          [&](const std::string& ck, const YNode& cv) {
+                            (ck == "radius" ? c.radius : c.length) = r.Number(cv, {ck, owner});
                           });
-                r.Require(cseen, value, "radius", "'cylinder' of " + what);
-                r.Require(cseen, value, "length", "'cylinder' of " + what);
+                r.Require(value, "radius", Described(cylinder_owner));
+                r.Require(value, "length", Described(cylinder_owner));
                 type.shape = c;
               } else if (key == "mesh") {
                 ++shapes;
-                mesh_node = value;
+                mesh_node = &value;
               } else if (key == "scale") {
-                scale = r.Positive(value, "'scale' of " + what);
+                scale = r.Positive(value, what);
               } else if (key == "mass") {
-                type.mass = r.Number(value, "'mass' of " + what);
-                if (!(type.mass > 0.0)) r.Fail(value, "mass of " + what + " must be positive, got " + value.Scalar());
+                type.mass = r.Number(value, what);
+                if (!(type.mass > 0.0)) r.Fail(value, "mass of " + owner + " must be positive, got " + value.text);
               } else if (key == "friction") {
-                type.friction = r.Number(value, "'friction' of " + what);
-                if (type.friction < 0.0) r.Fail(value, "friction of " + what + " must be >= 0");
+                type.friction = r.Number(value, what);
+                if (type.friction < 0.0) r.Fail(value, "friction of " + owner + " must be >= 0");
               } else if (key == "color") {
-                const Eigen::Vector3d c = r.Vec3(value, "'color' of " + what);
+                const Eigen::Vector3d c = r.Vec3(value, what);
                 if ((c.array() < 0.0).any() || (c.array() > 1.0).any()) {
-                  r.Fail(value, "color of " + what + " must have components in 0..1");
+                  r.Fail(value, "color of " + owner + " must have components in 0..1");
                 }
                 type.color = c.cast<float>();
               }
             });
-  if (shapes != 1) r.Fail(node, what + " needs exactly one of 'box', 'cylinder', 'mesh'");
-  r.Require(seen, node, "mass", what);
-  if (mesh_node) {
-    const std::string rel = r.String(*mesh_node, "'mesh' of " + what);
-    const fs::path path = fs::path(rel).is_absolute() ? fs::path(rel) : base_dir / rel;
-    TriangleMesh mesh = LoadMesh(path.string(), scale, r.At(*mesh_node));
+  if (shapes != 1) r.Fail(node, owner + " needs exactly one of 'box', 'cylinder', 'mesh'");
+  r.Require(node, "mass", Described(owner));
+  if (mesh_node != nullptr) {
+    const std::string& rel = r.String(*mesh_node, {"mesh", owner});
+    TriangleMesh mesh = LoadMesh(Resolve(rel, base_dir).string(), scale, r.At(*mesh_node));
     mesh.source_path = rel;
     type.shape = std::move(mesh);
   }
   return type;
 }
 
-PartSpec ReadPart(const Reader& r, const YAML::Node& node, std::size_t index) {
+PartSpec ReadPart(const Reader& r, const YNode& node, std::size_t index) {
   PartSpec p;
   p.where = r.At(node);
-  std::string what = "part #" + std::to_string(index + 1);
-  std::vector<std::string> seen;
-  bool has_rot = false;
-  if (node.IsMap()) {
-    // name the part by its id in messages as soon as we know it
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      if (it->first.IsScalar() && it->first.Scalar() == "id" && it->second.IsScalar()) {
-        what = "part '" + it->second.Scalar() + "'";
-      }
+  // name the part by its id in messages as soon as we know it
+  std::string owner = "part #" + std::to_string(index + 1);
+  if (node.kind == Kind::kMap) {
+    for (std::size_t i = 0; i + 1 < node.items.size(); i += 2) {
+      const YNode& value = r.Item(node, i + 1);
+      if (r.Item(node, i).text == "id" && value.kind == Kind::kScalar) owner = "part '" + value.text + "'";
     }
   }
-  auto read_ids = [&](const YAML::Node& value, const std::string& key, std::vector<std::string>& ids,
+  auto read_ids = [&](const YNode& value, const std::string& key, std::vector<std::string>& ids,
                       std::vector<SourceLocation>& wheres) {
-    r.ExpectSeq(value, "'" + key + "' of " + what);
-    ids.reserve(value.size());
-    wheres.reserve(value.size());
-    for (const auto& item : value) {
-      ids.push_back(r.String(item, "an id in '" + key + "' of " + what));
+    r.ExpectSeq(value, {key, owner});
+    ids.reserve(value.items.size());
+    wheres.reserve(value.items.size());
+    for (std::size_t i = 0; i < value.items.size(); ++i) {
+      const YNode& item = r.Item(value, i);
+      ids.push_back(r.String(item, {key, owner}));
       wheres.push_back(r.At(item));
     }
   };
-  r.ForEach(node, what,
-            {"id", "type", "at", "rot", "quat", "needs", "entry", "access_from", "fasten"},
-            [&](const std::string& key, const YAML::Node& value) {
-              seen.push_back(key);
+  bool has_rot = false;
+  r.ForEach(node, Described(owner), {"id", "type", "at", "rot", "quat", "needs", "entry", "access_from", "fasten"},
+            [&](const std::string& key, const YNode& value) {
+              const What what{key, owner};
               if (key == "id") {
-                p.id = r.String(value, "'id'");
+                p.id = r.String(value, what);
                 p.id_where = r.At(value);
               } else if (key == "type") {
-                p.type = r.String(value, "'type' of " + what);
+                p.type = r.String(value, what);
                 p.type_where = r.At(value);
               } else if (key == "at") {
-                p.position = r.Vec3(value, "'at' of " + what);
+                p.position = r.Vec3(value, what);
               } else if (key == "rot" || key == "quat") {
-                if (has_rot) r.Fail(value, what + " may have only one of 'rot' and 'quat'");
+                if (has_rot) r.Fail(value, owner + " may have only one of 'rot' and 'quat'");
                 has_rot = true;
-                p.rotation = key == "rot" ? r.Rpy(value, "'rot' of " + what)
-                                          : r.Quat(value, "'quat' of " + what);
+                p.rotation = key == "rot" ? r.Rpy(value, what) : r.Quat(value, what);
               } else if (key == "needs") {
                 read_ids(value, key, p.needs, p.needs_where);
               } else if (key == "access_from") {
                 p.has_access_from = true;
                 read_ids(value, key, p.access_from, p.access_from_where);
               } else if (key == "entry") {
-                p.entry = r.Bool(value, "'entry' of " + what);
+                p.entry = r.Bool(value, what);
               } else if (key == "fasten") {
-                p.fasten = r.Bool(value, "'fasten' of " + what);
+                p.fasten = r.Bool(value, what);
               }
             });
-  r.Require(seen, node, "id", what);
-  r.Require(seen, node, "type", what);
-  r.Require(seen, node, "at", what);
+  r.Require(node, "id", Described(owner));
+  r.Require(node, "type", Described(owner));
+  r.Require(node, "at", Described(owner));
   return p;
 }
 
-Blueprint ReadBlueprint(const Reader& r, const YAML::Node& root, const fs::path& base_dir) {
+Blueprint ReadBlueprint(const Reader& r, const YNode& root, const fs::path& base_dir) {
   BlueprintSpec spec;
   spec.where = r.At(root);
   if (spec.where.line == 0) spec.where = {r.file(), 1, 1};
   spec.name = fs::path(r.file()).stem().string();
-  std::vector<std::string> seen;
-  r.ForEach(root, "blueprint", {"format_version", "name", "types", "parts"},
-            [&](const std::string& key, const YAML::Node& value) {
-              seen.push_back(key);
+  r.ForEach(root, Described("blueprint"), {"format_version", "name", "types", "parts"},
+            [&](const std::string& key, const YNode& value) {
               if (key == "format_version") {
                 CheckFormatVersion(r, value);
               } else if (key == "name") {
-                spec.name = r.String(value, "'name'");
+                spec.name = r.String(value, {"name"});
               } else if (key == "types") {
-                r.ExpectMap(value, "'types'");
-                for (auto it = value.begin(); it != value.end(); ++it) {
-                  const std::string name = r.String(it->first, "a type name");
+                r.ExpectMap(value, {"types"});
+                for (std::size_t i = 0; i + 1 < value.items.size(); i += 2) {
+                  const YNode& name_node = r.Item(value, i);
+                  const std::string& name = r.String(name_node, Described("a type name"));
                   for (const auto& t : spec.types) {
-                    if (t.name == name) r.Fail(it->first, "duplicate part type '" + name + "'");
+                    if (t.name == name) r.Fail(name_node, "duplicate part type '" + name + "'");
                   }
-                  spec.types.push_back(ReadType(r, name, it->second, base_dir));
-                  spec.types_where.push_back(r.At(it->first));
+                  spec.types.push_back(ReadType(r, name, r.Item(value, i + 1), base_dir));
+                  spec.types_where.push_back(r.At(name_node));
                 }
               } else if (key == "parts") {
-                r.ExpectSeq(value, "'parts'");
-                if (value.size() > BlueprintLimits::kMaxParts) {
-                  r.Fail(value, "too many parts: " + std::to_string(value.size()) + " (limit " +
+                r.ExpectSeq(value, {"parts"});
+                const yaml::Tree& tree = r.tree();
+                const bool deferred = tree.deferred_parts() >= 0 && &tree.node(tree.deferred_parts()) == &value;
+                const std::size_t count = deferred ? tree.part_lines().size() : value.items.size();
+                if (count > BlueprintLimits::kMaxParts) {
+                  r.Fail(value, "too many parts: " + std::to_string(count) + " (limit " +
                                     std::to_string(BlueprintLimits::kMaxParts) + ")");
                 }
-                spec.parts.reserve(value.size());
-                std::size_t index = 0;
-                for (const auto& item : value) spec.parts.push_back(ReadPart(r, item, index++));
+                if (deferred) {
+                  // the fast path: one flow-style line per part, read one at a time
+                  const auto& lines = tree.part_lines();
+                  spec.parts.reserve(lines.size());
+                  yaml::Tree scratch;
+                  const Reader line_reader(r.file(), scratch);
+                  for (std::size_t i = 0; i < lines.size(); ++i) {
+                    const int item = yaml::ParsePartLine(lines[i], scratch);
+                    spec.parts.push_back(ReadPart(line_reader, scratch.node(item), i));
+                  }
+                  return;
+                }
+                spec.parts.reserve(value.items.size());
+                for (std::size_t i = 0; i < value.items.size(); ++i) {
+                  spec.parts.push_back(ReadPart(r, r.Item(value, i), i));
+                }
               }
             });
-  r.Require(seen, root, "types", "blueprint");
-  r.Require(seen, root, "parts", "blueprint");
+  r.Require(root, "types", Described("blueprint"));
+  r.Require(root, "parts", Described("blueprint"));
   return Blueprint::Build(std::move(spec));
 }
 
-void ReadRobots(const Reader& r, const YAML::Node& node, RobotsConfig& robots) {
-  r.ForEach(node, "'robots'",
-            {"assembly", "delivery", "radius", "speed", "place_time", "load_time", "reach",
-             "comm_radius"},
-            [&](const std::string& key, const YAML::Node& value) {
-              const std::string what = "'robots." + key + "'";
+void ReadRobots(const Reader& r, const YNode& node, RobotsConfig& robots) {
+  r.ForEach(node, {"robots"},
+            {"assembly", "delivery", "radius", "speed", "place_time", "load_time", "reach", "comm_radius"},
+            [&](const std::string& key, const YNode& value) {
+              const What what{key, "'robots'"};
               if (key == "assembly") robots.assembly = static_cast<int>(r.Integer(value, what, 1, 1000));
               else if (key == "delivery") robots.delivery = static_cast<int>(r.Integer(value, what, 1, 1000));
               else if (key == "radius") robots.radius = r.Positive(value, what);
@@ -365,18 +370,19 @@ void ReadRobots(const Reader& r, const YAML::Node& node, RobotsConfig& robots) {
             });
 }
 
-void ReadController(const Reader& r, const YAML::Node& node, ControllerConfig& controller) {
-  r.ForEach(node, "'controller'", {"ordering", "gamma", "partition_space"},
-            [&](const std::string& key, const YAML::Node& value) {
+void ReadController(const Reader& r, const YNode& node, ControllerConfig& controller) {
+  r.ForEach(node, {"controller"}, {"ordering", "gamma", "partition_space"},
+            [&](const std::string& key, const YNode& value) {
+              const std::string full = "controller." + key;
               if (key == "ordering") {
-                const std::string s = r.String(value, "'controller.ordering'");
+                const std::string& s = r.String(value, {full});
                 if (s == "mass") controller.ordering = Ordering::kMass;
                 else if (s == "uniform") controller.ordering = Ordering::kUniform;
                 else r.Fail(value, "'controller.ordering' must be 'mass' or 'uniform', got '" + s + "'");
               } else if (key == "gamma") {
-                controller.gamma = static_cast<int>(r.Integer(value, "'controller.gamma'", -1, 1));
+                controller.gamma = static_cast<int>(r.Integer(value, {full}, -1, 1));
               } else if (key == "partition_space") {
-                const std::string s = r.String(value, "'controller.partition_space'");
+                const std::string& s = r.String(value, {full});
                 if (s == "floor") controller.partition_space = PartitionSpace::kFloor;
                 else if (s == "cones3d") controller.partition_space = PartitionSpace::kCones3d;
                 else r.Fail(value, "'controller.partition_space' must be 'floor' or 'cones3d', got '" + s + "'");
@@ -384,16 +390,16 @@ void ReadController(const Reader& r, const YAML::Node& node, ControllerConfig& c
             });
 }
 
-void ReadPhysics(const Reader& r, const YAML::Node& node, PhysicsConfig& physics) {
-  r.ForEach(node, "'physics'", {"dt", "settle", "tol_position", "tol_angle_deg"},
-            [&](const std::string& key, const YAML::Node& value) {
-              const std::string what = "'physics." + key + "'";
-              const double x = r.Positive(value, what);
+void ReadPhysics(const Reader& r, const YNode& node, PhysicsConfig& physics) {
+  r.ForEach(node, {"physics"}, {"dt", "settle", "tol_position", "tol_angle_deg"},
+            [&](const std::string& key, const YNode& value) {
+              const std::string full = "physics." + key;
+              const double x = r.Positive(value, {full});
               if (key == "dt") {
-                if (x > 0.1) r.Fail(value, what + " of " + value.Scalar() + " s is too coarse (limit 0.1 s)");
+                if (x > 0.1) r.Fail(value, "'" + full + "' of " + value.text + " s is too coarse (limit 0.1 s)");
                 physics.dt = x;
               } else if (key == "settle") {
-                if (x > 600.0) r.Fail(value, what + " is absurd (limit 600 s)");
+                if (x > 600.0) r.Fail(value, "'" + full + "' is absurd (limit 600 s)");
                 physics.settle = x;
               } else if (key == "tol_position") {
                 physics.tol_position = x;
@@ -403,71 +409,63 @@ void ReadPhysics(const Reader& r, const YAML::Node& node, PhysicsConfig& physics
             });
 }
 
-Wall ReadWall(const Reader& r, const YAML::Node& node) {
+Wall ReadWall(const Reader& r, const YNode& node) {
   Wall wall;
-  std::vector<std::string> seen;
-  r.ForEach(node, "a wall", {"box", "at", "rot"}, [&](const std::string& key, const YAML::Node& value) {
-    seen.push_back(key);
+  r.ForEach(node, Described("a wall"), {"box", "at", "rot"}, [&](const std::string& key, const YNode& value) {
+    const What what{key, "a wall"};
     if (key == "box") {
-      wall.extents = r.Vec3(value, "'box' of a wall");
+      wall.extents = r.Vec3(value, what);
       if ((wall.extents.array() <= 0.0).any()) r.Fail(value, "wall extents must be positive");
     } else if (key == "at") {
-      wall.position = r.Vec3(value, "'at' of a wall");
+      wall.position = r.Vec3(value, what);
     } else {
-      wall.rotation = r.Rpy(value, "'rot' of a wall");
+      wall.rotation = r.Rpy(value, what);
     }
   });
-  r.Require(seen, node, "box", "a wall");
-  r.Require(seen, node, "at", "a wall");
+  r.Require(node, "box", Described("a wall"));
+  r.Require(node, "at", Described("a wall"));
   return wall;
 }
 
-World ReadWorld(const Reader& r, const YAML::Node& root, const fs::path& base_dir) {
+World ReadWorld(const Reader& r, const YNode& root, const fs::path& base_dir) {
   World world;
   world.source = r.file();
   world.name = fs::path(r.file()).stem().string();
-  std::vector<std::string> seen;
   bool has_site = false, has_depot = false;
-  r.ForEach(root, "world",
-            {"format_version", "name", "blueprint", "seed", "site", "depot", "walls", "robots",
-             "controller", "physics"},
-            [&](const std::string& key, const YAML::Node& value) {
-              seen.push_back(key);
+  r.ForEach(root, Described("world"),
+            {"format_version", "name", "blueprint", "seed", "site", "depot", "walls", "robots", "controller",
+             "physics"},
+            [&](const std::string& key, const YNode& value) {
               if (key == "format_version") {
                 CheckFormatVersion(r, value);
               } else if (key == "name") {
-                world.name = r.String(value, "'name'");
+                world.name = r.String(value, {"name"});
               } else if (key == "blueprint") {
-                if (value.IsMap()) {
+                if (value.kind == Kind::kMap) {
                   world.blueprint = std::make_shared<Blueprint>(ReadBlueprint(r, value, base_dir));
                 } else {
-                  const std::string rel = r.String(value, "'blueprint'");
-                  const fs::path path = fs::path(rel).is_absolute() ? fs::path(rel) : base_dir / rel;
-                  if (!fs::exists(path)) {
-                    r.Fail(value, "blueprint file '" + path.string() + "' does not exist");
-                  }
+                  const fs::path path = Resolve(r.String(value, {"blueprint"}), base_dir);
+                  if (!fs::exists(path)) r.Fail(value, "blueprint file '" + path.string() + "' does not exist");
                   world.blueprint = std::make_shared<Blueprint>(LoadBlueprintFile(path.string()));
                 }
               } else if (key == "seed") {
-                world.seed = static_cast<std::uint64_t>(r.Integer(value, "'seed'", 0, 0x7fffffffL));
+                world.seed = static_cast<std::uint64_t>(r.Integer(value, {"seed"}, 0, 0x7fffffffL));
               } else if (key == "site") {
                 has_site = true;
-                std::vector<std::string> sseen;
-                r.ForEach(value, "'site'", {"min", "max"}, [&](const std::string& k, const YAML::Node& v) {
-                  sseen.push_back(k);
-                  (k == "min" ? world.site.min : world.site.max) = r.Vec2(v, "'site." + k + "'");
+                r.ForEach(value, {"site"}, {"min", "max"}, [&](const std::string& k, const YNode& v) {
+                  (k == "min" ? world.site.min : world.site.max) = r.Vec2(v, {k, "'site'"});
                 });
-                r.Require(sseen, value, "min", "'site'");
-                r.Require(sseen, value, "max", "'site'");
+                r.Require(value, "min", {"site"});
+                r.Require(value, "max", {"site"});
                 if ((world.site.max.array() <= world.site.min.array()).any()) {
                   r.Fail(value, "'site.max' must exceed 'site.min' in x and y");
                 }
               } else if (key == "depot") {
                 has_depot = true;
-                world.depot = r.Vec2(value, "'depot'");
+                world.depot = r.Vec2(value, {"depot"});
               } else if (key == "walls") {
-                r.ExpectSeq(value, "'walls'");
-                for (const auto& item : value) world.walls.push_back(ReadWall(r, item));
+                r.ExpectSeq(value, {"walls"});
+                for (std::size_t i = 0; i < value.items.size(); ++i) world.walls.push_back(ReadWall(r, r.Item(value, i)));
               } else if (key == "robots") {
                 ReadRobots(r, value, world.robots);
               } else if (key == "controller") {
@@ -476,7 +474,7 @@ World ReadWorld(const Reader& r, const YAML::Node& root, const fs::path& base_di
                 ReadPhysics(r, value, world.physics);
               }
             });
-  r.Require(seen, root, "blueprint", "world");
+  r.Require(root, "blueprint", Described("world"));
   if (!has_site) world.site = DefaultSite(*world.blueprint);
   if (!has_depot) world.depot = DefaultDepot(world.site);
   return world;
@@ -485,10 +483,6 @@ World ReadWorld(const Reader& r, const YAML::Node& root, const fs::path& base_di
 fs::path BaseDir(const std::string& path) {
   fs::path dir = fs::path(path).parent_path();
   return dir.empty() ? fs::path(".") : dir;
-}
-
-bool LooksLikeWorld(const YAML::Node& root) {
-  return root.IsMap() && root["blueprint"].IsDefined();
 }
 
 }  // namespace
@@ -511,10 +505,10 @@ std::string ReadInputFile(const std::string& path) {
   return text;
 }
 
-Blueprint LoadBlueprintText(std::string_view text, const std::string& file_name,
-                            const std::string& base_dir) {
-  const Reader r(file_name);
-  return ReadBlueprint(r, ParseYaml(text, file_name), base_dir);
+Blueprint LoadBlueprintText(std::string_view text, const std::string& file_name, const std::string& base_dir) {
+  const yaml::Tree tree = yaml::Parse(text, file_name);
+  const Reader r(file_name, tree);
+  return ReadBlueprint(r, tree.node(tree.root()), base_dir);
 }
 
 Blueprint LoadBlueprintFile(const std::string& path) {
@@ -522,8 +516,9 @@ Blueprint LoadBlueprintFile(const std::string& path) {
 }
 
 World LoadWorldText(std::string_view text, const std::string& file_name, const std::string& base_dir) {
-  const Reader r(file_name);
-  return ReadWorld(r, ParseYaml(text, file_name), base_dir);
+  const yaml::Tree tree = yaml::Parse(text, file_name);
+  const Reader r(file_name, tree);
+  return ReadWorld(r, tree.node(tree.root()), base_dir);
 }
 
 World LoadWorldFile(const std::string& path) {
@@ -532,9 +527,10 @@ World LoadWorldFile(const std::string& path) {
 
 World LoadWorldOrBlueprintFile(const std::string& path) {
   const std::string text = ReadInputFile(path);
-  const YAML::Node root = ParseYaml(text, path);
-  const Reader r(path);
-  if (LooksLikeWorld(root)) return ReadWorld(r, root, BaseDir(path));
+  const yaml::Tree tree = yaml::Parse(text, path);
+  const Reader r(path, tree);
+  const YNode& root = tree.node(tree.root());
+  if (root.kind == Kind::kMap && r.Has(root, "blueprint")) return ReadWorld(r, root, BaseDir(path));
   World world;
   world.source = path;
   world.blueprint = std::make_shared<Blueprint>(ReadBlueprint(r, root, BaseDir(path)));

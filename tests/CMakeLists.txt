@@ -4,7 +4,7 @@ add_executable(cobuild_tests
   models/blueprint_test.cc
   controller/demanding_mass_test.cc)
 target_link_libraries(cobuild_tests PRIVATE cobuild::engine cobuild::controller cobuild::models
-  GTest::gtest GTest::gtest_main)
+  cobuild::worlds GTest::gtest GTest::gtest_main)
 target_compile_definitions(cobuild_tests PRIVATE
   COBUILD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   COBUILD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -338,3 +338,73 @@ TEST(AtomicFile, WritesWholeOrNothing) {
 
 }  // namespace
 }  // namespace cobuild::models
+
+namespace cobuild::models {
+namespace {
+
+// The fast path (one flow-style line per part) and yaml-cpp give equal blueprints.
+TEST(BlueprintLoad, FastPathEqualsYamlCpp) {
+  const std::string fast = R"(format_version: 1
+name: paths
+types:
+  t: {box: [1, 1, 1], mass: 1}
+parts:
+  # a comment line
+  - {id: a, type: t, at: [0, -1.5e-1, +2], entry: true, access_from: []}
+
+  - {id: b, type: t, at: [1, 0, 0.5], rot: [0, 0, 45], needs: [a], access_from: [a]}   # trailing
+  - {id: c.1, type: t, at: [2, 0, 0.5], quat: [1, 0, 0, 1], needs: [a, b], access_from: [b, a], fasten: true}
+)";
+  std::string slow = fast;
+  slow.replace(slow.find("\nparts:\n"), 8, "\nparts:  \n");  // not the fast path's line
+  const Blueprint x = Load(fast), y = Load(slow);
+  ASSERT_EQ(x.size(), 3);
+  ASSERT_EQ(y.size(), 3);
+  for (PartIndex v = 0; v < 3; ++v) {
+    EXPECT_EQ(x.part(v).id, y.part(v).id);
+    EXPECT_EQ(x.part(v).position, y.part(v).position);
+    EXPECT_TRUE(x.part(v).rotation.isApprox(y.part(v).rotation, 0.0));
+    EXPECT_EQ(x.part(v).needs, y.part(v).needs);
+    EXPECT_EQ(x.part(v).access_from, y.part(v).access_from);
+    EXPECT_EQ(x.part(v).entry, y.part(v).entry);
+    EXPECT_EQ(x.part(v).fasten, y.part(v).fasten);
+    EXPECT_EQ(x.part(v).where.line, y.part(v).where.line);
+    EXPECT_EQ(x.part(v).where.column, y.part(v).where.column);
+  }
+  EXPECT_DOUBLE_EQ(x.part(0).position.y(), -0.15);
+}
+
+// Error positions agree between the two paths.
+TEST(BlueprintLoad, FastPathErrorsMatchYamlCpp) {
+  const std::string fast = "types: {t: {box: [1, 1, 1], mass: 1}}\nparts:\n"
+                           "  - {id: a, type: t, at: [0, 0, 0]}\n"
+                           "  - {id: b, type: t, at: [0, 0, x1], needs: [a]}\n";
+  std::string slow = fast;
+  slow.replace(slow.find("\nparts:\n"), 8, "\nparts: \n");
+  for (const std::string& text : {fast, slow}) {
+    try {
+      Load(text);
+      FAIL();
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().line, 4);
+      EXPECT_EQ(e.where().column, 33) << e.what();
+      EXPECT_NE(std::string(e.what()).find("expected a number for 'at' of part 'b', got 'x1'"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+// A line the fast path does not understand (a quoted string) sends the whole
+// file to yaml-cpp, which reads it right.
+TEST(BlueprintLoad, FastPathFallsBack) {
+  const Blueprint bp = Load("types: {t: {box: [1, 1, 1], mass: 1}}\nparts:\n"
+                            "  - {id: a, type: t, at: [0, 0, 0]}\n"
+                            "  - {id: \"b\", type: t, at: [0, 0, 1], needs: [a]}\n"
+                            "  - id: c\n    type: t\n    at: [0, 0, 2]\n");
+  EXPECT_EQ(bp.size(), 3);
+  EXPECT_EQ(bp.part(1).id, "b");
+  EXPECT_EQ(bp.part(2).where.line, 5);
+}
+
+}  // namespace
+}  // namespace cobuild::models
