@@ -4,6 +4,7 @@
 #include <cmath>
 #include <queue>
 
+#include "controller/mass_function.h"
 #include "models/error.h"
 
 namespace cobuild::controller {
@@ -50,15 +51,12 @@ void DemandingMass::InitFrom(std::span<const PartStatus> statuses) {
   const PartIndex n = bp.size();
   COBUILD_DEMAND(static_cast<PartIndex>(statuses.size()) == n);
   c_ = bp.candidate_bound();
-  // ε below every score term: a term is at least kdist·2^(-c·f) >= 2^(-c·f_max - 1),
-  // with f <= max(2·D_in, D_out + 1) for the static degrees D (SPEC §4, eq. 23)
-  std::size_t d_in = 0, d_out = 0;
+  std::size_t max_needs = 0, max_access_from = 0;
   for (PartIndex v = 0; v < n; ++v) {
-    d_in = std::max(d_in, bp.GpParents(v).size());
-    d_out = std::max(d_out, bp.AccessFrom(v).size());
+    max_needs = std::max(max_needs, bp.GpParents(v).size());
+    max_access_from = std::max(max_access_from, bp.AccessFrom(v).size());
   }
-  const double f_max = static_cast<double>(std::max(2 * d_in, d_out + 1));
-  log2_epsilon_ = -static_cast<double>(c_) * (f_max + 1.0) - 2.0;
+  log2_epsilon_ = Log2Epsilon(c_, static_cast<int>(max_needs), static_cast<int>(max_access_from));
 
   status_.assign(statuses.begin(), statuses.end());
   deg_in_.assign(n, 0);
@@ -391,40 +389,27 @@ double DemandingMass::ComputeLog2Mass(PartIndex v, MassTerms* terms) const {
   t.placeable = t.phi_c == 1;
   double log2_phi = t.phi_c ? 0.0 : kNegInf;
   if (options_.ordering == models::Ordering::kMass) {
-    const double c = static_cast<double>(c_);
-    // eq. 15: φp(v) = score(deg⁻_Gp, children of v in Gp), score as in eq. 11
-    Log2SumAccumulator phi_p;
+    // eq. 15: φp(v) = score(deg⁻_Gp, children of v in Gp)
+    Score phi_p(c_);
     for (PartIndex x : bp.GpChildren(v)) {
-      if (status_[x] != PartStatus::kPlaced) phi_p.Add(-c * deg_in_[x]);
+      if (status_[x] != PartStatus::kPlaced) phi_p.Add(deg_in_[x]);
     }
-    t.phi_p = LogMass::FromLog2(phi_p.log2());
+    t.phi_p = phi_p.value();
     if (d != kUnreachable) {
       const int max_out = deg_out_hist_.max();
-      const int max_in = deg_in_hist_.max();
-      // eq. 20: β rescales G'r degrees to Gp's (1 when either graph is empty)
-      const double beta = (max_in == 0 || max_out == 0)
-                              ? 1.0
-                              : static_cast<double>(max_in) / static_cast<double>(max_out);
-      // eq. 18 with the 1/2 offset of SPEC §4: kdist in [1/2, 1]
-      const int max_dist = std::max(dist_hist_.max(), 2);
-      t.kdist = 0.5 + static_cast<double>(d - 1) / (2.0 * static_cast<double>(max_dist - 1));
-      // eq. 22: φ'r(v) = kdist(v) · score(g', {u : (u, v) in E'r}),
-      // g(u) = max_w deg⁺(w) - deg⁺(u) (eq. 16), g'(u) = β (g(u) + γ)
-      Log2SumAccumulator score_r;
+      const double beta = Beta(deg_in_hist_.max(), max_out);  // eq. 20
+      t.kdist = KDist(d, dist_hist_.max());                    // eq. 18
+      // eq. 22: φ'r(v) = kdist(v) · score(g', {u : (u, v) in E'r})
+      Score score_r(c_);
       for (PartIndex u : bp.Accessors(v)) {
-        if (status_[u] != PartStatus::kUnplaced || dist_[u] <= d) continue;
-        const double g = static_cast<double>(max_out - deg_out_[u]);
-        score_r.Add(-c * beta * (g + options_.gamma));
+        if (status_[u] != PartStatus::kUnplaced || dist_[u] <= d) continue;  // eq. 7
+        score_r.Add(GPrime(beta, max_out, deg_out_[u], options_.gamma));
       }
-      t.phi_r = LogMass::FromLog2(std::log2(t.kdist) + score_r.log2());
+      t.phi_r = LogMass::FromValue(t.kdist) * score_r.value();
     }
     if (t.phi_c) {
       // eq. 23: φ = φc (φ'r + φp + ε)
-      Log2SumAccumulator sum;
-      sum.Add(t.phi_r.log2());
-      sum.Add(t.phi_p.log2());
-      sum.Add(log2_epsilon_);
-      log2_phi = sum.log2();
+      log2_phi = (t.phi_r + t.phi_p + LogMass::FromLog2(log2_epsilon_)).log2();
     }
   }
   t.phi = LogMass::FromLog2(log2_phi);

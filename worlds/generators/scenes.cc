@@ -70,6 +70,73 @@ models::BlueprintSpec Hallway(int n) {
   return spec;
 }
 
+models::BlueprintSpec DeadEndRoom(int hall, int w, int h) {
+  models::BlueprintSpec spec;
+  spec.name = "dead-end-room";
+  spec.types.push_back(Block("tile", 0.3));
+  auto room_id = [](int x, int y) { return "r" + std::to_string(x) + "_" + std::to_string(y); };
+  for (int i = 0; i < hall; ++i) {
+    models::PartSpec p;
+    p.id = "h" + std::to_string(i);
+    p.type = "tile";
+    p.position = {0.3 * i, 0.0, 0.15};
+    p.entry = i == 0;
+    p.has_access_from = true;
+    if (i > 0) Access(p, "h" + std::to_string(i - 1));
+    Access(p, i + 1 < hall ? "h" + std::to_string(i + 1) : room_id(0, h / 2));
+    spec.parts.push_back(std::move(p));
+  }
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      models::PartSpec p;
+      p.id = room_id(x, y);
+      p.type = "tile";
+      p.position = {0.3 * (hall + x), 0.3 * (y - h / 2), 0.15};
+      p.has_access_from = true;
+      if (x == 0 && y == h / 2) Access(p, "h" + std::to_string(hall - 1));
+      if (x > 0) Access(p, room_id(x - 1, y));
+      if (x + 1 < w) Access(p, room_id(x + 1, y));
+      if (y > 0) Access(p, room_id(x, y - 1));
+      if (y + 1 < h) Access(p, room_id(x, y + 1));
+      spec.parts.push_back(std::move(p));
+    }
+  }
+  return spec;
+}
+
+models::BlueprintSpec Spiral(int n) {
+  models::BlueprintSpec spec;
+  spec.name = "spiral-" + std::to_string(n);
+  spec.types.push_back(Block("tile", 0.3));
+  // walk a square spiral inward: legs of length side, side, side-2, side-2, ...
+  int side = 1;
+  while (side * side < n) ++side;
+  int x = 0, y = 0, dir = 0, leg = side - 1, walked = 0, legs_at_length = 1;
+  const int dx[4] = {1, 0, -1, 0}, dy[4] = {0, 1, 0, -1};
+  for (int i = 0; i < n; ++i) {
+    models::PartSpec p;
+    p.id = "s" + std::to_string(i);
+    p.type = "tile";
+    p.position = {0.3 * x, 0.3 * y, 0.15};
+    p.entry = i == 0;
+    p.has_access_from = true;
+    if (i > 0) Access(p, "s" + std::to_string(i - 1));
+    if (i + 1 < n) Access(p, "s" + std::to_string(i + 1));
+    spec.parts.push_back(std::move(p));
+    if (++walked == leg) {
+      walked = 0;
+      dir = (dir + 1) % 4;
+      if (++legs_at_length == 2) {
+        legs_at_length = 0;
+        leg = std::max(1, leg - 1);
+      }
+    }
+    x += dx[dir];
+    y += dy[dir];
+  }
+  return spec;
+}
+
 models::BlueprintSpec RandomLayered(std::uint64_t seed, int width, int depth, int layers) {
   std::mt19937_64 rng(seed);
   models::BlueprintSpec spec;

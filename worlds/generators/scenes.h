@@ -16,6 +16,14 @@ models::BlueprintSpec StackGrid(int nx, int ny, int layers);
 /// tiles i-1 and i+1. Built right, it goes from the far end outward.
 models::BlueprintSpec Hallway(int n);
 
+/// A hallway of `hall` tiles (tile 0 the entry) that opens into a dead-end
+/// room of w x h tiles with 4-neighbour access inside.
+models::BlueprintSpec DeadEndRoom(int hall, int w, int h);
+
+/// A corridor of n tiles curling inward in a square spiral: the entry is the
+/// outer end; each tile is accessed from its two neighbours along the spiral.
+models::BlueprintSpec Spiral(int n);
+
 /// A random layered blueprint on a width x depth grid with `layers` layers:
 /// each part above the ground needs 1-3 random parts of the layer below
 /// within one cell (a DAG by construction); Gr is the symmetric 4-neighbour
