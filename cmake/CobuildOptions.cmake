@@ -6,6 +6,11 @@ add_library(cobuild_flags INTERFACE)
 target_compile_options(cobuild_flags INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -ffp-contract=off -fno-fast-math)
+# GCC 12 warns falsely about std::string concatenation (-Wrestrict, GCC bug
+# 105651, fixed in GCC 13); it would break -Werror builds on Debian 12.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(cobuild_flags INTERFACE -Wno-restrict)
+endif()
 if(COBUILD_WERROR)
   target_compile_options(cobuild_flags INTERFACE -Werror)
 endif()
