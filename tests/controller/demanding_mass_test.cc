@@ -130,7 +130,9 @@ TEST(DemandingMass, HallwayBuildsFromTheFarEnd) {
   for (PartIndex expected = bp.size() - 1; expected >= 0; --expected) {
     // exactly one part is placeable: the far end of what is left
     for (PartIndex v = 0; v < bp.size(); ++v) {
-      if (state.status(v) == PartStatus::kUnplaced) EXPECT_EQ(state.Placeable(v), v == expected) << v;
+      if (state.status(v) == PartStatus::kUnplaced) {
+        EXPECT_EQ(state.Placeable(v), v == expected) << v;
+      }
     }
     EXPECT_EQ(state.dist(expected), expected + 1);
     EXPECT_EQ(state.HighestMassUnclaimed(all), expected);
