@@ -2,7 +2,10 @@
 # Depends on models and Eigen only: no Bullet, no OpenGL.
 add_library(cobuild_controller
   demanding_mass.cc
+  hull_vertex_swap.cc
+  log_mass.cc
   mass_function.cc
-  log_mass.cc)
+  partition_experiment.cc
+  partition_geometry.cc)
 add_library(cobuild::controller ALIAS cobuild_controller)
 target_link_libraries(cobuild_controller PUBLIC cobuild::models Eigen3::Eigen)

@@ -3,6 +3,7 @@ include(GoogleTest)
 add_executable(cobuild_tests
   models/blueprint_test.cc
   controller/demanding_mass_test.cc
+  controller/hull_vertex_swap_test.cc
   controller/mass_function_test.cc)
 target_link_libraries(cobuild_tests PRIVATE cobuild::engine cobuild::controller cobuild::models
   cobuild::worlds GTest::gtest GTest::gtest_main)

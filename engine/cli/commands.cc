@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 
 #include "controller/demanding_mass.h"
+#include "controller/partition_experiment.h"
 #include "engine/validation.h"
 #include "models/json_writer.h"
 #include "models/load.h"
@@ -222,6 +224,152 @@ int Inspect(const Args& args) {
   return kOk;
 }
 
+namespace {
+
+// A points file: CSV with a header `x,y,mass` or `x,y,z,mass`.
+controller::PointSet ReadPointsCsv(const std::string& path) {
+  const std::string text = models::ReadInputFile(path);
+  controller::PointSet set;
+  std::size_t at = 0;
+  int line = 0;
+  int columns = 0;
+  while (at < text.size()) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    std::string row = text.substr(at, end - at);
+    at = end + 1;
+    ++line;
+    if (!row.empty() && row.back() == '\r') row.pop_back();
+    if (row.empty()) continue;
+    std::vector<std::string> cells;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = row.find(',', start);
+      cells.push_back(row.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    for (auto& c : cells) {
+      while (!c.empty() && c.front() == ' ') c.erase(c.begin());
+      while (!c.empty() && c.back() == ' ') c.pop_back();
+    }
+    if (columns == 0) {
+      if (cells == std::vector<std::string>{"x", "y", "mass"}) columns = 3;
+      else if (cells == std::vector<std::string>{"x", "y", "z", "mass"}) columns = 4;
+      else throw InputError({path, line, 1}, "the header must be 'x,y,mass' or 'x,y,z,mass'");
+      continue;
+    }
+    if (static_cast<int>(cells.size()) != columns) {
+      throw InputError({path, line, 1}, "expected " + std::to_string(columns) + " values, got " +
+                                            std::to_string(cells.size()));
+    }
+    std::vector<double> v(cells.size());
+    int column = 1;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      char* end_ptr = nullptr;
+      v[k] = std::strtod(cells[k].c_str(), &end_ptr);
+      if (cells[k].empty() || *end_ptr != '\0' || !std::isfinite(v[k])) {
+        throw InputError({path, line, column}, "expected a number, got '" + cells[k] + "'");
+      }
+      column += static_cast<int>(cells[k].size()) + 1;
+    }
+    const double mass = v.back();
+    if (mass < 0.0) throw InputError({path, line, column}, "mass must be >= 0");
+    set.positions.push_back({v[0], v[1], columns == 4 ? v[2] : 0.0});
+    set.masses.push_back(mass);
+  }
+  if (set.positions.empty()) throw InputError({path, 0, 0}, "no points");
+  return set;
+}
+
+int ParseInt(const Parsed& p, const std::string& name, int fallback, int lo, int hi) {
+  if (!p.Has(name)) return fallback;
+  const std::string text = p.Get(name);
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || v < lo || v > hi) {
+    UsageError(name + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" +
+               text + "'");
+  }
+  return static_cast<int>(v);
+}
+
+double ParseDouble(const Parsed& p, const std::string& name, double fallback) {
+  if (!p.Has(name)) return fallback;
+  const std::string text = p.Get(name);
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(v > 0.0)) UsageError(name + " must be a positive number, got '" + text + "'");
+  return v;
+}
+
+}  // namespace
+
+int Partition(const Args& args) {
+  const Parsed p = Parse("partition", args,
+                         {"--points", "--random", "--dist", "--sets", "--robots", "--seed", "--comm-radius",
+                          "--space", "--variant"},
+                         {"--json"}, 0);
+  if (!p.Has("--robots")) UsageError("'partition' needs --robots R");
+  controller::ExperimentConfig config;
+  config.robots = ParseInt(p, "--robots", 5, 1, 10000);
+  config.sets = ParseInt(p, "--sets", 1, 1, 1000000);
+  config.seed = static_cast<std::uint64_t>(ParseInt(p, "--seed", 1, 0, 2147483647));
+  config.settings.comm_radius = ParseDouble(p, "--comm-radius", 1e9);
+  const std::string space = p.Get("--space", "floor");
+  if (space != "floor" && space != "cones3d") UsageError("--space must be 'floor' or 'cones3d', got '" + space + "'");
+  config.settings.planar = space == "floor";
+  const std::string variant = p.Get("--variant", "plain");
+  if (variant != "plain" && variant != "swap") UsageError("--variant must be 'plain' or 'swap', got '" + variant + "'");
+  config.settings.pair_swaps = variant == "swap";
+  const std::string dist = p.Get("--dist", "uniform");
+  if (dist != "uniform" && dist != "gauss") UsageError("--dist must be 'uniform' or 'gauss', got '" + dist + "'");
+  const auto distribution = dist == "gauss" ? controller::PointDistribution::kGauss : controller::PointDistribution::kUniform;
+  std::vector<controller::PointSet> given;
+  int points = 0;
+  if (p.Has("--points")) {
+    if (p.Has("--random")) UsageError("give either --points FILE.csv or --random N, not both");
+    given.push_back(ReadPointsCsv(p.Get("--points")));
+    points = static_cast<int>(given[0].positions.size());
+  } else {
+    points = ParseInt(p, "--random", 250, 1, 10000000);
+  }
+  const controller::ExperimentResult r = controller::RunExperiment(config, points, distribution, given);
+  const std::string source = p.Has("--points") ? p.Get("--points") : dist;
+  if (p.Has("--json")) {
+    models::JsonWriter json;
+    json.BeginObject();
+    json.Key("points").Integer(points).Key("robots").Integer(config.robots).Key("source").String(source);
+    json.Key("space").String(space).Key("variant").String(variant);
+    json.Key("comm_radius").Number(config.settings.comm_radius).Key("seed").Integer(static_cast<std::int64_t>(config.seed));
+    json.Key("sets").Integer(r.sets);
+    json.Key("steps_mean").Number(r.steps_mean).Key("steps_max").Number(r.steps_max);
+    json.Key("messages_per_robot").Number(r.messages_per_robot_mean);
+    json.Key("wall_ms_mean").Number(r.wall_ms_mean).Key("wall_ms_median").Number(r.wall_ms_median);
+    json.Key("wall_ms_max").Number(r.wall_ms_max);
+    json.Key("sigma_ratio_mean").Number(r.sigma_ratio_mean).Key("sigma_ratio_worst").Number(r.sigma_ratio_worst);
+    json.Key("voronoi_sigma_ratio_mean").Number(r.voronoi_ratio_mean);
+    json.Key("voronoi_sigma_ratio_worst").Number(r.voronoi_ratio_worst);
+    json.Key("disjoint_hulls").Bool(r.invariant_held).Key("converged").Bool(r.all_converged);
+    json.EndObject();
+    std::printf("%s\n", json.str().c_str());
+  } else {
+    std::printf("hull vertex swap (%s, %s): %d points, %d robots, %s, comm_radius %g m, seed %llu\n", variant.c_str(),
+                space.c_str(), points, config.robots, source.c_str(), config.settings.comm_radius,
+                static_cast<unsigned long long>(config.seed));
+    std::printf("  sets                     %d\n", r.sets);
+    std::printf("  steps to converge        mean %.1f, max %.0f\n", r.steps_mean, r.steps_max);
+    std::printf("  messages per robot       %.1f\n", r.messages_per_robot_mean);
+    std::printf("  wall time                mean %.3f ms, median %.3f ms, max %.3f ms\n", r.wall_ms_mean, r.wall_ms_median,
+                r.wall_ms_max);
+    std::printf("  sigma(M)/mean point mass mean %.3f, worst %.3f\n", r.sigma_ratio_mean, r.sigma_ratio_worst);
+    std::printf("  initial Voronoi          mean %.3f, worst %.3f\n", r.voronoi_ratio_mean, r.voronoi_ratio_worst);
+    std::printf("  hulls pairwise disjoint  %s (checked after every step)\n", r.invariant_held ? "yes" : "NO");
+    std::printf("  converged                %s\n", r.all_converged ? "all sets" : "NOT all sets");
+  }
+  return r.invariant_held && r.all_converged ? kOk : kFailed;
+}
+
 std::string HelpText(const std::string& command) {
   if (command == "validate") {
     return "usage: cobuild validate BLUEPRINT|WORLD [--report FILE.json]\n"
@@ -249,8 +397,18 @@ std::string HelpText(const std::string& command) {
   }
   if (command == "partition") {
     return "usage: cobuild partition [--points FILE.csv | --random N --dist uniform|gauss --sets K]\n"
-           "                        --robots R [--seed S] [--json]\n"
-           "Runs hull vertex swap standalone (not built yet: issue #4).\n";
+           "                        --robots R [--seed S] [--json] [--comm-radius M]\n"
+           "                        [--space floor|cones3d] [--variant plain|swap]\n"
+           "\n"
+           "Runs hull vertex swap (paper section III) to convergence on K random point sets in\n"
+           "Q = [0, 10 m]^2 (random masses in (0.1, 1]; z in [0, 3] m for cones3d) or on the\n"
+           "points of a CSV file (header x,y,mass or x,y,z,mass), robots deployed at random\n"
+           "poses. Prints steps, messages per robot, wall time, sigma(M)/mean point mass for\n"
+           "the result and the initial Voronoi partition, and whether the closed hulls stayed\n"
+           "pairwise disjoint after every step.\n"
+           "  --comm-radius M  robots whose hulls are within M metres talk (default: all)\n"
+           "  --variant swap   also let neighbours swap a site each when no steal helps\n"
+           "Exit: 0 ok, 1 the invariant failed or a set did not converge, 2 bad input.\n";
   }
   if (command == "sweep") return "usage: cobuild sweep WORLD ...\nMany runs (not built yet: issue #6).\n";
   if (command == "render") return "usage: cobuild render RUNLOG ...\nReplays a run (not built yet: issue #8).\n";
@@ -263,7 +421,7 @@ std::string HelpText(const std::string& command) {
          "  validate   check a blueprint's graphs (structural checks)\n"
          "  inspect    show the demanding mass of every part\n"
          "  run        simulate a construction run          (not built yet)\n"
-         "  partition  run hull vertex swap standalone      (not built yet)\n"
+         "  partition  run hull vertex swap standalone\n"
          "  sweep      many runs over robots x seeds         (not built yet)\n"
          "  render     replay a run log into frames/movie    (not built yet)\n"
          "  generate   write the shipped worlds              (not built yet)\n"

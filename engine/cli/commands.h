@@ -15,6 +15,9 @@ int Validate(const Args& args);
 /// `cobuild inspect BLUEPRINT [--placed ID,ID,...] [--json]`.
 int Inspect(const Args& args);
 
+/// `cobuild partition [--points FILE.csv | --random N --dist uniform|gauss --sets K] --robots R ...`.
+int Partition(const Args& args);
+
 /// The help text of a command, or of the tool for "".
 std::string HelpText(const std::string& command);
 

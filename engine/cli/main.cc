@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
       {"run", nullptr, "issue #6: the construction run"},
       {"validate", cobuild::cli::Validate, nullptr},
       {"inspect", cobuild::cli::Inspect, nullptr},
-      {"partition", nullptr, "issue #4: hull vertex swap"},
+      {"partition", cobuild::cli::Partition, nullptr},
       {"sweep", nullptr, "issue #6: the construction run"},
       {"render", nullptr, "issue #8: headless rendering"},
       {"generate", nullptr, "issue #7: shipped world generators"},

@@ -1,0 +1,567 @@
+#include "controller/hull_vertex_swap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+
+#include "models/error.h"
+
+namespace cobuild::controller {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMergeDistance = 1e-3;  // m: points this close share a site (SPEC §1)
+constexpr double kRelativeTolerance = 1e-12;
+
+// How much a transfer is worth to the whole team: ΔH_Q / H_Q =
+// φ (M_j − M_i − φ) / (M_i M_j), with receivers of zero mass first (H_Q is 0
+// then, and filling them is what makes it positive). Ties: the larger
+// absolute gain, then the lower receiver.
+struct Priority {
+  bool fills_empty{false};
+  double value{0.0};
+  int receiver{std::numeric_limits<int>::max()};
+
+  bool operator>(const Priority& o) const {
+    if (fills_empty != o.fills_empty) return fills_empty;
+    if (value != o.value) return value > o.value;
+    return receiver < o.receiver;
+  }
+};
+
+Priority TeamPriority(double phi, double m_receiver, double m_donor, int receiver) {
+  Priority p;
+  p.receiver = receiver;
+  const double imbalance = phi * (m_donor - m_receiver - phi);
+  if (m_receiver <= 0.0) {
+    p.fills_empty = true;
+    p.value = imbalance;
+  } else {
+    p.value = imbalance / (m_receiver * m_donor);
+  }
+  return p;
+}
+
+}  // namespace
+
+double TransferGain(double phi, double m_receiver, double m_donor) {
+  if (!(phi > 0.0) || !(m_donor > 0.0)) return 0.0;
+  const double imbalance = m_donor - m_receiver - phi;
+  if (!(imbalance > kRelativeTolerance * m_donor)) return 0.0;
+  return phi * imbalance / m_donor;  // eq. 4 over Π_{k∈N} M_k (eq. 5)
+}
+
+std::vector<Site> MergeSites(std::span<const Eigen::Vector3d> points, std::span<const double> masses,
+                             bool planar) {
+  COBUILD_DEMAND(points.size() == masses.size());
+  std::vector<Site> sites;
+  // hash grid of 1 mm cells: a point merges with a site within 1 mm in a neighbouring cell
+  std::unordered_map<long long, std::vector<int>> cells;
+  auto key = [](long long x, long long y, long long z) { return (x * 73856093LL) ^ (y * 19349663LL) ^ (z * 83492791LL); };
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    Eigen::Vector3d p = points[i];
+    if (planar) p.z() = 0.0;
+    const long long cx = std::llround(std::floor(p.x() / kMergeDistance));
+    const long long cy = std::llround(std::floor(p.y() / kMergeDistance));
+    const long long cz = std::llround(std::floor(p.z() / kMergeDistance));
+    int found = -1;
+    for (long long dx = -1; dx <= 1 && found < 0; ++dx) {
+      for (long long dy = -1; dy <= 1 && found < 0; ++dy) {
+        for (long long dz = -1; dz <= 1 && found < 0; ++dz) {
+          auto it = cells.find(key(cx + dx, cy + dy, cz + dz));
+          if (it == cells.end()) continue;
+          for (int s : it->second) {
+            if ((sites[s].position - p).norm() <= kMergeDistance) {
+              found = s;
+              break;
+            }
+          }
+        }
+      }
+    }
+    if (found < 0) {
+      found = static_cast<int>(sites.size());
+      sites.push_back({p, 0.0, {}});
+      cells[key(cx, cy, cz)].push_back(found);
+    }
+    sites[found].mass += masses[i];
+    sites[found].members.push_back(static_cast<int>(i));
+  }
+  return sites;
+}
+
+// ---------------------------------------------------------------------------
+// messages
+
+struct Hello {  // broadcast every round: who I am, my mass, my hull
+  int from;
+  double mass;
+  std::vector<int> hull;
+  std::uint64_t version;  // changes whenever the sender's partition or masses change
+};
+
+struct Request {  // "give me site v": Algorithm 2 line 9 asks the donor
+  int from, to, site;
+  double receiver_mass;
+  std::vector<int> new_hull;  // hull(P_from ∪ {v}), or hull(P_from \ {w} ∪ {v}) for a swap
+  int give{-1};               // pair swap: the site w the receiver gives back, else -1
+  double moved() const { return moved_mass; }
+  double moved_mass{0.0};     // φ(v), or φ(v) − φ(w) for a swap
+};
+
+struct Claim {  // a granted receiver's new hull, so that neighbours can resolve conflicts
+  int from;
+  Priority priority;
+  std::vector<int> new_hull;
+};
+
+// ---------------------------------------------------------------------------
+// one robot: its own partition and what its neighbours told it, nothing else
+
+class PartitionAgent {
+ public:
+  PartitionAgent(int id, Eigen::Vector3d pose, const PartitionGeometry& geometry, const std::vector<Site>& sites,
+                 double comm_radius)
+      : id_(id), position_(std::move(pose)), geometry_(geometry), sites_(sites), comm_radius_(comm_radius) {}
+
+  int id() const { return id_; }
+  const std::vector<int>& owned() const { return owned_; }
+  const std::vector<int>& hull() const { return hull_; }
+  const Eigen::Vector3d& position() const { return position_; }
+  std::int64_t messages() const { return messages_; }
+  void CountMessages(std::int64_t n) { messages_ += n; }
+
+  // what the robot senses of its own partition: the masses of its sites (eq. 1)
+  double Mass() const {
+    double m = 0.0;
+    for (int s : owned_) m += sites_[s].mass;
+    return m;
+  }
+
+  void Add(int site) {
+    owned_.insert(std::lower_bound(owned_.begin(), owned_.end(), site), site);
+    Refresh();
+  }
+  void Remove(int site) {
+    owned_.erase(std::lower_bound(owned_.begin(), owned_.end(), site));
+    Refresh();
+  }
+
+  // A robot that found nothing to do and has heard nothing new since has
+  // nothing to do now either: it skips the search (same answer, less work).
+  bool NothingNew() const {
+    if (!idle_ || idle_version_ != version_ || idle_neighbours_.size() != neighbours_.size()) return false;
+    for (std::size_t k = 0; k < neighbours_.size(); ++k) {
+      if (idle_neighbours_[k] != std::pair{neighbours_[k].from, neighbours_[k].version}) return false;
+    }
+    return true;
+  }
+  void RememberIdle(bool idle) {
+    idle_ = idle;
+    idle_version_ = version_;
+    idle_neighbours_.clear();
+    for (const Hello& nb : neighbours_) idle_neighbours_.push_back({nb.from, nb.version});
+  }
+
+  Hello Greeting() {
+    ++messages_;
+    return {id_, Mass(), hull_, version_};
+  }
+  // The masses of my sites changed (construction went on).
+  void Touch() { ++version_; }
+  void Hear(const Hello& hello) { neighbours_.push_back(hello); }
+  void ForgetNeighbours() { neighbours_.clear(); }
+
+  // Algorithm 2 lines 4-8: the stealable neighbour hull site with the largest
+  // positive ΔH, if any. Candidates are tried in order of ΔH, so the
+  // geometric test runs only until the first stealable one.
+  std::optional<Request> Propose(bool pair_swaps) {
+    if (NothingNew()) return std::nullopt;
+    std::optional<Request> request = Search(pair_swaps);
+    RememberIdle(!request.has_value());
+    if (request) ++messages_;
+    return request;
+  }
+
+  std::optional<Request> Search(bool pair_swaps) {
+    const double m_self = Mass();
+    struct Candidate {
+      double gain;
+      int donor;  // index into neighbours_
+      int site;
+    };
+    std::vector<Candidate> candidates;
+    for (std::size_t k = 0; k < neighbours_.size(); ++k) {
+      for (int v : neighbours_[k].hull) {
+        const double gain = TransferGain(sites_[v].mass, m_self, neighbours_[k].mass);
+        if (gain > 0.0) candidates.push_back({gain, static_cast<int>(k), v});
+      }
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+      return a.gain != b.gain ? a.gain > b.gain : a.site < b.site;
+    });
+    for (const Candidate& c : candidates) {
+      const Hello& nb = neighbours_[c.donor];
+      if (Reach(c.site, hull_) > 0.5 * comm_radius_) continue;
+      std::vector<int> grown = geometry_.HullWith(hull_, c.site);
+      if (!Clear(grown, nb.from, c.site, -1)) continue;
+      rounds_without_steal_ = 0;
+      return Request{id_, nb.from, c.site, m_self, std::move(grown), -1, sites_[c.site].mass};
+    }
+    // swaps are the fallback of a robot whose single steals have run dry for a
+    // few rounds: early on, single steals do the work more cheaply
+    if (!pair_swaps || ++rounds_without_steal_ < kSwapPatience) return std::nullopt;
+    return ProposeSwap(m_self);
+  }
+
+  // The improvement: no single steal helps, so offer a neighbour one of my
+  // hull sites w for one of its hull sites v, when that evens our masses
+  // (0 < φ(v) − φ(w) < M_j − M_i) and keeps every known hull disjoint.
+  std::optional<Request> ProposeSwap(double m_self) {
+    struct Candidate {
+      double gain;
+      int donor, site, give;
+    };
+    std::vector<Candidate> candidates;
+    // only sites facing each other can change hands without crossing a hull:
+    // the few of each hull nearest the other
+    constexpr std::size_t kFacing = 6;
+    auto facing = [&](const std::vector<int>& from, const std::vector<int>& toward) {
+      std::vector<std::pair<double, int>> by_distance;
+      for (int s : from) by_distance.push_back({geometry_.PointDistance(geometry_.point(s), toward), s});
+      const std::size_t keep = std::min(kFacing, by_distance.size());
+      std::partial_sort(by_distance.begin(), by_distance.begin() + static_cast<std::ptrdiff_t>(keep), by_distance.end());
+      std::vector<int> out;
+      for (std::size_t t = 0; t < keep; ++t) out.push_back(by_distance[t].second);
+      return out;
+    };
+    for (std::size_t k = 0; k < neighbours_.size(); ++k) {
+      const Hello& nb = neighbours_[k];
+      if (!(nb.mass > m_self) || hull_.empty()) continue;
+      const std::vector<int> theirs_facing = facing(nb.hull, hull_);
+      const std::vector<int> mine_facing = facing(hull_, nb.hull);
+      for (int v : theirs_facing) {
+        for (int w : mine_facing) {
+          const double delta = sites_[v].mass - sites_[w].mass;
+          const double gain = TransferGain(delta, m_self, nb.mass);
+          if (gain > 0.0) candidates.push_back({gain, static_cast<int>(k), v, w});
+        }
+      }
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+      if (a.gain != b.gain) return a.gain > b.gain;
+      return a.site != b.site ? a.site < b.site : a.give < b.give;
+    });
+    constexpr std::size_t kMaxTried = 32;  // bounded work per round
+    std::vector<int> mine, theirs;
+    for (std::size_t t = 0; t < candidates.size() && t < kMaxTried; ++t) {
+      const Candidate& c = candidates[t];
+      const Hello& nb = neighbours_[c.donor];
+      mine.clear();
+      for (int s : owned_) {
+        if (s != c.give) mine.push_back(s);
+      }
+      const std::vector<int> my_rest = geometry_.Hull(mine);
+      if (Reach(c.site, my_rest) > 0.5 * comm_radius_) continue;
+      theirs.clear();
+      for (int s : nb.hull) {
+        if (s != c.site) theirs.push_back(s);
+      }
+      if (Reach(c.give, geometry_.Hull(theirs)) > 0.5 * comm_radius_) continue;
+      mine.push_back(c.site);
+      std::vector<int> grown = geometry_.Hull(mine);
+      theirs.push_back(c.give);
+      const std::vector<int> their_grown = geometry_.Hull(theirs);  // from their hull: the donor re-checks
+      if (geometry_.Intersect(grown, their_grown)) continue;
+      if (!Clear(grown, nb.from, c.site, -1) || !Clear(their_grown, nb.from, -1, id_)) continue;
+      return Request{id_, nb.from, c.site, m_self, std::move(grown), c.give,
+                     sites_[c.site].mass - sites_[c.give].mass};
+    }
+    return std::nullopt;
+  }
+
+  // The donor's side of line 9: grant the best valid request (if this robot
+  // is not itself asking for a site this round), deny the rest.
+  std::optional<Request> Decide(const std::vector<Request>& requests, bool busy) {
+    messages_ += static_cast<std::int64_t>(requests.size());  // one answer to each
+    if (busy) return std::nullopt;
+    const double m_self = Mass();
+    std::optional<Request> best;
+    Priority best_priority;
+    best_priority.value = -kInf;
+    for (const Request& r : requests) {
+      if (!std::binary_search(owned_.begin(), owned_.end(), r.site)) continue;
+      const double phi = r.moved();
+      if (TransferGain(phi, r.receiver_mass, m_self) <= 0.0) continue;
+      // the donor knows its whole partition: hull(P \ {v}) (plus w for a
+      // swap) must stay clear of the receiver's new hull and, for a swap, of
+      // every other hull the donor knows
+      std::vector<int> rest;
+      rest.reserve(owned_.size() + 1);
+      for (int s : owned_) {
+        if (s != r.site) rest.push_back(s);
+      }
+      if (r.give >= 0) rest.push_back(r.give);
+      const std::vector<int> after = geometry_.Hull(rest);
+      if (geometry_.Intersect(after, r.new_hull)) continue;
+      if (r.give >= 0 && !Clear(after, -1, -1, r.from)) continue;
+      const Priority p = TeamPriority(phi, r.receiver_mass, m_self, r.from);
+      if (!best || p > best_priority) {
+        best = r;
+        best_priority = p;
+      }
+    }
+    if (best && best->give >= 0) swap_hull_ = geometry_.Hull([&] {
+      std::vector<int> rest;
+      for (int s : owned_) {
+        if (s != best->site) rest.push_back(s);
+      }
+      rest.push_back(best->give);
+      return rest;
+    }());
+    return best;
+  }
+
+  /// After granting a swap: the donor's own new hull (it grows by w).
+  const std::vector<int>& swap_hull() const { return swap_hull_; }
+
+ private:
+  // How far a site is from a hull (from the robot, when the hull is empty).
+  double Reach(int site, const std::vector<int>& hull) const {
+    return hull.empty() ? (geometry_.point(site) - position_).norm() : geometry_.PointDistance(geometry_.point(site), hull);
+  }
+
+  // Paper Fig. 1: a grown hull must not meet any other known hull; the
+  // donor's hull is counted without v (its hull vertices without v here: the
+  // donor checks its full partition when it decides). `skip` is a robot whose
+  // hull is not to be tested (the partner of a swap, tested on its own).
+  bool Clear(const std::vector<int>& grown, int donor, int v, int skip) const {
+    std::vector<int> rest;
+    for (const Hello& nb : neighbours_) {
+      if (nb.from == skip) continue;
+      if (nb.from == donor) {
+        rest.clear();
+        for (int s : nb.hull) {
+          if (s != v) rest.push_back(s);
+        }
+        if (geometry_.Intersect(grown, rest)) return false;
+      } else if (geometry_.Intersect(grown, nb.hull)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void Refresh() {
+    ++version_;
+    hull_ = geometry_.Hull(owned_);
+    if (!owned_.empty()) {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (int s : hull_) c += geometry_.point(s);
+      position_ = c / static_cast<double>(hull_.size());  // the robot works from its hull's middle
+    }
+  }
+
+  int id_;
+  Eigen::Vector3d position_;
+  const PartitionGeometry& geometry_;
+  const std::vector<Site>& sites_;
+  double comm_radius_;
+  std::vector<int> owned_;
+  std::vector<int> hull_;
+  std::vector<Hello> neighbours_;
+  std::vector<int> swap_hull_;
+  std::int64_t messages_{0};
+  std::uint64_t version_{0};
+  static constexpr int kSwapPatience = 3;
+  int rounds_without_steal_{0};
+  bool idle_{false};
+  std::uint64_t idle_version_{0};
+  std::vector<std::pair<int, std::uint64_t>> idle_neighbours_;
+};
+
+// ---------------------------------------------------------------------------
+// the team and the radio between its robots
+
+namespace {
+
+std::vector<Eigen::Vector3d> Positions(const std::vector<Site>& sites) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(sites.size());
+  for (const Site& s : sites) out.push_back(s.position);
+  return out;
+}
+
+}  // namespace
+
+HullVertexSwap::HullVertexSwap(std::vector<Site> sites, std::span<const Eigen::Vector3d> robot_poses,
+                               PartitionSettings settings)
+    : sites_(std::move(sites)), geometry_(Positions(sites_), settings.planar), settings_(settings) {
+  COBUILD_DEMAND(!robot_poses.empty());
+  for (std::size_t r = 0; r < robot_poses.size(); ++r) {
+    Eigen::Vector3d pose = robot_poses[r];
+    if (settings.planar) pose.z() = 0.0;
+    agents_.push_back(std::make_unique<PartitionAgent>(static_cast<int>(r), pose, geometry_, sites_,
+                                                       settings.comm_radius));
+  }
+  // Algorithm 2 line 2: each site to the nearest deployment pose
+  owner_.assign(sites_.size(), -1);
+  std::vector<std::vector<int>> initial(agents_.size());
+  for (std::size_t s = 0; s < sites_.size(); ++s) {
+    int best = 0;
+    double best_d = kInf;
+    for (std::size_t r = 0; r < agents_.size(); ++r) {
+      const double d = (geometry_.point(static_cast<int>(s)) - agents_[r]->position()).squaredNorm();
+      if (d < best_d) {
+        best_d = d;
+        best = static_cast<int>(r);
+      }
+    }
+    owner_[s] = best;
+    initial[best].push_back(static_cast<int>(s));
+  }
+  for (std::size_t r = 0; r < agents_.size(); ++r) {
+    for (int s : initial[r]) agents_[r]->Add(s);
+  }
+}
+
+HullVertexSwap::~HullVertexSwap() = default;
+HullVertexSwap::HullVertexSwap(HullVertexSwap&&) noexcept = default;
+
+StepReport HullVertexSwap::Step() {
+  StepReport report;
+  const int n = robots();
+  // who hears whom: robots whose hulls (or positions, when empty) are within comm_radius
+  std::vector<std::vector<int>> in_range(n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const PartitionAgent& a = *agents_[i];
+      const PartitionAgent& b = *agents_[j];
+      double d;
+      if (a.hull().empty() && b.hull().empty()) d = (a.position() - b.position()).norm();
+      else if (a.hull().empty()) d = geometry_.PointDistance(a.position(), b.hull());
+      else if (b.hull().empty()) d = geometry_.PointDistance(b.position(), a.hull());
+      else d = geometry_.Distance(a.hull(), b.hull());
+      if (d <= settings_.comm_radius) {
+        in_range[i].push_back(j);
+        in_range[j].push_back(i);
+      }
+    }
+  }
+  // round 1: everyone broadcasts its mass and hull
+  for (auto& agent : agents_) agent->ForgetNeighbours();
+  for (int i = 0; i < n; ++i) {
+    const Hello hello = agents_[i]->Greeting();
+    for (int j : in_range[i]) agents_[j]->Hear(hello);
+  }
+  // round 2: requests to donors
+  std::vector<std::vector<Request>> inbox(n);
+  std::vector<bool> requesting(n, false);
+  for (int i = 0; i < n; ++i) {
+    if (auto request = agents_[i]->Propose(settings_.pair_swaps)) {
+      requesting[i] = true;
+      ++report.requests;
+      inbox[request->to].push_back(std::move(*request));
+    }
+  }
+  // round 3: donors grant at most one request each; a robot asking for a
+  // site does not give one, so every robot is in at most one transfer
+  std::vector<Request> granted;
+  for (int j = 0; j < n; ++j) {
+    if (inbox[j].empty()) continue;
+    if (auto grant = agents_[j]->Decide(inbox[j], requesting[j])) granted.push_back(std::move(*grant));
+  }
+  // round 4: granted receivers tell their neighbours their new hulls; of two
+  // that would meet, the lower priority withdraws (and tells its donor)
+  std::vector<Claim> claims;
+  std::vector<int> claim_transfer;  // which granted transfer a claim belongs to
+  for (std::size_t k = 0; k < granted.size(); ++k) {
+    const Request& g = granted[k];
+    const Priority priority = TeamPriority(g.moved(), g.receiver_mass, agents_[g.to]->Mass(), g.from);
+    claims.push_back({g.from, priority, g.new_hull});
+    claim_transfer.push_back(static_cast<int>(k));
+    agents_[g.from]->CountMessages(1);
+    if (g.give >= 0) {  // a swap: the donor's hull grows too
+      claims.push_back({g.to, priority, agents_[g.to]->swap_hull()});
+      claim_transfer.push_back(static_cast<int>(k));
+      agents_[g.to]->CountMessages(1);
+    }
+  }
+  std::vector<bool> withdrawn(granted.size(), false);
+  for (std::size_t a = 0; a < claims.size(); ++a) {
+    const auto& hears = in_range[claims[a].from];
+    for (std::size_t b = 0; b < claims.size(); ++b) {
+      if (claim_transfer[a] == claim_transfer[b] || withdrawn[claim_transfer[a]]) continue;
+      if (std::find(hears.begin(), hears.end(), claims[b].from) == hears.end()) continue;
+      if (claims[b].priority > claims[a].priority && geometry_.Intersect(claims[a].new_hull, claims[b].new_hull)) {
+        withdrawn[claim_transfer[a]] = true;  // and the partner is told
+        agents_[claims[a].from]->CountMessages(1);
+      }
+    }
+  }
+  for (std::size_t k = 0; k < granted.size(); ++k) {
+    if (withdrawn[k]) {
+      ++report.aborted;
+      continue;
+    }
+    const Request& g = granted[k];
+    agents_[g.to]->Remove(g.site);
+    agents_[g.from]->Add(g.site);
+    owner_[g.site] = g.from;
+    ++report.transfers;
+    if (g.give >= 0) {
+      agents_[g.from]->Remove(g.give);
+      agents_[g.to]->Add(g.give);
+      owner_[g.give] = g.to;
+      ++report.transfers;
+    }
+  }
+  converged_ = report.requests == 0;
+  return report;
+}
+
+int HullVertexSwap::RunToConvergence() {
+  int steps = 0;
+  while (steps < settings_.max_steps) {
+    Step();
+    ++steps;
+    if (converged_) break;
+  }
+  return steps;
+}
+
+void HullVertexSwap::SetSiteMass(int site, double mass) {
+  COBUILD_DEMAND(mass >= 0.0);
+  sites_[site].mass = mass;
+  agents_[owner_[site]]->Touch();
+  converged_ = false;
+}
+
+const std::vector<int>& HullVertexSwap::sites_of(int robot) const { return agents_[robot]->owned(); }
+double HullVertexSwap::mass_of(int robot) const { return agents_[robot]->Mass(); }
+std::int64_t HullVertexSwap::messages_sent(int robot) const { return agents_[robot]->messages(); }
+
+bool HullVertexSwap::HullsPairwiseDisjoint() const {
+  std::vector<std::vector<int>> hulls;
+  for (const auto& agent : agents_) hulls.push_back(geometry_.Hull(agent->owned()));
+  for (std::size_t a = 0; a < hulls.size(); ++a) {
+    for (std::size_t b = a + 1; b < hulls.size(); ++b) {
+      if (geometry_.Intersect(hulls[a], hulls[b])) return false;
+    }
+  }
+  return true;
+}
+
+double HullVertexSwap::MassStddev() const {
+  const int n = robots();
+  double mean = 0.0;
+  for (int r = 0; r < n; ++r) mean += mass_of(r);
+  mean /= n;
+  double var = 0.0;
+  for (int r = 0; r < n; ++r) var += (mass_of(r) - mean) * (mass_of(r) - mean);
+  return std::sqrt(var / n);
+}
+
+}  // namespace cobuild::controller

@@ -1,0 +1,95 @@
+#include "controller/partition_experiment.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+namespace cobuild::controller {
+
+PointSet RandomPointSet(std::uint64_t seed, int n, PointDistribution distribution) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> gauss(5.0, 1.5);
+  PointSet set;
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector3d p;
+    if (distribution == PointDistribution::kUniform) {
+      p = {10.0 * unit(rng), 10.0 * unit(rng), 3.0 * unit(rng)};
+    } else {
+      p = {std::clamp(gauss(rng), 0.0, 10.0), std::clamp(gauss(rng), 0.0, 10.0), 3.0 * unit(rng)};
+    }
+    set.positions.push_back(p);
+    set.masses.push_back(0.1 + 0.9 * unit(rng));
+  }
+  return set;
+}
+
+ExperimentResult RunExperiment(const ExperimentConfig& config, int points, PointDistribution distribution,
+                               const std::vector<PointSet>& given) {
+  ExperimentResult out;
+  const int count = given.empty() ? config.sets : static_cast<int>(given.size());
+  std::vector<double> walls;
+  double messages = 0.0;
+  for (int k = 0; k < count; ++k) {
+    const std::uint64_t seed = config.seed * 1000003ULL + static_cast<std::uint64_t>(k);
+    const PointSet set = given.empty() ? RandomPointSet(seed, points, distribution) : given[k];
+    std::vector<Site> sites = MergeSites(set.positions, set.masses, config.settings.planar);
+    double mean_point = 0.0;
+    for (double m : set.masses) mean_point += m;
+    mean_point /= static_cast<double>(std::max<std::size_t>(set.masses.size(), 1));
+    // deployment poses: uniform in the bounding box of the points
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
+    for (const auto& p : set.positions) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<Eigen::Vector3d> poses;
+    for (int r = 0; r < config.robots; ++r) {
+      poses.push_back(lo + (hi - lo).cwiseProduct(Eigen::Vector3d(unit(rng), unit(rng), unit(rng))));
+    }
+    HullVertexSwap hvs(std::move(sites), poses, config.settings);
+    const double voronoi = hvs.MassStddev() / mean_point;
+    bool held = hvs.HullsPairwiseDisjoint();
+    double wall = 0.0;
+    int steps = 0;
+    while (steps < config.settings.max_steps) {
+      const auto t0 = std::chrono::steady_clock::now();
+      hvs.Step();
+      wall += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      ++steps;
+      if (config.check_invariant_every_step && !hvs.HullsPairwiseDisjoint()) held = false;
+      if (hvs.converged()) break;
+    }
+    if (!config.check_invariant_every_step && !hvs.HullsPairwiseDisjoint()) held = false;
+    out.all_converged = out.all_converged && hvs.converged();
+    out.invariant_held = out.invariant_held && held;
+    const double ratio = hvs.MassStddev() / mean_point;
+    out.sigma_ratio_mean += ratio;
+    out.sigma_ratio_worst = std::max(out.sigma_ratio_worst, ratio);
+    out.voronoi_ratio_mean += voronoi;
+    out.voronoi_ratio_worst = std::max(out.voronoi_ratio_worst, voronoi);
+    out.steps_mean += steps;
+    out.steps_max = std::max<double>(out.steps_max, steps);
+    for (int r = 0; r < hvs.robots(); ++r) messages += static_cast<double>(hvs.messages_sent(r));
+    walls.push_back(wall);
+  }
+  out.sets = count;
+  if (count > 0) {
+    out.sigma_ratio_mean /= count;
+    out.voronoi_ratio_mean /= count;
+    out.steps_mean /= count;
+    out.messages_per_robot_mean = messages / (static_cast<double>(count) * config.robots);
+    double sum = 0.0;
+    for (double w : walls) sum += w;
+    out.wall_ms_mean = sum / count;
+    out.wall_ms_max = *std::max_element(walls.begin(), walls.end());
+    std::sort(walls.begin(), walls.end());
+    out.wall_ms_median = walls[walls.size() / 2];
+  }
+  return out;
+}
+
+}  // namespace cobuild::controller

@@ -1,0 +1,49 @@
+#pragma once
+// Geometry of hull vertex swap (paper section III): convex hulls of site sets
+// and closed-hull intersection tests, in the floor plane (2-D, exact integer
+// arithmetic on a 1 µm grid) or in 3-D (GJK on point sets, for the cone space).
+
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+namespace cobuild::controller {
+
+/// Sites of one partition space with the predicates the algorithm needs.
+/// Sites are referred to by index.
+class PartitionGeometry {
+ public:
+  /// `points` in metres; `planar` uses x and y only (the floor projection).
+  PartitionGeometry(std::vector<Eigen::Vector3d> points, bool planar);
+
+  bool planar() const { return planar_; }
+  std::size_t size() const { return points_.size(); }
+  const Eigen::Vector3d& point(int site) const { return points_[site]; }
+
+  /// The vertices of the convex hull of `sites` (extreme points only: collinear
+  /// and interior sites are left out), in a canonical order (2-D:
+  /// counter-clockwise from the lowest-leftmost). 0, 1 or 2 sites are their own hull.
+  std::vector<int> Hull(std::span<const int> sites) const;
+
+  /// Hull(hull ∪ {site}) for a hull returned by Hull(): in the plane an
+  /// O(|hull|) insertion, with the same result as Hull().
+  std::vector<int> HullWith(const std::vector<int>& hull, int site) const;
+
+  /// Whether the closed convex hulls of two vertex sets meet (touching counts).
+  /// Empty sets meet nothing. Exact in 2-D.
+  bool Intersect(std::span<const int> a, std::span<const int> b) const;
+
+  /// Euclidean distance between the convex hulls of two vertex sets (0 when
+  /// they meet; +inf when either is empty), m.
+  double Distance(std::span<const int> a, std::span<const int> b) const;
+
+  /// Distance from a point to the hull of a vertex set, m (+inf when empty).
+  double PointDistance(const Eigen::Vector3d& p, std::span<const int> hull) const;
+
+ private:
+  std::vector<Eigen::Vector3d> points_;
+  std::vector<std::array<long long, 2>> grid_;  // 2-D: x, y in µm
+  bool planar_;
+};
+
+}  // namespace cobuild::controller

@@ -1,0 +1,267 @@
+#include "controller/hull_vertex_swap.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "controller/partition_experiment.h"
+
+namespace cobuild::controller {
+namespace {
+
+PartitionGeometry Plane(std::vector<Eigen::Vector3d> points) { return PartitionGeometry(std::move(points), true); }
+
+// ---- the stealable test, paper Fig. 1 ----
+
+TEST(PartitionGeometry, FigureOneLeftAddingTheSiteWouldCollide) {
+  // P: a triangle; R: a partition between P and the candidate site v
+  const PartitionGeometry g = Plane({{0, 0, 0}, {1, 0, 0}, {0, 1, 0},   // P: 0 1 2
+                                     {2, 0.4, 0}, {2, 0.6, 0},          // R: 3 4
+                                     {3, 0.5, 0}});                      // v: 5
+  const std::vector<int> p = g.Hull(std::vector<int>{0, 1, 2});
+  const std::vector<int> r = g.Hull(std::vector<int>{3, 4});
+  EXPECT_FALSE(g.Intersect(p, r));
+  const std::vector<int> grown = g.HullWith(p, 5);
+  EXPECT_TRUE(g.Intersect(grown, r));  // the triangle (v, tangents) crosses R
+}
+
+TEST(PartitionGeometry, FigureOneRightTheSiteIsACandidate) {
+  const PartitionGeometry g = Plane({{0, 0, 0}, {1, 0, 0}, {0, 1, 0},   // P
+                                     {2, 3, 0}, {2, 4, 0},              // R, out of the way
+                                     {1.5, 0.5, 0}});                    // v
+  const std::vector<int> p = g.Hull(std::vector<int>{0, 1, 2});
+  const std::vector<int> grown = g.HullWith(p, 5);
+  EXPECT_FALSE(g.Intersect(grown, g.Hull(std::vector<int>{3, 4})));
+  EXPECT_EQ(grown.size(), 4u);
+}
+
+TEST(PartitionGeometry, TouchingHullsIntersect) {
+  // two unit squares sharing the edge x = 1
+  const PartitionGeometry g = Plane({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                     {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0},
+                                     {1.000001, 0, 0}, {2, 0.5, 0}, {1.000001, 1, 0}});
+  const auto a = g.Hull(std::vector<int>{0, 1, 2, 3});
+  EXPECT_TRUE(g.Intersect(a, g.Hull(std::vector<int>{4, 5, 6, 7})));
+  // 1 µm apart: disjoint
+  EXPECT_FALSE(g.Intersect(a, g.Hull(std::vector<int>{8, 9, 10})));
+  // a corner touching a corner
+  const PartitionGeometry h = Plane({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {2, 1, 0}, {2, 2, 0}, {1, 2, 0}});
+  EXPECT_TRUE(h.Intersect(h.Hull(std::vector<int>{0, 1, 2}), h.Hull(std::vector<int>{2, 3, 4, 5})));
+}
+
+TEST(PartitionGeometry, CollinearAndTinyHulls) {
+  const PartitionGeometry g = Plane({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {1.5, 0, 0}, {5, 0, 0}, {1.5, 1, 0}});
+  // collinear sites: the hull is the two end points
+  EXPECT_EQ(g.Hull(std::vector<int>{0, 1, 2, 3}), (std::vector<int>{0, 3}));
+  // overlapping collinear segments meet; collinear disjoint ones do not
+  EXPECT_TRUE(g.Intersect(std::vector<int>{0, 2}, std::vector<int>{1, 3}));
+  EXPECT_FALSE(g.Intersect(std::vector<int>{0, 1}, std::vector<int>{2, 3}));
+  // a point on a segment meets it; a point off its line does not
+  EXPECT_TRUE(g.Intersect(std::vector<int>{4}, std::vector<int>{0, 3}));
+  EXPECT_FALSE(g.Intersect(std::vector<int>{6}, std::vector<int>{0, 3}));
+  EXPECT_FALSE(g.Intersect(std::vector<int>{5}, std::vector<int>{0, 3}));
+  // one and two sites are their own hull; nothing meets the empty hull
+  EXPECT_EQ(g.Hull(std::vector<int>{6}), (std::vector<int>{6}));
+  EXPECT_FALSE(g.Intersect(std::vector<int>{}, std::vector<int>{0, 3}));
+  EXPECT_TRUE(g.Intersect(std::vector<int>{5}, std::vector<int>{5}));
+  EXPECT_NEAR(g.Distance(std::vector<int>{6}, std::vector<int>{0, 3}), 1.0, 1e-12);
+}
+
+TEST(PartitionGeometry, HullWithEqualsHull) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 10);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 400; ++i) pts.push_back({std::round(u(rng)), std::round(u(rng)), 0});  // many collinear
+  const PartitionGeometry g = Plane(pts);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<int> set;
+    for (int k = 0; k < 3 + trial % 20; ++k) set.push_back(static_cast<int>(rng() % 400));
+    std::sort(set.begin(), set.end());
+    set.erase(std::unique(set.begin(), set.end()), set.end());
+    const std::vector<int> hull = g.Hull(set);
+    const int extra = static_cast<int>(rng() % 400);
+    std::vector<int> all = hull;
+    all.push_back(extra);
+    std::vector<int> expected = g.Hull(all);
+    std::vector<int> got = g.HullWith(hull, extra);
+    // same point set (duplicates of a grid point may keep either index)
+    auto coords = [&](const std::vector<int>& h) {
+      std::vector<std::pair<double, double>> c;
+      for (int s : h) c.push_back({g.point(s).x(), g.point(s).y()});
+      std::sort(c.begin(), c.end());
+      return c;
+    };
+    ASSERT_EQ(coords(got), coords(expected)) << trial;
+  }
+}
+
+TEST(PartitionGeometry, ConesIn3d) {
+  const PartitionGeometry g({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1},   // a tetrahedron
+                             {0.2, 0.2, 0.2},                               // inside it
+                             {1, 1, 1}, {2, 2, 2}, {1, 1, 0.5}},            // outside
+                            false);
+  EXPECT_EQ(g.Hull(std::vector<int>{0, 1, 2, 3, 4}), (std::vector<int>{0, 1, 2, 3}));
+  const std::vector<int> tet{0, 1, 2, 3};
+  EXPECT_TRUE(g.Intersect(tet, std::vector<int>{4}));
+  EXPECT_FALSE(g.Intersect(tet, std::vector<int>{5, 6}));
+  // the cone from a tetrahedron to (1, 1, 1) swallows nothing of {(2,2,2)} but meets (1,1,0.5)? no: outside
+  EXPECT_FALSE(g.Intersect(std::vector<int>{0, 1, 2, 3, 5}, std::vector<int>{6}));
+  EXPECT_NEAR(g.Distance(tet, std::vector<int>{5}), std::sqrt(3.0) - 1.0 / std::sqrt(3.0), 1e-9);
+  // touching at a vertex counts
+  EXPECT_TRUE(g.Intersect(tet, std::vector<int>{3, 5}));
+}
+
+// ---- ΔH (eq. 4-5) ----
+
+TEST(TransferGain, ExhaustiveTinyCasesIncreaseH) {
+  // every transfer the gain allows increases H = M_i M_j (log space); none that it refuses would
+  int checked = 0;
+  for (int mi = 0; mi <= 12; ++mi) {
+    for (int mj = 0; mj <= 12; ++mj) {
+      for (int phi = 0; phi <= mj; ++phi) {
+        const double gain = TransferGain(phi, mi, mj);
+        const double before = std::log(static_cast<double>(mi)) + std::log(static_cast<double>(mj));
+        const double after = std::log(static_cast<double>(mi + phi)) + std::log(static_cast<double>(mj - phi));
+        if (gain > 0.0) {
+          EXPECT_TRUE(after > before || (mi == 0 && std::isfinite(after))) << mi << " " << mj << " " << phi;
+          // hand-worked eq. 4 / Π M_k: φ (M_j − M_i − φ) / M_j
+          EXPECT_DOUBLE_EQ(gain, phi * (mj - mi - phi) / static_cast<double>(mj));
+        } else {
+          EXPECT_FALSE(after > before && mi > 0) << mi << " " << mj << " " << phi;
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_EQ(TransferGain(1.0, 0.0, 0.0), 0.0);  // never divides by zero
+  EXPECT_EQ(TransferGain(0.0, 0.0, 5.0), 0.0);  // a zero-mass site helps no one
+}
+
+TEST(HullVertexSwap, EveryStepIncreasesH) {
+  std::mt19937_64 rng(9);
+  int transfers = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const PointSet set = RandomPointSet(trial, 6 + trial % 10, PointDistribution::kUniform);
+    std::vector<Eigen::Vector3d> poses;
+    std::uniform_real_distribution<double> u(0.0, 10.0);
+    for (int r = 0; r < 2 + trial % 3; ++r) poses.push_back({u(rng), u(rng), 0});
+    HullVertexSwap hvs(MergeSites(set.positions, set.masses, true), poses, {});
+    auto log_h = [&] {
+      double h = 0.0;
+      for (int r = 0; r < hvs.robots(); ++r) h += std::log(hvs.mass_of(r));
+      return h;
+    };
+    for (int step = 0; step < 200 && !hvs.converged(); ++step) {
+      const double before = log_h();
+      const StepReport report = hvs.Step();
+      if (report.transfers > 0) {
+        transfers += report.transfers;
+        // H may start at 0 (an empty partition); then it may only grow
+        if (std::isfinite(before)) {
+          ASSERT_GT(log_h(), before);
+        }
+      } else {
+        ASSERT_EQ(log_h(), before);
+      }
+    }
+    ASSERT_TRUE(hvs.converged());
+  }
+  EXPECT_GT(transfers, 30);
+}
+
+// ---- the invariant and convergence on many random runs ----
+
+TEST(HullVertexSwap, HullsStayDisjointWithLimitedRange2d) {
+  for (const auto distribution : {PointDistribution::kUniform, PointDistribution::kGauss}) {
+    for (const bool swaps : {false, true}) {
+      ExperimentConfig config;
+      config.robots = 8;
+      config.sets = 25;
+      config.seed = swaps ? 11 : 12;
+      config.settings.comm_radius = 2.5;  // in a 10 m square: many robots out of range
+      config.settings.pair_swaps = swaps;
+      const ExperimentResult r = RunExperiment(config, 150, distribution);
+      EXPECT_TRUE(r.invariant_held);
+      EXPECT_TRUE(r.all_converged);
+      EXPECT_LT(r.sigma_ratio_mean, r.voronoi_ratio_mean);
+    }
+  }
+}
+
+TEST(HullVertexSwap, HullsStayDisjointWithLimitedRange3d) {
+  ExperimentConfig config;
+  config.robots = 4;
+  config.sets = 4;
+  config.settings.planar = false;
+  config.settings.comm_radius = 4.0;
+  const ExperimentResult r = RunExperiment(config, 60, PointDistribution::kUniform);
+  EXPECT_TRUE(r.invariant_held);
+  EXPECT_TRUE(r.all_converged);
+  EXPECT_LT(r.sigma_ratio_mean, r.voronoi_ratio_mean);
+}
+
+TEST(HullVertexSwap, ConvergesWithEqualAndZeroMasses) {
+  std::vector<Eigen::Vector3d> points;
+  for (int y = 0; y < 12; ++y) {
+    for (int x = 0; x < 12; ++x) points.push_back({0.5 * x, 0.5 * y, 0});
+  }
+  const std::vector<Eigen::Vector3d> poses{{0, 0, 0}, {0.2, 0, 0}, {5, 5, 0}, {0.1, 0.1, 0}};
+  // all equal: terminates (no ping-pong), and evens out to within one site's mass
+  HullVertexSwap equal(MergeSites(points, std::vector<double>(points.size(), 1.0), true), poses, {});
+  const int steps = equal.RunToConvergence();
+  EXPECT_TRUE(equal.converged());
+  EXPECT_LT(steps, 1000);
+  EXPECT_TRUE(equal.HullsPairwiseDisjoint());
+  for (int r = 0; r < equal.robots(); ++r) EXPECT_GT(equal.mass_of(r), 0.0);
+  // all zero: nothing to do, at once
+  HullVertexSwap zero(MergeSites(points, std::vector<double>(points.size(), 0.0), true), poses, {});
+  EXPECT_EQ(zero.RunToConvergence(), 1);
+  // a robot deployed far away starts empty and is filled
+  const std::vector<Eigen::Vector3d> far{{0, 0, 0}, {50, 50, 0}};
+  PartitionSettings in_range;
+  in_range.comm_radius = 200.0;  // it may steal up to 100 m away
+  HullVertexSwap empty(MergeSites(points, std::vector<double>(points.size(), 1.0), true), far, in_range);
+  EXPECT_TRUE(empty.sites_of(1).empty());
+  empty.RunToConvergence();
+  EXPECT_GT(empty.mass_of(1), 0.0);
+  EXPECT_TRUE(empty.HullsPairwiseDisjoint());
+}
+
+TEST(HullVertexSwap, RebalancesFromItsCurrentStateWhenMassesChange) {
+  const PointSet set = RandomPointSet(3, 200, PointDistribution::kUniform);
+  const std::vector<Eigen::Vector3d> poses{{2, 2, 0}, {8, 2, 0}, {5, 8, 0}};
+  HullVertexSwap hvs(MergeSites(set.positions, set.masses, true), poses, {});
+  hvs.RunToConvergence();
+  const std::vector<int> owner_before = [&] {
+    std::vector<int> o;
+    for (std::size_t s = 0; s < hvs.sites().size(); ++s) o.push_back(hvs.owner(static_cast<int>(s)));
+    return o;
+  }();
+  // construction placed robot 0's parts: their masses drop to zero
+  for (int s : std::vector<int>(hvs.sites_of(0))) hvs.SetSiteMass(s, 0.0);
+  const double sigma_changed = hvs.MassStddev();
+  EXPECT_FALSE(hvs.converged());
+  hvs.RunToConvergence();
+  EXPECT_TRUE(hvs.HullsPairwiseDisjoint());
+  EXPECT_LT(hvs.MassStddev(), 0.5 * sigma_changed);
+  // it moved sites from where they were rather than starting over
+  int kept = 0;
+  for (std::size_t s = 0; s < owner_before.size(); ++s) kept += hvs.owner(static_cast<int>(s)) == owner_before[s];
+  EXPECT_GT(kept, 0);
+}
+
+TEST(MergeSites, PointsWithinAMillimetreShareASite) {
+  const std::vector<Eigen::Vector3d> pts{{0, 0, 0}, {0, 0, 0.1}, {0.0005, 0, 0.2}, {0.01, 0, 0}, {1, 1, 0}};
+  const std::vector<double> masses{1, 2, 3, 4, 5};
+  const auto planar = MergeSites(pts, masses, true);  // a stack: one site
+  ASSERT_EQ(planar.size(), 3u);
+  EXPECT_DOUBLE_EQ(planar[0].mass, 6.0);
+  EXPECT_EQ(planar[0].members, (std::vector<int>{0, 1, 2}));
+  const auto spatial = MergeSites(pts, masses, false);  // in 3-D the stack's levels differ
+  EXPECT_EQ(spatial.size(), 5u);
+}
+
+}  // namespace
+}  // namespace cobuild::controller
