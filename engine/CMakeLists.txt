@@ -1,6 +1,8 @@
 # engine: the Bullet world, the checks, the reports and the event loop.
 # Depends on controller and models; Bullet is linked PRIVATE.
 add_library(cobuild_engine
+  bullet_scene.cc
+  stability.cc
   validation.cc)
 add_library(cobuild::engine ALIAS cobuild_engine)
 target_link_libraries(cobuild_engine

@@ -1,5 +1,11 @@
 #include "engine/validation.h"
 
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "engine/stability.h"
+
 #include "controller/demanding_mass.h"
 #include "models/json_writer.h"
 
@@ -57,6 +63,14 @@ std::string ValidationReportJson(const ValidationReport& report) {
   json.Key("unstable").BeginArray();
   for (const auto& id : report.unstable) json.String(id);
   json.EndArray();
+  json.Key("unstable_orders").BeginArray();
+  for (const auto& o : report.unstable_orders) {
+    json.BeginObject().Key("order").Integer(o.order).Key("part").String(o.part).Key("detail").String(o.detail);
+    json.Key("prefix").BeginArray();
+    for (const auto& id : o.prefix) json.String(id);
+    json.EndArray().EndObject();
+  }
+  json.EndArray();
   json.Key("source").String(report.source);
   json.Key("gp_edges").Integer(static_cast<std::int64_t>(report.gp_edges));
   json.Key("gr_edges").Integer(static_cast<std::int64_t>(report.gr_edges));
@@ -77,12 +91,186 @@ std::string ValidationSummary(const ValidationReport& report) {
   }
   for (const auto& m : report.missing) out += "  missing dependency: " + m.part + ": " + m.detail + "\n";
   for (const auto& s : report.superfluous) out += "  superfluous edge: " + s.from + " -> " + s.to + "\n";
-  for (const auto& id : report.unstable) out += "  unstable: " + id + "\n";
-  if (!report.physics_checked) {
-    out += "  note: physical checks of Gp are not built yet; only structural checks ran\n";
+  for (const auto& o : report.unstable_orders) {
+    std::string prefix;
+    const std::size_t shown = std::min<std::size_t>(o.prefix.size(), 12);
+    for (std::size_t k = o.prefix.size() - shown; k < o.prefix.size(); ++k) prefix += (prefix.empty() ? "" : ",") + o.prefix[k];
+    if (shown < o.prefix.size()) prefix = "...," + prefix;
+    out += "  unstable: build order " + std::to_string(o.order) + " fails at " + o.part + " (prefix of " +
+           std::to_string(o.prefix.size()) + ": " + prefix + "): " + o.detail + "\n";
   }
+  if (!report.physics_checked) out += "  note: structural checks only (--no-physics)\n";
   out += report.ok ? "ok\n" : "FAILED\n";
   return out;
+}
+
+}  // namespace cobuild::engine
+
+namespace cobuild::engine {
+namespace {
+
+using models::PartIndex;
+
+// The Gp ancestors of v, in ascending index order.
+std::vector<PartIndex> Ancestors(const models::Blueprint& bp, PartIndex v) {
+  std::vector<char> seen(bp.size(), 0);
+  std::vector<PartIndex> stack(bp.GpParents(v).begin(), bp.GpParents(v).end()), out;
+  while (!stack.empty()) {
+    const PartIndex u = stack.back();
+    stack.pop_back();
+    if (seen[u]) continue;
+    seen[u] = 1;
+    out.push_back(u);
+    for (PartIndex w : bp.GpParents(u)) stack.push_back(w);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<char> DescendantMask(const models::Blueprint& bp, PartIndex u) {
+  std::vector<char> mask(bp.size(), 0);
+  std::vector<PartIndex> stack{u};
+  while (!stack.empty()) {
+    const PartIndex x = stack.back();
+    stack.pop_back();
+    if (mask[x]) continue;
+    mask[x] = 1;
+    for (PartIndex c : bp.GpChildren(x)) stack.push_back(c);
+  }
+  return mask;
+}
+
+// Places `support` (any order: Add does not check), then checks v locally.
+CheckResult StandsOn(const models::World& world, const StabilitySettings& settings,
+                     const std::vector<PartIndex>& support, PartIndex v) {
+  Structure s(world, settings);
+  for (PartIndex u : support) s.Add(u);
+  return s.Place(v);
+}
+
+// A random topological order of Gp.
+std::vector<PartIndex> RandomOrder(const models::Blueprint& bp, std::mt19937_64& rng) {
+  std::vector<int> missing(bp.size());
+  std::vector<PartIndex> ready, order;
+  for (PartIndex v = 0; v < bp.size(); ++v) {
+    missing[v] = static_cast<int>(bp.GpParents(v).size());
+    if (missing[v] == 0) ready.push_back(v);
+  }
+  while (!ready.empty()) {
+    const std::size_t k = rng() % ready.size();
+    const PartIndex v = ready[k];
+    ready[k] = ready.back();
+    ready.pop_back();
+    order.push_back(v);
+    for (PartIndex c : bp.GpChildren(v)) {
+      if (--missing[c] == 0) ready.push_back(c);
+    }
+  }
+  return order;
+}
+
+}  // namespace
+
+ValidationReport ValidateWorld(const models::World& world, const PhysicalValidationOptions& options) {
+  std::vector<UnstableOrder>* orders = nullptr;  // set below
+  ValidationReport report = ValidateStructure(world);
+  const models::Blueprint& bp = *world.blueprint;
+  const StabilitySettings settings = StabilitySettings::FromWorld(world.physics);
+  report.physics_checked = true;
+  std::vector<std::vector<PartIndex>> ancestors(bp.size());
+  for (PartIndex v = 0; v < bp.size(); ++v) ancestors[v] = Ancestors(bp, v);
+  const Structure geometry(world, settings);  // for the contact graph
+
+  // 1. sufficiency: exactly the ancestors, then the part
+  for (PartIndex v = 0; v < bp.size(); ++v) {
+    const CheckResult r = StandsOn(world, settings, ancestors[v], v);
+    if (r.stable) continue;
+    MissingDependency m{bp.part(v).id, "not stable with its Gp ancestors placed: " + r.Describe(bp)};
+    if (options.suggest_supports) {
+      // candidates: parts within two contact hops that are neither above v in Gp nor already below it
+      const std::vector<char> below_v = DescendantMask(bp, v);
+      std::vector<PartIndex> candidates;
+      std::vector<char> seen(bp.size(), 0);
+      seen[v] = 1;
+      std::vector<PartIndex> frontier{v};
+      for (int hop = 0; hop < 2; ++hop) {
+        std::vector<PartIndex> next;
+        for (PartIndex x : frontier) {
+          for (PartIndex u : geometry.Touching(x)) {
+            if (seen[u]) continue;
+            seen[u] = 1;
+            next.push_back(u);
+            if (!below_v[u] && !std::binary_search(ancestors[v].begin(), ancestors[v].end(), u)) candidates.push_back(u);
+          }
+        }
+        frontier = std::move(next);
+      }
+      std::sort(candidates.begin(), candidates.end());
+      constexpr std::size_t kMaxCandidates = 16;
+      if (candidates.size() > kMaxCandidates) candidates.resize(kMaxCandidates);
+      std::vector<std::string> would;
+      for (PartIndex u : candidates) {
+        std::vector<PartIndex> support = ancestors[v];
+        support.push_back(u);
+        for (PartIndex a : ancestors[u]) support.push_back(a);
+        if (std::binary_search(ancestors[u].begin(), ancestors[u].end(), v)) continue;
+        if (StandsOn(world, settings, support, v).stable) would.push_back(bp.part(u).id);
+      }
+      if (!would.empty()) {
+        m.detail += "; stable once any of these is placed too:";
+        for (const auto& id : would) m.detail += " " + id;
+      } else {
+        m.detail += "; no single nearby part makes it stable";
+      }
+    }
+    report.missing.push_back(std::move(m));
+  }
+
+  // 2. necessity: each edge (u, v); v's ancestors without u and what depends on u
+  for (PartIndex v = 0; v < bp.size(); ++v) {
+    for (PartIndex u : bp.GpParents(v)) {
+      const std::vector<char> below_u = DescendantMask(bp, u);
+      std::vector<PartIndex> support;
+      for (PartIndex a : ancestors[v]) {
+        if (!below_u[a]) support.push_back(a);
+      }
+      if (StandsOn(world, settings, support, v).stable) {
+        report.superfluous.push_back({bp.part(u).id, bp.part(v).id});
+      }
+    }
+  }
+
+  // 3. random build orders allowed by Gp, each placement checked, then the whole
+  std::mt19937_64 rng(options.seed);
+  std::set<std::string> unstable;
+  orders = &report.unstable_orders;
+  for (int k = 0; k < options.random_orders; ++k) {
+    const std::vector<PartIndex> order = RandomOrder(bp, rng);
+    Structure s(world, settings);
+    std::vector<std::string> prefix;
+    bool failed = false;
+    for (PartIndex v : order) {
+      prefix.push_back(bp.part(v).id);
+      const CheckResult r = s.Place(v);
+      if (!r.stable) {
+        unstable.insert(bp.part(v).id);
+        orders->push_back({k, prefix, bp.part(v).id, r.Describe(bp)});
+        failed = true;
+        break;
+      }
+    }
+    // 4. the final structure, every part dynamic
+    if (!failed) {
+      const CheckResult r = s.CheckAll();
+      if (!r.stable) {
+        for (const auto& m : r.moved) unstable.insert(bp.part(m.part).id);
+        orders->push_back({k, prefix, "final check", r.Describe(bp)});
+      }
+    }
+  }
+  report.unstable.assign(unstable.begin(), unstable.end());
+  report.ok = report.unreachable.empty() && report.missing.empty() && report.unstable.empty();
+  return report;
 }
 
 }  // namespace cobuild::engine

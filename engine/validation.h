@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,17 +20,26 @@ struct SuperfluousEdge {
   std::string from, to;
 };
 
+/// A build order that showed an instability: the shortest prefix of it.
+struct UnstableOrder {
+  int order{0};                     ///< which random order (0-based)
+  std::vector<std::string> prefix;  ///< the placements up to and including the failing one
+  std::string part;                 ///< the placement that failed ("final check" for the end)
+  std::string detail;
+};
+
 /// The result of `cobuild validate` (SPEC §8).
 struct ValidationReport {
   std::string source;                          ///< the file validated
   bool ok{false};                              ///< no error found
   int parts{0};
   std::size_t gp_edges{0}, gr_edges{0};
-  std::vector<MissingDependency> missing;      ///< physical check (engine issue)
-  std::vector<SuperfluousEdge> superfluous;    ///< physical check (engine issue)
+  std::vector<MissingDependency> missing;      ///< not stable with exactly its Gp ancestors
+  std::vector<SuperfluousEdge> superfluous;    ///< stands without this parent (a warning)
   std::vector<std::vector<std::string>> cycles;  ///< Gp cycles (ids on one cycle)
   std::vector<std::string> unreachable;        ///< parts with dist = ∞ when nothing is placed
-  std::vector<std::string> unstable;           ///< physical check (engine issue)
+  std::vector<std::string> unstable;           ///< parts that fell in a build order or the final check
+  std::vector<UnstableOrder> unstable_orders;  ///< the orders that showed it, shortest prefix
   bool physics_checked{false};                 ///< whether the Bullet checks ran
   std::string error;                           ///< the input error, if loading failed
 };
@@ -38,6 +48,21 @@ struct ValidationReport {
 /// reachable through Gr from an entry (the loader already checked ids,
 /// types, references and that Gp is acyclic).
 ValidationReport ValidateStructure(const models::World& world);
+
+/// Settings of the physical checks of `cobuild validate`.
+struct PhysicalValidationOptions {
+  int random_orders{3};       ///< random build orders allowed by Gp, each fully simulated
+  std::uint64_t seed{1};
+  bool suggest_supports{true};  ///< for a missing dependency, try the touching parts
+};
+
+/// The structural checks, then the physical checks of Gp with Bullet:
+/// sufficiency (each part with exactly its Gp ancestors placed: missing
+/// dependency), necessity (each edge: superfluous when the part stands
+/// without the parent and what depends on it), random build orders, and the
+/// final structure. ok = no missing dependency, no instability, nothing
+/// unreachable.
+ValidationReport ValidateWorld(const models::World& world, const PhysicalValidationOptions& options);
 
 /// The report for a file that failed to load: ok = false, the error, and the
 /// cycle when the error is a Gp cycle.

@@ -4,7 +4,8 @@ add_executable(cobuild_tests
   models/blueprint_test.cc
   controller/demanding_mass_test.cc
   controller/hull_vertex_swap_test.cc
-  controller/mass_function_test.cc)
+  controller/mass_function_test.cc
+  engine/stability_test.cc)
 target_link_libraries(cobuild_tests PRIVATE cobuild::engine cobuild::controller cobuild::models
   cobuild::worlds GTest::gtest GTest::gtest_main)
 target_compile_definitions(cobuild_tests PRIVATE

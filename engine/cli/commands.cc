@@ -107,29 +107,6 @@ std::vector<std::string> SplitIds(const std::string& text) {
 
 }  // namespace
 
-int Validate(const Args& args) {
-  const Parsed p = Parse("validate", args, {"--report"}, {}, 1);
-  const std::string& file = p.positional[0];
-  engine::ValidationReport report;
-  bool load_failed = false;
-  try {
-    const models::World world = models::LoadWorldOrBlueprintFile(file);
-    report = engine::ValidateStructure(world);
-  } catch (const InputError& e) {
-    report = engine::FailedLoadReport(file, e);
-    load_failed = true;
-  }
-  if (p.Has("--report") && !WriteOutput(p.Get("--report"), engine::ValidationReportJson(report))) {
-    return kBadInput;
-  }
-  if (load_failed) {
-    std::fprintf(stderr, "%s\n", report.error.c_str());
-    return kBadInput;
-  }
-  std::fputs(engine::ValidationSummary(report).c_str(), stdout);
-  return report.ok ? kOk : kFailed;
-}
-
 int Inspect(const Args& args) {
   const Parsed p = Parse("inspect", args, {"--placed", "--ordering", "--gamma"}, {"--json"}, 1);
   const models::World world = models::LoadWorldOrBlueprintFile(p.positional[0]);
@@ -305,6 +282,32 @@ double ParseDouble(const Parsed& p, const std::string& name, double fallback) {
 
 }  // namespace
 
+int Validate(const Args& args) {
+  const Parsed p = Parse("validate", args, {"--report", "--orders", "--seed"}, {"--no-physics"}, 1);
+  const std::string& file = p.positional[0];
+  engine::PhysicalValidationOptions options;
+  options.random_orders = ParseInt(p, "--orders", 3, 0, 1000);
+  options.seed = static_cast<std::uint64_t>(ParseInt(p, "--seed", 1, 0, 2147483647));
+  engine::ValidationReport report;
+  bool load_failed = false;
+  try {
+    const models::World world = models::LoadWorldOrBlueprintFile(file);
+    report = p.Has("--no-physics") ? engine::ValidateStructure(world) : engine::ValidateWorld(world, options);
+  } catch (const InputError& e) {
+    report = engine::FailedLoadReport(file, e);
+    load_failed = true;
+  }
+  if (p.Has("--report") && !WriteOutput(p.Get("--report"), engine::ValidationReportJson(report))) {
+    return kBadInput;
+  }
+  if (load_failed) {
+    std::fprintf(stderr, "%s\n", report.error.c_str());
+    return kBadInput;
+  }
+  std::fputs(engine::ValidationSummary(report).c_str(), stdout);
+  return report.ok ? kOk : kFailed;
+}
+
 int Partition(const Args& args) {
   const Parsed p = Parse("partition", args,
                          {"--points", "--random", "--dist", "--sets", "--robots", "--seed", "--comm-radius",
@@ -372,11 +375,18 @@ int Partition(const Args& args) {
 
 std::string HelpText(const std::string& command) {
   if (command == "validate") {
-    return "usage: cobuild validate BLUEPRINT|WORLD [--report FILE.json]\n"
+    return "usage: cobuild validate BLUEPRINT|WORLD [--report FILE.json] [--orders N] [--seed S]\n"
+           "                       [--no-physics]\n"
            "\n"
-           "Checks a blueprint (or a world's blueprint): ids, types and references,\n"
-           "Gp acyclic, every part reachable through Gr from an entry part.\n"
-           "Physical checks of Gp with Bullet are not built yet.\n"
+           "Checks a blueprint (or a world's blueprint): ids, types and references, Gp acyclic,\n"
+           "every part reachable through Gr from an entry part; then physically, with Bullet:\n"
+           "  missing dependency  a part not stable with exactly its Gp ancestors placed\n"
+           "                      (and which touching part would make it stable)\n"
+           "  superfluous edge    a part that stands without that parent (a warning)\n"
+           "  unstable            a random build order allowed by Gp in which a placement\n"
+           "                      falls (shortest prefix), or a final structure that falls\n"
+           "  --orders N          random build orders to simulate (default 3)\n"
+           "  --no-physics        structural checks only\n"
            "  --report FILE.json  write the JSON report (SPEC 8), also when loading fails\n"
            "Exit: 0 ok, 1 the blueprint fails a check, 2 bad input.\n";
   }
@@ -418,7 +428,7 @@ std::string HelpText(const std::string& command) {
          "usage: cobuild <command> [options]     (cobuild <command> --help for each)\n"
          "\n"
          "commands:\n"
-         "  validate   check a blueprint's graphs (structural checks)\n"
+         "  validate   check a blueprint's graphs, structurally and with Bullet\n"
          "  inspect    show the demanding mass of every part\n"
          "  run        simulate a construction run          (not built yet)\n"
          "  partition  run hull vertex swap standalone\n"

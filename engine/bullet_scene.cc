@@ -1,0 +1,204 @@
+#include "engine/bullet_scene.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <map>
+
+#include "models/error.h"
+
+namespace cobuild::engine {
+namespace {
+
+btVector3 Bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d Eg(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+btQuaternion Bt(const Eigen::Quaterniond& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+Eigen::Quaterniond Eg(const btQuaternion& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+
+// A sweep that ignores the ground plane (robots drive on it).
+struct SweepCallback : btCollisionWorld::ClosestConvexResultCallback {
+  SweepCallback(const btVector3& from, const btVector3& to, const btCollisionObject* ground)
+      : ClosestConvexResultCallback(from, to), ground_(ground) {}
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    if (static_cast<const btCollisionObject*>(proxy->m_clientObject) == ground_) return false;
+    return ClosestConvexResultCallback::needsCollision(proxy);
+  }
+  const btCollisionObject* ground_;
+};
+
+}  // namespace
+
+struct BulletScene::Impl {
+  SceneSettings settings;
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::map<int, btCollisionShape*> type_shapes;
+  std::map<int, Eigen::Vector3d> type_offsets;  // part frame -> centre of mass (meshes)
+  std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
+  std::vector<std::unique_ptr<btRigidBody>> statics;  // ground and walls
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<Eigen::Vector3d> body_offsets;
+  std::vector<std::unique_ptr<btTypedConstraint>> joints;
+  double time{0.0};
+
+  explicit Impl(const SceneSettings& s) : settings(s) {}
+
+  ~Impl() {
+    for (auto& j : joints) world.removeConstraint(j.get());
+    for (auto& b : bodies) world.removeRigidBody(b.get());
+    for (auto& b : statics) world.removeRigidBody(b.get());
+  }
+
+  btRigidBody* AddStatic(btCollisionShape* shape, const btTransform& at, double friction) {
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
+    info.m_startWorldTransform = at;
+    info.m_friction = friction;
+    info.m_restitution = 0.0;
+    statics.push_back(std::make_unique<btRigidBody>(info));
+    world.addRigidBody(statics.back().get());
+    return statics.back().get();
+  }
+
+  btCollisionShape* ShapeFor(const models::PartType& type, int type_index) {
+    auto it = type_shapes.find(type_index);
+    if (it != type_shapes.end()) return it->second;
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    std::unique_ptr<btCollisionShape> shape;
+    if (const auto* box = std::get_if<models::Box>(&type.shape)) {
+      shape = std::make_unique<btBoxShape>(Bt(0.5 * box->extents));
+    } else if (const auto* cylinder = std::get_if<models::Cylinder>(&type.shape)) {
+      shape = std::make_unique<btCylinderShapeZ>(btVector3(cylinder->radius, cylinder->radius, 0.5 * cylinder->length));
+    } else {
+      // a convex hull of the mesh about its bounds' centre (the body frame is its centre of mass)
+      const auto& mesh = std::get<models::TriangleMesh>(type.shape);
+      offset = mesh.bounds.center();
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const auto& v : mesh.vertices) hull->addPoint(Bt(v.cast<double>() - offset), false);
+      hull->recalcLocalAabb();
+      hull->optimizeConvexHull();
+      shape = std::move(hull);
+    }
+    shape->setMargin(settings.margin);
+    btCollisionShape* raw = shape.get();
+    shapes.push_back(std::move(shape));
+    type_shapes[type_index] = raw;
+    type_offsets[type_index] = offset;
+    return raw;
+  }
+};
+
+BulletScene::BulletScene(const models::World& world, const SceneSettings& settings)
+    : impl_(std::make_unique<Impl>(settings)) {
+  auto& w = impl_->world;
+  w.setGravity(btVector3(0, 0, -9.81));
+  w.getSolverInfo().m_numIterations = settings.solver_iterations;
+  auto ground = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0);
+  btTransform identity;
+  identity.setIdentity();
+  impl_->AddStatic(ground.get(), identity, settings.ground_friction);
+  impl_->shapes.push_back(std::move(ground));
+  for (const models::Wall& wall : world.walls) {
+    auto box = std::make_unique<btBoxShape>(Bt(0.5 * wall.extents));
+    box->setMargin(settings.margin);
+    btTransform at(Bt(wall.rotation), Bt(wall.position));
+    impl_->AddStatic(box.get(), at, settings.ground_friction);
+    impl_->shapes.push_back(std::move(box));
+  }
+}
+
+BulletScene::~BulletScene() = default;
+
+int BulletScene::AddPart(const models::PartType& type, int type_index, const Pose& pose, bool dynamic) {
+  btCollisionShape* shape = impl_->ShapeFor(type, type_index);
+  const Eigen::Vector3d offset = impl_->type_offsets[type_index];
+  const double mass = dynamic ? type.mass : 0.0;
+  btVector3 inertia(0, 0, 0);
+  if (dynamic) shape->calculateLocalInertia(mass, inertia);
+  btTransform at(Bt(pose.rotation), Bt(pose.position + pose.rotation * offset));
+  impl_->motion_states.push_back(std::make_unique<btDefaultMotionState>(at));
+  btRigidBody::btRigidBodyConstructionInfo info(mass, impl_->motion_states.back().get(), shape, inertia);
+  info.m_friction = type.friction;
+  info.m_restitution = 0.0;
+  auto body = std::make_unique<btRigidBody>(info);
+  if (dynamic && !impl_->settings.allow_sleeping) body->setActivationState(DISABLE_DEACTIVATION);
+  impl_->world.addRigidBody(body.get());
+  impl_->bodies.push_back(std::move(body));
+  impl_->body_offsets.push_back(offset);
+  return static_cast<int>(impl_->bodies.size()) - 1;
+}
+
+void BulletScene::Fasten(int a, int b, double strength_n) {
+  btRigidBody& ra = *impl_->bodies[a];
+  btRigidBody& rb = *impl_->bodies[b];
+  btTransform frame_a;
+  frame_a.setIdentity();
+  const btTransform frame_b = rb.getWorldTransform().inverse() * ra.getWorldTransform();
+  auto joint = std::make_unique<btFixedConstraint>(ra, rb, frame_a, frame_b);
+  joint->setBreakingImpulseThreshold(strength_n * impl_->settings.dt);
+  impl_->world.addConstraint(joint.get(), true);
+  impl_->joints.push_back(std::move(joint));
+}
+
+bool BulletScene::JointIntact(int k) const { return impl_->joints[k]->isEnabled(); }
+
+void BulletScene::Step() {
+  const int substeps = std::max(impl_->settings.substeps, 1);
+  impl_->world.stepSimulation(impl_->settings.dt, substeps, impl_->settings.dt / substeps);
+  impl_->time += impl_->settings.dt;
+}
+
+double BulletScene::time() const { return impl_->time; }
+
+Pose BulletScene::PoseOf(int body) const {
+  const btRigidBody& b = *impl_->bodies[body];
+  btTransform t;
+  if (b.getMotionState() != nullptr) b.getMotionState()->getWorldTransform(t);
+  else t = b.getWorldTransform();
+  Pose pose;
+  pose.rotation = Eg(t.getRotation()).normalized();
+  pose.position = Eg(t.getOrigin()) - pose.rotation * impl_->body_offsets[body];
+  return pose;
+}
+
+Eigen::Vector3d BulletScene::LinearVelocity(int body) const { return Eg(impl_->bodies[body]->getLinearVelocity()); }
+Eigen::Vector3d BulletScene::AngularVelocity(int body) const { return Eg(impl_->bodies[body]->getAngularVelocity()); }
+
+void BulletScene::SetVelocity(int body, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
+  impl_->bodies[body]->setLinearVelocity(Bt(linear));
+  impl_->bodies[body]->setAngularVelocity(Bt(angular));
+}
+
+int BulletScene::body_count() const { return static_cast<int>(impl_->bodies.size()); }
+
+double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double radius, double height,
+                                   const Eigen::Vector3d& load_extents) const {
+  if ((to - from).norm() < 1e-9) return 1.0;
+  constexpr double kClearance = 0.005;  // m above the floor, so the ground is not hit
+  const btCollisionObject* ground = impl_->statics.front().get();
+  double fraction = 1.0;
+  auto sweep = [&](const btConvexShape& shape, double z) {
+    btTransform a, b;
+    a.setIdentity();
+    b.setIdentity();
+    a.setOrigin(btVector3(from.x(), from.y(), z));
+    b.setOrigin(btVector3(to.x(), to.y(), z));
+    SweepCallback callback(a.getOrigin(), b.getOrigin(), ground);
+    impl_->world.convexSweepTest(&shape, a, b, callback, 0.0);  // pass 0 allowed penetration
+    if (callback.hasHit()) fraction = std::min(fraction, static_cast<double>(callback.m_closestHitFraction));
+  };
+  btCylinderShapeZ body(btVector3(radius, radius, 0.5 * height));
+  body.setMargin(impl_->settings.margin);
+  sweep(body, kClearance + 0.5 * height);
+  if ((load_extents.array() > 0.0).all()) {
+    btBoxShape load(Bt(0.5 * load_extents));
+    load.setMargin(impl_->settings.margin);
+    sweep(load, kClearance + height + 0.5 * load_extents.z() + 0.001);
+  }
+  return fraction;
+}
+
+}  // namespace cobuild::engine

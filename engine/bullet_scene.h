@@ -1,0 +1,79 @@
+#pragma once
+// A Bullet rigid-body scene: the only place where Bullet types live. Public
+// types are Eigen and the project's own; everything Bullet is in the .cc.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "models/blueprint.h"
+#include "models/world.h"
+
+namespace cobuild::engine {
+
+/// A rigid pose in the world frame.
+struct Pose {
+  Eigen::Vector3d position{Eigen::Vector3d::Zero()};                 ///< m
+  Eigen::Quaterniond rotation{Eigen::Quaterniond::Identity()};
+};
+
+/// Solver settings of a scene.
+struct SceneSettings {
+  double dt{1.0 / 240.0};        ///< fixed step, s
+  int solver_iterations{60};     ///< per substep
+  /// Solver substeps per fixed step: stacks of 20 boxes hold to 2 mm with 2
+  /// (taller stacks need a smaller physics.dt).
+  int substeps{2};
+  double margin{0.001};          ///< m, explicit collision margin of convex shapes
+  double ground_friction{0.8};
+  /// Bullet's sleeping (deactivation). Off in every check: it hides
+  /// instabilities (a tipping tower is put to sleep mid-fall). On only to
+  /// demonstrate that trap in a test.
+  bool allow_sleeping{false};
+};
+
+/// One fresh Bullet world: ground plane z = 0, the world's walls, and bodies
+/// added one by one (add them in a canonical order for determinism).
+class BulletScene {
+ public:
+  BulletScene(const models::World& world, const SceneSettings& settings);
+  ~BulletScene();
+  BulletScene(const BulletScene&) = delete;
+  BulletScene& operator=(const BulletScene&) = delete;
+
+  /// Adds a body of the part type's shape, mass and friction at `pose`;
+  /// `dynamic` false makes it fixed (mass 0). Returns its handle (0, 1, ...).
+  int AddPart(const models::PartType& type, int type_index, const Pose& pose, bool dynamic);
+  /// A fixed joint between two bodies at their current poses that breaks when
+  /// it has to carry more than `strength_n` newtons (an impulse of strength·dt
+  /// in one step; Bullet compares thresholds with per-step impulses).
+  void Fasten(int a, int b, double strength_n);
+  /// Whether the joint made by the k-th Fasten call still holds.
+  bool JointIntact(int k) const;
+
+  /// Advances the world by one fixed step.
+  void Step();
+  /// Simulated time so far, s.
+  double time() const;
+
+  Pose PoseOf(int body) const;
+  Eigen::Vector3d LinearVelocity(int body) const;
+  Eigen::Vector3d AngularVelocity(int body) const;
+  /// Gives a body a velocity (tests: a push).
+  void SetVelocity(int body, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular);
+  int body_count() const;
+
+  /// Sweeps a vertical cylinder (radius, height) carrying an optional box load
+  /// (full extents, on top of it) along the floor from `from` to `to` (x, y)
+  /// against every body and wall of the scene with zero allowed penetration.
+  /// Returns the fraction of the way it gets before the first hit (1 = clear).
+  double SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double radius, double height,
+                        const Eigen::Vector3d& load_extents) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cobuild::engine

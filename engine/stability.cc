@@ -1,0 +1,226 @@
+#include "engine/stability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <numeric>
+
+namespace cobuild::engine {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+std::uint64_t Mix(std::uint64_t h, double x) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  h ^= bits;
+  return h * 0x100000001b3ULL;
+}
+
+}  // namespace
+
+StabilitySettings StabilitySettings::FromWorld(const models::PhysicsConfig& physics) {
+  StabilitySettings s;
+  s.settle = physics.settle;
+  s.tol_position = physics.tol_position;
+  s.tol_angle_deg = physics.tol_angle_deg;
+  s.scene.dt = physics.dt;
+  return s;
+}
+
+std::string CheckResult::Describe(const models::Blueprint& blueprint) const {
+  std::string out;
+  char buf[160];
+  for (const PartMotion& m : moved) {
+    std::snprintf(buf, sizeof buf, "%s%s moved %.3f m / %.1f deg at t = %.3f s", out.empty() ? "" : "; ",
+                  blueprint.part(m.part).id.c_str(), m.moved_m, m.turned_deg, m.t_s);
+    out += buf;
+  }
+  if (still_moving) out += std::string(out.empty() ? "" : "; ") + "motion had not died out";
+  for (const auto& [a, b] : broken_joints) {
+    out += (out.empty() ? "" : "; ") + std::string("joint ") + blueprint.part(a).id + "-" + blueprint.part(b).id + " broke";
+  }
+  return out;
+}
+
+std::vector<Eigen::AlignedBox3d> PartBounds(const models::Blueprint& bp) {
+  std::vector<Eigen::AlignedBox3d> out;
+  out.reserve(static_cast<std::size_t>(bp.size()));
+  for (PartIndex v = 0; v < bp.size(); ++v) {
+    const Eigen::AlignedBox3d local = models::ShapeBounds(bp.type_of(v).shape);
+    Eigen::AlignedBox3d box;
+    for (int corner = 0; corner < 8; ++corner) {
+      box.extend(bp.part(v).position + bp.part(v).rotation * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+    }
+    out.push_back(box);
+  }
+  return out;
+}
+
+Structure::Structure(const models::World& world, StabilitySettings settings)
+    : world_(&world), settings_(settings) {
+  const models::Blueprint& bp = *world.blueprint;
+  const PartIndex n = bp.size();
+  placed_.assign(n, false);
+  touching_.assign(n, {});
+  // the contact graph of the target poses: bounding boxes within contact_gap, by sort and sweep on x
+  const auto bounds = PartBounds(bp);
+  std::vector<PartIndex> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](PartIndex a, PartIndex b) { return bounds[a].min().x() < bounds[b].min().x(); });
+  const double gap = settings_.contact_gap;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const auto& a = bounds[order[i]];
+    for (std::size_t j = i + 1; j < order.size(); ++j) {
+      const auto& b = bounds[order[j]];
+      if (b.min().x() > a.max().x() + gap) break;
+      if ((a.min().array() <= b.max().array() + gap).all() && (b.min().array() <= a.max().array() + gap).all()) {
+        touching_[order[i]].push_back(order[j]);
+        touching_[order[j]].push_back(order[i]);
+      }
+    }
+  }
+  for (auto& t : touching_) std::sort(t.begin(), t.end());
+  // canonical insertion order: by id
+  std::vector<PartIndex> by_id(n);
+  std::iota(by_id.begin(), by_id.end(), 0);
+  std::sort(by_id.begin(), by_id.end(), [&](PartIndex a, PartIndex b) { return bp.part(a).id < bp.part(b).id; });
+  id_rank_.assign(n, 0);
+  for (PartIndex r = 0; r < n; ++r) id_rank_[by_id[r]] = r;
+}
+
+void Structure::Add(PartIndex v) {
+  if (placed_[v]) return;
+  placed_[v] = true;
+  ++placed_count_;
+  if (world_->blueprint->part(v).fasten) {
+    for (PartIndex u : touching_[v]) {
+      if (placed_[u]) joints_.push_back({v, u});
+    }
+  }
+}
+
+CheckResult Structure::Place(PartIndex v) {
+  Add(v);
+  return CheckLocal(v);
+}
+
+CheckResult Structure::CheckLocal(PartIndex v) {
+  // v and the placed parts within local_hops contact hops
+  std::vector<PartIndex> dynamic{v};
+  std::vector<int> depth(placed_.size(), -1);
+  depth[v] = 0;
+  for (std::size_t head = 0; head < dynamic.size(); ++head) {
+    const PartIndex u = dynamic[head];
+    if (depth[u] == settings_.local_hops) continue;
+    for (PartIndex w : touching_[u]) {
+      if (placed_[w] && depth[w] < 0) {
+        depth[w] = depth[u] + 1;
+        dynamic.push_back(w);
+      }
+    }
+  }
+  return CheckParts(dynamic);
+}
+
+CheckResult Structure::CheckAll() {
+  std::vector<PartIndex> all;
+  for (PartIndex v = 0; v < static_cast<PartIndex>(placed_.size()); ++v) {
+    if (placed_[v]) all.push_back(v);
+  }
+  return CheckParts(all);
+}
+
+CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts) {
+  const models::Blueprint& bp = *world_->blueprint;
+  CheckResult result;
+  std::vector<char> role(placed_.size(), 0);  // 1 dynamic, 2 fixed
+  for (PartIndex v : dynamic_parts) role[v] = 1;
+  std::vector<PartIndex> members(dynamic_parts.begin(), dynamic_parts.end());
+  for (PartIndex v : dynamic_parts) {
+    for (PartIndex w : touching_[v]) {
+      if (placed_[w] && role[w] == 0) {
+        role[w] = 2;
+        members.push_back(w);
+      }
+    }
+  }
+  std::sort(members.begin(), members.end(), [&](PartIndex a, PartIndex b) { return id_rank_[a] < id_rank_[b]; });
+  BulletScene scene(*world_, settings_.scene);
+  std::vector<int> body(placed_.size(), -1);
+  for (PartIndex v : members) {
+    const models::Part& part = bp.part(v);
+    body[v] = scene.AddPart(bp.type_of(v), part.type, {part.position, part.rotation}, role[v] == 1);
+  }
+  std::vector<std::size_t> joint_of_scene;
+  for (std::size_t k = 0; k < joints_.size(); ++k) {
+    const Joint& j = joints_[k];
+    if (j.broken || body[j.a] < 0 || body[j.b] < 0 || (role[j.a] == 2 && role[j.b] == 2)) continue;
+    scene.Fasten(body[j.a], body[j.b], settings_.fasten_strength);
+    joint_of_scene.push_back(k);
+  }
+  result.dynamic_parts = static_cast<int>(dynamic_parts.size());
+  result.fixed_parts = static_cast<int>(members.size() - dynamic_parts.size());
+
+  const double tol_rad = settings_.tol_angle_deg / kRadToDeg;
+  std::vector<PartMotion> worst(placed_.size());
+  std::vector<bool> out_of_tolerance(placed_.size(), false);
+  const int max_steps = static_cast<int>(std::ceil(settings_.settle / settings_.scene.dt - 1e-9));
+  const int min_steps = static_cast<int>(std::ceil(settings_.min_settle / settings_.scene.dt - 1e-9));
+  int at_rest = 0;
+  bool failed = false;
+  bool moving = true;
+  for (int step = 1; step <= max_steps; ++step) {
+    scene.Step();
+    bool rest = true;
+    for (PartIndex v : dynamic_parts) {
+      const models::Part& part = bp.part(v);
+      const Pose pose = scene.PoseOf(body[v]);
+      const double moved = (pose.position - part.position).norm();
+      const double turned = pose.rotation.angularDistance(part.rotation);
+      PartMotion& w = worst[v];
+      w.part = v;
+      w.moved_m = std::max(w.moved_m, moved);
+      w.turned_deg = std::max(w.turned_deg, turned * kRadToDeg);
+      if (!out_of_tolerance[v] && (moved > settings_.tol_position || turned > tol_rad)) {
+        out_of_tolerance[v] = true;
+        w.t_s = scene.time();
+        failed = true;
+      }
+      if (scene.LinearVelocity(body[v]).norm() > settings_.rest_linear ||
+          scene.AngularVelocity(body[v]).norm() > settings_.rest_angular) {
+        rest = false;
+      }
+    }
+    at_rest = rest ? at_rest + 1 : 0;
+    moving = !rest;
+    // stop early once motion has died out (never while a part is out of tolerance:
+    // then the check runs on to name every part that falls)
+    if (settings_.early_stop && !failed && step >= min_steps && at_rest >= settings_.rest_steps) break;
+  }
+  result.simulated_s = scene.time();
+  result.still_moving = moving;
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (PartIndex v : members) {
+    if (role[v] != 1) continue;
+    const Pose pose = scene.PoseOf(body[v]);
+    for (int i = 0; i < 3; ++i) hash = Mix(hash, pose.position[i]);
+    hash = Mix(Mix(Mix(Mix(hash, pose.rotation.w()), pose.rotation.x()), pose.rotation.y()), pose.rotation.z());
+  }
+  result.pose_hash = hash;
+  for (std::size_t s = 0; s < joint_of_scene.size(); ++s) {
+    if (!scene.JointIntact(static_cast<int>(s))) {
+      Joint& j = joints_[joint_of_scene[s]];
+      j.broken = true;
+      result.broken_joints.push_back({j.a, j.b});
+    }
+  }
+  for (PartIndex v = 0; v < static_cast<PartIndex>(placed_.size()); ++v) {
+    if (out_of_tolerance[v]) result.moved.push_back(worst[v]);
+  }
+  result.stable = result.moved.empty() && !result.still_moving;
+  return result;
+}
+
+}  // namespace cobuild::engine

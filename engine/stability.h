@@ -1,0 +1,103 @@
+#pragma once
+// Physical checks of a structure under construction (SPEC §7): is every
+// placed part still where the blueprint wants it after `settle` seconds?
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "engine/bullet_scene.h"
+#include "models/world.h"
+
+namespace cobuild::engine {
+
+using models::PartIndex;
+
+/// Settings of the stability checks; `FromWorld` takes the world's physics block.
+struct StabilitySettings {
+  double settle{0.5};          ///< s simulated after a placement (at most)
+  double tol_position{0.002};  ///< m a placed part may move
+  double tol_angle_deg{1.0};   ///< degrees a placed part may turn
+  int local_hops{2};           ///< contact hops around a new part that move freely
+  double min_settle{0.1};      ///< s before a check may stop early
+  double rest_linear{0.005};   ///< m/s: slower counts as at rest
+  double rest_angular{0.05};   ///< rad/s
+  int rest_steps{12};          ///< consecutive steps at rest before an early stop
+  double fasten_strength{2000.0};  ///< N a fastened joint carries before it breaks
+  double contact_gap{0.002};   ///< m: parts whose bounding boxes are this close touch
+  bool early_stop{true};
+  SceneSettings scene;
+
+  static StabilitySettings FromWorld(const models::PhysicsConfig& physics);
+};
+
+/// A part that left its target pose during a check.
+struct PartMotion {
+  PartIndex part{-1};
+  double moved_m{0.0};     ///< largest distance from its target, m
+  double turned_deg{0.0};  ///< largest rotation from its target, degrees
+  double t_s{0.0};         ///< simulated time when it first left the tolerance, s
+};
+
+/// The verdict of one check.
+struct CheckResult {
+  bool stable{true};
+  bool still_moving{false};          ///< motion had not died out at the end
+  std::vector<PartMotion> moved;     ///< parts out of tolerance, by part index
+  std::vector<std::pair<PartIndex, PartIndex>> broken_joints;
+  double simulated_s{0.0};
+  int dynamic_parts{0};
+  int fixed_parts{0};
+  std::uint64_t pose_hash{0};        ///< of the dynamic parts' final poses (determinism)
+
+  /// "b2 moved 0.31 m / 12.0 deg at t = 0.12 s; ..." for reports.
+  std::string Describe(const models::Blueprint& blueprint) const;
+};
+
+/// The structure being built: which parts are placed and which joints hold.
+/// A verified structure is the reference: every check starts from the target
+/// poses, in a fresh Bullet world with bodies added in id order, so drift
+/// never accumulates and the same checks give the same results.
+class Structure {
+ public:
+  /// `world` must outlive this object.
+  Structure(const models::World& world, StabilitySettings settings);
+
+  /// Places v (joining it to the placed parts it touches when fasten: true)
+  /// and checks it locally: v and the placed parts within local_hops contact
+  /// hops move, the parts touching those are held fixed, the rest are left out.
+  CheckResult Place(PartIndex v);
+  /// Marks v placed without a check (to set up a state).
+  void Add(PartIndex v);
+  /// The local check of Place for an already placed part.
+  CheckResult CheckLocal(PartIndex v);
+  /// Every placed part dynamic: the full check (end of a build, on request).
+  CheckResult CheckAll();
+  /// Every part of `dynamic` moves, the placed parts touching them are fixed.
+  CheckResult CheckParts(std::span<const PartIndex> dynamic);
+
+  bool placed(PartIndex v) const { return placed_[v]; }
+  int placed_count() const { return placed_count_; }
+  /// Parts whose bounding boxes touch v's (all parts, placed or not).
+  std::span<const PartIndex> Touching(PartIndex v) const { return touching_[v]; }
+  const models::World& world() const { return *world_; }
+
+ private:
+  struct Joint {
+    PartIndex a, b;
+    bool broken{false};
+  };
+  const models::World* world_;
+  StabilitySettings settings_;
+  std::vector<bool> placed_;
+  int placed_count_{0};
+  std::vector<std::vector<PartIndex>> touching_;
+  std::vector<int> id_rank_;  // canonical insertion order: by id
+  std::vector<Joint> joints_;
+};
+
+/// The world-frame bounding boxes of every part at its target pose.
+std::vector<Eigen::AlignedBox3d> PartBounds(const models::Blueprint& blueprint);
+
+}  // namespace cobuild::engine

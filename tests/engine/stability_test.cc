@@ -1,0 +1,237 @@
+// The Bullet world for real: no mocks.
+#include "engine/stability.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/validation.h"
+#include "models/load.h"
+
+namespace cobuild::engine {
+namespace {
+
+models::World WorldOf(const std::string& blueprint_yaml) {
+  return models::LoadWorldText("blueprint:\n" + blueprint_yaml, "w.yaml", ".");
+}
+
+// indent a blueprint to nest it under `blueprint:`
+std::string Nest(const std::string& text) {
+  std::string out = "  ";
+  for (char ch : text) {
+    out += ch;
+    if (ch == '\n') out += "  ";
+  }
+  return out;
+}
+
+models::World Blueprint(const std::string& text) { return WorldOf(Nest(text)); }
+
+const char* kBlock = "types:\n  b: {box: [0.2, 0.2, 0.1], mass: 1.0}\n";
+
+TEST(BulletScene, FreeFallMatchesHalfGTSquared) {
+  const models::World world = Blueprint(std::string(kBlock) + "parts:\n  - {id: a, type: b, at: [0, 0, 5]}\n");
+  BulletScene scene(world, {});
+  const int body = scene.AddPart(world.blueprint->type_of(0), 0, {{0, 0, 10}, Eigen::Quaterniond::Identity()}, true);
+  for (int i = 0; i < 120; ++i) scene.Step();  // 0.5 s
+  const double t = scene.time();
+  EXPECT_NEAR(t, 0.5, 1e-12);
+  const double fallen = 10.0 - scene.PoseOf(body).position.z();
+  // ½ g t² = 1.22625 m; symplectic Euler adds ½ g dt t = 0.0102 m
+  EXPECT_NEAR(fallen, 0.5 * 9.81 * t * t, 0.015);
+  EXPECT_NEAR(scene.LinearVelocity(body).z(), -9.81 * t, 1e-9);
+}
+
+TEST(Stability, BoxRestsOnTheGroundForTenSeconds) {
+  const models::World world = Blueprint(std::string(kBlock) + "parts:\n  - {id: a, type: b, at: [0, 0, 0.05]}\n");
+  StabilitySettings s = StabilitySettings::FromWorld(world.physics);
+  s.settle = 10.0;
+  s.early_stop = false;
+  Structure structure(world, s);
+  const CheckResult r = structure.Place(0);
+  EXPECT_TRUE(r.stable) << r.Describe(*world.blueprint);
+  EXPECT_NEAR(r.simulated_s, 10.0, 1e-9);
+}
+
+TEST(Stability, FloatingBlockFallsAndIsNamed) {
+  const models::World world = Blueprint(std::string(kBlock) + "parts:\n  - {id: high, type: b, at: [0, 0, 0.5]}\n");
+  Structure structure(world, StabilitySettings::FromWorld(world.physics));
+  const CheckResult r = structure.Place(0);
+  ASSERT_FALSE(r.stable);
+  ASSERT_EQ(r.moved.size(), 1u);
+  EXPECT_EQ(r.moved[0].part, 0);
+  EXPECT_GT(r.moved[0].moved_m, 0.3);
+  // it leaves the 2 mm tolerance after about sqrt(2·0.002/g) = 0.02 s
+  EXPECT_NEAR(r.moved[0].t_s, 0.02, 0.01);
+}
+
+std::string LeaningTower(int n, double lean) {
+  std::string text = "types:\n  b: {box: [0.1, 0.1, 0.1], mass: 1.0}\nparts:\n";
+  for (int i = 0; i < n; ++i) {
+    text += "  - {id: t" + std::to_string(100 + i) + ", type: b, at: [" + std::to_string(lean * i) + ", 0, " +
+            std::to_string(0.05 + 0.1 * i) + "]" + (i ? ", needs: [t" + std::to_string(99 + i) + "]" : "") + "}\n";
+  }
+  return text;
+}
+
+// The sleeping trap: a 20-box tower leaning more and more collapses; the
+// check looks at poses against the targets, with deactivation off, so the
+// collapse is caught, and it would be caught even with Bullet's sleeping on.
+TEST(Stability, CollapsingTowerIsCaughtWithOrWithoutSleeping) {
+  const models::World world = Blueprint(LeaningTower(20, 0.012));
+  for (const bool sleeping : {false, true}) {
+    StabilitySettings s = StabilitySettings::FromWorld(world.physics);
+    s.scene.allow_sleeping = sleeping;
+    s.settle = 3.0;
+    Structure structure(world, s);
+    for (PartIndex v = 0; v < 20; ++v) structure.Add(v);
+    const CheckResult r = structure.CheckAll();
+    EXPECT_FALSE(r.stable) << "sleeping " << sleeping;
+    EXPECT_GE(r.moved.size(), 5u);
+  }
+  // a straight tower of 20 stands
+  const models::World straight = Blueprint(LeaningTower(20, 0.0));
+  Structure structure(straight, StabilitySettings::FromWorld(straight.physics));
+  for (PartIndex v = 0; v < 20; ++v) structure.Add(v);
+  const CheckResult r = structure.CheckAll();
+  EXPECT_TRUE(r.stable) << r.Describe(*straight.blueprint);
+}
+
+TEST(Stability, LocalVerdictsAgreeWithFullChecks) {
+  for (const double lean : {0.0, 0.03}) {
+    const models::World world = Blueprint(LeaningTower(12, lean));
+    Structure local(world, StabilitySettings::FromWorld(world.physics));
+    int disagreements = 0, unstable = 0;
+    for (PartIndex v = 0; v < world.blueprint->size(); ++v) {
+      const bool local_stable = local.Place(v).stable;
+      Structure full(world, StabilitySettings::FromWorld(world.physics));
+      for (PartIndex u = 0; u <= v; ++u) full.Add(u);
+      const bool full_stable = full.CheckAll().stable;
+      disagreements += local_stable != full_stable;
+      unstable += !full_stable;
+    }
+    EXPECT_EQ(disagreements, 0) << "lean " << lean;
+    if (lean > 0) {
+      EXPECT_GT(unstable, 0);
+    } else {
+      EXPECT_EQ(unstable, 0);
+    }
+  }
+}
+
+TEST(Stability, SameChecksSameHash) {
+  const models::World world = Blueprint(LeaningTower(8, 0.02));
+  std::uint64_t hashes[2];
+  for (auto& h : hashes) {
+    Structure s(world, StabilitySettings::FromWorld(world.physics));
+    for (PartIndex v = 0; v < 8; ++v) s.Add(v);
+    h = s.CheckAll().pose_hash;
+  }
+  EXPECT_EQ(hashes[0], hashes[1]);
+}
+
+// a cantilever beam sticking out of a wall block: it stands only when fastened
+std::string Cantilever(bool fasten, double tip_mass) {
+  return "types:\n"
+         "  post: {box: [0.2, 0.2, 0.6], mass: 50.0}\n"
+         "  beam: {box: [0.8, 0.1, 0.1], mass: 1.0}\n"
+         "  weight: {box: [0.1, 0.1, 0.1], mass: " + std::to_string(tip_mass) + "}\n"
+         "parts:\n"
+         "  - {id: post, type: post, at: [0, 0, 0.3]}\n"
+         "  - {id: beam, type: beam, at: [0.5, 0, 0.55], needs: [post]" + (fasten ? ", fasten: true" : "") + "}\n"
+         "  - {id: tip, type: weight, at: [0.85, 0, 0.65], needs: [beam], fasten: true}\n";
+}
+
+TEST(Stability, CantileverStandsOnlyWhenFastened) {
+  for (const bool fasten : {false, true}) {
+    const models::World world = Blueprint(Cantilever(fasten, 0.2));
+    Structure s(world, StabilitySettings::FromWorld(world.physics));
+    EXPECT_TRUE(s.Place(0).stable);
+    const CheckResult beam = s.Place(1);
+    EXPECT_EQ(beam.stable, fasten) << beam.Describe(*world.blueprint);
+  }
+}
+
+TEST(Stability, OverloadedJointBreaks) {
+  const models::World world = Blueprint(Cantilever(true, 200.0));
+  Structure s(world, StabilitySettings::FromWorld(world.physics));
+  s.Place(0);
+  EXPECT_TRUE(s.Place(1).stable);
+  const CheckResult r = s.Place(2);  // 200 kg at the tip: about 1 kN·m on the joint
+  EXPECT_FALSE(r.stable);
+  EXPECT_FALSE(r.broken_joints.empty()) << r.Describe(*world.blueprint);
+}
+
+// ---- cobuild validate, physically ----
+
+ValidationReport Validate(const std::string& blueprint) {
+  return ValidateWorld(Blueprint(blueprint), {});
+}
+
+TEST(PhysicalValidation, TowerOfThree) {
+  const std::string good = std::string(kBlock) + "parts:\n  - {id: b0, type: b, at: [0, 0, 0.05]}\n"
+                           "  - {id: b1, type: b, at: [0, 0, 0.15], needs: [b0]}\n"
+                           "  - {id: b2, type: b, at: [0, 0, 0.25], needs: [b1]}\n";
+  const ValidationReport ok = Validate(good);
+  EXPECT_TRUE(ok.ok);
+  EXPECT_TRUE(ok.missing.empty());
+  EXPECT_TRUE(ok.superfluous.empty());
+  std::string bad = good;
+  bad.replace(bad.find(", needs: [b1]"), 13, "");
+  const ValidationReport r = Validate(bad);
+  EXPECT_FALSE(r.ok);
+  ASSERT_EQ(r.missing.size(), 1u);
+  EXPECT_EQ(r.missing[0].part, "b2");
+  EXPECT_NE(r.missing[0].detail.find("stable once any of these is placed too: b1"), std::string::npos)
+      << r.missing[0].detail;
+}
+
+const char* kLintel = "types:\n"
+                      "  post: {box: [0.1, 0.1, 0.4], mass: 2.0}\n"
+                      "  lintel: {box: [0.6, 0.1, 0.1], mass: 1.0}\n"
+                      "parts:\n"
+                      "  - {id: left, type: post, at: [0, 0, 0.2]}\n"
+                      "  - {id: right, type: post, at: [0.5, 0, 0.2]}\n";
+
+TEST(PhysicalValidation, LintelNeedsBothPosts) {
+  const ValidationReport one = Validate(std::string(kLintel) + "  - {id: top, type: lintel, at: [0.25, 0, 0.45], needs: [left]}\n");
+  ASSERT_EQ(one.missing.size(), 1u);
+  EXPECT_EQ(one.missing[0].part, "top");
+  EXPECT_NE(one.missing[0].detail.find("right"), std::string::npos);
+  const ValidationReport both = Validate(std::string(kLintel) + "  - {id: top, type: lintel, at: [0.25, 0, 0.45], needs: [left, right]}\n");
+  EXPECT_TRUE(both.ok);
+  EXPECT_TRUE(both.missing.empty());
+  EXPECT_TRUE(both.superfluous.empty());
+}
+
+TEST(PhysicalValidation, UnrelatedNeedIsSuperfluous) {
+  const ValidationReport r = Validate(std::string(kBlock) + "parts:\n  - {id: a, type: b, at: [0, 0, 0.05]}\n"
+                                      "  - {id: far, type: b, at: [2, 0, 0.05], needs: [a]}\n");
+  EXPECT_TRUE(r.ok);  // a warning, not a failure
+  ASSERT_EQ(r.superfluous.size(), 1u);
+  EXPECT_EQ(r.superfluous[0].from, "a");
+  EXPECT_EQ(r.superfluous[0].to, "far");
+}
+
+TEST(PhysicalValidation, SeesawTipsInSomeOrders) {
+  // a plank balanced on a pivot, a weight for each end: whichever weight comes first tips it
+  const ValidationReport r = Validate("types:\n"
+                                      "  pivot: {box: [0.1, 0.1, 0.2], mass: 5.0}\n"
+                                      "  plank: {box: [1.0, 0.1, 0.04], mass: 0.5}\n"
+                                      "  weight: {box: [0.1, 0.1, 0.1], mass: 2.0}\n"
+                                      "parts:\n"
+                                      "  - {id: pivot, type: pivot, at: [0, 0, 0.1]}\n"
+                                      "  - {id: plank, type: plank, at: [0, 0, 0.22], needs: [pivot]}\n"
+                                      "  - {id: wl, type: weight, at: [-0.45, 0, 0.29], needs: [plank]}\n"
+                                      "  - {id: wr, type: weight, at: [0.45, 0, 0.29], needs: [plank]}\n");
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.unstable_orders.empty());
+  for (const auto& o : r.unstable_orders) {
+    EXPECT_EQ(o.prefix.size(), 3u);  // pivot, plank, the first weight
+    EXPECT_TRUE(o.part == "wl" || o.part == "wr");
+  }
+  ASSERT_EQ(r.missing.size(), 2u);  // each weight alone tips it; the other would balance it
+  EXPECT_NE(r.missing[0].detail.find("stable once any of these is placed too: wr"), std::string::npos)
+      << r.missing[0].detail;
+}
+
+}  // namespace
+}  // namespace cobuild::engine
