@@ -179,11 +179,17 @@ class PartitionAgent {
   // geometric test runs only until the first stealable one.
   std::optional<Request> Propose(bool pair_swaps) {
     if (NothingNew()) return std::nullopt;
+    searched_swaps_ = false;
     std::optional<Request> request = Search(pair_swaps);
-    RememberIdle(!request.has_value());
+    // the memo holds only a complete search: with swaps on, one that tried them
+    RememberIdle(!request.has_value() && (!pair_swaps || searched_swaps_));
     if (request) ++messages_;
     return request;
   }
+
+  /// Nothing more to try: with swaps on, single steals have been dry for
+  /// kSwapPatience rounds, so swaps were searched too.
+  bool Settled(bool pair_swaps) const { return !pair_swaps || rounds_without_steal_ >= kSwapPatience; }
 
   std::optional<Request> Search(bool pair_swaps) {
     const double m_self = Mass();
@@ -213,6 +219,7 @@ class PartitionAgent {
     // swaps are the fallback of a robot whose single steals have run dry for a
     // few rounds: early on, single steals do the work more cheaply
     if (!pair_swaps || ++rounds_without_steal_ < kSwapPatience) return std::nullopt;
+    searched_swaps_ = true;
     return ProposeSwap(m_self);
   }
 
@@ -377,6 +384,7 @@ class PartitionAgent {
   std::uint64_t version_{0};
   static constexpr int kSwapPatience = 3;
   int rounds_without_steal_{0};
+  bool searched_swaps_{false};
   bool idle_{false};
   std::uint64_t idle_version_{0};
   std::vector<std::pair<int, std::uint64_t>> idle_neighbours_;
@@ -518,7 +526,9 @@ StepReport HullVertexSwap::Step() {
       ++report.transfers;
     }
   }
-  converged_ = report.requests == 0;
+  converged_ = report.requests == 0 &&
+               std::all_of(agents_.begin(), agents_.end(),
+                           [&](const auto& agent) { return agent->Settled(settings_.pair_swaps); });
   return report;
 }
 
