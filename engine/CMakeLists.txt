@@ -2,6 +2,7 @@
 # Depends on controller and models; Bullet is linked PRIVATE.
 add_library(cobuild_engine
   bullet_scene.cc
+  path_planner.cc
   stability.cc
   validation.cc)
 add_library(cobuild::engine ALIAS cobuild_engine)

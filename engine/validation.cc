@@ -4,6 +4,8 @@
 #include <random>
 #include <set>
 
+#include "controller/demanding_mass.h"
+#include "engine/path_planner.h"
 #include "engine/stability.h"
 
 #include "controller/demanding_mass.h"
@@ -63,6 +65,9 @@ std::string ValidationReportJson(const ValidationReport& report) {
   json.Key("unstable").BeginArray();
   for (const auto& id : report.unstable) json.String(id);
   json.EndArray();
+  json.Key("unreachable_detail").BeginArray();
+  for (const auto& d : report.unreachable_detail) json.String(d);
+  json.EndArray();
   json.Key("unstable_orders").BeginArray();
   for (const auto& o : report.unstable_orders) {
     json.BeginObject().Key("order").Integer(o.order).Key("part").String(o.part).Key("detail").String(o.detail);
@@ -86,9 +91,10 @@ std::string ValidationSummary(const ValidationReport& report) {
   out += report.source + ": " + std::to_string(report.parts) + " parts, " +
          std::to_string(report.gp_edges) + " Gp edges, " + std::to_string(report.gr_edges) +
          " Gr edges\n";
-  for (const auto& id : report.unreachable) {
-    out += "  unreachable: " + id + " (no access chain to an entry part)\n";
+  if (report.unreachable_detail.empty()) {
+    for (const auto& id : report.unreachable) out += "  unreachable: " + id + " (no access chain to an entry part)\n";
   }
+  for (const auto& d : report.unreachable_detail) out += "  unreachable: " + d + "\n";
   for (const auto& m : report.missing) out += "  missing dependency: " + m.part + ": " + m.detail + "\n";
   for (const auto& s : report.superfluous) out += "  superfluous edge: " + s.from + " -> " + s.to + "\n";
   for (const auto& o : report.unstable_orders) {
@@ -269,6 +275,29 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
     }
   }
   report.unstable.assign(unstable.begin(), unstable.end());
+
+  // 5. physical reachability along the build order the mass function picks:
+  // before each placement, can a robot drive from the depot to within reach?
+  if (report.unreachable.empty()) {
+    controller::DemandingMass mass(bp, {world.controller.ordering, world.controller.gamma});
+    FloorPlanner planner(world);
+    std::vector<char> placed(bp.size(), 0);
+    std::vector<PartIndex> all(bp.size());
+    for (PartIndex v = 0; v < bp.size(); ++v) all[v] = v;
+    while (auto next = mass.HighestMassUnclaimed(all)) {
+      const PartIndex v = *next;
+      if (!planner.Reachable(world.depot, bp.part(v).position.head<2>(), world.robots.reach)) {
+        report.unreachable.push_back(bp.part(v).id);
+        report.unreachable_detail.push_back(bp.part(v).id + ": no robot can drive from the depot to within " +
+                                            std::to_string(world.robots.reach) + " m of it once " +
+                                            std::to_string(mass.blueprint().size() - mass.remaining()) +
+                                            " parts are placed (mass order)");
+      }
+      mass.Place(v);
+      placed[v] = 1;
+      planner.SetPlaced(placed);
+    }
+  }
   report.ok = report.unreachable.empty() && report.missing.empty() && report.unstable.empty();
   return report;
 }

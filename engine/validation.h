@@ -37,7 +37,8 @@ struct ValidationReport {
   std::vector<MissingDependency> missing;      ///< not stable with exactly its Gp ancestors
   std::vector<SuperfluousEdge> superfluous;    ///< stands without this parent (a warning)
   std::vector<std::vector<std::string>> cycles;  ///< Gp cycles (ids on one cycle)
-  std::vector<std::string> unreachable;        ///< parts with dist = ∞ when nothing is placed
+  std::vector<std::string> unreachable;        ///< dist = ∞ with nothing placed, or no robot can drive there
+  std::vector<std::string> unreachable_detail; ///< why, for the physically unreachable ones
   std::vector<std::string> unstable;           ///< parts that fell in a build order or the final check
   std::vector<UnstableOrder> unstable_orders;  ///< the orders that showed it, shortest prefix
   bool physics_checked{false};                 ///< whether the Bullet checks ran

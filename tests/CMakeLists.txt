@@ -5,6 +5,7 @@ add_executable(cobuild_tests
   controller/demanding_mass_test.cc
   controller/hull_vertex_swap_test.cc
   controller/mass_function_test.cc
+  engine/path_planner_test.cc
   engine/stability_test.cc)
 target_link_libraries(cobuild_tests PRIVATE cobuild::engine cobuild::controller cobuild::models
   cobuild::worlds GTest::gtest GTest::gtest_main)

@@ -1,0 +1,193 @@
+#include "engine/path_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "engine/bullet_scene.h"
+#include "engine/stability.h"
+
+namespace cobuild::engine {
+namespace {
+
+// The floor footprint of a static box, as an axis-aligned rectangle (conservative when rotated).
+Eigen::AlignedBox2d Footprint(const Eigen::AlignedBox3d& box) {
+  return {box.min().head<2>(), box.max().head<2>()};
+}
+
+Eigen::AlignedBox3d WallBounds(const models::Wall& wall) {
+  const Eigen::AlignedBox3d local(-0.5 * wall.extents, 0.5 * wall.extents);
+  Eigen::AlignedBox3d out;
+  for (int c = 0; c < 8; ++c) {
+    out.extend(wall.position + wall.rotation * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  }
+  return out;
+}
+
+double BoxDistance(const Eigen::AlignedBox2d& box, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d d = (box.min() - p).cwiseMax(p - box.max()).cwiseMax(Eigen::Vector2d::Zero());
+  return d.norm();
+}
+
+}  // namespace
+
+FloorPlanner::FloorPlanner(const models::World& world, PlannerSettings settings)
+    : world_(&world), settings_(settings) {
+  Eigen::AlignedBox2d extent(world.site.min, world.site.max);
+  extent.extend(world.depot);
+  for (const auto& wall : world.walls) extent.extend(Footprint(WallBounds(wall)));
+  for (const auto& box : PartBounds(*world.blueprint)) extent.extend(Footprint(box));
+  const Eigen::Vector2d margin = Eigen::Vector2d::Constant(1.0 + world.robots.radius);
+  origin_ = extent.min() - margin;
+  const Eigen::Vector2d size = extent.sizes() + 2 * margin;
+  nx_ = std::max(1, static_cast<int>(std::ceil(size.x() / settings_.cell)));
+  ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / settings_.cell)));
+  placed_.assign(static_cast<std::size_t>(world.blueprint->size()), 0);
+  Rebuild();
+}
+
+void FloorPlanner::SetPlaced(std::span<const char> placed) {
+  placed_.assign(placed.begin(), placed.end());
+  Rebuild();
+}
+
+void FloorPlanner::SetParked(std::vector<Eigen::Vector2d> robots) {
+  parked_ = std::move(robots);
+  Rebuild();
+}
+
+Eigen::Vector2d FloorPlanner::Centre(int x, int y) const {
+  return origin_ + settings_.cell * Eigen::Vector2d(x + 0.5, y + 0.5);
+}
+
+void FloorPlanner::Rebuild() {
+  blocked_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
+  const double r = world_->robots.radius + settings_.clearance;
+  auto mark_box = [&](const Eigen::AlignedBox2d& box) {
+    const int x0 = std::max(0, static_cast<int>(std::floor((box.min().x() - r - origin_.x()) / settings_.cell)));
+    const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((box.max().x() + r - origin_.x()) / settings_.cell)));
+    const int y0 = std::max(0, static_cast<int>(std::floor((box.min().y() - r - origin_.y()) / settings_.cell)));
+    const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((box.max().y() + r - origin_.y()) / settings_.cell)));
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        if (BoxDistance(box, Centre(x, y)) <= r) blocked_[Index(x, y)] = 1;
+      }
+    }
+  };
+  for (const auto& wall : world_->walls) mark_box(Footprint(WallBounds(wall)));
+  const auto bounds = PartBounds(*world_->blueprint);
+  // a part is in the way when its bottom is below a robot carrying a part (body + 0.3 m)
+  const double overhead = settings_.robot_height + 0.3;
+  for (std::size_t v = 0; v < placed_.size(); ++v) {
+    if (placed_[v] && bounds[v].min().z() < overhead) mark_box(Footprint(bounds[v]));
+  }
+  const double rr = world_->robots.radius;
+  for (const auto& p : parked_) mark_box({p - Eigen::Vector2d(rr, rr), p + Eigen::Vector2d(rr, rr)});
+}
+
+bool FloorPlanner::Free(const Eigen::Vector2d& p) const {
+  const int x = static_cast<int>(std::floor((p.x() - origin_.x()) / settings_.cell));
+  const int y = static_cast<int>(std::floor((p.y() - origin_.y()) / settings_.cell));
+  if (x < 0 || y < 0 || x >= nx_ || y >= ny_) return false;
+  return !blocked_[Index(x, y)];
+}
+
+std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const Eigen::Vector2d& target,
+                                            double reach) const {
+  auto cell_of = [&](const Eigen::Vector2d& p) {
+    return std::pair{std::clamp(static_cast<int>(std::floor((p.x() - origin_.x()) / settings_.cell)), 0, nx_ - 1),
+                     std::clamp(static_cast<int>(std::floor((p.y() - origin_.y()) / settings_.cell)), 0, ny_ - 1)};
+  };
+  const auto [sx, sy] = cell_of(from);
+  if (blocked_[Index(sx, sy)]) return std::nullopt;  // the robot itself stands in an obstacle
+  auto is_goal = [&](int x, int y) { return (Centre(x, y) - target).norm() <= reach; };
+  auto heuristic = [&](int x, int y) { return std::max(0.0, (Centre(x, y) - target).norm() - reach); };
+  const std::size_t n = static_cast<std::size_t>(nx_) * ny_;
+  std::vector<double> cost(n, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  const int start = Index(sx, sy);
+  cost[start] = 0.0;
+  open.push({heuristic(sx, sy), start});
+  int goal = -1;
+  const double diagonal = std::sqrt(2.0) * settings_.cell;
+  while (!open.empty()) {
+    const auto [f, at] = open.top();
+    open.pop();
+    const int x = at % nx_, y = at / nx_;
+    if (f > cost[at] + heuristic(x, y) + 1e-12) continue;  // stale
+    if (is_goal(x, y)) {
+      goal = at;
+      break;
+    }
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const int qx = x + dx, qy = y + dy;
+        if (qx < 0 || qy < 0 || qx >= nx_ || qy >= ny_) continue;
+        const int q = Index(qx, qy);
+        if (blocked_[q]) continue;
+        // no corner cutting between two blocked cells
+        if (dx != 0 && dy != 0 && (blocked_[Index(x + dx, y)] || blocked_[Index(x, y + dy)])) continue;
+        const double c = cost[at] + (dx != 0 && dy != 0 ? diagonal : settings_.cell);
+        if (c < cost[q]) {
+          cost[q] = c;
+          parent[q] = at;
+          open.push({c + heuristic(qx, qy), q});
+        }
+      }
+    }
+  }
+  if (goal < 0) return std::nullopt;
+  std::vector<Eigen::Vector2d> cells;
+  for (int at = goal; at >= 0; at = parent[at]) cells.push_back(Centre(at % nx_, at / nx_));
+  std::reverse(cells.begin(), cells.end());
+  cells.front() = from;
+  // shortcut: keep a waypoint only where the straight line to the next would leave free cells
+  auto line_free = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const int samples = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.25 * settings_.cell))));
+    for (int k = 0; k <= samples; ++k) {
+      if (!Free(a + (b - a) * (static_cast<double>(k) / samples))) return false;
+    }
+    return true;
+  };
+  FloorPath path;
+  path.points.push_back(cells.front());
+  std::size_t i = 0;
+  while (i + 1 < cells.size()) {
+    std::size_t j = cells.size() - 1;
+    while (j > i + 1 && !line_free(cells[i], cells[j])) --j;
+    path.points.push_back(cells[j]);
+    i = j;
+  }
+  for (std::size_t k = 1; k < path.points.size(); ++k) path.length += (path.points[k] - path.points[k - 1]).norm();
+  return path;
+}
+
+int FirstCollidingSegment(const models::World& world, std::span<const char> placed,
+                          std::span<const Eigen::Vector2d> parked, const FloorPath& path,
+                          const Eigen::Vector3d& load_extents, double robot_height) {
+  BulletScene scene(world, {});
+  const models::Blueprint& bp = *world.blueprint;
+  for (PartIndex v = 0; v < bp.size(); ++v) {
+    if (v < static_cast<PartIndex>(placed.size()) && placed[v]) {
+      scene.AddPart(bp.type_of(v), bp.part(v).type, {bp.part(v).position, bp.part(v).rotation}, false);
+    }
+  }
+  models::PartType robot;
+  robot.name = "parked robot";
+  robot.shape = models::Cylinder{world.robots.radius, robot_height};
+  constexpr int kRobotType = -1;
+  for (const auto& p : parked) {
+    scene.AddPart(robot, kRobotType, {{p.x(), p.y(), 0.5 * robot_height + 0.001}, Eigen::Quaterniond::Identity()}, false);
+  }
+  for (std::size_t k = 1; k < path.points.size(); ++k) {
+    if (scene.SweepFootprint(path.points[k - 1], path.points[k], world.robots.radius, robot_height, load_extents) < 1.0) {
+      return static_cast<int>(k - 1);
+    }
+  }
+  return -1;
+}
+
+}  // namespace cobuild::engine

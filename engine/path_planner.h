@@ -1,0 +1,74 @@
+#pragma once
+// Driving on the floor (SPEC §7): a grid planner for ground robots and the
+// physical check of its paths with convex sweeps in Bullet.
+
+#include <Eigen/Core>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "models/world.h"
+
+namespace cobuild::engine {
+
+using models::PartIndex;
+
+/// A path on the floor: waypoints (x, y) in m, and its length.
+struct FloorPath {
+  std::vector<Eigen::Vector2d> points;
+  double length{0.0};
+};
+
+/// Settings of the floor planner.
+struct PlannerSettings {
+  double cell{0.05};          ///< m, grid resolution
+  double robot_height{0.3};   ///< m, a robot's body; parts above body + load pass over it
+  double clearance{0.01};     ///< m kept between a robot and an obstacle
+};
+
+/// An occupancy grid of the floor for robots of the world's radius: walls,
+/// the footprints of placed parts (low enough to be in the way), and parked
+/// robots are obstacles, grown by the robot radius.
+class FloorPlanner {
+ public:
+  FloorPlanner(const models::World& world, PlannerSettings settings = {});
+
+  /// Which parts stand on the floor now (one flag per part).
+  void SetPlaced(std::span<const char> placed);
+  /// Robots standing still, as circles of the robot radius.
+  void SetParked(std::vector<Eigen::Vector2d> robots);
+
+  /// A shortest path (8-connected grid, then shortcut) from `from` to a free
+  /// point within `reach` of `target`; none when there is no such path.
+  std::optional<FloorPath> Plan(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach) const;
+  /// Whether any robot at `from` can drive to within `reach` of `target`.
+  bool Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach) const {
+    return Plan(from, target, reach).has_value();
+  }
+  /// Whether a robot centred at p is clear of every obstacle (grid test).
+  bool Free(const Eigen::Vector2d& p) const;
+
+ private:
+  void Rebuild();
+  int Index(int x, int y) const { return y * nx_ + x; }
+  Eigen::Vector2d Centre(int x, int y) const;
+
+  const models::World* world_;
+  PlannerSettings settings_;
+  Eigen::Vector2d origin_;
+  int nx_{0}, ny_{0};
+  std::vector<char> placed_;
+  std::vector<Eigen::Vector2d> parked_;
+  std::vector<char> blocked_;
+};
+
+/// The physical check of a path: sweeps of the robot's body (a vertical
+/// cylinder of the robot radius) and its load (a box of `load_extents` on top)
+/// along every segment, with zero allowed penetration, against the walls, the
+/// placed parts and the parked robots. Returns the first segment that hits
+/// something, or -1 when the path is clear.
+int FirstCollidingSegment(const models::World& world, std::span<const char> placed,
+                          std::span<const Eigen::Vector2d> parked, const FloorPath& path,
+                          const Eigen::Vector3d& load_extents, double robot_height = 0.3);
+
+}  // namespace cobuild::engine
