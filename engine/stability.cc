@@ -26,6 +26,9 @@ StabilitySettings StabilitySettings::FromWorld(const models::PhysicsConfig& phys
   s.tol_position = physics.tol_position;
   s.tol_angle_deg = physics.tol_angle_deg;
   s.scene.dt = physics.dt;
+  s.local_scene = s.scene;
+  s.local_scene.solver_iterations = 60;
+  s.local_scene.substeps = 1;
   return s;
 }
 
@@ -121,7 +124,7 @@ CheckResult Structure::CheckLocal(PartIndex v) {
       }
     }
   }
-  return CheckParts(dynamic);
+  return CheckParts(dynamic, false);
 }
 
 CheckResult Structure::CheckAll() {
@@ -129,10 +132,12 @@ CheckResult Structure::CheckAll() {
   for (PartIndex v = 0; v < static_cast<PartIndex>(placed_.size()); ++v) {
     if (placed_[v]) all.push_back(v);
   }
-  return CheckParts(all);
+  return CheckParts(all, true);
 }
 
-CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts) {
+CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool full) {
+  const SceneSettings& solver = full ? settings_.scene : settings_.local_scene;
+  const bool early_stop = settings_.early_stop && !full;
   const models::Blueprint& bp = *world_->blueprint;
   CheckResult result;
   std::vector<char> role(placed_.size(), 0);  // 1 dynamic, 2 fixed
@@ -147,7 +152,7 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts) {
     }
   }
   std::sort(members.begin(), members.end(), [&](PartIndex a, PartIndex b) { return id_rank_[a] < id_rank_[b]; });
-  BulletScene scene(*world_, settings_.scene);
+  BulletScene scene(*world_, solver);
   std::vector<int> body(placed_.size(), -1);
   for (PartIndex v : members) {
     const models::Part& part = bp.part(v);
@@ -166,8 +171,8 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts) {
   const double tol_rad = settings_.tol_angle_deg / kRadToDeg;
   std::vector<PartMotion> worst(placed_.size());
   std::vector<bool> out_of_tolerance(placed_.size(), false);
-  const int max_steps = static_cast<int>(std::ceil(settings_.settle / settings_.scene.dt - 1e-9));
-  const int min_steps = static_cast<int>(std::ceil(settings_.min_settle / settings_.scene.dt - 1e-9));
+  const int max_steps = static_cast<int>(std::ceil(settings_.settle / solver.dt - 1e-9));
+  const int min_steps = static_cast<int>(std::ceil(settings_.min_settle / solver.dt - 1e-9));
   int at_rest = 0;
   bool failed = false;
   bool moving = true;
@@ -197,7 +202,7 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts) {
     moving = !rest;
     // stop early once motion has died out (never while a part is out of tolerance:
     // then the check runs on to name every part that falls)
-    if (settings_.early_stop && !failed && step >= min_steps && at_rest >= settings_.rest_steps) break;
+    if (early_stop && !failed && step >= min_steps && at_rest >= settings_.rest_steps) break;
   }
   result.simulated_s = scene.time();
   result.still_moving = moving;

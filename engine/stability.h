@@ -20,14 +20,15 @@ struct StabilitySettings {
   double tol_position{0.002};  ///< m a placed part may move
   double tol_angle_deg{1.0};   ///< degrees a placed part may turn
   int local_hops{2};           ///< contact hops around a new part that move freely
-  double min_settle{0.1};      ///< s before a check may stop early
+  double min_settle{0.05};     ///< s before a local check may stop early
   double rest_linear{0.005};   ///< m/s: slower counts as at rest
   double rest_angular{0.05};   ///< rad/s
-  int rest_steps{12};          ///< consecutive steps at rest before an early stop
+  int rest_steps{6};           ///< consecutive steps at rest before an early stop
   double fasten_strength{2000.0};  ///< N a fastened joint carries before it breaks
   double contact_gap{0.002};   ///< m: parts whose bounding boxes are this close touch
-  bool early_stop{true};
-  SceneSettings scene;
+  bool early_stop{true};       ///< local checks only: a full check always runs `settle`
+  SceneSettings scene;         ///< the full check's solver
+  SceneSettings local_scene;   ///< the local checks' solver (small sets: fewer iterations)
 
   static StabilitySettings FromWorld(const models::PhysicsConfig& physics);
 };
@@ -74,8 +75,9 @@ class Structure {
   CheckResult CheckLocal(PartIndex v);
   /// Every placed part dynamic: the full check (end of a build, on request).
   CheckResult CheckAll();
-  /// Every part of `dynamic` moves, the placed parts touching them are fixed.
-  CheckResult CheckParts(std::span<const PartIndex> dynamic);
+  /// Every part of `dynamic` moves, the placed parts touching them are fixed;
+  /// `full` selects the full check's solver and settle time.
+  CheckResult CheckParts(std::span<const PartIndex> dynamic, bool full);
 
   bool placed(PartIndex v) const { return placed_[v]; }
   int placed_count() const { return placed_count_; }

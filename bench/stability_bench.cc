@@ -1,0 +1,104 @@
+// Per-placement check cost while building a 10 x 10 x 10 block cube one part
+// at a time (issue #5): the locality scheme (new part and 2 contact hops
+// dynamic, their neighbours fixed, early stop) against the naive way (every
+// placed part dynamic for the whole settle time) in the same run; and a
+// convex sweep in a world of 10^4 placed parts. Prints medians and a hash of
+// the verdicts next to the times.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "engine/bullet_scene.h"
+#include "engine/stability.h"
+#include "worlds/generators/scenes.h"
+
+namespace {
+
+using namespace cobuild;
+using Clock = std::chrono::steady_clock;
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+models::World CubeWorld(int n) {
+  models::World world;
+  world.blueprint = std::make_shared<models::Blueprint>(models::Blueprint::Build(worlds::StackGrid(n, n, n)));
+  world.site = models::DefaultSite(*world.blueprint);
+  world.depot = models::DefaultDepot(world.site);
+  return world;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::atoi(argv[1]) : 10;
+  const int naive_every = argc > 2 ? std::atoi(argv[2]) : 20;
+  const models::World world = CubeWorld(n);
+  const int parts = world.blueprint->size();
+  // StackGrid lists parts layer by layer: a valid build order
+  engine::StabilitySettings local_settings = engine::StabilitySettings::FromWorld(world.physics);
+  engine::StabilitySettings naive_settings = local_settings;
+  naive_settings.early_stop = false;
+  engine::Structure local(world, local_settings);
+  engine::Structure naive(world, naive_settings);
+  std::vector<double> local_ms, naive_ms, local_at_sample;
+  int unstable_local = 0, unstable_naive = 0, disagree = 0;
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (models::PartIndex v = 0; v < parts; ++v) {
+    const auto t0 = Clock::now();
+    const engine::CheckResult r = local.Place(v);
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    local_ms.push_back(ms);
+    unstable_local += !r.stable;
+    hash = (hash ^ (r.stable ? 1u : 2u)) * 0x100000001b3ULL;
+    naive.Add(v);
+    if ((v + 1) % naive_every == 0) {
+      const auto t1 = Clock::now();
+      const engine::CheckResult full = naive.CheckAll();
+      naive_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t1).count());
+      local_at_sample.push_back(ms);
+      unstable_naive += !full.stable;
+      disagree += full.stable != r.stable;
+    }
+  }
+  const double lm = Median(local_ms), nm = Median(naive_ms), ls = Median(local_at_sample);
+  std::printf("cube %dx%dx%d = %d parts, settle %.2f s, dt %.6f s\n", n, n, n, parts, local_settings.settle,
+              local_settings.scene.dt);
+  std::printf("| scheme | checks | median ms/placement | unstable verdicts |\n| --- | ---: | ---: | ---: |\n");
+  std::printf("| local (2 hops, early stop) | %zu | %.3f | %d |\n", local_ms.size(), lm, unstable_local);
+  std::printf("| local, at the naive samples | %zu | %.3f | |\n", local_at_sample.size(), ls);
+  std::printf("| naive (all placed parts dynamic, full settle) | %zu | %.3f | %d |\n", naive_ms.size(), nm, unstable_naive);
+  std::printf("ratio naive/local at the same placements: %.1fx; verdicts that disagree: %d; verdict hash %016llx\n",
+              nm / ls, disagree, static_cast<unsigned long long>(hash));
+
+  // a convex sweep in a 10^4-part world
+  const models::World big = CubeWorld(1);
+  models::World wide;
+  wide.blueprint = std::make_shared<models::Blueprint>(models::Blueprint::Build(worlds::StackGrid(100, 100, 1)));
+  engine::BulletScene scene(wide, {});
+  for (models::PartIndex v = 0; v < wide.blueprint->size(); ++v) {
+    const auto& p = wide.blueprint->part(v);
+    scene.AddPart(wide.blueprint->type_of(v), p.type, {p.position, p.rotation}, false);
+  }
+  std::vector<double> sweep_us;
+  int hits = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double y = 0.05 + 0.1 * (k % 100);
+    const Eigen::Vector2d from(-1.0, y), to(-0.2 + 0.001 * (k % 7), y);
+    const auto t0 = Clock::now();
+    const double f = scene.SweepFootprint(from, to, 0.04, 0.3, {0.05, 0.05, 0.05});
+    sweep_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    hits += f < 1.0;
+    const Eigen::Vector2d into(5.0, y);
+    const auto t1 = Clock::now();
+    hits += scene.SweepFootprint(from, into, 0.04, 0.3, {0.05, 0.05, 0.05}) < 1.0;
+    sweep_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t1).count());
+  }
+  std::printf("convex sweep (robot + load) in a %d-part world: median %.1f us over %zu sweeps (%d hits)\n",
+              wide.blueprint->size(), Median(sweep_us), sweep_us.size(), hits);
+  (void)big;
+  return 0;
+}
