@@ -1,6 +1,7 @@
 # controller: the paper's algorithms (ordering, partitioning, agents).
 # Depends on models and Eigen only: no Bullet, no OpenGL.
 add_library(cobuild_controller
+  agents.cc
   demanding_mass.cc
   hull_vertex_swap.cc
   log_mass.cc

@@ -3,6 +3,7 @@
 add_library(cobuild_engine
   bullet_scene.cc
   path_planner.cc
+  run.cc
   stability.cc
   validation.cc)
 add_library(cobuild::engine ALIAS cobuild_engine)

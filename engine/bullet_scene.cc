@@ -175,7 +175,7 @@ void BulletScene::SetVelocity(int body, const Eigen::Vector3d& linear, const Eig
 int BulletScene::body_count() const { return static_cast<int>(impl_->bodies.size()); }
 
 double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double radius, double height,
-                                   const Eigen::Vector3d& load_extents) const {
+                                   const Eigen::Vector3d& load_extents, Eigen::Vector3d* hit_point) const {
   if ((to - from).norm() < 1e-9) return 1.0;
   constexpr double kClearance = 0.005;  // m above the floor, so the ground is not hit
   const btCollisionObject* ground = impl_->statics.front().get();
@@ -188,7 +188,10 @@ double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vec
     b.setOrigin(btVector3(to.x(), to.y(), z));
     SweepCallback callback(a.getOrigin(), b.getOrigin(), ground);
     impl_->world.convexSweepTest(&shape, a, b, callback, 0.0);  // pass 0 allowed penetration
-    if (callback.hasHit()) fraction = std::min(fraction, static_cast<double>(callback.m_closestHitFraction));
+    if (callback.hasHit() && callback.m_closestHitFraction < fraction) {
+      fraction = callback.m_closestHitFraction;
+      if (hit_point != nullptr) *hit_point = Eg(callback.m_hitPointWorld);
+    }
   };
   btCylinderShapeZ body(btVector3(radius, radius, 0.5 * height));
   body.setMargin(impl_->settings.margin);

@@ -67,9 +67,10 @@ class BulletScene {
   /// Sweeps a vertical cylinder (radius, height) carrying an optional box load
   /// (full extents, on top of it) along the floor from `from` to `to` (x, y)
   /// against every body and wall of the scene with zero allowed penetration.
-  /// Returns the fraction of the way it gets before the first hit (1 = clear).
+  /// Returns the fraction of the way it gets before the first hit (1 = clear)
+  /// and, when `hit_point` is given and something is hit, where.
   double SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double radius, double height,
-                        const Eigen::Vector3d& load_extents) const;
+                        const Eigen::Vector3d& load_extents, Eigen::Vector3d* hit_point = nullptr) const;
 
  private:
   struct Impl;

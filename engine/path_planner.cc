@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
+#include <tuple>
 
 #include "engine/bullet_scene.h"
 #include "engine/stability.h"
@@ -31,8 +33,18 @@ double BoxDistance(const Eigen::AlignedBox2d& box, const Eigen::Vector2d& p) {
 
 }  // namespace
 
+double LoadedRadius(const models::World& world) {
+  double r = world.robots.radius;
+  for (const auto& type : world.blueprint->types()) {
+    const Eigen::Vector3d size = models::ShapeBounds(type.shape).sizes();
+    r = std::max(r, 0.5 * size.head<2>().norm());
+  }
+  return r;
+}
+
 FloorPlanner::FloorPlanner(const models::World& world, PlannerSettings settings)
     : world_(&world), settings_(settings) {
+  if (settings_.radius <= 0.0) settings_.radius = world.robots.radius;
   Eigen::AlignedBox2d extent(world.site.min, world.site.max);
   extent.extend(world.depot);
   for (const auto& wall : world.walls) extent.extend(Footprint(WallBounds(wall)));
@@ -62,7 +74,7 @@ Eigen::Vector2d FloorPlanner::Centre(int x, int y) const {
 
 void FloorPlanner::Rebuild() {
   blocked_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
-  const double r = world_->robots.radius + settings_.clearance;
+  const double r = settings_.radius + settings_.clearance;
   auto mark_box = [&](const Eigen::AlignedBox2d& box) {
     const int x0 = std::max(0, static_cast<int>(std::floor((box.min().x() - r - origin_.x()) / settings_.cell)));
     const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((box.max().x() + r - origin_.x()) / settings_.cell)));
@@ -85,6 +97,25 @@ void FloorPlanner::Rebuild() {
   for (const auto& p : parked_) mark_box({p - Eigen::Vector2d(rr, rr), p + Eigen::Vector2d(rr, rr)});
 }
 
+std::optional<Eigen::Vector2d> FloorPlanner::NearestFree(const Eigen::Vector2d& p, double search) const {
+  if (Free(p)) return p;
+  const int cx = static_cast<int>(std::floor((p.x() - origin_.x()) / settings_.cell));
+  const int cy = static_cast<int>(std::floor((p.y() - origin_.y()) / settings_.cell));
+  const int range = static_cast<int>(std::ceil(search / settings_.cell));
+  double best = std::numeric_limits<double>::infinity();
+  std::optional<Eigen::Vector2d> out;
+  for (int y = std::max(0, cy - range); y <= std::min(ny_ - 1, cy + range); ++y) {
+    for (int x = std::max(0, cx - range); x <= std::min(nx_ - 1, cx + range); ++x) {
+      const double d = (Centre(x, y) - p).norm();
+      if (!blocked_[Index(x, y)] && d < best) {
+        best = d;
+        out = Centre(x, y);
+      }
+    }
+  }
+  return out;
+}
+
 bool FloorPlanner::Free(const Eigen::Vector2d& p) const {
   const int x = static_cast<int>(std::floor((p.x() - origin_.x()) / settings_.cell));
   const int y = static_cast<int>(std::floor((p.y() - origin_.y()) / settings_.cell));
@@ -93,14 +124,25 @@ bool FloorPlanner::Free(const Eigen::Vector2d& p) const {
 }
 
 std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const Eigen::Vector2d& target,
-                                            double reach) const {
+                                            double reach, const Eigen::AlignedBox2d* keep_clear) const {
   auto cell_of = [&](const Eigen::Vector2d& p) {
     return std::pair{std::clamp(static_cast<int>(std::floor((p.x() - origin_.x()) / settings_.cell)), 0, nx_ - 1),
                      std::clamp(static_cast<int>(std::floor((p.y() - origin_.y()) / settings_.cell)), 0, ny_ - 1)};
   };
-  const auto [sx, sy] = cell_of(from);
-  if (blocked_[Index(sx, sy)]) return std::nullopt;  // the robot itself stands in an obstacle
-  auto is_goal = [&](int x, int y) { return (Centre(x, y) - target).norm() <= reach; };
+  auto [sx, sy] = cell_of(from);
+  if (blocked_[Index(sx, sy)]) {
+    // the robot stands where its footprint (with a load, say) does not quite
+    // fit: it may shuffle a few centimetres to the nearest free cell, no more
+    constexpr double kShuffle = 0.1;  // m
+    const auto start = NearestFree(from, kShuffle);
+    if (!start) return std::nullopt;
+    std::tie(sx, sy) = cell_of(*start);
+  }
+  auto is_goal = [&](int x, int y) {
+    const Eigen::Vector2d c = Centre(x, y);
+    if ((c - target).norm() > reach) return false;
+    return keep_clear == nullptr || BoxDistance(*keep_clear, c) > settings_.radius + settings_.clearance;
+  };
   auto heuristic = [&](int x, int y) { return std::max(0.0, (Centre(x, y) - target).norm() - reach); };
   const std::size_t n = static_cast<std::size_t>(nx_) * ny_;
   std::vector<double> cost(n, std::numeric_limits<double>::infinity());
@@ -143,7 +185,7 @@ std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const E
   std::vector<Eigen::Vector2d> cells;
   for (int at = goal; at >= 0; at = parent[at]) cells.push_back(Centre(at % nx_, at / nx_));
   std::reverse(cells.begin(), cells.end());
-  cells.front() = from;
+  cells.insert(cells.begin(), from);
   // shortcut: keep a waypoint only where the straight line to the next would leave free cells
   auto line_free = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     const int samples = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.25 * settings_.cell))));
@@ -167,7 +209,7 @@ std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const E
 
 int FirstCollidingSegment(const models::World& world, std::span<const char> placed,
                           std::span<const Eigen::Vector2d> parked, const FloorPath& path,
-                          const Eigen::Vector3d& load_extents, double robot_height) {
+                          const Eigen::Vector3d& load_extents, double robot_height, Eigen::Vector3d* hit_point) {
   BulletScene scene(world, {});
   const models::Blueprint& bp = *world.blueprint;
   for (PartIndex v = 0; v < bp.size(); ++v) {
@@ -183,7 +225,8 @@ int FirstCollidingSegment(const models::World& world, std::span<const char> plac
     scene.AddPart(robot, kRobotType, {{p.x(), p.y(), 0.5 * robot_height + 0.001}, Eigen::Quaterniond::Identity()}, false);
   }
   for (std::size_t k = 1; k < path.points.size(); ++k) {
-    if (scene.SweepFootprint(path.points[k - 1], path.points[k], world.robots.radius, robot_height, load_extents) < 1.0) {
+    if (scene.SweepFootprint(path.points[k - 1], path.points[k], world.robots.radius, robot_height, load_extents,
+                             hit_point) < 1.0) {
       return static_cast<int>(k - 1);
     }
   }

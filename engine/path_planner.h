@@ -23,8 +23,13 @@ struct FloorPath {
 struct PlannerSettings {
   double cell{0.05};          ///< m, grid resolution
   double robot_height{0.3};   ///< m, a robot's body; parts above body + load pass over it
-  double clearance{0.01};     ///< m kept between a robot and an obstacle
+  double clearance{0.04};     ///< m kept between a robot and an obstacle (> half a cell diagonal)
+  double radius{0.0};         ///< m, the footprint to keep clear; 0: the world's robot radius
 };
+
+/// The radius of the floor footprint of a robot carrying the largest part
+/// type of the blueprint (at least the robot's own radius).
+double LoadedRadius(const models::World& world);
 
 /// An occupancy grid of the floor for robots of the world's radius: walls,
 /// the footprints of placed parts (low enough to be in the way), and parked
@@ -39,12 +44,19 @@ class FloorPlanner {
   void SetParked(std::vector<Eigen::Vector2d> robots);
 
   /// A shortest path (8-connected grid, then shortcut) from `from` to a free
-  /// point within `reach` of `target`; none when there is no such path.
-  std::optional<FloorPath> Plan(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach) const;
+  /// point within `reach` of `target`, which also keeps the footprint clear of
+  /// `keep_clear` when given (the part about to be placed there); none when
+  /// there is no such path.
+  std::optional<FloorPath> Plan(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach,
+                                const Eigen::AlignedBox2d* keep_clear = nullptr) const;
   /// Whether any robot at `from` can drive to within `reach` of `target`.
   bool Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach) const {
     return Plan(from, target, reach).has_value();
   }
+  /// The free grid point nearest p within `search` metres (p itself when free).
+  std::optional<Eigen::Vector2d> NearestFree(const Eigen::Vector2d& p, double search) const;
+  /// The footprint radius it keeps clear, m.
+  double radius() const { return settings_.radius; }
   /// Whether a robot centred at p is clear of every obstacle (grid test).
   bool Free(const Eigen::Vector2d& p) const;
 
@@ -66,9 +78,10 @@ class FloorPlanner {
 /// cylinder of the robot radius) and its load (a box of `load_extents` on top)
 /// along every segment, with zero allowed penetration, against the walls, the
 /// placed parts and the parked robots. Returns the first segment that hits
-/// something, or -1 when the path is clear.
+/// something, or -1 when the path is clear; `hit_point` receives where.
 int FirstCollidingSegment(const models::World& world, std::span<const char> placed,
                           std::span<const Eigen::Vector2d> parked, const FloorPath& path,
-                          const Eigen::Vector3d& load_extents, double robot_height = 0.3);
+                          const Eigen::Vector3d& load_extents, double robot_height = 0.3,
+                          Eigen::Vector3d* hit_point = nullptr);
 
 }  // namespace cobuild::engine

@@ -8,6 +8,7 @@
 
 #include "controller/demanding_mass.h"
 #include "controller/partition_experiment.h"
+#include "engine/run.h"
 #include "engine/validation.h"
 #include "models/json_writer.h"
 #include "models/load.h"
@@ -308,6 +309,41 @@ int Validate(const Args& args) {
   return report.ok ? kOk : kFailed;
 }
 
+int Run(const Args& args) {
+  const Parsed p = Parse("run", args,
+                         {"--assembly", "--delivery", "--seed", "--ordering", "--report", "--timeline", "--log",
+                          "--frames", "--movie"},
+                         {"--no-physics"}, 1);
+  if (p.Has("--frames") || p.Has("--movie")) {
+    UsageError("--frames and --movie are not built yet (issue #8: headless rendering)");
+  }
+  const models::World world = models::LoadWorldFile(p.positional[0]);
+  engine::RunOptions options;
+  if (p.Has("--assembly")) options.assembly = ParseInt(p, "--assembly", 1, 1, 1000);
+  if (p.Has("--delivery")) options.delivery = ParseInt(p, "--delivery", 1, 1, 1000);
+  if (p.Has("--seed")) options.seed = static_cast<std::uint64_t>(ParseInt(p, "--seed", 1, 0, 2147483647));
+  if (p.Has("--ordering")) {
+    const std::string o = p.Get("--ordering");
+    if (o == "mass") options.ordering = models::Ordering::kMass;
+    else if (o == "uniform") options.ordering = models::Ordering::kUniform;
+    else UsageError("--ordering must be 'mass' or 'uniform', got '" + o + "'");
+  }
+  options.physics = !p.Has("--no-physics");
+  options.timeline = p.Has("--timeline");
+  const engine::RunReport report = engine::RunConstruction(world, options);
+  bool written = true;
+  if (p.Has("--report")) written = WriteOutput(p.Get("--report"), engine::RunReportJson(report)) && written;
+  if (p.Has("--timeline")) written = WriteOutput(p.Get("--timeline"), engine::TimelineCsv(report)) && written;
+  if (p.Has("--log")) written = WriteOutput(p.Get("--log"), engine::RunLogCsv(report)) && written;
+  std::printf("%s\n", engine::RunSummary(report).c_str());
+  for (const auto& v : report.violations) {
+    std::printf("  violation: %s %s at t = %.2f s: %s\n", v.kind.c_str(), v.part.c_str(), v.t, v.detail.c_str());
+  }
+  for (const auto& b : report.deadlock_blockers) std::printf("  blocked: %s\n", b.c_str());
+  if (!written) return kBadInput;
+  return report.ok() ? kOk : kFailed;
+}
+
 int Partition(const Args& args) {
   const Parsed p = Parse("partition", args,
                          {"--points", "--random", "--dist", "--sets", "--robots", "--seed", "--comm-radius",
@@ -402,8 +438,18 @@ std::string HelpText(const std::string& command) {
   if (command == "run") {
     return "usage: cobuild run WORLD [--assembly N] [--delivery M] [--seed S]\n"
            "                  [--ordering mass|uniform] [--report FILE.json] [--timeline FILE.csv]\n"
-           "                  [--frames DIR] [--movie FILE.mp4]\n"
-           "Simulates a build (not built yet: issue #6).\n";
+           "                  [--log FILE.csv] [--no-physics] [--frames DIR] [--movie FILE.mp4]\n"
+           "\n"
+           "Simulates a build: assembly robots partition the parts (hull vertex swap), delivery\n"
+           "robots fetch the highest-mass part of a random assembly robot from the depot, every\n"
+           "placement is checked with Bullet and every drive with convex sweeps.\n"
+           "  --report FILE.json    the run report (SPEC 8)\n"
+           "  --timeline FILE.csv   t, placed, availability, throughput, mass per assembly robot\n"
+           "  --log FILE.csv        every event (t, event, robot, part, x, y) for replays\n"
+           "  --no-physics          no Bullet checks and straight-line drives (fast sweeps);\n"
+           "                        the ordering and reachability rules still apply\n"
+           "  --frames, --movie     not built yet (issue #8)\n"
+           "Exit: 0 complete without violations, 1 a violation or a deadlock, 2 bad input.\n";
   }
   if (command == "partition") {
     return "usage: cobuild partition [--points FILE.csv | --random N --dist uniform|gauss --sets K]\n"
@@ -430,7 +476,7 @@ std::string HelpText(const std::string& command) {
          "commands:\n"
          "  validate   check a blueprint's graphs, structurally and with Bullet\n"
          "  inspect    show the demanding mass of every part\n"
-         "  run        simulate a construction run          (not built yet)\n"
+         "  run        simulate a construction run\n"
          "  partition  run hull vertex swap standalone\n"
          "  sweep      many runs over robots x seeds         (not built yet)\n"
          "  render     replay a run log into frames/movie    (not built yet)\n"

@@ -12,6 +12,8 @@ using Args = std::vector<std::string>;
 
 /// `cobuild validate BLUEPRINT|WORLD [--report FILE.json]`.
 int Validate(const Args& args);
+/// `cobuild run WORLD [--assembly N] [--delivery M] [--seed S] [--ordering mass|uniform] ...`.
+int Run(const Args& args);
 /// `cobuild inspect BLUEPRINT [--placed ID,ID,...] [--json]`.
 int Inspect(const Args& args);
 

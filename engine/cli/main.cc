@@ -26,7 +26,7 @@ int NotBuilt(const char* name, const char* issue) {
 int main(int argc, char** argv) {
   Args args(argv + 1, argv + argc);
   const Command commands[] = {
-      {"run", nullptr, "issue #6: the construction run"},
+      {"run", cobuild::cli::Run, nullptr},
       {"validate", cobuild::cli::Validate, nullptr},
       {"inspect", cobuild::cli::Inspect, nullptr},
       {"partition", cobuild::cli::Partition, nullptr},

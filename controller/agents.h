@@ -1,0 +1,103 @@
+#pragma once
+// The robots of the construction run (paper Algorithms 1, 3 and 4) as agents
+// with private state. Each sees the world only through what it is given: its
+// own perception and the messages addressed to it. The engine's event loop
+// moves them and delivers their messages; tests drive them with fakes.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "controller/log_mass.h"
+#include "models/blueprint.h"
+
+namespace cobuild::controller {
+
+using models::PartIndex;
+
+/// A message between robots (within comm_radius).
+struct Message {
+  enum class Kind {
+    kHello,        ///< an assembly robot announces itself and where it is
+    kRequestPart,  ///< delivery → assembly: which part shall I bring? (Alg. 3 line 3)
+    kOffer,        ///< assembly → delivery: bring `part` (claimed for you)
+    kNothing,      ///< assembly → delivery: nothing to bring now
+    kHandOver,     ///< delivery → assembly: here is `part`
+    kPlaced,       ///< assembly → neighbours: I placed `part` (Alg. 4 line 12)
+  };
+  Kind kind{Kind::kHello};
+  int from{-1};  ///< robot id
+  int to{-1};    ///< robot id; -1 for a broadcast
+  PartIndex part{-1};
+  Eigen::Vector2d position{Eigen::Vector2d::Zero()};  ///< the sender's, m
+};
+
+/// What an assembly robot sees of its own partition when asked for a part:
+/// its unclaimed parts and their demanding masses.
+struct PartitionView {
+  std::vector<PartIndex> parts;  ///< unplaced, unclaimed parts of its partition
+  std::vector<LogMass> masses;   ///< φ of each
+};
+
+/// Algorithm 4 from the robot's side: answers part requests from its own
+/// partition and keeps the parts handed to it until it can place them.
+class AssemblyAgent {
+ public:
+  explicit AssemblyAgent(int id) : id_(id) {}
+  int id() const { return id_; }
+
+  /// The answer to a part request: the highest-mass part of its partition
+  /// with positive mass (ties to the lower index), which the caller claims.
+  Message Answer(const Message& request, const PartitionView& view) const;
+  /// A part arrives (Alg. 4 line 11); it waits in a queue until placed.
+  void Receive(PartIndex part) { held_.push_back(part); }
+  /// The first held part that `placeable` accepts, removed from the queue;
+  /// parts that cannot be placed yet wait (never a violation).
+  template <class Placeable>
+  std::optional<PartIndex> NextToPlace(Placeable&& placeable) {
+    for (auto it = held_.begin(); it != held_.end(); ++it) {
+      if (placeable(*it)) {
+        const PartIndex v = *it;
+        held_.erase(it);
+        return v;
+      }
+    }
+    return std::nullopt;
+  }
+  std::size_t held() const { return held_.size(); }
+
+ private:
+  int id_;
+  std::deque<PartIndex> held_;
+};
+
+/// Algorithm 3: a delivery robot's private state and choices.
+class DeliveryAgent {
+ public:
+  DeliveryAgent(int id, std::uint64_t seed) : id_(id), rng_(seed) {}
+  int id() const { return id_; }
+
+  /// Remembers the assembly robots it has heard of (hello messages) and where.
+  void Hear(const Message& message);
+  /// Algorithm 3 line 2: a random assembly robot among those it has heard of;
+  /// none if it has heard of none.
+  std::optional<int> ChooseAssembler();
+  /// Where it last heard `assembler` was.
+  std::optional<Eigen::Vector2d> LastKnownPosition(int assembler) const;
+  std::size_t known() const { return known_.size(); }
+
+ private:
+  struct Known {
+    int id;
+    Eigen::Vector2d position;
+  };
+  int id_;
+  std::mt19937_64 rng_;
+  std::vector<Known> known_;  // sorted by id
+};
+
+}  // namespace cobuild::controller

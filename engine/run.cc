@@ -1,0 +1,704 @@
+#include "engine/run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <queue>
+#include <random>
+
+#include "controller/agents.h"
+#include "controller/demanding_mass.h"
+#include "controller/hull_vertex_swap.h"
+#include "engine/path_planner.h"
+#include "engine/stability.h"
+#include "models/json_writer.h"
+
+namespace cobuild::engine {
+namespace {
+
+using controller::Message;
+using controller::PartStatus;
+using models::PartIndex;
+using Clock = std::chrono::steady_clock;
+
+// Wall time spent in a block, added to `total` (the run's shares).
+class Timed {
+ public:
+  explicit Timed(double& total) : total_(total), start_(Clock::now()) {}
+  ~Timed() { total_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+ private:
+  double& total_;
+  Clock::time_point start_;
+};
+
+enum class EventType { kDeliveryDecide, kDeliveryAtAssembler, kDeliveryToDepot, kDeliveryAtDepot, kDeliveryLoaded,
+                       kDeliveryHandOver, kDeliveryBackedOff, kDeliveryBackedOffEmpty, kAssemblyRetry,
+                       kAssemblyPlaced, kPartitionRound };
+
+struct Event {
+  double t;
+  std::uint64_t seq;  // ties in time keep the order they were scheduled in
+  EventType type;
+  int robot;
+  bool operator>(const Event& o) const { return t != o.t ? t > o.t : seq > o.seq; }
+};
+
+struct AssemblyRobot {
+  controller::AssemblyAgent agent;
+  Eigen::Vector2d position;
+  bool busy{false};
+  PartIndex placing{-1};
+};
+
+struct DeliveryRobot {
+  controller::DeliveryAgent agent;
+  Eigen::Vector2d position;
+  bool moving{false};
+  int assembler{-1};   // whom it serves now
+  PartIndex part{-1};  // what it carries or fetches
+  Eigen::Vector2d destination{Eigen::Vector2d::Zero()};
+};
+
+class Simulation {
+ public:
+  Simulation(const models::World& world, const RunOptions& options)
+      : world_(world),
+        bp_(*world.blueprint),
+        options_(options),
+        ordering_(options.ordering.value_or(world.controller.ordering)),
+        mass_(bp_, {ordering_, world.controller.gamma}),
+        structure_(world, StabilitySettings::FromWorld(world.physics)),
+        planner_(world),
+        loaded_planner_(world, {.radius = LoadedRadius(world)}),
+        rng_(options.seed.value_or(world.seed)) {
+    report_.world = world.name;
+    report_.seed = options.seed.value_or(world.seed);
+    report_.ordering = ordering_ == models::Ordering::kMass ? "mass" : "uniform";
+    report_.assembly = options.assembly.value_or(world.robots.assembly);
+    report_.delivery = options.delivery.value_or(world.robots.delivery);
+    report_.parts = bp_.size();
+    report_.physics = options.physics;
+    report_.placed_by.assign(report_.assembly, 0);
+    placed_flags_.assign(bp_.size(), 0);
+    Deploy();
+  }
+
+  RunReport Run() {
+    const auto start = Clock::now();
+    Schedule(0.0, EventType::kPartitionRound, -1);
+    for (int j = 0; j < report_.delivery; ++j) Schedule(0.0, EventType::kDeliveryDecide, j);
+    if (options_.timeline) RecordTimeline(0.0);
+    while (!events_.empty() && !finished_) {
+      const Event e = events_.top();
+      events_.pop();
+      now_ = e.t;
+      ++report_.events;
+      Handle(e);
+      if (now_ - last_placement_t_ > options_.stall_limit_s && mass_.remaining() > 0) {
+        report_.deadlock = true;
+        report_.deadlock_blockers.push_back("stalled: no placement for " + std::to_string(options_.stall_limit_s) + " s");
+        break;
+      }
+    }
+    Finish();
+    report_.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+    return std::move(report_);
+  }
+
+ private:
+  void Schedule(double t, EventType type, int robot) { events_.push({t, next_seq_++, type, robot}); }
+
+  void Log(const std::string& event, const std::string& robot, PartIndex part, const Eigen::Vector2d& p) {
+    report_.log.push_back({now_, event, robot, part >= 0 ? bp_.part(part).id : "", p});
+  }
+  static std::string A(int i) { return "a" + std::to_string(i); }
+  static std::string D(int j) { return "d" + std::to_string(j); }
+
+  void Violate(const std::string& kind, PartIndex part, const std::string& detail) {
+    report_.violations.push_back({kind, part >= 0 ? bp_.part(part).id : "", now_, detail});
+  }
+
+  // Algorithm 1 line 1: assembly robots at random free poses in Q; delivery
+  // robots parked in a row at the depot.
+  void Deploy() {
+    const double r = world_.robots.radius;
+    std::uniform_real_distribution<double> ux(world_.site.min.x(), world_.site.max.x());
+    std::uniform_real_distribution<double> uy(world_.site.min.y(), world_.site.max.y());
+    std::vector<Eigen::Vector3d> poses;
+    for (int i = 0; i < report_.assembly; ++i) {
+      Eigen::Vector2d p(ux(rng_), uy(rng_));
+      for (int tries = 0; tries < 1000 && !loaded_planner_.Free(p); ++tries) p = {ux(rng_), uy(rng_)};
+      AssemblyRobot robot{controller::AssemblyAgent(i), p};
+      assembly_.push_back(std::move(robot));
+      poses.push_back({p.x(), p.y(), 0.0});
+    }
+    for (int j = 0; j < report_.delivery; ++j) {
+      const Eigen::Vector2d p = world_.depot + Eigen::Vector2d(0.0, (j - 0.5 * (report_.delivery - 1)) * 3.0 * r);
+      DeliveryRobot robot{controller::DeliveryAgent(j, report_.seed * 7919 + static_cast<std::uint64_t>(j)), p};
+      robot.destination = p;
+      delivery_.push_back(std::move(robot));
+      // the team's roster: every assembly robot announced itself at deployment
+      for (const auto& a : assembly_) delivery_[j].agent.Hear({Message::Kind::kHello, a.agent.id(), -1, -1, a.position});
+      Log("deploy", D(j), -1, p);
+    }
+    report_.messages += report_.assembly;  // the deployment hellos
+    for (int i = 0; i < report_.assembly; ++i) Log("deploy", A(i), -1, assembly_[i].position);
+    // the partition space: parts sharing a floor location form one site
+    std::vector<Eigen::Vector3d> points;
+    std::vector<double> masses(bp_.size(), 0.0);
+    for (PartIndex v = 0; v < bp_.size(); ++v) points.push_back(bp_.part(v).position);
+    const bool planar = world_.controller.partition_space == models::PartitionSpace::kFloor;
+    std::vector<controller::Site> sites = controller::MergeSites(points, masses, planar);
+    site_of_.assign(bp_.size(), -1);
+    for (std::size_t s = 0; s < sites.size(); ++s) {
+      for (int v : sites[s].members) site_of_[v] = static_cast<int>(s);
+    }
+    controller::PartitionSettings ps;
+    ps.planar = planar;
+    ps.comm_radius = world_.robots.comm_radius;
+    partition_ = std::make_unique<controller::HullVertexSwap>(std::move(sites), poses, ps);
+    site_mass_.assign(partition_->sites().size(), -1.0);
+  }
+
+  // The robots standing in the way of a drive: delivery robots at rest, and
+  // assembly robots at work (placing, or holding parts). An idle assembly
+  // robot steps aside for a robot that needs to pass (README: congestion).
+  std::vector<Eigen::Vector2d> Parked(int except_assembly, int except_delivery) const {
+    std::vector<Eigen::Vector2d> out;
+    for (std::size_t i = 0; i < assembly_.size(); ++i) {
+      const AssemblyRobot& a = assembly_[i];
+      if (static_cast<int>(i) != except_assembly && (a.busy || a.agent.held() > 0)) out.push_back(a.position);
+    }
+    // a moving delivery robot has its destination reserved
+    for (std::size_t j = 0; j < delivery_.size(); ++j) {
+      if (static_cast<int>(j) == except_delivery) continue;
+      out.push_back(delivery_[j].moving ? delivery_[j].destination : delivery_[j].position);
+    }
+    return out;
+  }
+
+  // Plans a drive and checks it with sweeps: the time it takes and where the
+  // robot ends up, or nothing when other robots stand in the way (the robot
+  // waits and tries again: congestion is not a violation). When even an empty
+  // floor has no way, the structure has shut the goal in: a violation, and the
+  // robot is assumed to get there so that the run goes on and reports all.
+  std::optional<std::pair<double, Eigen::Vector2d>> Drive(const Eigen::Vector2d& from, const Eigen::Vector2d& target,
+                                                          double within, int except_assembly, int except_delivery,
+                                                          PartIndex load, const std::string& leg,
+                                                          const Eigen::AlignedBox2d* keep_clear = nullptr) {
+    const double speed = world_.robots.speed;
+    if (!options_.physics) {
+      const double d = (target - from).norm();
+      if (d <= within) return std::pair{0.0, from};
+      const Eigen::Vector2d end = target + (from - target) * (within / d);
+      return std::pair{(end - from).norm() / speed, end};
+    }
+    Timed timed(report_.paths_s);
+    FloorPlanner& planner = load >= 0 ? loaded_planner_ : planner_;
+    const std::vector<Eigen::Vector2d> parked = Parked(except_assembly, except_delivery);
+    planner.SetParked(parked);
+    auto path = planner.Plan(from, target, within, keep_clear);
+    if (!path) {
+      planner.SetParked({});
+      const bool structure_blocks = !planner.Plan(from, target, within, keep_clear).has_value();
+      if (!structure_blocks) return std::nullopt;
+      Violate("unreachable", load, "no way for " + leg + " even with no other robot on the floor");
+      return std::pair{(target - from).norm() / speed, target};
+    }
+    Eigen::Vector3d load_extents = Eigen::Vector3d::Zero();
+    if (load >= 0) load_extents = models::ShapeBounds(bp_.type_of(load).shape).sizes();
+    Eigen::Vector3d at = Eigen::Vector3d::Zero();
+    const int hit = FirstCollidingSegment(world_, placed_flags_, parked, *path, load_extents, 0.3, &at);
+    if (hit >= 0) {
+      char where[96];
+      std::snprintf(where, sizeof where, " hits something at (%.3f, %.3f, %.3f)", at.x(), at.y(), at.z());
+      if (std::getenv("COBUILD_DEBUG_PATHS")) {
+        std::fprintf(stderr, "collision %s: path", leg.c_str());
+        for (const auto& p : path->points) std::fprintf(stderr, " (%.3f,%.3f)", p.x(), p.y());
+        std::fprintf(stderr, "\n  parked:");
+        for (const auto& p : parked) std::fprintf(stderr, " (%.3f,%.3f)", p.x(), p.y());
+        std::fprintf(stderr, "\n");
+      }
+      Violate("path_collision", load, leg + ": segment " + std::to_string(hit) + " of " +
+                                          std::to_string(path->points.size() - 1) + where);
+    }
+    StepAside(path->points.back(), planner.radius(), except_assembly);
+    return std::pair{path->length / speed, path->points.back()};
+  }
+
+  // Robots standing where part v goes (delivery robots at rest, idle assembly
+  // robots) move out of its way before it is put down.
+  void ClearFootprint(PartIndex v, int placer) {
+    Timed timed(report_.paths_s);
+    const Eigen::AlignedBox3d box = part_bounds_[v];
+    const Eigen::AlignedBox2d foot(box.min().head<2>(), box.max().head<2>());
+    if (box.min().z() > 0.6) return;  // above the robots
+    placed_flags_[v] = 1;
+    auto in_the_way = [&](const Eigen::Vector2d& p) {
+      const Eigen::Vector2d d = (foot.min() - p).cwiseMax(p - foot.max()).cwiseMax(Eigen::Vector2d::Zero());
+      return d.norm() < loaded_planner_.radius() + 0.04;
+    };
+    auto move = [&](Eigen::Vector2d& position, const std::string& who, int except_a, int except_d) {
+      if (!in_the_way(position)) return;
+      loaded_planner_.SetPlaced(placed_flags_);
+      loaded_planner_.SetParked(Parked(except_a, except_d));
+      if (const auto free = loaded_planner_.NearestFree(position, 1.5)) {
+        position = *free;
+        Log("move", who, -1, position);
+      }
+    };
+    for (std::size_t k = 0; k < assembly_.size(); ++k) {
+      if (static_cast<int>(k) == placer || assembly_[k].busy) continue;
+      move(assembly_[k].position, A(static_cast<int>(k)), static_cast<int>(k), -1);
+    }
+    for (std::size_t j = 0; j < delivery_.size(); ++j) {
+      if (!delivery_[j].moving) move(delivery_[j].position, D(static_cast<int>(j)), -1, static_cast<int>(j));
+    }
+    placed_flags_[v] = 0;
+  }
+
+  // An idle assembly robot standing where a robot is going moves to the
+  // nearest free spot (it yields; the few centimetres take no modelled time).
+  void StepAside(const Eigen::Vector2d& spot, double footprint, int except_assembly) {
+    for (std::size_t i = 0; i < assembly_.size(); ++i) {
+      AssemblyRobot& a = assembly_[i];
+      if (static_cast<int>(i) == except_assembly || a.busy || a.agent.held() > 0) continue;
+      if ((a.position - spot).norm() >= footprint + world_.robots.radius + 0.04) continue;
+      std::vector<Eigen::Vector2d> others = Parked(static_cast<int>(i), -1);
+      others.push_back(spot);
+      loaded_planner_.SetParked(others);
+      // clear of the arriving robot's footprint, and where it could take a load
+      if (const auto free = loaded_planner_.NearestFree(spot + (a.position - spot).normalized() * (footprint + world_.robots.radius + 0.05), 1.0)) {
+        a.position = *free;
+        Log("move", A(static_cast<int>(i)), -1, a.position);
+      }
+    }
+  }
+
+  static constexpr double kRetry = 2.0;  // s a blocked robot waits before it tries again
+
+  // A delivery robot that cannot get through backs off towards the depot, out
+  // of the way of the others, and tries again from there.
+  void Retreat(int j, EventType again) {
+    DeliveryRobot& d = delivery_[j];
+    if ((d.position - world_.depot).norm() > 1.0) {
+      const auto back = Drive(d.position, world_.depot, 1.0, -1, j, d.part, D(j) + " backing off");
+      if (back) {
+        d.moving = true;
+        d.destination = back->second;
+        return Schedule(now_ + back->first + kRetry, again == EventType::kDeliveryLoaded ? EventType::kDeliveryBackedOff
+                                                                                          : EventType::kDeliveryBackedOffEmpty,
+                        j);
+      }
+    }
+    Schedule(now_ + kRetry, again, j);
+  }
+
+  void DeliveryBackedOff(int j, EventType again) {
+    DeliveryRobot& d = delivery_[j];
+    d.moving = false;
+    d.position = d.destination;
+    Log("move", D(j), d.part, d.position);
+    Handle({now_, 0, again, j});
+  }
+
+  void Handle(const Event& e) {
+    switch (e.type) {
+      case EventType::kDeliveryDecide: return DeliveryDecide(e.robot);
+      case EventType::kDeliveryAtAssembler: return DeliveryAtAssembler(e.robot);
+      case EventType::kDeliveryToDepot: return DeliveryToDepot(e.robot);
+      case EventType::kDeliveryAtDepot: return DeliveryAtDepot(e.robot);
+      case EventType::kDeliveryLoaded: return DeliveryLoaded(e.robot);
+      case EventType::kDeliveryHandOver: return DeliveryHandOver(e.robot);
+      case EventType::kDeliveryBackedOff: return DeliveryBackedOff(e.robot, EventType::kDeliveryLoaded);
+      case EventType::kDeliveryBackedOffEmpty: return DeliveryBackedOff(e.robot, EventType::kDeliveryDecide);
+      case EventType::kAssemblyRetry: return TryPlace(e.robot);
+      case EventType::kAssemblyPlaced: return AssemblyPlaced(e.robot);
+      case EventType::kPartitionRound: return PartitionRound();
+    }
+  }
+
+  // how close a robot comes to another to talk and hand over: just outside its footprint
+  double MeetDistance(bool loaded) const {
+    return (loaded ? loaded_planner_ : planner_).radius() + world_.robots.radius + 0.1;
+  }
+
+  // Algorithm 3 line 2: to a random assembly robot.
+  void DeliveryDecide(int j) {
+    DeliveryRobot& d = delivery_[j];
+    const auto r = d.agent.ChooseAssembler();
+    if (!r) return Schedule(now_ + 1.0, EventType::kDeliveryDecide, j);
+    d.assembler = *r;
+    const Eigen::Vector2d target = *d.agent.LastKnownPosition(*r);
+    const auto drive = Drive(d.position, target, MeetDistance(false), -1, j, -1, D(j) + " to " + A(*r));
+    if (!drive) return Retreat(j, EventType::kDeliveryDecide);
+    d.moving = true;
+    d.destination = drive->second;
+    Schedule(now_ + drive->first, EventType::kDeliveryAtAssembler, j);
+  }
+
+  // Algorithm 3 line 3: ask for the highest-mass unclaimed part of its partition.
+  void DeliveryAtAssembler(int j) {
+    DeliveryRobot& d = delivery_[j];
+    d.moving = false;
+    d.position = d.destination;
+    Log("move", D(j), -1, d.position);
+    AssemblyRobot& a = assembly_[d.assembler];
+    if ((a.position - d.position).norm() > world_.robots.comm_radius) {
+      // it moved away since we last heard from it: try again
+      return Schedule(now_ + 0.5, EventType::kDeliveryDecide, j);
+    }
+    d.agent.Hear({Message::Kind::kHello, d.assembler, -1, -1, a.position});
+    const Message request{Message::Kind::kRequestPart, j, d.assembler, -1, d.position};
+    controller::PartitionView view;
+    {
+      Timed timed(report_.ordering_s);
+      for (int s : partition_->sites_of(d.assembler)) {
+        for (int v : partition_->sites()[s].members) {
+          if (mass_.status(v) != PartStatus::kUnplaced) continue;
+          view.parts.push_back(v);
+          view.masses.push_back(mass_.Mass(v));
+        }
+      }
+    }
+    const Message reply = a.agent.Answer(request, view);
+    report_.messages += 2;
+    if (reply.kind != Message::Kind::kOffer) {
+      CheckDeadlock();
+      if (finished_) return;
+      return Retreat(j, EventType::kDeliveryDecide);  // wait by the depot, out of the way
+    }
+    {
+      Timed timed(report_.ordering_s);
+      mass_.Claim(reply.part);  // SPEC §6: nobody else may claim it
+    }
+    d.part = reply.part;
+    Log("claim", D(j), reply.part, d.position);
+    DeliveryToDepot(j);
+  }
+
+  void DeliveryToDepot(int j) {
+    DeliveryRobot& d = delivery_[j];
+    const auto drive = Drive(d.position, world_.depot, 0.5, -1, j, -1, D(j) + " to the depot");
+    if (!drive) return Schedule(now_ + kRetry, EventType::kDeliveryToDepot, j);
+    d.moving = true;
+    d.destination = drive->second;
+    Schedule(now_ + drive->first, EventType::kDeliveryAtDepot, j);
+  }
+
+  void DeliveryAtDepot(int j) {
+    DeliveryRobot& d = delivery_[j];
+    d.moving = false;
+    d.position = d.destination;
+    Log("load", D(j), d.part, d.position);
+    Schedule(now_ + world_.robots.load_time, EventType::kDeliveryLoaded, j);
+  }
+
+  void DeliveryLoaded(int j) {
+    DeliveryRobot& d = delivery_[j];
+    const Eigen::Vector2d target = assembly_[d.assembler].position;  // it answered our request: we know where
+    const auto drive = Drive(d.position, target, MeetDistance(true), -1, j, d.part,
+                             D(j) + " carrying " + bp_.part(d.part).id + " to " + A(d.assembler));
+    if (!drive) return Retreat(j, EventType::kDeliveryLoaded);
+    d.moving = true;
+    d.destination = drive->second;
+    Schedule(now_ + drive->first, EventType::kDeliveryHandOver, j);
+  }
+
+  void DeliveryHandOver(int j) {
+    DeliveryRobot& d = delivery_[j];
+    d.moving = false;
+    d.position = d.destination;
+    AssemblyRobot& a = assembly_[d.assembler];
+    if ((a.position - d.position).norm() > MeetDistance(true) + 1e-6) {
+      // the assembly robot moved while we loaded: follow it
+      return Schedule(now_, EventType::kDeliveryLoaded, j);  // drive again, to where it is now
+    }
+    Log("handover", D(j), d.part, d.position);
+    a.agent.Receive(d.part);
+    ++report_.messages;
+    d.part = -1;
+    TryPlace(d.assembler);
+    Schedule(now_, EventType::kDeliveryDecide, j);
+  }
+
+  // Algorithm 4 lines 10-12: place a held part once it may be placed.
+  void TryPlace(int i) {
+    AssemblyRobot& a = assembly_[i];
+    if (a.busy) return;
+    std::optional<PartIndex> v;
+    {
+      Timed timed(report_.ordering_s);
+      v = a.agent.NextToPlace([&](PartIndex p) { return mass_.Placeable(p); });  // re-checked on arrival
+    }
+    if (!v) return;
+    const Eigen::Vector2d target = bp_.part(*v).position.head<2>();
+    // stand where the part, once placed, will not be in the way of the robot
+    const Eigen::AlignedBox3d box = part_bounds_[*v];
+    const Eigen::AlignedBox2d foot(box.min().head<2>(), box.max().head<2>());
+    const auto drive = Drive(a.position, target, world_.robots.reach, i, -1, *v, A(i) + " to place " + bp_.part(*v).id,
+                             box.min().z() < 0.6 ? &foot : nullptr);
+    if (!drive) {
+      a.agent.Receive(*v);  // keep it; try again soon
+      return Schedule(now_ + kRetry, EventType::kAssemblyRetry, i);
+    }
+    a.busy = true;
+    a.placing = *v;
+    a.position = drive->second;
+    Schedule(now_ + drive->first + world_.robots.place_time, EventType::kAssemblyPlaced, i);
+  }
+
+  void AssemblyPlaced(int i) {
+    AssemblyRobot& a = assembly_[i];
+    const PartIndex v = a.placing;
+    a.busy = false;
+    a.placing = -1;
+    // the rules, checked independently of the controller that should obey them
+    for (PartIndex u : bp_.GpParents(v)) {
+      if (!placed_flags_[u]) Violate("order_gp", v, "placed before its Gp parent " + bp_.part(u).id);
+    }
+    {
+      Timed timed(report_.ordering_s);
+      mass_.Place(v);
+    }
+    placed_flags_[v] = 1;
+    last_placement_t_ = now_;
+    for (PartIndex u : bp_.Accessors(v)) {
+      if (mass_.status(u) != PartStatus::kPlaced && mass_.dist(u) == controller::kUnreachable) {
+        Violate("shut_in", v, "placing it left " + bp_.part(u).id + " with no access chain to an entry");
+      }
+    }
+    if (options_.physics) ClearFootprint(v, i);
+    if (options_.physics) {
+      Timed timed(report_.physics_s);
+      const CheckResult r = structure_.Place(v);
+      if (!r.stable) Violate("unstable", v, r.Describe(bp_));
+      planner_.SetPlaced(placed_flags_);
+      loaded_planner_.SetPlaced(placed_flags_);
+    }
+    Log("place", A(i), v, a.position);
+    report_.placements.push_back({now_, bp_.part(v).id, i});
+    ++report_.placed_by[i];
+    ++report_.placed;
+    ++report_.messages;  // "placed v" to its neighbours (Alg. 4 line 12)
+    for (auto& d : delivery_) {
+      if ((d.position - a.position).norm() <= world_.robots.comm_radius) {
+        d.agent.Hear({Message::Kind::kPlaced, i, -1, v, a.position});
+      }
+    }
+    if (options_.timeline) RecordTimeline(now_);
+    if (mass_.remaining() == 0) {
+      finished_ = true;
+      return;
+    }
+    for (std::size_t k = 0; k < assembly_.size(); ++k) TryPlace(static_cast<int>(k));
+  }
+
+  // the partition keeps rebalancing as the masses change (paper III)
+  void PartitionRound() {
+    Timed timed(report_.partition_s);
+    // masses as doubles relative to the largest, so that 2^-1000 scores do not all read 0 at once
+    double top = -std::numeric_limits<double>::infinity();
+    std::vector<double> log2(bp_.size(), -std::numeric_limits<double>::infinity());
+    {
+      Timed ordering(report_.ordering_s);
+      for (PartIndex v = 0; v < bp_.size(); ++v) {
+        log2[v] = mass_.Mass(v).log2();
+        top = std::max(top, log2[v]);
+      }
+    }
+    std::vector<double> sums(site_mass_.size(), 0.0);
+    if (std::isfinite(top)) {
+      for (PartIndex v = 0; v < bp_.size(); ++v) sums[site_of_[v]] += std::exp2(log2[v] - top);
+    }
+    for (std::size_t s = 0; s < sums.size(); ++s) {
+      if (sums[s] != site_mass_[s]) {
+        partition_->SetSiteMass(static_cast<int>(s), sums[s]);
+        site_mass_[s] = sums[s];
+      }
+    }
+    const auto before = PartitionMessages();
+    for (int k = 0; k < options_.partition_steps && !partition_->converged(); ++k) partition_->Step();
+    report_.messages += PartitionMessages() - before;
+    if (mass_.remaining() > 0) Schedule(now_ + options_.partition_period_s, EventType::kPartitionRound, -1);
+  }
+
+  std::int64_t PartitionMessages() const {
+    std::int64_t m = 0;
+    for (int r = 0; r < partition_->robots(); ++r) m += partition_->messages_sent(r);
+    return m;
+  }
+
+  void CheckDeadlock() {
+    if (mass_.claimed_count() > 0) return;
+    for (const auto& a : assembly_) {
+      if (a.busy || a.agent.held() > 0) return;
+    }
+    std::vector<controller::Blocker> blockers;
+    {
+      Timed timed(report_.ordering_s);
+      blockers = mass_.FindDeadlock();
+    }
+    if (blockers.empty()) return;
+    report_.deadlock = true;
+    for (const auto& b : blockers) report_.deadlock_blockers.push_back(controller::DescribeBlocker(bp_, b));
+    finished_ = true;
+  }
+
+  void RecordTimeline(double t) {
+    Timed timed(report_.ordering_s);
+    TimelineRow row;
+    row.t = t;
+    row.placed = report_.placed;
+    row.availability = mass_.PositiveMassCount();
+    int holding = 0;
+    for (int i = 0; i < report_.assembly; ++i) {
+      double m = 0.0;
+      bool has = false;
+      for (int s : partition_->sites_of(i)) {
+        for (int v : partition_->sites()[s].members) {
+          const auto phi = mass_.Mass(v);
+          if (phi.is_positive()) has = true;
+          m += phi.ToDouble();
+        }
+      }
+      holding += has;
+      row.robot_mass.push_back(m);
+    }
+    row.throughput = std::min(holding, report_.delivery);
+    report_.timeline.push_back(std::move(row));
+  }
+
+  void Finish() {
+    report_.makespan_s = last_placement_t_;
+    report_.complete = mass_.remaining() == 0;
+    if (options_.physics && report_.placed > 0) {
+      Timed timed(report_.physics_s);
+      const CheckResult r = structure_.CheckAll();  // one full dynamic check of the whole structure
+      if (!r.stable) Violate("final_unstable", -1, r.Describe(bp_));
+    }
+    if (!report_.complete && !report_.deadlock) {
+      report_.deadlock = true;
+      report_.deadlock_blockers.push_back("the run ended with " + std::to_string(mass_.remaining()) + " parts left");
+    }
+  }
+
+  const models::World& world_;
+  const models::Blueprint& bp_;
+  RunOptions options_;
+  models::Ordering ordering_;
+  controller::DemandingMass mass_;
+  Structure structure_;
+  FloorPlanner planner_;         // for robots without a load
+  FloorPlanner loaded_planner_;  // for robots carrying a part (the widest load)
+  std::mt19937_64 rng_;
+  std::unique_ptr<controller::HullVertexSwap> partition_;
+  std::vector<int> site_of_;
+  std::vector<double> site_mass_;
+  std::vector<AssemblyRobot> assembly_;
+  std::vector<DeliveryRobot> delivery_;
+  std::vector<char> placed_flags_;
+  std::vector<Eigen::AlignedBox3d> part_bounds_{PartBounds(bp_)};
+  std::priority_queue<Event, std::vector<Event>, std::greater<>> events_;
+  std::uint64_t next_seq_{0};
+  double now_{0.0};
+  double last_placement_t_{0.0};
+  bool finished_{false};
+  RunReport report_;
+};
+
+}  // namespace
+
+RunReport RunConstruction(const models::World& world, const RunOptions& options) {
+  Simulation simulation(world, options);
+  return simulation.Run();
+}
+
+std::string RunReportJson(const RunReport& r) {
+  models::JsonWriter json;
+  json.BeginObject();
+  json.Key("world").String(r.world);
+  json.Key("seed").Integer(static_cast<std::int64_t>(r.seed));
+  json.Key("ordering").String(r.ordering);
+  json.Key("assembly").Integer(r.assembly);
+  json.Key("delivery").Integer(r.delivery);
+  json.Key("parts").Integer(r.parts);
+  json.Key("placed").Integer(r.placed);
+  json.Key("complete").Bool(r.complete);
+  json.Key("deadlock").Bool(r.deadlock);
+  json.Key("deadlock_blockers").BeginArray();
+  for (const auto& b : r.deadlock_blockers) json.String(b);
+  json.EndArray();
+  json.Key("violations").BeginArray();
+  for (const auto& v : r.violations) {
+    json.BeginObject().Key("kind").String(v.kind).Key("part").String(v.part).Key("t").Number(v.t);
+    json.Key("detail").String(v.detail).EndObject();
+  }
+  json.EndArray();
+  json.Key("placements").BeginArray();
+  for (const auto& p : r.placements) {
+    json.BeginObject().Key("t").Number(p.t).Key("part").String(p.part).Key("robot").Integer(p.robot).EndObject();
+  }
+  json.EndArray();
+  json.Key("makespan_s").Number(r.makespan_s);
+  json.Key("placed_by").BeginObject();
+  for (std::size_t i = 0; i < r.placed_by.size(); ++i) json.Key("a" + std::to_string(i)).Integer(r.placed_by[i]);
+  json.EndObject();
+  json.Key("messages").Integer(r.messages);
+  json.Key("physics").Bool(r.physics);
+  json.Key("events").Integer(r.events);
+  json.Key("wall_s").Number(r.wall_s);
+  json.Key("wall_shares_s").BeginObject();
+  json.Key("physics").Number(r.physics_s).Key("paths").Number(r.paths_s);
+  json.Key("ordering").Number(r.ordering_s).Key("partitioning").Number(r.partition_s);
+  json.EndObject();
+  json.EndObject();
+  return json.str() + "\n";
+}
+
+std::string RunSummary(const RunReport& r) {
+  char buf[512];
+  std::string by;
+  for (std::size_t i = 0; i < r.placed_by.size(); ++i) by += (i ? "/" : "") + std::to_string(r.placed_by[i]);
+  std::snprintf(buf, sizeof buf,
+                "%s: %s %d/%d parts in %.1f s simulated (%d assembly, %d delivery, seed %llu, %s ordering%s), "
+                "%zu violations, placed per robot %s, %lld messages, wall %.2f s",
+                r.world.c_str(), r.complete ? "complete" : (r.deadlock ? "DEADLOCK" : "incomplete"), r.placed, r.parts,
+                r.makespan_s, r.assembly, r.delivery, static_cast<unsigned long long>(r.seed), r.ordering.c_str(),
+                r.physics ? "" : ", physics off", r.violations.size(), by.c_str(), static_cast<long long>(r.messages),
+                r.wall_s);
+  return buf;
+}
+
+std::string TimelineCsv(const RunReport& r) {
+  std::string out = "t,placed,availability,throughput";
+  for (int i = 0; i < r.assembly; ++i) out += ",mass_a" + std::to_string(i);
+  out += "\n";
+  char buf[64];
+  for (const auto& row : r.timeline) {
+    std::snprintf(buf, sizeof buf, "%.3f,%d,%d,%d", row.t, row.placed, row.availability, row.throughput);
+    out += buf;
+    for (double m : row.robot_mass) {
+      std::snprintf(buf, sizeof buf, ",%.6g", m);
+      out += buf;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string RunLogCsv(const RunReport& r) {
+  std::string out = "t,event,robot,part,x,y\n";
+  char buf[160];
+  for (const auto& e : r.log) {
+    std::snprintf(buf, sizeof buf, "%.3f,%s,%s,%s,%.4f,%.4f\n", e.t, e.event.c_str(), e.robot.c_str(), e.part.c_str(),
+                  e.position.x(), e.position.y());
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace cobuild::engine
