@@ -116,6 +116,33 @@ std::optional<Eigen::Vector2d> FloorPlanner::NearestFree(const Eigen::Vector2d& 
   return out;
 }
 
+std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const {
+  const double r = settings_.radius + settings_.clearance;
+  auto open = [&](int x, int y) { return !blocked_[Index(x, y)] && BoxDistance(extra, Centre(x, y)) > r; };
+  std::vector<char> seen(blocked_.size(), 0);
+  const int sx = std::clamp(static_cast<int>(std::floor((from.x() - origin_.x()) / settings_.cell)), 0, nx_ - 1);
+  const int sy = std::clamp(static_cast<int>(std::floor((from.y() - origin_.y()) / settings_.cell)), 0, ny_ - 1);
+  if (!open(sx, sy)) return seen;
+  std::vector<int> stack{Index(sx, sy)};
+  seen[Index(sx, sy)] = 1;
+  while (!stack.empty()) {
+    const int at = stack.back();
+    stack.pop_back();
+    const int x = at % nx_, y = at / nx_;
+    const int nbr[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (const auto& d : nbr) {
+      const int qx = x + d[0], qy = y + d[1];
+      if (qx < 0 || qy < 0 || qx >= nx_ || qy >= ny_) continue;
+      const int q = Index(qx, qy);
+      if (!seen[q] && open(qx, qy)) {
+        seen[q] = 1;
+        stack.push_back(q);
+      }
+    }
+  }
+  return seen;
+}
+
 bool FloorPlanner::Free(const Eigen::Vector2d& p) const {
   const int x = static_cast<int>(std::floor((p.x() - origin_.x()) / settings_.cell));
   const int y = static_cast<int>(std::floor((p.y() - origin_.y()) / settings_.cell));
@@ -124,7 +151,8 @@ bool FloorPlanner::Free(const Eigen::Vector2d& p) const {
 }
 
 std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const Eigen::Vector2d& target,
-                                            double reach, const Eigen::AlignedBox2d* keep_clear) const {
+                                            double reach, const Eigen::AlignedBox2d* keep_clear,
+                                            const std::vector<char>* goal_cells) const {
   auto cell_of = [&](const Eigen::Vector2d& p) {
     return std::pair{std::clamp(static_cast<int>(std::floor((p.x() - origin_.x()) / settings_.cell)), 0, nx_ - 1),
                      std::clamp(static_cast<int>(std::floor((p.y() - origin_.y()) / settings_.cell)), 0, ny_ - 1)};
@@ -141,6 +169,7 @@ std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const E
   auto is_goal = [&](int x, int y) {
     const Eigen::Vector2d c = Centre(x, y);
     if ((c - target).norm() > reach) return false;
+    if (goal_cells != nullptr && !(*goal_cells)[Index(x, y)]) return false;
     return keep_clear == nullptr || BoxDistance(*keep_clear, c) > settings_.radius + settings_.clearance;
   };
   auto heuristic = [&](int x, int y) { return std::max(0.0, (Centre(x, y) - target).norm() - reach); };

@@ -48,7 +48,12 @@ class FloorPlanner {
   /// `keep_clear` when given (the part about to be placed there); none when
   /// there is no such path.
   std::optional<FloorPath> Plan(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach,
-                                const Eigen::AlignedBox2d* keep_clear = nullptr) const;
+                                const Eigen::AlignedBox2d* keep_clear = nullptr,
+                                const std::vector<char>* goal_cells = nullptr) const;
+  /// The cells a robot at `from` can drive to when `extra` (a part about to
+  /// be placed) is an obstacle too; for Plan's `goal_cells`, so that a robot
+  /// never places a part from where the part then shuts it in.
+  std::vector<char> ConnectedCells(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const;
   /// Whether any robot at `from` can drive to within `reach` of `target`.
   bool Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach) const {
     return Plan(from, target, reach).has_value();

@@ -188,7 +188,9 @@ class Simulation {
   std::optional<std::pair<double, Eigen::Vector2d>> Drive(const Eigen::Vector2d& from, const Eigen::Vector2d& target,
                                                           double within, int except_assembly, int except_delivery,
                                                           PartIndex load, const std::string& leg,
-                                                          const Eigen::AlignedBox2d* keep_clear = nullptr) {
+                                                          const Eigen::AlignedBox2d* keep_clear = nullptr,
+                                                          bool must_arrive = true) {
+    std::vector<char> connected;
     const double speed = world_.robots.speed;
     if (!options_.physics) {
       const double d = (target - from).norm();
@@ -200,11 +202,18 @@ class Simulation {
     FloorPlanner& planner = load >= 0 ? loaded_planner_ : planner_;
     const std::vector<Eigen::Vector2d> parked = Parked(except_assembly, except_delivery);
     planner.SetParked(parked);
-    auto path = planner.Plan(from, target, within, keep_clear);
+    if (keep_clear != nullptr) {
+      // stand where the part, once placed, leaves a way back to the depot
+      planner.SetParked({});
+      connected = planner.ConnectedCells(world_.depot, *keep_clear);
+      planner.SetParked(parked);
+    }
+    const std::vector<char>* goals = keep_clear != nullptr ? &connected : nullptr;
+    auto path = planner.Plan(from, target, within, keep_clear, goals);
     if (!path) {
       planner.SetParked({});
-      const bool structure_blocks = !planner.Plan(from, target, within, keep_clear).has_value();
-      if (!structure_blocks) return std::nullopt;
+      const bool structure_blocks = !planner.Plan(from, target, within, keep_clear, goals).has_value();
+      if (!structure_blocks || !must_arrive) return std::nullopt;
       Violate("unreachable", load, "no way for " + leg + " even with no other robot on the floor");
       return std::pair{(target - from).norm() / speed, target};
     }
@@ -236,6 +245,7 @@ class Simulation {
     const Eigen::AlignedBox3d box = part_bounds_[v];
     const Eigen::AlignedBox2d foot(box.min().head<2>(), box.max().head<2>());
     if (box.min().z() > 0.6) return;  // above the robots
+    const char was = placed_flags_[v];
     placed_flags_[v] = 1;
     auto in_the_way = [&](const Eigen::Vector2d& p) {
       const Eigen::Vector2d d = (foot.min() - p).cwiseMax(p - foot.max()).cwiseMax(Eigen::Vector2d::Zero());
@@ -254,10 +264,35 @@ class Simulation {
       if (static_cast<int>(k) == placer || assembly_[k].busy) continue;
       move(assembly_[k].position, A(static_cast<int>(k)), static_cast<int>(k), -1);
     }
+    // a delivery robot on its way stops short of the part instead
     for (std::size_t j = 0; j < delivery_.size(); ++j) {
-      if (!delivery_[j].moving) move(delivery_[j].position, D(static_cast<int>(j)), -1, static_cast<int>(j));
+      DeliveryRobot& d = delivery_[j];
+      move(d.moving ? d.destination : d.position, D(static_cast<int>(j)), -1, static_cast<int>(j));
     }
-    placed_flags_[v] = 0;
+    // a robot the part would shut in (a door closing behind it) leaves first,
+    // for the depot side (the drive out is not timed: README)
+    planner_.SetParked({});
+    planner_.SetPlaced(placed_flags_);
+    auto evacuate = [&](Eigen::Vector2d& position, const std::string& who) {
+      if (planner_.Reachable(position, world_.depot, 1.0)) return;
+      placed_flags_[v] = was;
+      planner_.SetPlaced(placed_flags_);
+      const auto out = planner_.Plan(position, world_.depot, 1.0);
+      placed_flags_[v] = 1;
+      planner_.SetPlaced(placed_flags_);
+      if (out) {
+        position = out->points.back();
+        Log("move", who, -1, position);
+      }
+    };
+    for (std::size_t k = 0; k < assembly_.size(); ++k) {
+      if (static_cast<int>(k) != placer && !assembly_[k].busy) evacuate(assembly_[k].position, A(static_cast<int>(k)));
+    }
+    for (std::size_t j = 0; j < delivery_.size(); ++j) {
+      DeliveryRobot& d = delivery_[j];
+      evacuate(d.moving ? d.destination : d.position, D(static_cast<int>(j)));
+    }
+    placed_flags_[v] = was;
   }
 
   // An idle assembly robot standing where a robot is going moves to the
@@ -285,7 +320,7 @@ class Simulation {
   void Retreat(int j, EventType again) {
     DeliveryRobot& d = delivery_[j];
     if ((d.position - world_.depot).norm() > 1.0) {
-      const auto back = Drive(d.position, world_.depot, 1.0, -1, j, d.part, D(j) + " backing off");
+      const auto back = Drive(d.position, world_.depot, 1.0, -1, j, d.part, D(j) + " backing off", nullptr, false);
       if (back) {
         d.moving = true;
         d.destination = back->second;

@@ -6,6 +6,7 @@ add_executable(cobuild_tests
   controller/hull_vertex_swap_test.cc
   controller/mass_function_test.cc
   engine/path_planner_test.cc
+  engine/run_test.cc
   engine/stability_test.cc)
 target_link_libraries(cobuild_tests PRIVATE cobuild::engine cobuild::controller cobuild::models
   cobuild::worlds GTest::gtest GTest::gtest_main)
@@ -28,7 +29,8 @@ cli_test(validate_help 0 "usage: cobuild validate" validate --help)
 cli_test(inspect_help 0 "usage: cobuild inspect" inspect --help)
 cli_test(unknown_command 2 "unknown command 'bogus'" bogus)
 cli_test(unknown_option 2 "unknown option '--frobnicate'" validate ${examples}/tower3.yaml --frobnicate)
-cli_test(run_needs_a_world 2 "missing required key 'blueprint' in world" run ${examples}/tower3.yaml)
+cli_test(run_tower 0 "tower-3: complete 3/3 parts .* 0 violations" run ${examples}/tower3.yaml)
+cli_test(run_bad_option 2 "--assembly must be an integer" run ${examples}/tower3.yaml --assembly zero)
 cli_test(validate_tower 0 "^ok$" validate ${examples}/tower3.yaml)
 cli_test(validate_default_world 0 "^ok$" validate ${PROJECT_SOURCE_DIR}/worlds/default.yaml)
 cli_test(validate_missing_file 2 "nothere.yaml: error: no such file" validate ${bad}/nothere.yaml)

@@ -317,7 +317,7 @@ int Run(const Args& args) {
   if (p.Has("--frames") || p.Has("--movie")) {
     UsageError("--frames and --movie are not built yet (issue #8: headless rendering)");
   }
-  const models::World world = models::LoadWorldFile(p.positional[0]);
+  const models::World world = models::LoadWorldOrBlueprintFile(p.positional[0]);
   engine::RunOptions options;
   if (p.Has("--assembly")) options.assembly = ParseInt(p, "--assembly", 1, 1, 1000);
   if (p.Has("--delivery")) options.delivery = ParseInt(p, "--delivery", 1, 1, 1000);
