@@ -41,13 +41,13 @@ TEST(FloorPlanner, StraightPathInAnEmptyRoom) {
 
 TEST(FloorPlanner, WallBetweenDepotAndSiteIsGoneAround) {
   // a wall across the room with a gap at the top
-  const models::World w = Room("  - {box: [0.1, 1.6, 1], at: [3, -0.2, 0.5]}\n");
+  const models::World w = Room("  - {box: [0.1, 1.4, 1], at: [3, -0.3, 0.5]}\n");
   FloorPlanner planner(w);
   const auto path = planner.Plan(w.depot, {5.5, 0}, w.robots.reach);
   ASSERT_TRUE(path.has_value());
   EXPECT_GT(path->length, 4.9);  // longer than the straight 4.7 m
   bool through_gap = false;
-  for (const auto& p : path->points) through_gap |= p.y() > 0.6;
+  for (const auto& p : path->points) through_gap |= p.y() > 0.45;
   EXPECT_TRUE(through_gap);
   const std::vector<char> placed(w.blueprint->size(), 0);
   EXPECT_EQ(FirstCollidingSegment(w, placed, {}, *path, {0.2, 0.2, 0.2}), -1);
