@@ -410,6 +410,7 @@ class Simulation {
       Timed timed(report_.ordering_s);
       mass_.Claim(reply.part);  // SPEC §6: nobody else may claim it
     }
+    masses_changed_ = true;
     d.part = reply.part;
     Log("claim", D(j), reply.part, d.position);
     DeliveryToDepot(j);
@@ -483,6 +484,9 @@ class Simulation {
     a.busy = true;
     a.placing = *v;
     a.position = drive->second;
+    // where it works now, relayed through the team (README: messages)
+    for (auto& d : delivery_) d.agent.Hear({Message::Kind::kHello, i, -1, -1, a.position});
+    report_.messages += static_cast<std::int64_t>(delivery_.size());
     Schedule(now_ + drive->first + world_.robots.place_time, EventType::kAssemblyPlaced, i);
   }
 
@@ -499,6 +503,7 @@ class Simulation {
       Timed timed(report_.ordering_s);
       mass_.Place(v);
     }
+    masses_changed_ = true;
     placed_flags_[v] = 1;
     last_placement_t_ = now_;
     for (PartIndex u : bp_.Accessors(v)) {
@@ -534,6 +539,9 @@ class Simulation {
 
   // the partition keeps rebalancing as the masses change (paper III)
   void PartitionRound() {
+    if (mass_.remaining() > 0) Schedule(now_ + options_.partition_period_s, EventType::kPartitionRound, -1);
+    if (!masses_changed_ && partition_->converged()) return;  // nothing new to balance
+    masses_changed_ = false;
     Timed timed(report_.partition_s);
     // masses as doubles relative to the largest, so that 2^-1000 scores do not all read 0 at once
     double top = -std::numeric_limits<double>::infinity();
@@ -558,7 +566,6 @@ class Simulation {
     const auto before = PartitionMessages();
     for (int k = 0; k < options_.partition_steps && !partition_->converged(); ++k) partition_->Step();
     report_.messages += PartitionMessages() - before;
-    if (mass_.remaining() > 0) Schedule(now_ + options_.partition_period_s, EventType::kPartitionRound, -1);
   }
 
   std::int64_t PartitionMessages() const {
@@ -642,6 +649,7 @@ class Simulation {
   double now_{0.0};
   double last_placement_t_{0.0};
   bool finished_{false};
+  bool masses_changed_{true};  // since the last partition round
   RunReport report_;
 };
 
