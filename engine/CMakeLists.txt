@@ -13,7 +13,8 @@ target_link_libraries(cobuild_engine
 
 # The command-line tool: the only target that sees every module.
 add_executable(cobuild
+  cli/commands.cc
   cli/main.cc
-  cli/commands.cc)
+  cli/replay.cc)
 target_link_libraries(cobuild PRIVATE cobuild::engine cobuild::controller cobuild::models cobuild::render)
 target_compile_definitions(cobuild PRIVATE COBUILD_VERSION="${PROJECT_VERSION}")

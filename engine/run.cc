@@ -75,6 +75,7 @@ class Simulation {
         loaded_planner_(world, {.radius = LoadedRadius(world)}),
         rng_(options.seed.value_or(world.seed)) {
     report_.world = world.name;
+    report_.world_source = world.source;
     report_.seed = options.seed.value_or(world.seed);
     report_.ordering = ordering_ == models::Ordering::kMass ? "mass" : "uniform";
     report_.assembly = options.assembly.value_or(world.robots.assembly);
@@ -734,7 +735,7 @@ std::string TimelineCsv(const RunReport& r) {
 }
 
 std::string RunLogCsv(const RunReport& r) {
-  std::string out = "t,event,robot,part,x,y\n";
+  std::string out = "# world: " + r.world_source + "\nt,event,robot,part,x,y\n";
   char buf[160];
   for (const auto& e : r.log) {
     std::snprintf(buf, sizeof buf, "%.3f,%s,%s,%s,%.4f,%.4f\n", e.t, e.event.c_str(), e.robot.c_str(), e.part.c_str(),

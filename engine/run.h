@@ -62,6 +62,7 @@ struct LogEvent {
 /// The run report (SPEC §8) and the rest of what a run records.
 struct RunReport {
   std::string world;
+  std::string world_source;  ///< the file it came from (for replays)
   std::uint64_t seed{1};
   std::string ordering;
   int assembly{0}, delivery{0};

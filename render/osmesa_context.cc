@@ -20,8 +20,10 @@ OffscreenContext::OffscreenContext(int width, int height) : impl_(std::make_uniq
     throw std::runtime_error("render size " + std::to_string(width) + "x" + std::to_string(height) +
                              " is out of range (1..16384)");
   }
+  // an OpenGL 3.3 core profile (Mesa 22's llvmpipe offers up to 4.5)
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
-                         OSMESA_ACCUM_BITS, 0, 0};
+                         OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
   impl_->context = OSMesaCreateContextAttribs(attribs, nullptr);
   if (impl_->context == nullptr) throw std::runtime_error("OSMesaCreateContextAttribs failed");
   impl_->width = width;

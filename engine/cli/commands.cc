@@ -8,6 +8,7 @@
 
 #include "controller/demanding_mass.h"
 #include "controller/partition_experiment.h"
+#include "engine/cli/replay.h"
 #include "engine/run.h"
 #include "engine/validation.h"
 #include "models/json_writer.h"
@@ -309,14 +310,54 @@ int Validate(const Args& args) {
   return report.ok ? kOk : kFailed;
 }
 
+
+namespace {
+
+// The frame options shared by `run` and `render`.
+int RenderFrames(const Parsed& p, const models::World& world, const Replay& replay, std::string* error) {
+  render::FrameSettings settings;
+  settings.width = ParseInt(p, "--width", 1280, 16, 7680);
+  settings.height = ParseInt(p, "--height", 720, 16, 4320);
+  if (p.Has("--movie")) {  // yuv420p wants even sizes
+    settings.width -= settings.width % 2;
+    settings.height -= settings.height % 2;
+  }
+  settings.camera = render::DefaultCamera(world);
+  if (p.Has("--orbit")) settings.camera.orbit_deg_per_s = std::strtod(p.Get("--orbit").c_str(), nullptr);
+  settings.ghosts = !p.Has("--no-ghosts");
+  // default: about 300 frames (10 s at 30 frames/s) over the whole build
+  const double every = ParseDouble(p, "--frame-every", std::max(0.1, (replay.end_time() + 1.0) / 300.0));
+  return RenderReplay(world, replay, settings, every, p.Get("--frames"), p.Get("--movie"), error);
+}
+
+}  // namespace
+
+int Render(const Args& args) {
+  const Parsed p = Parse("render", args,
+                         {"--world", "--frames", "--movie", "--frame-every", "--width", "--height", "--orbit"},
+                         {"--no-ghosts"}, 1);
+  if (!p.Has("--frames") && !p.Has("--movie")) UsageError("'render' needs --frames DIR and/or --movie FILE.mp4");
+  std::string world_path = p.Get("--world");
+  std::string logged_world;
+  std::vector<engine::LogEvent> events = Replay::ReadLog(p.positional[0], &logged_world);
+  if (world_path.empty()) world_path = logged_world;
+  if (world_path.empty()) UsageError("the run log names no world: give --world WORLD");
+  const models::World world = models::LoadWorldOrBlueprintFile(world_path);
+  std::string error;
+  const int frames = RenderFrames(p, world, Replay(world, std::move(events)), &error);
+  if (frames < 0) {
+    std::fprintf(stderr, "cobuild: error: %s\n", error.c_str());
+    return kBadInput;
+  }
+  std::printf("rendered %d frames of %s\n", frames, world.name.c_str());
+  return kOk;
+}
+
 int Run(const Args& args) {
   const Parsed p = Parse("run", args,
                          {"--assembly", "--delivery", "--seed", "--ordering", "--report", "--timeline", "--log",
-                          "--frames", "--movie"},
-                         {"--no-physics"}, 1);
-  if (p.Has("--frames") || p.Has("--movie")) {
-    UsageError("--frames and --movie are not built yet (issue #8: headless rendering)");
-  }
+                          "--frames", "--movie", "--frame-every", "--width", "--height", "--orbit"},
+                         {"--no-physics", "--no-ghosts"}, 1);
   const models::World world = models::LoadWorldOrBlueprintFile(p.positional[0]);
   engine::RunOptions options;
   if (p.Has("--assembly")) options.assembly = ParseInt(p, "--assembly", 1, 1, 1000);
@@ -336,6 +377,16 @@ int Run(const Args& args) {
   if (p.Has("--timeline")) written = WriteOutput(p.Get("--timeline"), engine::TimelineCsv(report)) && written;
   if (p.Has("--log")) written = WriteOutput(p.Get("--log"), engine::RunLogCsv(report)) && written;
   std::printf("%s\n", engine::RunSummary(report).c_str());
+  if (p.Has("--frames") || p.Has("--movie")) {
+    std::string error;
+    const int frames = RenderFrames(p, world, Replay(world, report.log), &error);
+    if (frames < 0) {
+      std::fprintf(stderr, "cobuild: error: %s\n", error.c_str());
+      return kBadInput;
+    }
+    std::printf("rendered %d frames%s%s%s%s\n", frames, p.Has("--frames") ? " into " : "", p.Get("--frames").c_str(),
+                p.Has("--movie") ? ", movie " : "", p.Get("--movie").c_str());
+  }
   for (const auto& v : report.violations) {
     std::printf("  violation: %s %s at t = %.2f s: %s\n", v.kind.c_str(), v.part.c_str(), v.t, v.detail.c_str());
   }
@@ -448,7 +499,9 @@ std::string HelpText(const std::string& command) {
            "  --log FILE.csv        every event (t, event, robot, part, x, y) for replays\n"
            "  --no-physics          no Bullet checks and straight-line drives (fast sweeps);\n"
            "                        the ordering and reachability rules still apply\n"
-           "  --frames, --movie     not built yet (issue #8)\n"
+           "  --frames DIR          PNG frames (frame_000000.png ...) every --frame-every s\n"
+           "  --movie FILE.mp4      the same frames through ffmpeg (libx264, yuv420p)\n"
+           "  --width W --height H  frame size (default 1280 x 720); --orbit DEG/s; --no-ghosts\n"
            "Exit: 0 complete without violations, 1 a violation or a deadlock, 2 bad input.\n";
   }
   if (command == "partition") {
@@ -467,7 +520,13 @@ std::string HelpText(const std::string& command) {
            "Exit: 0 ok, 1 the invariant failed or a set did not converge, 2 bad input.\n";
   }
   if (command == "sweep") return "usage: cobuild sweep WORLD ...\nMany runs (not built yet: issue #6).\n";
-  if (command == "render") return "usage: cobuild render RUNLOG ...\nReplays a run (not built yet: issue #8).\n";
+  if (command == "render") {
+    return "usage: cobuild render RUNLOG [--world WORLD] [--frames DIR] [--movie FILE.mp4]\n"
+           "                     [--frame-every S] [--width W] [--height H] [--orbit DEG/s] [--no-ghosts]\n"
+           "\n"
+           "Replays a run log written by 'cobuild run --log' into frames or a movie, without\n"
+           "simulating again. The world is the one the log names, or --world.\n";
+  }
   if (command == "generate") return "usage: cobuild generate ...\nWrites shipped worlds (not built yet: issue #7).\n";
   return "cobuild - a physics-backed simulator for decentralized robot construction\n"
          "\n"
@@ -479,7 +538,7 @@ std::string HelpText(const std::string& command) {
          "  run        simulate a construction run\n"
          "  partition  run hull vertex swap standalone\n"
          "  sweep      many runs over robots x seeds         (not built yet)\n"
-         "  render     replay a run log into frames/movie    (not built yet)\n"
+         "  render     replay a run log into frames or a movie\n"
          "  generate   write the shipped worlds              (not built yet)\n"
          "\n"
          "  --version  print the version\n"

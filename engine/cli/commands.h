@@ -14,6 +14,8 @@ using Args = std::vector<std::string>;
 int Validate(const Args& args);
 /// `cobuild run WORLD [--assembly N] [--delivery M] [--seed S] [--ordering mass|uniform] ...`.
 int Run(const Args& args);
+/// `cobuild render RUNLOG [--world WORLD] [--frames DIR] [--movie FILE.mp4] ...`.
+int Render(const Args& args);
 /// `cobuild inspect BLUEPRINT [--placed ID,ID,...] [--json]`.
 int Inspect(const Args& args);
 

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
       {"inspect", cobuild::cli::Inspect, nullptr},
       {"partition", cobuild::cli::Partition, nullptr},
       {"sweep", nullptr, "issue #6: the construction run"},
-      {"render", nullptr, "issue #8: headless rendering"},
+      {"render", cobuild::cli::Render, nullptr},
       {"generate", nullptr, "issue #7: shipped world generators"},
   };
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {

@@ -1,0 +1,120 @@
+#include "engine/cli/replay.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+
+#include "models/load.h"
+#include "render/frame_writer.h"
+
+namespace cobuild::cli {
+
+Replay::Replay(const models::World& world, std::vector<engine::LogEvent> events) : world_(world) {
+  std::stable_sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
+  auto track = [&](const std::string& name) -> Track& {
+    for (auto& t : tracks_) {
+      if (t.name == name) return t;
+    }
+    Track t;
+    t.name = name;
+    t.delivery = !name.empty() && name[0] == 'd';
+    t.index = name.size() > 1 ? std::atoi(name.c_str() + 1) : 0;
+    tracks_.push_back(t);
+    return tracks_.back();
+  };
+  for (const auto& e : events) {
+    end_ = std::max(end_, e.t);
+    Track& t = track(e.robot);
+    t.positions.push_back({e.t, e.position});
+    models::PartIndex part = -1;
+    if (!e.part.empty()) part = world.blueprint->Find(e.part).value_or(-1);
+    if (e.event == "load" && part >= 0) t.loads.push_back({e.t, part});
+    if (e.event == "handover") t.loads.push_back({e.t, -1});
+    if (e.event == "place" && part >= 0) placements_.push_back({e.t, {part, t.index}});
+  }
+  std::sort(tracks_.begin(), tracks_.end(), [](const Track& a, const Track& b) {
+    return a.delivery != b.delivery ? !a.delivery : a.index < b.index;
+  });
+}
+
+render::Snapshot Replay::At(double t) const {
+  render::Snapshot s;
+  s.t = t;
+  s.placed_by.assign(static_cast<std::size_t>(world_.blueprint->size()), -1);
+  for (const auto& [when, what] : placements_) {
+    if (when <= t) s.placed_by[what.first] = what.second;
+  }
+  for (const Track& track : tracks_) {
+    if (track.positions.empty() || track.positions.front().first > t) continue;
+    render::RobotPose pose;
+    pose.delivery = track.delivery;
+    pose.team_index = track.index;
+    // the last logged position before t, moving on towards the next one
+    auto next = std::upper_bound(track.positions.begin(), track.positions.end(), t,
+                                 [](double x, const auto& p) { return x < p.first; });
+    const auto& prev = *(next - 1);
+    pose.position = prev.second;
+    if (next != track.positions.end() && next->first > prev.first) {
+      const double a = (t - prev.first) / (next->first - prev.first);
+      pose.position = prev.second + a * (next->second - prev.second);
+    }
+    for (const auto& [when, part] : track.loads) {
+      if (when <= t) pose.carrying = part;
+    }
+    s.robots.push_back(pose);
+  }
+  return s;
+}
+
+std::vector<engine::LogEvent> Replay::ReadLog(const std::string& path, std::string* world_path) {
+  const std::string text = models::ReadInputFile(path);
+  std::vector<engine::LogEvent> out;
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.rfind("# world: ", 0) == 0) {
+      if (world_path) *world_path = line.substr(9);
+      continue;
+    }
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      if (line != "t,event,robot,part,x,y") throw models::InputError({path, number, 1}, "not a cobuild run log (header t,event,robot,part,x,y)");
+      header = true;
+      continue;
+    }
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    std::string cell;
+    while (std::getline(row, cell, ',')) cells.push_back(cell);
+    if (cells.size() == 5 && !line.empty() && line.back() == ',') cells.push_back("");
+    if (cells.size() != 6) throw models::InputError({path, number, 1}, "expected 6 values");
+    engine::LogEvent e;
+    char* end = nullptr;
+    e.t = std::strtod(cells[0].c_str(), &end);
+    if (*end != '\0') throw models::InputError({path, number, 1}, "bad time '" + cells[0] + "'");
+    e.event = cells[1];
+    e.robot = cells[2];
+    e.part = cells[3];
+    e.position = {std::strtod(cells[4].c_str(), nullptr), std::strtod(cells[5].c_str(), nullptr)};
+    out.push_back(e);
+  }
+  if (!header) throw models::InputError({path, 0, 0}, "empty run log");
+  return out;
+}
+
+int RenderReplay(const models::World& world, const Replay& replay, const render::FrameSettings& settings, double every,
+                 const std::string& frames_dir, const std::string& movie, std::string* error) {
+  auto writer = render::FrameWriter::Open(frames_dir, movie, settings.width, settings.height, 30.0, error);
+  if (!writer) return -1;
+  render::Renderer renderer(world, settings);
+  const double end = replay.end_time() + 1.0;
+  const int count = static_cast<int>(std::floor(end / every)) + 1;
+  for (int k = 0; k < count; ++k) writer->Push(renderer.Render(replay.At(k * every)));
+  if (!writer->Finish(error)) return -1;
+  return writer->frames();
+}
+
+}  // namespace cobuild::cli

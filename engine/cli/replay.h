@@ -1,0 +1,46 @@
+#pragma once
+// Replays a run log (t,event,robot,part,x,y) into snapshots for the renderer:
+// the CLI is the one place that sees both the engine's log and render's input.
+
+#include <string>
+#include <vector>
+
+#include "engine/run.h"
+#include "models/world.h"
+#include "render/renderer.h"
+
+namespace cobuild::cli {
+
+/// The events of a run, in time order.
+class Replay {
+ public:
+  Replay(const models::World& world, std::vector<engine::LogEvent> events);
+  /// Reads a run log file; throws models::InputError for a bad file.
+  static std::vector<engine::LogEvent> ReadLog(const std::string& path, std::string* world_path);
+
+  /// The world at time t: placed parts and who placed them, robots where they
+  /// were (interpolated between their logged positions), loads carried.
+  render::Snapshot At(double t) const;
+  double end_time() const { return end_; }
+
+ private:
+  struct Track {
+    std::string name;
+    bool delivery{false};
+    int index{0};
+    std::vector<std::pair<double, Eigen::Vector2d>> positions;
+    std::vector<std::pair<double, models::PartIndex>> loads;  // part from t on (-1: nothing)
+  };
+  const models::World& world_;
+  std::vector<std::pair<double, std::pair<models::PartIndex, int>>> placements_;  // t, part, robot
+  std::vector<Track> tracks_;
+  double end_{0.0};
+};
+
+/// Renders frames every `every` simulated seconds from 0 to the end (plus a
+/// second), into `frames_dir` and/or `movie`. Returns the number of frames,
+/// or -1 with `error` set.
+int RenderReplay(const models::World& world, const Replay& replay, const render::FrameSettings& settings,
+                 double every, const std::string& frames_dir, const std::string& movie, std::string* error);
+
+}  // namespace cobuild::cli
