@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # Quick start 1: install what is missing, build, and run the main job on the
-# bundled default world. Outputs land in ./out.
+# bundled default world: a physics-checked construction run that writes a
+# report, a timeline, a run log and a movie into ./out.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 mkdir -p out
 world=worlds/default.yaml
+cobuild=./build/engine/cobuild
 echo "== cobuild validate $world"
-status=0
-./build/engine/cobuild validate "$world" --report out/validate.json || status=$?
-echo "== cobuild inspect $world (the demanding mass of every part)"
-./build/engine/cobuild inspect "$world" | head -n 40
-echo "report: out/validate.json"
-exit $status
+$cobuild validate "$world" --report out/validate.json
+echo "== cobuild run $world"
+$cobuild run "$world" --report out/report.json --timeline out/timeline.csv --log out/run.csv --movie out/build.mp4
+echo "outputs: out/validate.json out/report.json out/timeline.csv out/run.csv out/build.mp4"

@@ -7,8 +7,9 @@ add_executable(cobuild_tests
   controller/mass_function_test.cc
   engine/path_planner_test.cc
   engine/run_test.cc
-  engine/stability_test.cc)
-target_link_libraries(cobuild_tests PRIVATE cobuild::engine cobuild::controller cobuild::models
+  engine/stability_test.cc
+  render/renderer_test.cc)
+target_link_libraries(cobuild_tests PRIVATE cobuild::engine cobuild::controller cobuild::models cobuild::render
   cobuild::worlds GTest::gtest GTest::gtest_main)
 target_compile_definitions(cobuild_tests PRIVATE
   COBUILD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
