@@ -21,7 +21,7 @@ for i in 1 2 3; do
   $cobuild run "$tmp/big.yaml" --no-physics --report "$tmp/r$i.json" > /dev/null || true
   python3 -c "import json; r=json.load(open('$tmp/r$i.json')); print(f\"grid-10k no physics: {r['placed']} placements, {r['events']} events, wall {r['wall_s']:.2f} s -> {r['placed']/r['wall_s']:.0f} placements/s; shares ordering {r['wall_shares_s']['ordering']:.2f} s, partitioning {r['wall_shares_s']['partitioning']:.2f} s\")"
 done
-for w in worlds/default.yaml tests/data/worlds/two_rooms.yaml; do
+for w in worlds/examples/hallway_world.yaml tests/data/worlds/two_rooms.yaml; do
   $cobuild run "$w" --assembly 3 --delivery 2 --report "$tmp/p.json" > /dev/null || true
   python3 -c "import json; r=json.load(open('$tmp/p.json')); s=r['wall_shares_s']; print(f\"{r['world']} with physics: {r['placed']} parts, wall {r['wall_s']:.3f} s: physics {s['physics']:.3f}, paths {s['paths']:.3f}, ordering {s['ordering']:.4f}, partitioning {s['partitioning']:.4f}\")"
 done

@@ -16,5 +16,5 @@ add_executable(cobuild
   cli/commands.cc
   cli/main.cc
   cli/replay.cc)
-target_link_libraries(cobuild PRIVATE cobuild::engine cobuild::controller cobuild::models cobuild::render)
+target_link_libraries(cobuild PRIVATE cobuild::engine cobuild::controller cobuild::models cobuild::render cobuild::worlds)
 target_compile_definitions(cobuild PRIVATE COBUILD_VERSION="${PROJECT_VERSION}")

@@ -97,8 +97,9 @@ void FloorPlanner::Rebuild() {
   for (const auto& p : parked_) mark_box({p - Eigen::Vector2d(rr, rr), p + Eigen::Vector2d(rr, rr)});
 }
 
-std::optional<Eigen::Vector2d> FloorPlanner::NearestFree(const Eigen::Vector2d& p, double search) const {
-  if (Free(p)) return p;
+std::optional<Eigen::Vector2d> FloorPlanner::NearestFree(const Eigen::Vector2d& p, double search,
+                                                        const std::vector<char>* cells) const {
+  if (Free(p) && (cells == nullptr || InCells(*cells, p))) return p;
   const int cx = static_cast<int>(std::floor((p.x() - origin_.x()) / settings_.cell));
   const int cy = static_cast<int>(std::floor((p.y() - origin_.y()) / settings_.cell));
   const int range = static_cast<int>(std::ceil(search / settings_.cell));
@@ -107,7 +108,7 @@ std::optional<Eigen::Vector2d> FloorPlanner::NearestFree(const Eigen::Vector2d& 
   for (int y = std::max(0, cy - range); y <= std::min(ny_ - 1, cy + range); ++y) {
     for (int x = std::max(0, cx - range); x <= std::min(nx_ - 1, cx + range); ++x) {
       const double d = (Centre(x, y) - p).norm();
-      if (!blocked_[Index(x, y)] && d < best) {
+      if (!blocked_[Index(x, y)] && (cells == nullptr || (*cells)[Index(x, y)]) && d < best) {
         best = d;
         out = Centre(x, y);
       }
@@ -141,6 +142,20 @@ std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, cons
     }
   }
   return seen;
+}
+
+bool FloorPlanner::InCells(const std::vector<char>& cells, const Eigen::Vector2d& p) const {
+  const int x = static_cast<int>(std::floor((p.x() - origin_.x()) / settings_.cell));
+  const int y = static_cast<int>(std::floor((p.y() - origin_.y()) / settings_.cell));
+  if (x < 0 || y < 0 || x >= nx_ || y >= ny_) return false;
+  // a robot fills more than one cell: any connected cell within a cell of p counts
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int qx = x + dx, qy = y + dy;
+      if (qx >= 0 && qy >= 0 && qx < nx_ && qy < ny_ && cells[Index(qx, qy)]) return true;
+    }
+  }
+  return false;
 }
 
 bool FloorPlanner::Free(const Eigen::Vector2d& p) const {

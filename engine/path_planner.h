@@ -54,12 +54,16 @@ class FloorPlanner {
   /// be placed) is an obstacle too; for Plan's `goal_cells`, so that a robot
   /// never places a part from where the part then shuts it in.
   std::vector<char> ConnectedCells(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const;
+  /// Whether p lies in one of `cells` (from ConnectedCells).
+  bool InCells(const std::vector<char>& cells, const Eigen::Vector2d& p) const;
   /// Whether any robot at `from` can drive to within `reach` of `target`.
   bool Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach) const {
     return Plan(from, target, reach).has_value();
   }
-  /// The free grid point nearest p within `search` metres (p itself when free).
-  std::optional<Eigen::Vector2d> NearestFree(const Eigen::Vector2d& p, double search) const;
+  /// The free grid point nearest p within `search` metres (p itself when
+  /// free), among `cells` when given.
+  std::optional<Eigen::Vector2d> NearestFree(const Eigen::Vector2d& p, double search,
+                                             const std::vector<char>* cells = nullptr) const;
   /// The footprint radius it keeps clear, m.
   double radius() const { return settings_.radius; }
   /// Whether a robot centred at p is clear of every obstacle (grid test).

@@ -85,6 +85,17 @@ class Simulation {
     report_.placed_by.assign(report_.assembly, 0);
     placed_flags_.assign(bp_.size(), 0);
     Deploy();
+    if (options.physics) {
+      // the floor that stays connected to the depot when everything is built
+      std::vector<char> all(bp_.size(), 1);
+      planner_.SetPlaced(all);
+      loaded_planner_.SetPlaced(all);
+      const Eigen::AlignedBox2d nothing(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9));
+      lasting_empty_ = planner_.ConnectedCells(world.depot, nothing);
+      lasting_loaded_ = loaded_planner_.ConnectedCells(world.depot, nothing);
+      planner_.SetPlaced(placed_flags_);
+      loaded_planner_.SetPlaced(placed_flags_);
+    }
   }
 
   RunReport Run() {
@@ -181,6 +192,24 @@ class Simulation {
     return out;
   }
 
+  // the lasting floor of a loaded robot, once known (physics on)
+  const std::vector<char>* Lasting() const { return lasting_loaded_.empty() ? nullptr : &lasting_loaded_; }
+
+  // Every other robot, idle or not (where a moving one is going): the spots a
+  // robot that steps aside must keep clear of.
+  std::vector<Eigen::Vector2d> Everyone(int except_assembly, int except_delivery) const {
+    std::vector<Eigen::Vector2d> out;
+    for (std::size_t i = 0; i < assembly_.size(); ++i) {
+      if (static_cast<int>(i) != except_assembly) out.push_back(assembly_[i].position);
+    }
+    for (std::size_t j = 0; j < delivery_.size(); ++j) {
+      if (static_cast<int>(j) != except_delivery) {
+        out.push_back(delivery_[j].moving ? delivery_[j].destination : delivery_[j].position);
+      }
+    }
+    return out;
+  }
+
   // Plans a drive and checks it with sweeps: the time it takes and where the
   // robot ends up, or nothing when other robots stand in the way (the robot
   // waits and tries again: congestion is not a violation). When even an empty
@@ -203,14 +232,21 @@ class Simulation {
     FloorPlanner& planner = load >= 0 ? loaded_planner_ : planner_;
     const std::vector<Eigen::Vector2d> parked = Parked(except_assembly, except_delivery);
     planner.SetParked(parked);
-    if (keep_clear != nullptr) {
-      // stand where the part, once placed, leaves a way back to the depot
+    // where to end up: preferably where the finished structure still leaves a
+    // way to the depot (no later placement can shut a robot in there); else,
+    // for a placement, where this part once placed does
+    const std::vector<char>& lasting = load >= 0 ? lasting_loaded_ : lasting_empty_;
+    std::optional<FloorPath> path = planner.Plan(from, target, within, keep_clear, &lasting);
+    const std::vector<char>* goals = nullptr;
+    if (!path && keep_clear != nullptr) {
       planner.SetParked({});
       connected = planner.ConnectedCells(world_.depot, *keep_clear);
       planner.SetParked(parked);
+      goals = &connected;
+      path = planner.Plan(from, target, within, keep_clear, goals);
+    } else if (!path) {
+      path = planner.Plan(from, target, within, keep_clear, nullptr);
     }
-    const std::vector<char>* goals = keep_clear != nullptr ? &connected : nullptr;
-    auto path = planner.Plan(from, target, within, keep_clear, goals);
     if (!path) {
       planner.SetParked({});
       const bool structure_blocks = !planner.Plan(from, target, within, keep_clear, goals).has_value();
@@ -239,6 +275,21 @@ class Simulation {
     return std::pair{path->length / speed, path->points.back()};
   }
 
+  // Whether placing a part with this footprint would cut an assembly robot at
+  // work off from the depot. Idle robots and delivery robots are sent out of
+  // the way instead (ClearFootprint).
+  bool WouldTrapWorkingRobot(const Eigen::AlignedBox2d& foot, int placer) {
+    Timed timed(report_.paths_s);
+    planner_.SetParked({});
+    const std::vector<char> before = planner_.ConnectedCells(world_.depot, Eigen::AlignedBox2d(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9)));
+    const std::vector<char> after = planner_.ConnectedCells(world_.depot, foot);
+    auto trapped = [&](const Eigen::Vector2d& p) { return planner_.InCells(before, p) && !planner_.InCells(after, p); };
+    for (std::size_t k = 0; k < assembly_.size(); ++k) {
+      if (static_cast<int>(k) != placer && assembly_[k].busy && trapped(assembly_[k].position)) return true;
+    }
+    return false;  // delivery robots are sent out of the way instead (ClearFootprint)
+  }
+
   // Robots standing where part v goes (delivery robots at rest, idle assembly
   // robots) move out of its way before it is put down.
   void ClearFootprint(PartIndex v, int placer) {
@@ -255,8 +306,10 @@ class Simulation {
     auto move = [&](Eigen::Vector2d& position, const std::string& who, int except_a, int except_d) {
       if (!in_the_way(position)) return;
       loaded_planner_.SetPlaced(placed_flags_);
-      loaded_planner_.SetParked(Parked(except_a, except_d));
-      if (const auto free = loaded_planner_.NearestFree(position, 1.5)) {
+      loaded_planner_.SetParked(Everyone(except_a, except_d));
+      auto free = loaded_planner_.NearestFree(position, 1.5, Lasting());
+      if (!free) free = loaded_planner_.NearestFree(position, 1.5);
+      if (free) {
         position = *free;
         Log("move", who, -1, position);
       }
@@ -274,24 +327,30 @@ class Simulation {
     // for the depot side (the drive out is not timed: README)
     planner_.SetParked({});
     planner_.SetPlaced(placed_flags_);
-    auto evacuate = [&](Eigen::Vector2d& position, const std::string& who) {
+    auto evacuate = [&](Eigen::Vector2d& position, const std::string& who, int except_a, int except_d) {
       if (planner_.Reachable(position, world_.depot, 1.0)) return;
       placed_flags_[v] = was;
       planner_.SetPlaced(placed_flags_);
       const auto out = planner_.Plan(position, world_.depot, 1.0);
       placed_flags_[v] = 1;
       planner_.SetPlaced(placed_flags_);
-      if (out) {
-        position = out->points.back();
+      if (!out) return;
+      // a free spot there, clear of every other robot
+      loaded_planner_.SetPlaced(placed_flags_);
+      loaded_planner_.SetParked(Everyone(except_a, except_d));
+      if (const auto spot = loaded_planner_.NearestFree(out->points.back(), 1.5, Lasting())) {
+        position = *spot;
         Log("move", who, -1, position);
       }
     };
     for (std::size_t k = 0; k < assembly_.size(); ++k) {
-      if (static_cast<int>(k) != placer && !assembly_[k].busy) evacuate(assembly_[k].position, A(static_cast<int>(k)));
+      if (static_cast<int>(k) != placer && !assembly_[k].busy) {
+        evacuate(assembly_[k].position, A(static_cast<int>(k)), static_cast<int>(k), -1);
+      }
     }
     for (std::size_t j = 0; j < delivery_.size(); ++j) {
       DeliveryRobot& d = delivery_[j];
-      evacuate(d.moving ? d.destination : d.position, D(static_cast<int>(j)));
+      evacuate(d.moving ? d.destination : d.position, D(static_cast<int>(j)), -1, static_cast<int>(j));
     }
     placed_flags_[v] = was;
   }
@@ -303,11 +362,14 @@ class Simulation {
       AssemblyRobot& a = assembly_[i];
       if (static_cast<int>(i) == except_assembly || a.busy || a.agent.held() > 0) continue;
       if ((a.position - spot).norm() >= footprint + world_.robots.radius + 0.04) continue;
-      std::vector<Eigen::Vector2d> others = Parked(static_cast<int>(i), -1);
+      std::vector<Eigen::Vector2d> others = Everyone(static_cast<int>(i), -1);
       others.push_back(spot);
       loaded_planner_.SetParked(others);
       // clear of the arriving robot's footprint, and where it could take a load
-      if (const auto free = loaded_planner_.NearestFree(spot + (a.position - spot).normalized() * (footprint + world_.robots.radius + 0.05), 1.0)) {
+      const Eigen::Vector2d away = spot + (a.position - spot).normalized() * (footprint + world_.robots.radius + 0.05);
+      auto free = loaded_planner_.NearestFree(away, 1.0, Lasting());
+      if (!free) free = loaded_planner_.NearestFree(away, 1.0);
+      if (free) {
         a.position = *free;
         Log("move", A(static_cast<int>(i)), -1, a.position);
       }
@@ -476,6 +538,10 @@ class Simulation {
     // stand where the part, once placed, will not be in the way of the robot
     const Eigen::AlignedBox3d box = part_bounds_[*v];
     const Eigen::AlignedBox2d foot(box.min().head<2>(), box.max().head<2>());
+    if (options_.physics && box.min().z() < 0.6 && WouldTrapWorkingRobot(foot, i)) {
+      a.agent.Receive(*v);  // a robot at work would be shut in: wait until it is done
+      return Schedule(now_ + kRetry, EventType::kAssemblyRetry, i);
+    }
     const auto drive = Drive(a.position, target, world_.robots.reach, i, -1, *v, A(i) + " to place " + bp_.part(*v).id,
                              box.min().z() < 0.6 ? &foot : nullptr);
     if (!drive) {
@@ -645,6 +711,7 @@ class Simulation {
   std::vector<DeliveryRobot> delivery_;
   std::vector<char> placed_flags_;
   std::vector<Eigen::AlignedBox3d> part_bounds_{PartBounds(bp_)};
+  std::vector<char> lasting_empty_, lasting_loaded_;  // floor cells connected to the depot when all is built
   std::priority_queue<Event, std::vector<Event>, std::greater<>> events_;
   std::uint64_t next_seq_{0};
   double now_{0.0};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <type_traits>
 
 namespace cobuild::models {
 namespace {
@@ -29,7 +30,13 @@ std::string List(const V& values) {
   std::string out = "[";
   for (int i = 0; i < static_cast<int>(values.size()); ++i) {
     if (i) out += ", ";
-    out += FormatNumber(static_cast<double>(values[i]));
+    if constexpr (std::is_same_v<typename V::Scalar, float>) {
+      char buf[32];  // shortest form that reads back to the same float
+      auto [end, ec] = std::to_chars(buf, buf + sizeof buf, values[i]);
+      out += std::string(buf, end);
+    } else {
+      out += FormatNumber(values[i]);
+    }
   }
   return out + "]";
 }

@@ -7,6 +7,7 @@ add_executable(cobuild_tests
   controller/mass_function_test.cc
   engine/path_planner_test.cc
   engine/run_test.cc
+  engine/shipped_worlds_test.cc
   engine/stability_test.cc
   render/renderer_test.cc)
 target_link_libraries(cobuild_tests PRIVATE cobuild::engine cobuild::controller cobuild::models cobuild::render
@@ -33,7 +34,7 @@ cli_test(unknown_option 2 "unknown option '--frobnicate'" validate ${examples}/t
 cli_test(run_tower 0 "tower-3: complete 3/3 parts .* 0 violations" run ${examples}/tower3.yaml)
 cli_test(run_bad_option 2 "--assembly must be an integer" run ${examples}/tower3.yaml --assembly zero)
 cli_test(validate_tower 0 "^ok$" validate ${examples}/tower3.yaml)
-cli_test(validate_default_world 0 "^ok$" validate ${PROJECT_SOURCE_DIR}/worlds/default.yaml)
+cli_test(validate_hallway_world 0 "^ok$" validate ${examples}/hallway_world.yaml)
 cli_test(validate_missing_file 2 "nothere.yaml: error: no such file" validate ${bad}/nothere.yaml)
 cli_test(validate_unknown_key 2 "unknown_key.yaml:6:5: error: unknown key 'colour'" validate ${bad}/unknown_key.yaml)
 cli_test(validate_wrong_type 2 "wrong_type.yaml:3:39: error: expected a number for 'mass'" validate ${bad}/wrong_type.yaml)

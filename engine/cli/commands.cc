@@ -13,6 +13,7 @@
 #include "engine/validation.h"
 #include "models/json_writer.h"
 #include "models/load.h"
+#include "worlds/generators/shipped.h"
 
 namespace cobuild::cli {
 namespace {
@@ -395,6 +396,20 @@ int Run(const Args& args) {
   return report.ok() ? kOk : kFailed;
 }
 
+int Generate(const Args& args) {
+  const Parsed p = Parse("generate", args, {"--size", "--layers", "--output"}, {}, 1);
+  worlds::GenerateOptions options;
+  options.size = ParseInt(p, "--size", options.size, 2, 200);
+  options.layers = ParseInt(p, "--layers", options.layers, 1, 200);
+  const std::string text = worlds::GenerateWorld(p.positional[0], options);
+  if (text.empty()) UsageError("unknown world '" + p.positional[0] + "' (see 'cobuild generate --help')");
+  if (!p.Has("--output")) {
+    std::fputs(text.c_str(), stdout);
+    return kOk;
+  }
+  return WriteOutput(p.Get("--output"), text) ? kOk : kBadInput;
+}
+
 int Partition(const Args& args) {
   const Parsed p = Parse("partition", args,
                          {"--points", "--random", "--dist", "--sets", "--robots", "--seed", "--comm-radius",
@@ -527,7 +542,12 @@ std::string HelpText(const std::string& command) {
            "Replays a run log written by 'cobuild run --log' into frames or a movie, without\n"
            "simulating again. The world is the one the log names, or --world.\n";
   }
-  if (command == "generate") return "usage: cobuild generate ...\nWrites shipped worlds (not built yet: issue #7).\n";
+  if (command == "generate") {
+    std::string out = "usage: cobuild generate NAME [--size N] [--layers L] [--output FILE]\n\n"
+                      "Writes a world file (to standard output without --output). Worlds:\n";
+    for (const auto& [name, what] : worlds::GeneratorNames()) out += "  " + name + "  " + what + "\n";
+    return out;
+  }
   return "cobuild - a physics-backed simulator for decentralized robot construction\n"
          "\n"
          "usage: cobuild <command> [options]     (cobuild <command> --help for each)\n"
@@ -539,7 +559,7 @@ std::string HelpText(const std::string& command) {
          "  partition  run hull vertex swap standalone\n"
          "  sweep      many runs over robots x seeds         (not built yet)\n"
          "  render     replay a run log into frames or a movie\n"
-         "  generate   write the shipped worlds              (not built yet)\n"
+         "  generate   write the shipped worlds (other sizes too)\n"
          "\n"
          "  --version  print the version\n"
          "\n"

@@ -16,6 +16,8 @@ int Validate(const Args& args);
 int Run(const Args& args);
 /// `cobuild render RUNLOG [--world WORLD] [--frames DIR] [--movie FILE.mp4] ...`.
 int Render(const Args& args);
+/// `cobuild generate NAME [--size N] [--layers L] [-o FILE]`.
+int Generate(const Args& args);
 /// `cobuild inspect BLUEPRINT [--placed ID,ID,...] [--json]`.
 int Inspect(const Args& args);
 

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
       {"partition", cobuild::cli::Partition, nullptr},
       {"sweep", nullptr, "issue #6: the construction run"},
       {"render", cobuild::cli::Render, nullptr},
-      {"generate", nullptr, "issue #7: shipped world generators"},
+      {"generate", cobuild::cli::Generate, nullptr},
   };
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::fputs(cobuild::cli::HelpText("").c_str(), stdout);

@@ -70,13 +70,10 @@ TEST_P(RunMatrix, CompletesWithoutViolationsForOneToFiveRobots) {
   EXPECT_EQ(runs, 10 * GetParam().max_delivery);
 }
 
-// two rooms: up to 4 delivery robots. With 5, one run of 50 (2 assembly,
-// 5 delivery, seed 2) leaves a delivery robot behind the closing door: a
-// known gap in how robots clear a room (README, "Known gaps").
 INSTANTIATE_TEST_SUITE_P(Worlds, RunMatrix,
                          testing::Values(MatrixCase{"worlds/examples/tower3.yaml", 5},
-                                         MatrixCase{"worlds/default.yaml", 5},
-                                         MatrixCase{"tests/data/worlds/two_rooms.yaml", 4}));
+                                         MatrixCase{"worlds/examples/hallway_world.yaml", 5},
+                                         MatrixCase{"tests/data/worlds/two_rooms.yaml", 5}));
 
 TEST(Run, TwoRoomsClosesTheDoorLast) {
   const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/two_rooms.yaml");
@@ -98,7 +95,7 @@ std::string WithoutWallTimes(std::string json) {
 }
 
 TEST(Run, SameWorldAndSeedSameReport) {
-  const models::World world = models::LoadWorldFile(kSource + "/worlds/default.yaml");
+  const models::World world = models::LoadWorldFile(kSource + "/worlds/examples/hallway_world.yaml");
   RunOptions options;
   options.assembly = 3;
   options.delivery = 3;

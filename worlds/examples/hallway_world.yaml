@@ -1,9 +1,8 @@
-# The quick start's default world: the five-tile hallway of examples/, walled
-# on both sides, with the depot at its mouth. (The paper's model airplane
-# replaces it once the shipped worlds exist: issue #7.)
+# The five-tile hallway of hallway.yaml as a world, walled
+# on three sides, with the depot at its mouth.
 format_version: 1
-name: hallway-default
-blueprint: examples/hallway.yaml
+name: hallway-world
+blueprint: hallway.yaml
 seed: 1
 site: {min: [-0.3, -0.8], max: [1.5, 0.8]}
 depot: [-2.0, 0.0]

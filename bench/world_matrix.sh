@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# The full matrix of issue #7: every shipped world, 1..5 assembly x 1..5
+# delivery robots x seeds 1..3, physics on. Prints one line per failing run
+# and a count.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+cobuild=./build/engine/cobuild
+runs=0; bad=0
+for w in worlds/solid_box.yaml worlds/empty_box.yaml worlds/examples/hallway_world.yaml tests/data/worlds/two_rooms.yaml; do
+  for a in 1 2 3 4 5; do for d in 1 2 3 4 5; do for s in 1 2 3; do
+    out=$($cobuild run "$w" --assembly $a --delivery $d --seed $s | head -n 1)
+    runs=$((runs + 1))
+    if ! grep -q "complete .*, 0 violations" <<< "$out"; then bad=$((bad + 1)); echo "$w $a/$d seed $s: $out"; fi
+  done; done; done
+done
+echo "$runs runs, $bad not complete without violations"
