@@ -396,9 +396,7 @@ class Simulation {
   }
 
   void DeliveryBackedOff(int j, EventType again) {
-    DeliveryRobot& d = delivery_[j];
-    d.moving = false;
-    d.position = d.destination;
+    DeliveryRobot& d = Arrive(j);
     Log("move", D(j), d.part, d.position);
     Handle({now_, 0, again, j});
   }
@@ -424,6 +422,26 @@ class Simulation {
     return (loaded ? loaded_planner_ : planner_).radius() + world_.robots.radius + 0.1;
   }
 
+  // Starts delivery robot j's drive; false when others block the way.
+  bool StartDrive(int j, const Eigen::Vector2d& target, double within, PartIndex load, const std::string& leg,
+                  EventType arrival) {
+    DeliveryRobot& d = delivery_[j];
+    const auto drive = Drive(d.position, target, within, -1, j, load, leg);
+    if (!drive) return false;
+    d.moving = true;
+    d.destination = drive->second;
+    Schedule(now_ + drive->first, arrival, j);
+    return true;
+  }
+
+  // Delivery robot j is where it was going.
+  DeliveryRobot& Arrive(int j) {
+    DeliveryRobot& d = delivery_[j];
+    d.moving = false;
+    d.position = d.destination;
+    return d;
+  }
+
   // Algorithm 3 line 2: to a random assembly robot.
   void DeliveryDecide(int j) {
     DeliveryRobot& d = delivery_[j];
@@ -431,18 +449,14 @@ class Simulation {
     if (!r) return Schedule(now_ + 1.0, EventType::kDeliveryDecide, j);
     d.assembler = *r;
     const Eigen::Vector2d target = *d.agent.LastKnownPosition(*r);
-    const auto drive = Drive(d.position, target, MeetDistance(false), -1, j, -1, D(j) + " to " + A(*r));
-    if (!drive) return Retreat(j, EventType::kDeliveryDecide);
-    d.moving = true;
-    d.destination = drive->second;
-    Schedule(now_ + drive->first, EventType::kDeliveryAtAssembler, j);
+    if (!StartDrive(j, target, MeetDistance(false), -1, D(j) + " to " + A(*r), EventType::kDeliveryAtAssembler)) {
+      Retreat(j, EventType::kDeliveryDecide);
+    }
   }
 
   // Algorithm 3 line 3: ask for the highest-mass unclaimed part of its partition.
   void DeliveryAtAssembler(int j) {
-    DeliveryRobot& d = delivery_[j];
-    d.moving = false;
-    d.position = d.destination;
+    DeliveryRobot& d = Arrive(j);
     Log("move", D(j), -1, d.position);
     AssemblyRobot& a = assembly_[d.assembler];
     if ((a.position - d.position).norm() > world_.robots.comm_radius) {
@@ -480,18 +494,13 @@ class Simulation {
   }
 
   void DeliveryToDepot(int j) {
-    DeliveryRobot& d = delivery_[j];
-    const auto drive = Drive(d.position, world_.depot, 0.5, -1, j, -1, D(j) + " to the depot");
-    if (!drive) return Schedule(now_ + kRetry, EventType::kDeliveryToDepot, j);
-    d.moving = true;
-    d.destination = drive->second;
-    Schedule(now_ + drive->first, EventType::kDeliveryAtDepot, j);
+    if (!StartDrive(j, world_.depot, 0.5, -1, D(j) + " to the depot", EventType::kDeliveryAtDepot)) {
+      Schedule(now_ + kRetry, EventType::kDeliveryToDepot, j);
+    }
   }
 
   void DeliveryAtDepot(int j) {
-    DeliveryRobot& d = delivery_[j];
-    d.moving = false;
-    d.position = d.destination;
+    DeliveryRobot& d = Arrive(j);
     Log("load", D(j), d.part, d.position);
     Schedule(now_ + world_.robots.load_time, EventType::kDeliveryLoaded, j);
   }
@@ -499,18 +508,14 @@ class Simulation {
   void DeliveryLoaded(int j) {
     DeliveryRobot& d = delivery_[j];
     const Eigen::Vector2d target = assembly_[d.assembler].position;  // it answered our request: we know where
-    const auto drive = Drive(d.position, target, MeetDistance(true), -1, j, d.part,
-                             D(j) + " carrying " + bp_.part(d.part).id + " to " + A(d.assembler));
-    if (!drive) return Retreat(j, EventType::kDeliveryLoaded);
-    d.moving = true;
-    d.destination = drive->second;
-    Schedule(now_ + drive->first, EventType::kDeliveryHandOver, j);
+    if (!StartDrive(j, target, MeetDistance(true), d.part, D(j) + " carrying " + bp_.part(d.part).id + " to " + A(d.assembler),
+                    EventType::kDeliveryHandOver)) {
+      Retreat(j, EventType::kDeliveryLoaded);
+    }
   }
 
   void DeliveryHandOver(int j) {
-    DeliveryRobot& d = delivery_[j];
-    d.moving = false;
-    d.position = d.destination;
+    DeliveryRobot& d = Arrive(j);
     AssemblyRobot& a = assembly_[d.assembler];
     if ((a.position - d.position).norm() > MeetDistance(true) + 1e-6) {
       // the assembly robot moved while we loaded: follow it

@@ -2,6 +2,7 @@
 # Depends on nothing of ours. yaml-cpp and assimp stay inside the loaders.
 add_library(cobuild_models
   blueprint.cc
+  atomic_file.cc
   blueprint_writer.cc
   error.cc
   json_writer.cc

@@ -2,8 +2,8 @@
 
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 
+#include "models/atomic_file.h"
 #include "render/image.h"
 
 namespace cobuild::render {
@@ -21,25 +21,28 @@ struct PngRead {
   ~PngRead() { png_destroy_read_struct(&png, &info, nullptr); }
 };
 
-bool WriteTo(std::FILE* file, const Image& image, int compression) {
+// Encodes `image` as PNG into `out`.
+bool Encode(const Image& image, int compression, std::string& out) {
   PngWrite w;
   w.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (w.png == nullptr) return false;
   w.info = png_create_info_struct(w.png);
   if (w.info == nullptr) return false;
   if (setjmp(png_jmpbuf(w.png))) return false;
-  png_init_io(w.png, file);
+  png_set_write_fn(
+      w.png, &out,
+      [](png_structp png, png_bytep data, png_size_t length) {
+        static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), length);
+      },
+      nullptr);
   png_set_compression_level(w.png, compression);
   // frames are photographs of shaded geometry: the Sub filter alone is much
   // faster than adaptive filtering and nearly as small
   png_set_filter(w.png, 0, compression <= 3 ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
-  png_set_IHDR(w.png, w.info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB_ALPHA,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(w.png, w.info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(w.png, w.info);
-  for (int y = 0; y < image.height; ++y) {
-    png_write_row(w.png, const_cast<png_bytep>(image.at(0, y)));
-  }
+  for (int y = 0; y < image.height; ++y) png_write_row(w.png, const_cast<png_bytep>(image.at(0, y)));
   png_write_end(w.png, nullptr);
   return true;
 }
@@ -47,34 +50,18 @@ bool WriteTo(std::FILE* file, const Image& image, int compression) {
 }  // namespace
 
 bool WritePng(const std::string& path, const Image& image, int compression, std::string* error) {
-  namespace fs = std::filesystem;
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
     if (error) *error = "invalid image size";
     return false;
   }
-  const fs::path target(path);
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
-  std::FILE* file = std::fopen(tmp.c_str(), "wb");
-  if (file == nullptr) {
-    if (error) *error = "cannot create '" + tmp.string() + "': " + std::strerror(errno);
+  std::string png;
+  png.reserve(image.rgba.size() / 2);
+  if (!Encode(image, compression, png)) {
+    if (error) *error = "cannot encode PNG '" + path + "'";
     return false;
   }
-  const bool written = WriteTo(file, image, compression);
-  const bool closed = std::fclose(file) == 0;
-  std::error_code ec;
-  if (!written || !closed) {
-    if (error) *error = "cannot write PNG '" + path + "'";
-    fs::remove(tmp, ec);
-    return false;
-  }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    if (error) *error = "cannot rename onto '" + path + "': " + ec.message();
-    fs::remove(tmp, ec);
-    return false;
-  }
-  return true;
+  return models::WriteFileAtomically(path, png, error);
 }
 
 bool ReadPng(const std::string& path, Image* image, std::string* error) {

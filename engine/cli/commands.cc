@@ -11,6 +11,7 @@
 #include "engine/cli/replay.h"
 #include "engine/run.h"
 #include "engine/validation.h"
+#include "models/atomic_file.h"
 #include "models/json_writer.h"
 #include "models/load.h"
 #include "worlds/generators/shipped.h"

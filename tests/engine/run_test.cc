@@ -43,6 +43,8 @@ struct MatrixCase {
   int max_delivery;
 };
 
+void PrintTo(const MatrixCase& c, std::ostream* os) { *os << c.world << " x " << c.max_delivery << " delivery"; }
+
 class RunMatrix : public testing::TestWithParam<MatrixCase> {};
 
 TEST_P(RunMatrix, CompletesWithoutViolationsForOneToFiveRobots) {
@@ -73,7 +75,13 @@ TEST_P(RunMatrix, CompletesWithoutViolationsForOneToFiveRobots) {
 INSTANTIATE_TEST_SUITE_P(Worlds, RunMatrix,
                          testing::Values(MatrixCase{"worlds/examples/tower3.yaml", 5},
                                          MatrixCase{"worlds/examples/hallway_world.yaml", 5},
-                                         MatrixCase{"tests/data/worlds/two_rooms.yaml", 5}));
+                                         MatrixCase{"tests/data/worlds/two_rooms.yaml", 5}),
+                         [](const testing::TestParamInfo<MatrixCase>& info) {
+                           const std::string& w = info.param.world;
+                           std::string name = w.substr(w.find_last_of('/') + 1);
+                           name = name.substr(0, name.find('.'));
+                           return name;
+                         });
 
 TEST(Run, TwoRoomsClosesTheDoorLast) {
   const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/two_rooms.yaml");

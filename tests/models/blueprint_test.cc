@@ -5,6 +5,7 @@
 #include <string>
 
 #include "models/blueprint_writer.h"
+#include "models/atomic_file.h"
 #include "models/json_writer.h"
 #include "models/load.h"
 
