@@ -4,7 +4,7 @@
 # and a count.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-cobuild=./build/engine/cobuild
+cobuild=${COBUILD:-./build/engine/cobuild}
 runs=0; bad=0
 for w in worlds/solid_box.yaml worlds/empty_box.yaml worlds/examples/hallway_world.yaml tests/data/worlds/two_rooms.yaml; do
   for a in 1 2 3 4 5; do for d in 1 2 3 4 5; do for s in 1 2 3; do

@@ -3,11 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <system_error>
 
-#include <unistd.h>
 
 namespace cobuild::models {
 
