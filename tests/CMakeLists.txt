@@ -9,8 +9,9 @@ add_executable(cobuild_tests
   engine/run_test.cc
   engine/shipped_worlds_test.cc
   engine/stability_test.cc
-  render/renderer_test.cc)
-target_link_libraries(cobuild_tests PRIVATE cobuild::engine cobuild::controller cobuild::models cobuild::render
+  render/renderer_test.cc
+  render/replay_test.cc)
+target_link_libraries(cobuild_tests PRIVATE cobuild::replay cobuild::engine cobuild::controller cobuild::models cobuild::render
   cobuild::worlds GTest::gtest GTest::gtest_main)
 target_compile_definitions(cobuild_tests PRIVATE
   COBUILD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -43,3 +44,7 @@ cli_test(validate_unknown_ref 2 "unknown_ref.yaml:5:72: error: unknown part id '
 cli_test(validate_malformed 2 "malformed.yaml:[0-9]+:[0-9]+: error: malformed YAML" validate ${bad}/malformed.yaml)
 cli_test(validate_unreachable 1 "unreachable: island" validate ${bad}/unreachable.yaml)
 cli_test(inspect_tower 0 "b0 +unplaced +1 +1 +0.5 +0 +0.53125 +yes" inspect ${examples}/tower3.yaml)
+add_test(NAME cli.run_movie COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/movie_check.sh ${cli} ${examples}/hallway_world.yaml)
+cli_test(render_needs_output 2 "needs --frames DIR and/or --movie" render ${examples}/hallway_world.yaml)
+cli_test(generate_unknown 2 "unknown world 'airplane'" generate airplane)
+cli_test(partition_small 0 "hulls pairwise disjoint  yes" partition --random 60 --robots 3 --sets 2)
