@@ -392,6 +392,14 @@ class Simulation {
                         j);
       }
     }
+    // already by the depot: make room, moving to where a loaded robot fits
+    loaded_planner_.SetParked(Everyone(-1, j));
+    if (!loaded_planner_.Free(d.position)) {
+      if (const auto spot = loaded_planner_.NearestFree(d.position, 3.0, Lasting())) {
+        d.position = *spot;
+        Log("move", D(j), d.part, d.position);
+      }
+    }
     Schedule(now_ + kRetry, again, j);
   }
 
