@@ -1,9 +1,7 @@
 #include "render/osmesa_context.h"
 
-#define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <GL/gl.h>
-#include <GL/glext.h>
 
 #include <cstring>
 #include <stdexcept>
@@ -14,8 +12,7 @@ namespace cobuild::render {
 struct OffscreenContext::Impl {
   OSMesaContext context{nullptr};
   int width{0}, height{0};
-  std::vector<std::uint8_t> buffer;  // OSMesa's own buffer (the context needs one)
-  GLuint fbo{0}, color{0}, depth{0};  // what frames are drawn into
+  std::vector<std::uint8_t> buffer;  // what OSMesa renders into, bottom row first
 };
 
 OffscreenContext::OffscreenContext(int width, int height) : impl_(std::make_unique<Impl>()) {
@@ -36,32 +33,12 @@ OffscreenContext::OffscreenContext(int width, int height) : impl_(std::make_uniq
     OSMesaDestroyContext(impl_->context);
     throw std::runtime_error("OSMesaMakeCurrent failed");
   }
-  // draw into a framebuffer object (colour and depth renderbuffers), so that
-  // another backend (EGL) needs only a context, not OSMesa's buffer
-  glGenFramebuffers(1, &impl_->fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, impl_->fbo);
-  glGenRenderbuffers(1, &impl_->color);
-  glBindRenderbuffer(GL_RENDERBUFFER, impl_->color);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, impl_->color);
-  glGenRenderbuffers(1, &impl_->depth);
-  glBindRenderbuffer(GL_RENDERBUFFER, impl_->depth);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, impl_->depth);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    OSMesaDestroyContext(impl_->context);
-    throw std::runtime_error("the framebuffer object is incomplete");
-  }
   glViewport(0, 0, width, height);
   glEnable(GL_DEPTH_TEST);
 }
 
 OffscreenContext::~OffscreenContext() {
-  if (impl_->context == nullptr) return;
-  glDeleteRenderbuffers(1, &impl_->depth);
-  glDeleteRenderbuffers(1, &impl_->color);
-  glDeleteFramebuffers(1, &impl_->fbo);
-  OSMesaDestroyContext(impl_->context);
+  if (impl_->context != nullptr) OSMesaDestroyContext(impl_->context);
 }
 
 int OffscreenContext::width() const { return impl_->width; }
@@ -82,18 +59,15 @@ void OffscreenContext::Clear(float r, float g, float b) {
 }
 
 Image OffscreenContext::ReadPixels() const {
+  glFinish();
   Image image;
   image.width = impl_->width;
   image.height = impl_->height;
-  std::vector<std::uint8_t> gl_rows(impl_->buffer.size());  // GL is Y-up: bottom row first
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, impl_->fbo);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, impl_->width, impl_->height, GL_RGBA, GL_UNSIGNED_BYTE, gl_rows.data());
-  image.rgba.resize(gl_rows.size());
+  image.rgba.resize(impl_->buffer.size());
   const std::size_t row = static_cast<std::size_t>(impl_->width) * 4;
   for (int y = 0; y < impl_->height; ++y) {
     std::memcpy(image.rgba.data() + static_cast<std::size_t>(y) * row,
-                gl_rows.data() + static_cast<std::size_t>(impl_->height - 1 - y) * row, row);
+                impl_->buffer.data() + static_cast<std::size_t>(impl_->height - 1 - y) * row, row);
   }
   return image;
 }

@@ -7,10 +7,9 @@
 
 namespace cobuild::render {
 
-/// An off-screen OpenGL 3.3 core context with no display (OSMesa on
-/// llvmpipe) drawing into a framebuffer object: the GL backend of the
-/// renderer. Kept behind this small interface so that an EGL backend can
-/// replace it (Mesa removed OSMesa in 25.1).
+/// An off-screen OpenGL context with no display (OSMesa on llvmpipe): the GL
+/// backend of the renderer. Kept behind this small interface so that an EGL
+/// backend can replace it (Mesa removed OSMesa in 25.1).
 class OffscreenContext {
  public:
   /// Creates a context and a width x height RGBA color buffer with a depth
@@ -27,7 +26,7 @@ class OffscreenContext {
   std::string Description() const;
   /// Clears to an RGB color (0..1) and depth 1.
   void Clear(float r, float g, float b);
-  /// Copies the framebuffer object's colour buffer, top row first (GL is Y-up).
+  /// Waits for GL and copies the color buffer, top row first (GL is Y-up).
   Image ReadPixels() const;
 
  private:
