@@ -71,21 +71,10 @@ models::BlueprintSpec Hallway(int n) {
 }
 
 models::BlueprintSpec DeadEndRoom(int hall, int w, int h) {
-  models::BlueprintSpec spec;
-  spec.name = "dead-end-room";
-  spec.types.push_back(Block("tile", 0.3));
   auto room_id = [](int x, int y) { return "r" + std::to_string(x) + "_" + std::to_string(y); };
-  for (int i = 0; i < hall; ++i) {
-    models::PartSpec p;
-    p.id = "h" + std::to_string(i);
-    p.type = "tile";
-    p.position = {0.3 * i, 0.0, 0.15};
-    p.entry = i == 0;
-    p.has_access_from = true;
-    if (i > 0) Access(p, "h" + std::to_string(i - 1));
-    Access(p, i + 1 < hall ? "h" + std::to_string(i + 1) : room_id(0, h / 2));
-    spec.parts.push_back(std::move(p));
-  }
+  models::BlueprintSpec spec = Hallway(hall);
+  spec.name = "dead-end-room";
+  Access(spec.parts.back(), room_id(0, h / 2));  // the hallway's last tile opens into the room
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       models::PartSpec p;
