@@ -89,7 +89,6 @@ class DemandingMass {
 
   /// Number of parts that are not placed (unplaced or claimed).
   PartIndex remaining() const { return unplaced_ + claimed_; }
-  PartIndex unplaced_count() const { return unplaced_; }
   PartIndex claimed_count() const { return claimed_; }
   /// Number of unplaced parts with positive mass (availability, paper Fig. 5).
   PartIndex PositiveMassCount() const;

@@ -12,12 +12,6 @@ LogMass LogMass::operator+(LogMass other) const {
   return LogMass(hi + std::log2(1.0 + std::exp2(lo - hi)));
 }
 
-LogMass LogMass::operator-(LogMass other) const {
-  if (other.is_zero()) return *this;
-  if (!(log2_ > other.log2_)) return {};
-  return LogMass(log2_ + std::log2(-std::expm1((other.log2_ - log2_) * std::log(2.0))));
-}
-
 void Log2SumAccumulator::Add(double exponent) {
   if (exponent == -std::numeric_limits<double>::infinity()) return;
   if (exponent > max_) {

@@ -19,7 +19,6 @@ class LogMass {
   static LogMass FromValue(double value) {
     return LogMass(value > 0.0 ? std::log2(value) : -std::numeric_limits<double>::infinity());
   }
-  static constexpr LogMass One() { return LogMass(0.0); }
 
   /// log2 of the mass; -inf for zero.
   double log2() const { return log2_; }
@@ -30,8 +29,6 @@ class LogMass {
 
   /// Sum, by log-sum-exp.
   LogMass operator+(LogMass other) const;
-  /// Difference; requires *this >= other, else returns zero.
-  LogMass operator-(LogMass other) const;
   /// Product (a sum of logarithms).
   LogMass operator*(LogMass other) const {
     if (is_zero() || other.is_zero()) return {};

@@ -167,13 +167,6 @@ Pose BulletScene::PoseOf(int body) const {
 Eigen::Vector3d BulletScene::LinearVelocity(int body) const { return Eg(impl_->bodies[body]->getLinearVelocity()); }
 Eigen::Vector3d BulletScene::AngularVelocity(int body) const { return Eg(impl_->bodies[body]->getAngularVelocity()); }
 
-void BulletScene::SetVelocity(int body, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
-  impl_->bodies[body]->setLinearVelocity(Bt(linear));
-  impl_->bodies[body]->setAngularVelocity(Bt(angular));
-}
-
-int BulletScene::body_count() const { return static_cast<int>(impl_->bodies.size()); }
-
 double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double radius, double height,
                                    const Eigen::Vector3d& load_extents, Eigen::Vector3d* hit_point) const {
   if ((to - from).norm() < 1e-9) return 1.0;

@@ -60,9 +60,6 @@ class BulletScene {
   Pose PoseOf(int body) const;
   Eigen::Vector3d LinearVelocity(int body) const;
   Eigen::Vector3d AngularVelocity(int body) const;
-  /// Gives a body a velocity (tests: a push).
-  void SetVelocity(int body, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular);
-  int body_count() const;
 
   /// Sweeps a vertical cylinder (radius, height) carrying an optional box load
   /// (full extents, on top of it) along the floor from `from` to `to` (x, y)

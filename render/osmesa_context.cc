@@ -52,12 +52,6 @@ std::string OffscreenContext::Description() const {
   return text(GL_RENDERER) + ", OpenGL " + text(GL_VERSION);
 }
 
-void OffscreenContext::Clear(float r, float g, float b) {
-  glClearColor(r, g, b, 1.0f);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-}
-
 Image OffscreenContext::ReadPixels() const {
   glFinish();
   Image image;

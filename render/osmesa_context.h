@@ -24,8 +24,6 @@ class OffscreenContext {
   int height() const;
   /// The GL_RENDERER and GL_VERSION strings.
   std::string Description() const;
-  /// Clears to an RGB color (0..1) and depth 1.
-  void Clear(float r, float g, float b);
   /// Waits for GL and copies the color buffer, top row first (GL is Y-up).
   Image ReadPixels() const;
 
