@@ -76,8 +76,8 @@ INSTANTIATE_TEST_SUITE_P(Worlds, RunMatrix,
                          testing::Values(MatrixCase{"worlds/examples/tower3.yaml", 5},
                                          MatrixCase{"worlds/examples/hallway_world.yaml", 5},
                                          MatrixCase{"tests/data/worlds/two_rooms.yaml", 5}),
-                         [](const testing::TestParamInfo<MatrixCase>& info) {
-                           const std::string& w = info.param.world;
+                         [](const testing::TestParamInfo<MatrixCase>& param_info) {
+                           const std::string& w = param_info.param.world;
                            std::string name = w.substr(w.find_last_of('/') + 1);
                            name = name.substr(0, name.find('.'));
                            return name;
