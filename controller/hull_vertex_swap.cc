@@ -1,5 +1,7 @@
 #include "controller/hull_vertex_swap.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -443,12 +445,24 @@ StepReport HullVertexSwap::Step() {
   const int n = robots();
   // who hears whom: robots whose hulls (or positions, when empty) are within comm_radius
   std::vector<std::vector<int>> in_range(n);
+  // bounding boxes first: apart by more than comm_radius, or within it corner to corner
+  std::vector<Eigen::AlignedBox3d> boxes(n);
+  for (int i = 0; i < n; ++i) {
+    const PartitionAgent& a = *agents_[i];
+    if (a.hull().empty()) boxes[i].extend(a.position());
+    for (int s : a.hull()) boxes[i].extend(geometry_.point(s));
+  }
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
       const PartitionAgent& a = *agents_[i];
       const PartitionAgent& b = *agents_[j];
+      const Eigen::Vector3d gap =
+          (boxes[i].min() - boxes[j].max()).cwiseMax(boxes[j].min() - boxes[i].max()).cwiseMax(Eigen::Vector3d::Zero());
+      if (gap.norm() > settings_.comm_radius) continue;
+      const Eigen::Vector3d span = boxes[i].max().cwiseMax(boxes[j].max()) - boxes[i].min().cwiseMin(boxes[j].min());
       double d;
-      if (a.hull().empty() && b.hull().empty()) d = (a.position() - b.position()).norm();
+      if (span.norm() <= settings_.comm_radius) d = 0.0;  // every point of one is within range of every point of the other
+      else if (a.hull().empty() && b.hull().empty()) d = (a.position() - b.position()).norm();
       else if (a.hull().empty()) d = geometry_.PointDistance(a.position(), b.hull());
       else if (b.hull().empty()) d = geometry_.PointDistance(b.position(), a.hull());
       else d = geometry_.Distance(a.hull(), b.hull());
