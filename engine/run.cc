@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <queue>
 #include <random>
 
@@ -261,13 +260,6 @@ class Simulation {
     if (hit >= 0) {
       char where[96];
       std::snprintf(where, sizeof where, " hits something at (%.3f, %.3f, %.3f)", at.x(), at.y(), at.z());
-      if (std::getenv("COBUILD_DEBUG_PATHS")) {
-        std::fprintf(stderr, "collision %s: path", leg.c_str());
-        for (const auto& p : path->points) std::fprintf(stderr, " (%.3f,%.3f)", p.x(), p.y());
-        std::fprintf(stderr, "\n  parked:");
-        for (const auto& p : parked) std::fprintf(stderr, " (%.3f,%.3f)", p.x(), p.y());
-        std::fprintf(stderr, "\n");
-      }
       Violate("path_collision", load, leg + ": segment " + std::to_string(hit) + " of " +
                                           std::to_string(path->points.size() - 1) + where);
     }
