@@ -397,6 +397,87 @@ int Run(const Args& args) {
   return report.ok() ? kOk : kFailed;
 }
 
+namespace {
+
+// "3" or "1-5" → the integers in it.
+std::vector<int> ParseRange(const Parsed& p, const std::string& name, int fallback, int lo, int hi) {
+  const std::string text = p.Get(name, std::to_string(fallback));
+  int a = 0, b = 0;
+  char dash = 0;
+  const int n = std::sscanf(text.c_str(), "%d%c%d", &a, &dash, &b);
+  if (n == 1) b = a;
+  else if (n != 3 || dash != '-') UsageError(name + " must be N or A-B, got '" + text + "'");
+  if (a < lo || b > hi || a > b) {
+    UsageError(name + " must lie in " + std::to_string(lo) + "-" + std::to_string(hi) + ", got '" + text + "'");
+  }
+  std::vector<int> out;
+  for (int v = a; v <= b; ++v) out.push_back(v);
+  return out;
+}
+
+}  // namespace
+
+int Sweep(const Args& args) {
+  const Parsed p = Parse("sweep", args, {"--assembly", "--delivery", "--seeds", "--orderings", "--index", "--csv"},
+                         {"--no-physics", "--list"}, 1);
+  const models::World world = models::LoadWorldOrBlueprintFile(p.positional[0]);
+  struct Config {
+    int assembly, delivery, seed;
+    models::Ordering ordering;
+  };
+  std::vector<models::Ordering> orderings;
+  for (const std::string& o : SplitIds(p.Get("--orderings", "mass"))) {
+    if (o == "mass") orderings.push_back(models::Ordering::kMass);
+    else if (o == "uniform") orderings.push_back(models::Ordering::kUniform);
+    else UsageError("--orderings takes mass and/or uniform, got '" + o + "'");
+  }
+  // the runs, in a fixed order so that an index names the same run everywhere
+  std::vector<Config> runs;
+  for (models::Ordering o : orderings) {
+    for (int a : ParseRange(p, "--assembly", world.robots.assembly, 1, 1000)) {
+      for (int d : ParseRange(p, "--delivery", world.robots.delivery, 1, 1000)) {
+        for (int s : ParseRange(p, "--seeds", static_cast<int>(world.seed), 0, 2147483647)) runs.push_back({a, d, s, o});
+      }
+    }
+  }
+  std::vector<std::size_t> chosen;
+  if (p.Has("--index")) {
+    const int k = ParseInt(p, "--index", 0, 0, static_cast<int>(runs.size()) - 1);
+    chosen.push_back(static_cast<std::size_t>(k));
+  } else {
+    for (std::size_t k = 0; k < runs.size(); ++k) chosen.push_back(k);
+  }
+  std::string csv = "index,assembly,delivery,seed,ordering,complete,deadlock,violations,placed,parts,makespan_s,messages,wall_s\n";
+  if (p.Has("--list")) {
+    for (std::size_t k : chosen) {
+      const Config& c = runs[k];
+      std::printf("%zu assembly %d delivery %d seed %d %s\n", k, c.assembly, c.delivery, c.seed,
+                  c.ordering == models::Ordering::kMass ? "mass" : "uniform");
+    }
+    return kOk;
+  }
+  bool all_ok = true;
+  for (std::size_t k : chosen) {
+    const Config& c = runs[k];
+    engine::RunOptions options;
+    options.assembly = c.assembly;
+    options.delivery = c.delivery;
+    options.seed = static_cast<std::uint64_t>(c.seed);
+    options.ordering = c.ordering;
+    options.physics = !p.Has("--no-physics");
+    const engine::RunReport r = engine::RunConstruction(world, options);
+    all_ok = all_ok && r.ok();
+    char row[256];
+    std::snprintf(row, sizeof row, "%zu,%d,%d,%d,%s,%d,%d,%zu,%d,%d,%.3f,%lld,%.3f\n", k, c.assembly, c.delivery, c.seed,
+                  r.ordering.c_str(), r.complete ? 1 : 0, r.deadlock ? 1 : 0, r.violations.size(), r.placed, r.parts,
+                  r.makespan_s, static_cast<long long>(r.messages), r.wall_s);
+    csv += row;
+    std::printf("%zu: %s\n", k, engine::RunSummary(r).c_str());
+  }
+  if (p.Has("--csv") && !WriteOutput(p.Get("--csv"), csv)) return kBadInput;
+  return all_ok ? kOk : kFailed;
+}
+
 int Generate(const Args& args) {
   const Parsed p = Parse("generate", args, {"--size", "--layers", "--output"}, {}, 1);
   worlds::GenerateOptions options;
@@ -535,7 +616,17 @@ std::string HelpText(const std::string& command) {
            "  --variant swap   also let neighbours swap a site each when no steal helps\n"
            "Exit: 0 ok, 1 the invariant failed or a set did not converge, 2 bad input.\n";
   }
-  if (command == "sweep") return "usage: cobuild sweep WORLD ...\nMany runs (not built yet: issue #6).\n";
+  if (command == "sweep") {
+    return "usage: cobuild sweep WORLD [--assembly A-B] [--delivery A-B] [--seeds A-B]\n"
+           "                    [--orderings mass,uniform] [--index K] [--list] [--csv FILE] [--no-physics]\n"
+           "\n"
+           "Many runs over robot counts x seeds x orderings (defaults: the world's), one summary\n"
+           "line each and a CSV row each (index, robots, seed, ordering, complete, deadlock,\n"
+           "violations, placed, parts, makespan_s, messages, wall_s). Runs are numbered in a fixed\n"
+           "order (ordering, assembly, delivery, seed): --list shows the numbers, --index K runs\n"
+           "only run K, so that a cluster scheduler can farm the runs out. No plots yet.\n"
+           "Exit: 0 when every run completed without violations, 1 otherwise, 2 bad input.\n";
+  }
   if (command == "render") {
     return "usage: cobuild render RUNLOG [--world WORLD] [--frames DIR] [--movie FILE.mp4]\n"
            "                     [--frame-every S] [--width W] [--height H] [--orbit DEG/s] [--no-ghosts]\n"
@@ -558,7 +649,7 @@ std::string HelpText(const std::string& command) {
          "  inspect    show the demanding mass of every part\n"
          "  run        simulate a construction run\n"
          "  partition  run hull vertex swap standalone\n"
-         "  sweep      many runs over robots x seeds         (not built yet)\n"
+         "  sweep      many runs over robots x seeds x orderings (CSV; runs by index)\n"
          "  render     replay a run log into frames or a movie\n"
          "  generate   write the shipped worlds (other sizes too)\n"
          "\n"

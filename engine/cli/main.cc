@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
       {"validate", cobuild::cli::Validate, nullptr},
       {"inspect", cobuild::cli::Inspect, nullptr},
       {"partition", cobuild::cli::Partition, nullptr},
-      {"sweep", nullptr, "issue #6: the construction run"},
+      {"sweep", cobuild::cli::Sweep, nullptr},
       {"render", cobuild::cli::Render, nullptr},
       {"generate", cobuild::cli::Generate, nullptr},
   };
