@@ -48,7 +48,8 @@ FloorPlanner::FloorPlanner(const models::World& world, PlannerSettings settings)
   Eigen::AlignedBox2d extent(world.site.min, world.site.max);
   extent.extend(world.depot);
   for (const auto& wall : world.walls) extent.extend(Footprint(WallBounds(wall)));
-  for (const auto& box : PartBounds(*world.blueprint)) extent.extend(Footprint(box));
+  bounds_ = PartBounds(*world.blueprint);
+  for (const auto& box : bounds_) extent.extend(Footprint(box));
   const Eigen::Vector2d margin = Eigen::Vector2d::Constant(1.0 + world.robots.radius);
   origin_ = extent.min() - margin;
   const Eigen::Vector2d size = extent.sizes() + 2 * margin;
@@ -87,11 +88,10 @@ void FloorPlanner::Rebuild() {
     }
   };
   for (const auto& wall : world_->walls) mark_box(Footprint(WallBounds(wall)));
-  const auto bounds = PartBounds(*world_->blueprint);
   // a part is in the way when its bottom is below a robot carrying a part (body + 0.3 m)
   const double overhead = settings_.robot_height + 0.3;
   for (std::size_t v = 0; v < placed_.size(); ++v) {
-    if (placed_[v] && bounds[v].min().z() < overhead) mark_box(Footprint(bounds[v]));
+    if (placed_[v] && bounds_[v].min().z() < overhead) mark_box(Footprint(bounds_[v]));
   }
   const double rr = world_->robots.radius;
   for (const auto& p : parked_) mark_box({p - Eigen::Vector2d(rr, rr), p + Eigen::Vector2d(rr, rr)});

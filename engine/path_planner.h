@@ -78,6 +78,7 @@ class FloorPlanner {
   PlannerSettings settings_;
   Eigen::Vector2d origin_;
   int nx_{0}, ny_{0};
+  std::vector<Eigen::AlignedBox3d> bounds_;  // of every part at its target pose
   std::vector<char> placed_;
   std::vector<Eigen::Vector2d> parked_;
   std::vector<char> blocked_;

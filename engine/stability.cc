@@ -93,6 +93,12 @@ Structure::Structure(const models::World& world, StabilitySettings settings)
   for (PartIndex r = 0; r < n; ++r) id_rank_[by_id[r]] = r;
 }
 
+void Structure::Clear() {
+  std::fill(placed_.begin(), placed_.end(), false);
+  placed_count_ = 0;
+  joints_.clear();
+}
+
 void Structure::Add(PartIndex v) {
   if (placed_[v]) return;
   placed_[v] = true;

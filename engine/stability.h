@@ -71,6 +71,8 @@ class Structure {
   CheckResult Place(PartIndex v);
   /// Marks v placed without a check (to set up a state).
   void Add(PartIndex v);
+  /// Back to nothing placed and no joints; the contact graph is kept.
+  void Clear();
   /// The local check of Place for an already placed part.
   CheckResult CheckLocal(PartIndex v);
   /// Every placed part dynamic: the full check (end of a build, on request).

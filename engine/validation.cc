@@ -146,10 +146,10 @@ std::vector<char> DescendantMask(const models::Blueprint& bp, PartIndex u) {
   return mask;
 }
 
-// Places `support` (any order: Add does not check), then checks v locally.
-CheckResult StandsOn(const models::World& world, const StabilitySettings& settings,
-                     const std::vector<PartIndex>& support, PartIndex v) {
-  Structure s(world, settings);
+// From nothing placed, places `support` (any order: Add does not check),
+// then checks v locally.
+CheckResult StandsOn(Structure& s, const std::vector<PartIndex>& support, PartIndex v) {
+  s.Clear();
   for (PartIndex u : support) s.Add(u);
   return s.Place(v);
 }
@@ -185,11 +185,11 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
   report.physics_checked = true;
   std::vector<std::vector<PartIndex>> ancestors(bp.size());
   for (PartIndex v = 0; v < bp.size(); ++v) ancestors[v] = Ancestors(bp, v);
-  const Structure geometry(world, settings);  // for the contact graph
+  Structure geometry(world, settings);  // its contact graph, and the structure the checks reuse
 
   // 1. sufficiency: exactly the ancestors, then the part
   for (PartIndex v = 0; v < bp.size(); ++v) {
-    const CheckResult r = StandsOn(world, settings, ancestors[v], v);
+    const CheckResult r = StandsOn(geometry, ancestors[v], v);
     if (r.stable) continue;
     MissingDependency m{bp.part(v).id, "not stable with its Gp ancestors placed: " + r.Describe(bp)};
     if (options.suggest_supports) {
@@ -220,7 +220,7 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
         support.push_back(u);
         for (PartIndex a : ancestors[u]) support.push_back(a);
         if (std::binary_search(ancestors[u].begin(), ancestors[u].end(), v)) continue;
-        if (StandsOn(world, settings, support, v).stable) would.push_back(bp.part(u).id);
+        if (StandsOn(geometry, support, v).stable) would.push_back(bp.part(u).id);
       }
       if (!would.empty()) {
         m.detail += "; stable once any of these is placed too:";
@@ -240,7 +240,7 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
       for (PartIndex a : ancestors[v]) {
         if (!below_u[a]) support.push_back(a);
       }
-      if (StandsOn(world, settings, support, v).stable) {
+      if (StandsOn(geometry, support, v).stable) {
         report.superfluous.push_back({bp.part(u).id, bp.part(v).id});
       }
     }
@@ -252,7 +252,8 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
   orders = &report.unstable_orders;
   for (int k = 0; k < options.random_orders; ++k) {
     const std::vector<PartIndex> order = RandomOrder(bp, rng);
-    Structure s(world, settings);
+    Structure& s = geometry;
+    s.Clear();
     std::vector<std::string> prefix;
     bool failed = false;
     for (PartIndex v : order) {

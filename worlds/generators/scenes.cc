@@ -24,6 +24,16 @@ void Access(models::PartSpec& p, std::string from) {
   p.access_from.push_back(std::move(from));
 }
 
+// Gr of a floor grid: accessed from the 4 neighbours of (x, y) inside nx x ny.
+template <class IdOf>
+void GridAccess(models::PartSpec& p, int x, int y, int nx, int ny, IdOf id_of) {
+  p.has_access_from = true;
+  if (x > 0) Access(p, id_of(x - 1, y));
+  if (x + 1 < nx) Access(p, id_of(x + 1, y));
+  if (y > 0) Access(p, id_of(x, y - 1));
+  if (y + 1 < ny) Access(p, id_of(x, y + 1));
+}
+
 }  // namespace
 
 models::BlueprintSpec StackGrid(int nx, int ny, int layers) {
@@ -40,11 +50,7 @@ models::BlueprintSpec StackGrid(int nx, int ny, int layers) {
         p.position = {0.1 * x, 0.1 * y, 0.05 + 0.1 * z};
         if (z > 0) p.needs.push_back(Id("s", x, y, z - 1));
         p.entry = x == 0;
-        p.has_access_from = true;
-        if (x > 0) Access(p, Id("s", x - 1, y, z));
-        if (x + 1 < nx) Access(p, Id("s", x + 1, y, z));
-        if (y > 0) Access(p, Id("s", x, y - 1, z));
-        if (y + 1 < ny) Access(p, Id("s", x, y + 1, z));
+        GridAccess(p, x, y, nx, ny, [&](int qx, int qy) { return Id("s", qx, qy, z); });
         spec.parts.push_back(std::move(p));
       }
     }
@@ -83,10 +89,7 @@ models::BlueprintSpec DeadEndRoom(int hall, int w, int h) {
       p.position = {0.3 * (hall + x), 0.3 * (y - h / 2), 0.15};
       p.has_access_from = true;
       if (x == 0 && y == h / 2) Access(p, "h" + std::to_string(hall - 1));
-      if (x > 0) Access(p, room_id(x - 1, y));
-      if (x + 1 < w) Access(p, room_id(x + 1, y));
-      if (y > 0) Access(p, room_id(x, y - 1));
-      if (y + 1 < h) Access(p, room_id(x, y + 1));
+      GridAccess(p, x, y, w, h, room_id);
       spec.parts.push_back(std::move(p));
     }
   }
@@ -152,11 +155,7 @@ models::BlueprintSpec RandomLayered(std::uint64_t seed, int width, int depth, in
           for (int i = 0; i < k && i < static_cast<int>(candidates.size()); ++i) p.needs.push_back(candidates[i]);
         }
         p.entry = x == 0;
-        p.has_access_from = true;
-        if (x > 0) Access(p, Id("r", x - 1, y, z));
-        if (x + 1 < width) Access(p, Id("r", x + 1, y, z));
-        if (y > 0) Access(p, Id("r", x, y - 1, z));
-        if (y + 1 < depth) Access(p, Id("r", x, y + 1, z));
+        GridAccess(p, x, y, width, depth, [&](int qx, int qy) { return Id("r", qx, qy, z); });
         if (z > 0) Access(p, Id("r", x, y, z - 1));
         spec.parts.push_back(std::move(p));
       }
