@@ -1,5 +1,6 @@
 #include "engine/bullet_scene.h"
 
+#include <LinearMath/btConvexHullComputer.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
@@ -73,16 +74,27 @@ struct BulletScene::Impl {
     } else if (const auto* cylinder = std::get_if<models::Cylinder>(&type.shape)) {
       shape = std::make_unique<btCylinderShapeZ>(btVector3(cylinder->radius, cylinder->radius, 0.5 * cylinder->length));
     } else {
-      // a convex hull of the mesh about its bounds' centre (the body frame is its centre of mass)
+      // a convex hull of the mesh about its bounds' centre (the body frame is
+      // its centre of mass), shrunk by the collision margin, which Bullet adds
+      // around a hull: the collision surface is the mesh's own, as a box's is
       const auto& mesh = std::get<models::TriangleMesh>(type.shape);
       offset = mesh.bounds.center();
+      std::vector<double> coords;
+      for (const auto& v : mesh.vertices) {
+        const Eigen::Vector3d p = v.cast<double>() - offset;
+        coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+      }
+      btConvexHullComputer computer;
+      const btScalar shrunk = computer.compute(coords.data(), 3 * sizeof(double), static_cast<int>(mesh.vertices.size()),
+                                               settings.margin, 0.25);
       auto hull = std::make_unique<btConvexHullShape>();
-      for (const auto& v : mesh.vertices) hull->addPoint(Bt(v.cast<double>() - offset), false);
+      for (int k = 0; k < computer.vertices.size(); ++k) hull->addPoint(computer.vertices[k], false);
       hull->recalcLocalAabb();
       hull->optimizeConvexHull();
+      hull->setMargin(std::max<btScalar>(shrunk, 0.0));
       shape = std::move(hull);
     }
-    shape->setMargin(settings.margin);
+    if (shape->getShapeType() != CONVEX_HULL_SHAPE_PROXYTYPE) shape->setMargin(settings.margin);
     btCollisionShape* raw = shape.get();
     shapes.push_back(std::move(shape));
     type_shapes[type_index] = raw;

@@ -368,6 +368,29 @@ class Simulation {
     }
   }
 
+  // An assembly robot that cannot drive off because delivery robots wait
+  // around it, or are about to, asks them to make way: each one at rest
+  // within a meeting distance steps back, away from it, to where a loaded
+  // robot fits; each one driving there stops at such a spot instead.
+  void MakeWay(int i) {
+    const Eigen::Vector2d at = assembly_[i].position;
+    const double near = MeetDistance(true) + 0.1;
+    for (std::size_t j = 0; j < delivery_.size(); ++j) {
+      DeliveryRobot& d = delivery_[j];
+      Eigen::Vector2d& where = d.moving ? d.destination : d.position;
+      if ((where - at).norm() >= near) continue;
+      ++report_.messages;  // "make way", and it answers by moving
+      std::vector<Eigen::Vector2d> others = Parked(-1, static_cast<int>(j));
+      loaded_planner_.SetParked(others);
+      const Eigen::Vector2d away = at + (where - at).normalized() * (near + loaded_planner_.radius());
+      auto spot = loaded_planner_.NearestFree(away, 1.0, Lasting());
+      if (!spot) spot = loaded_planner_.NearestFree(away, 1.0);
+      if (!spot) continue;
+      where = *spot;
+      if (!d.moving) Log("move", D(static_cast<int>(j)), d.part, d.position);
+    }
+  }
+
   static constexpr double kRetry = 2.0;  // s a blocked robot waits before it tries again
 
   // A delivery robot that cannot get through backs off towards the depot, out
@@ -550,6 +573,7 @@ class Simulation {
     const auto drive = Drive(a.position, target, world_.robots.reach, i, -1, *v, A(i) + " to place " + bp_.part(*v).id,
                              box.min().z() < 0.6 ? &foot : nullptr);
     if (!drive) {
+      MakeWay(i);
       a.agent.Receive(*v);  // keep it; try again soon
       return Schedule(now_ + kRetry, EventType::kAssemblyRetry, i);
     }

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 mkdir -p out
-world=worlds/solid_box.yaml
+world=worlds/airplane.yaml
 cobuild=./build/engine/cobuild
 echo "== cobuild validate $world"
 $cobuild validate "$world" --report out/validate.json

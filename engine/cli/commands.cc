@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -481,15 +482,24 @@ int Sweep(const Args& args) {
 int Generate(const Args& args) {
   const Parsed p = Parse("generate", args, {"--size", "--layers", "--output"}, {}, 1);
   worlds::GenerateOptions options;
-  options.size = ParseInt(p, "--size", options.size, 2, 200);
-  options.layers = ParseInt(p, "--layers", options.layers, 1, 200);
-  const std::string text = worlds::GenerateWorld(p.positional[0], options);
-  if (text.empty()) UsageError("unknown world '" + p.positional[0] + "' (see 'cobuild generate --help')");
+  options.size = ParseInt(p, "--size", 0, 2, 200);
+  options.layers = ParseInt(p, "--layers", 0, 1, 200);
+  const std::optional<worlds::GeneratedWorld> world = worlds::GenerateWorld(p.positional[0], options);
+  if (!world) UsageError("unknown world '" + p.positional[0] + "' (see 'cobuild generate --help')");
   if (!p.Has("--output")) {
-    std::fputs(text.c_str(), stdout);
+    if (!world->files.empty()) UsageError("'" + p.positional[0] + "' refers to mesh files: give --output FILE");
+    std::fputs(world->yaml.c_str(), stdout);
     return kOk;
   }
-  return WriteOutput(p.Get("--output"), text) ? kOk : kBadInput;
+  // the meshes first, next to the world file, so that the world never refers to missing ones
+  const std::filesystem::path dir = std::filesystem::path(p.Get("--output")).parent_path();
+  for (const auto& [relative, content] : world->files) {
+    const std::filesystem::path path = dir / relative;
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    if (!WriteOutput(path.string(), content)) return kBadInput;
+  }
+  return WriteOutput(p.Get("--output"), world->yaml) ? kOk : kBadInput;
 }
 
 int Partition(const Args& args) {

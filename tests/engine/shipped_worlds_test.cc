@@ -2,6 +2,8 @@
 // built completely by the run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "engine/run.h"
 #include "engine/validation.h"
 #include "models/load.h"
@@ -25,15 +27,21 @@ const std::vector<Shipped>& ShippedWorlds() {
   static const std::vector<Shipped> all = {{"worlds/solid_box.yaml", "solid-box", {5, 4}, matrix},
                                            {"worlds/empty_box.yaml", "empty-box", {6, 4}, matrix},
                                            {"worlds/board_box.yaml", "board-box", {5, 6}, {{2, 2}}},
-                                           {"worlds/board_rows.yaml", "board-rows", {5, 5}, {}}};
+                                           {"worlds/board_rows.yaml", "board-rows", {5, 5}, {}},
+                                           {"worlds/airplane.yaml", "airplane", {18, 4}, {{1, 1}, {3, 2}, {5, 4}}}};
   return all;
 }
 
 TEST(ShippedWorlds, CommittedFilesEqualAFreshGeneration) {
   for (const Shipped& w : ShippedWorlds()) {
-    const std::string committed = models::ReadInputFile(kSource + "/" + w.file);
-    EXPECT_EQ(committed, worlds::GenerateWorld(w.generator, w.options))
+    const std::optional<worlds::GeneratedWorld> fresh = worlds::GenerateWorld(w.generator, w.options);
+    ASSERT_TRUE(fresh.has_value()) << w.generator;
+    EXPECT_EQ(models::ReadInputFile(kSource + "/" + w.file), fresh->yaml)
         << w.file << " differs from `cobuild generate " << w.generator << "`: regenerate it";
+    for (const auto& [relative, content] : fresh->files) {
+      EXPECT_EQ(models::ReadInputFile(kSource + "/worlds/" + relative), content)
+          << "worlds/" << relative << " differs from `cobuild generate " << w.generator << "`: regenerate it";
+    }
   }
 }
 
@@ -62,6 +70,26 @@ TEST(ShippedWorlds, BuildCompletelyWithoutViolations) {
       }
     }
   }
+}
+
+TEST(ShippedWorlds, AirplaneStrutWithoutOneOfItsPostsIsAMissingDependency) {
+  // the strut of station 3, storey 1 lies across the top segments of the
+  // station's two posts; declare only one of them and Bullet tips it
+  std::string text = models::ReadInputFile(kSource + "/worlds/airplane.yaml");
+  const std::string declared = "{id: s3_1, type: strut, at: [1.2000000000000002, 0.25, 0.6750000000000002], needs: [p3_0_5, p3_1_5]";
+  const std::size_t at = text.find(declared);
+  ASSERT_NE(at, std::string::npos) << "the airplane's strut s3_1 changed: update this test";
+  text.replace(at, declared.size(), "{id: s3_1, type: strut, at: [1.2000000000000002, 0.25, 0.6750000000000002], needs: [p3_0_5]");
+  const models::World world = models::LoadWorldText(text, "airplane-one-post.yaml", kSource + "/worlds");
+  PhysicalValidationOptions options;
+  options.random_orders = 0;  // the sufficiency check is what this is about
+  const ValidationReport r = ValidateWorld(world, options);
+  EXPECT_FALSE(r.ok);
+  const auto strut = std::find_if(r.missing.begin(), r.missing.end(), [](const MissingDependency& m) { return m.part == "s3_1"; });
+  ASSERT_NE(strut, r.missing.end()) << ValidationSummary(r);
+  EXPECT_NE(strut->detail.find("stable once any of these is placed too: p3_1_5"), std::string::npos) << strut->detail;
+  // what stands on the strut (the posts above, the stringers beside) is missing it too, nothing else
+  for (const MissingDependency& m : r.missing) EXPECT_NE(m.detail.find("s3_1 moved"), std::string::npos) << m.part << ": " << m.detail;
 }
 
 }  // namespace

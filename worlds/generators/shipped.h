@@ -2,22 +2,32 @@
 // The shipped worlds of the paper's evaluation (SPEC §9), as generators that
 // write world files: users run them with other sizes (`cobuild generate`).
 
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace cobuild::worlds {
 
 /// Parameters of a generated world.
+/// Parameters of a generated world; 0 takes the generator's default (the
+/// size of the shipped file).
 struct GenerateOptions {
-  int size{5};    ///< blocks per side of a box, or boards per row
-  int layers{4};  ///< block layers, or rows
+  int size{0};    ///< blocks per side of a box, or stations of the airplane
+  int layers{0};  ///< block layers, rows, or storeys of the airplane
+};
+
+/// A generated world file and the files it refers to (meshes), each as a
+/// path relative to the world file and its contents.
+struct GeneratedWorld {
+  std::string yaml;
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 /// The names `cobuild generate` knows, with a line each.
 std::vector<std::pair<std::string, std::string>> GeneratorNames();
 
-/// The world file text of generator `name` (see GeneratorNames); empty for
-/// an unknown name.
-std::string GenerateWorld(const std::string& name, const GenerateOptions& options);
+/// The world of generator `name` (see GeneratorNames); nothing for an
+/// unknown name.
+std::optional<GeneratedWorld> GenerateWorld(const std::string& name, const GenerateOptions& options);
 
 }  // namespace cobuild::worlds
