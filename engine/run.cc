@@ -391,6 +391,22 @@ class Simulation {
     }
   }
 
+  // After a placement, an assembly robot that stands off the lasting floor
+  // (say, inside a box whose walls are still going up) drives back onto it,
+  // to the nearest such spot within 2 m by a planned path, so that a loaded
+  // delivery robot can always meet it and no later placement shuts it in
+  // (the drive is not timed, as other steps aside: README).
+  void StepBackOntoLastingFloor(int i) {
+    AssemblyRobot& a = assembly_[i];
+    if (lasting_loaded_.empty() || loaded_planner_.InCells(lasting_loaded_, a.position)) return;
+    Timed timed(report_.paths_s);
+    planner_.SetParked(Parked(i, -1));
+    if (const auto out = planner_.Plan(a.position, a.position, 2.0, nullptr, &lasting_loaded_)) {
+      a.position = out->points.back();
+      Log("move", A(i), -1, a.position);
+    }
+  }
+
   static constexpr double kRetry = 2.0;  // s a blocked robot waits before it tries again
 
   // A delivery robot that cannot get through backs off towards the depot, out
@@ -616,6 +632,7 @@ class Simulation {
       loaded_planner_.SetPlaced(placed_flags_);
     }
     Log("place", A(i), v, a.position);
+    if (options_.physics) StepBackOntoLastingFloor(i);
     report_.placements.push_back({now_, bp_.part(v).id, i});
     ++report_.placed_by[i];
     ++report_.placed;
@@ -633,7 +650,13 @@ class Simulation {
     for (std::size_t k = 0; k < assembly_.size(); ++k) TryPlace(static_cast<int>(k));
   }
 
-  // the partition keeps rebalancing as the masses change (paper III)
+  // The partition keeps rebalancing as the masses change (paper III). A site
+  // whose parts have no demanding mass yet (none placeable) counts as 10^-9
+  // of the largest part mass: it still goes to a lighter neighbour when
+  // stealable, so hulls do not freeze around sites nobody wants yet (without
+  // this, 3 robots placed 510/93/86 of the airplane's parts in one seed;
+  // README: the partition during a run).
+  static constexpr double kFloor = 1e-9;
   void PartitionRound() {
     if (mass_.remaining() > 0) Schedule(now_ + options_.partition_period_s, EventType::kPartitionRound, -1);
     if (!masses_changed_ && partition_->converged()) return;  // nothing new to balance
@@ -654,6 +677,7 @@ class Simulation {
       for (PartIndex v = 0; v < bp_.size(); ++v) sums[site_of_[v]] += std::exp2(log2[v] - top);
     }
     for (std::size_t s = 0; s < sums.size(); ++s) {
+      sums[s] = std::max(sums[s], kFloor);
       if (sums[s] != site_mass_[s]) {
         partition_->SetSiteMass(static_cast<int>(s), sums[s]);
         site_mass_[s] = sums[s];
