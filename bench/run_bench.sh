@@ -4,7 +4,7 @@
 # of the test worlds, with the wall-time shares from the report.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cobuild=./build/engine/cobuild
+cobuild=${COBUILD:-./build/engine/cobuild}
 tmp=$(mktemp -d)
 python3 - "$tmp/big.yaml" <<'PY'
 import sys

@@ -650,13 +650,7 @@ class Simulation {
     for (std::size_t k = 0; k < assembly_.size(); ++k) TryPlace(static_cast<int>(k));
   }
 
-  // The partition keeps rebalancing as the masses change (paper III). A site
-  // whose parts have no demanding mass yet (none placeable) counts as 10^-9
-  // of the largest part mass: it still goes to a lighter neighbour when
-  // stealable, so hulls do not freeze around sites nobody wants yet (without
-  // this, 3 robots placed 510/93/86 of the airplane's parts in one seed;
-  // README: the partition during a run).
-  static constexpr double kFloor = 1e-9;
+  // the partition keeps rebalancing as the masses change (paper III)
   void PartitionRound() {
     if (mass_.remaining() > 0) Schedule(now_ + options_.partition_period_s, EventType::kPartitionRound, -1);
     if (!masses_changed_ && partition_->converged()) return;  // nothing new to balance
@@ -677,7 +671,6 @@ class Simulation {
       for (PartIndex v = 0; v < bp_.size(); ++v) sums[site_of_[v]] += std::exp2(log2[v] - top);
     }
     for (std::size_t s = 0; s < sums.size(); ++s) {
-      sums[s] = std::max(sums[s], kFloor);
       if (sums[s] != site_mass_[s]) {
         partition_->SetSiteMass(static_cast<int>(s), sums[s]);
         site_mass_[s] = sums[s];
