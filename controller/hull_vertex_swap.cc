@@ -149,6 +149,7 @@ class PartitionAgent {
   void Remove(int site) {
     owned_.erase(std::lower_bound(owned_.begin(), owned_.end(), site));
     Refresh();
+    if (owned_.empty()) GoWhereTheWorkIs();
   }
 
   // A robot that found nothing to do and has heard nothing new since has
@@ -212,7 +213,9 @@ class PartitionAgent {
     });
     for (const Candidate& c : candidates) {
       const Hello& nb = neighbours_[c.donor];
-      if (Reach(c.site, hull_) > 0.5 * comm_radius_) continue;
+      // a partition grows locally; an empty robot (its sites all done) takes
+      // its first site anywhere in the hulls it hears
+      if (!hull_.empty() && Reach(c.site, hull_) > 0.5 * comm_radius_) continue;
       std::vector<int> grown = geometry_.HullWith(hull_, c.site);
       if (!Clear(grown, nb.from, c.site, -1)) continue;
       rounds_without_steal_ = 0;
@@ -363,6 +366,21 @@ class PartitionAgent {
     return true;
   }
 
+  // A robot left with nothing (its sites done) drives to the nearest hull
+  // vertex it last heard of, so that it stays in range of work to take.
+  void GoWhereTheWorkIs() {
+    double best = kInf;
+    for (const Hello& nb : neighbours_) {
+      for (int s : nb.hull) {
+        const double d = (geometry_.point(s) - position_).squaredNorm();
+        if (d < best) {
+          best = d;
+          position_ = geometry_.point(s);
+        }
+      }
+    }
+  }
+
   void Refresh() {
     ++version_;
     hull_ = geometry_.Hull(owned_);
@@ -416,10 +434,12 @@ HullVertexSwap::HullVertexSwap(std::vector<Site> sites, std::span<const Eigen::V
     agents_.push_back(std::make_unique<PartitionAgent>(static_cast<int>(r), pose, geometry_, sites_,
                                                        settings.comm_radius));
   }
-  // Algorithm 2 line 2: each site to the nearest deployment pose
+  // Algorithm 2 line 2: each site to the nearest deployment pose; a site of
+  // zero mass is dormant (no one's, in no hull) until it has mass
   owner_.assign(sites_.size(), -1);
   std::vector<std::vector<int>> initial(agents_.size());
   for (std::size_t s = 0; s < sites_.size(); ++s) {
+    if (!(sites_[s].mass > 0.0)) continue;
     int best = 0;
     double best_d = kInf;
     for (std::size_t r = 0; r < agents_.size(); ++r) {
@@ -440,7 +460,46 @@ HullVertexSwap::HullVertexSwap(std::vector<Site> sites, std::span<const Eigen::V
 HullVertexSwap::~HullVertexSwap() = default;
 HullVertexSwap::HullVertexSwap(HullVertexSwap&&) noexcept = default;
 
+void HullVertexSwap::ClaimWokenSites() {
+  // a site that gained mass goes to the robot whose hull holds it, else to
+  // the nearest robot whose hull can take it in without meeting another hull
+  // (in the plane one always can, unless the site lies between three or more
+  // hulls: it waits for them to move); the claimer tells its neighbours
+  std::vector<int> waiting;
+  for (int site : woken_) {
+    if (owner_[site] >= 0 || !(sites_[site].mass > 0.0)) continue;
+    const Eigen::Vector3d& p = geometry_.point(site);
+    std::vector<std::pair<double, int>> nearest;
+    for (int r = 0; r < robots(); ++r) {
+      const PartitionAgent& a = *agents_[r];
+      nearest.push_back({a.hull().empty() ? (p - a.position()).norm() : geometry_.PointDistance(p, a.hull()), r});
+    }
+    std::sort(nearest.begin(), nearest.end());
+    int taker = -1;
+    for (const auto& [distance, r] : nearest) {
+      const std::vector<int> grown = geometry_.HullWith(agents_[r]->hull(), site);
+      bool clear = true;
+      for (int q = 0; q < robots() && clear; ++q) {
+        if (q != r && !agents_[q]->hull().empty() && geometry_.Intersect(grown, agents_[q]->hull())) clear = false;
+      }
+      if (clear) {
+        taker = r;
+        break;
+      }
+    }
+    if (taker < 0) {
+      waiting.push_back(site);
+      continue;
+    }
+    agents_[taker]->Add(site);
+    agents_[taker]->CountMessages(1);
+    owner_[site] = taker;
+  }
+  woken_ = std::move(waiting);
+}
+
 StepReport HullVertexSwap::Step() {
+  ClaimWokenSites();
   StepReport report;
   const int n = robots();
   // who hears whom: robots whose hulls (or positions, when empty) are within comm_radius
@@ -540,7 +599,7 @@ StepReport HullVertexSwap::Step() {
       ++report.transfers;
     }
   }
-  converged_ = report.requests == 0 &&
+  converged_ = report.requests == 0 && woken_.empty() &&
                std::all_of(agents_.begin(), agents_.end(),
                            [&](const auto& agent) { return agent->Settled(settings_.pair_swaps); });
   return report;
@@ -558,9 +617,17 @@ int HullVertexSwap::RunToConvergence() {
 
 void HullVertexSwap::SetSiteMass(int site, double mass) {
   COBUILD_DEMAND(mass >= 0.0);
+  const double before = sites_[site].mass;
   sites_[site].mass = mass;
-  agents_[owner_[site]]->Touch();
   converged_ = false;
+  if (owner_[site] >= 0 && !(mass > 0.0)) {
+    agents_[owner_[site]]->Remove(site);  // dormant: it leaves its robot's hull
+    owner_[site] = -1;
+  } else if (owner_[site] >= 0) {
+    agents_[owner_[site]]->Touch();
+  } else if (mass > 0.0 && !(before > 0.0)) {
+    woken_.push_back(site);  // claimed at the next step
+  }
 }
 
 const std::vector<int>& HullVertexSwap::sites_of(int robot) const { return agents_[robot]->owned(); }

@@ -58,8 +58,9 @@ class PartitionAgent;
 /// The team of assembly robots running hull vertex swap over a set of sites.
 class HullVertexSwap {
  public:
-  /// Deploys one robot per pose and gives each the sites nearest it
-  /// (Algorithm 2 lines 1-2, a Voronoi partition; ties to the lower index).
+  /// Deploys one robot per pose and gives each the sites of positive mass
+  /// nearest it (Algorithm 2 lines 1-2, a Voronoi partition; ties to the
+  /// lower index); zero-mass sites start dormant (SetSiteMass).
   HullVertexSwap(std::vector<Site> sites, std::span<const Eigen::Vector3d> robot_poses,
                  PartitionSettings settings);
   ~HullVertexSwap();
@@ -74,10 +75,14 @@ class HullVertexSwap {
   bool converged() const { return converged_; }
 
   /// Changes a site's mass (construction proceeds); the partition keeps
-  /// rebalancing from its current state.
+  /// rebalancing from its current state. A site of zero mass is dormant: it
+  /// belongs to no robot and is in no hull, so that sites nobody wants yet
+  /// (no part placeable, or all placed) do not pin the hulls; when it gains
+  /// mass, the nearest robot that can take it in claims it at the next step.
   void SetSiteMass(int site, double mass);
 
   int robots() const { return static_cast<int>(agents_.size()); }
+  /// The robot that owns a site; -1 for a dormant one (zero mass).
   int owner(int site) const { return owner_[site]; }
   /// The sites robot r owns, ascending.
   const std::vector<int>& sites_of(int robot) const;
@@ -94,10 +99,13 @@ class HullVertexSwap {
   double MassStddev() const;
 
  private:
+  void ClaimWokenSites();
+
   std::vector<Site> sites_;
   PartitionGeometry geometry_;
   PartitionSettings settings_;
   std::vector<int> owner_;
+  std::vector<int> woken_;  // sites that gained mass, to be claimed
   std::vector<std::unique_ptr<PartitionAgent>> agents_;
   bool converged_{false};
 };

@@ -159,7 +159,7 @@ class Simulation {
     for (int i = 0; i < report_.assembly; ++i) Log("deploy", A(i), -1, assembly_[i].position);
     // the partition space: parts sharing a floor location form one site
     std::vector<Eigen::Vector3d> points;
-    std::vector<double> masses(bp_.size(), 0.0);
+    const std::vector<double> masses = PartitionMasses();
     for (PartIndex v = 0; v < bp_.size(); ++v) points.push_back(bp_.part(v).position);
     const bool planar = world_.controller.partition_space == models::PartitionSpace::kFloor;
     std::vector<controller::Site> sites = controller::MergeSites(points, masses, planar);
@@ -171,7 +171,27 @@ class Simulation {
     ps.planar = planar;
     ps.comm_radius = world_.robots.comm_radius;
     partition_ = std::make_unique<controller::HullVertexSwap>(std::move(sites), poses, ps);
-    site_mass_.assign(partition_->sites().size(), -1.0);
+    site_mass_.clear();
+    for (const controller::Site& site : partition_->sites()) site_mass_.push_back(site.mass);
+  }
+
+  // The parts' masses in the partition: φ relative to the largest, so that
+  // 2^-1000 scores do not all read 0 at once, and never 0 for a part with
+  // φ > 0 (its site must have an owner to be delivered).
+  std::vector<double> PartitionMasses() {
+    Timed ordering(report_.ordering_s);
+    double top = -std::numeric_limits<double>::infinity();
+    std::vector<double> log2(bp_.size(), -std::numeric_limits<double>::infinity());
+    for (PartIndex v = 0; v < bp_.size(); ++v) {
+      log2[v] = mass_.Mass(v).log2();
+      top = std::max(top, log2[v]);
+    }
+    std::vector<double> out(bp_.size(), 0.0);
+    if (!std::isfinite(top)) return out;
+    for (PartIndex v = 0; v < bp_.size(); ++v) {
+      if (std::isfinite(log2[v])) out[v] = std::max(std::exp2(log2[v] - top), std::numeric_limits<double>::min());
+    }
+    return out;
   }
 
   // The robots standing in the way of a drive: delivery robots at rest, and
@@ -358,7 +378,9 @@ class Simulation {
       others.push_back(spot);
       loaded_planner_.SetParked(others);
       // clear of the arriving robot's footprint, and where it could take a load
-      const Eigen::Vector2d away = spot + (a.position - spot).normalized() * (footprint + world_.robots.radius + 0.05);
+      const Eigen::Vector2d gap = a.position - spot;
+      const Eigen::Vector2d toward = gap.norm() > 1e-6 ? gap.normalized() : Eigen::Vector2d::UnitX();
+      const Eigen::Vector2d away = spot + toward * (footprint + world_.robots.radius + 0.05);
       auto free = loaded_planner_.NearestFree(away, 1.0, Lasting());
       if (!free) free = loaded_planner_.NearestFree(away, 1.0);
       if (free) {
@@ -382,7 +404,10 @@ class Simulation {
       ++report_.messages;  // "make way", and it answers by moving
       std::vector<Eigen::Vector2d> others = Parked(-1, static_cast<int>(j));
       loaded_planner_.SetParked(others);
-      const Eigen::Vector2d away = at + (where - at).normalized() * (near + loaded_planner_.radius());
+      // away from it; straight towards the depot from where it stands on top of it
+      const Eigen::Vector2d gap = where - at;
+      const Eigen::Vector2d toward = gap.norm() > 1e-6 ? gap.normalized() : (world_.depot - at).normalized();
+      const Eigen::Vector2d away = at + toward * (near + loaded_planner_.radius());
       auto spot = loaded_planner_.NearestFree(away, 1.0, Lasting());
       if (!spot) spot = loaded_planner_.NearestFree(away, 1.0);
       if (!spot) continue;
@@ -656,20 +681,9 @@ class Simulation {
     if (!masses_changed_ && partition_->converged()) return;  // nothing new to balance
     masses_changed_ = false;
     Timed timed(report_.partition_s);
-    // masses as doubles relative to the largest, so that 2^-1000 scores do not all read 0 at once
-    double top = -std::numeric_limits<double>::infinity();
-    std::vector<double> log2(bp_.size(), -std::numeric_limits<double>::infinity());
-    {
-      Timed ordering(report_.ordering_s);
-      for (PartIndex v = 0; v < bp_.size(); ++v) {
-        log2[v] = mass_.Mass(v).log2();
-        top = std::max(top, log2[v]);
-      }
-    }
+    const std::vector<double> masses = PartitionMasses();
     std::vector<double> sums(site_mass_.size(), 0.0);
-    if (std::isfinite(top)) {
-      for (PartIndex v = 0; v < bp_.size(); ++v) sums[site_of_[v]] += std::exp2(log2[v] - top);
-    }
+    for (PartIndex v = 0; v < bp_.size(); ++v) sums[site_of_[v]] += masses[v];
     for (std::size_t s = 0; s < sums.size(); ++s) {
       if (sums[s] != site_mass_[s]) {
         partition_->SetSiteMass(static_cast<int>(s), sums[s]);

@@ -47,6 +47,7 @@ cli_test(inspect_tower 0 "b0 +unplaced +1 +1 +0.5 +0 +0.53125 +yes" inspect ${ex
 add_test(NAME cli.run_movie COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/movie_check.sh ${cli} ${examples}/hallway_world.yaml)
 cli_test(render_needs_output 2 "needs --frames DIR and/or --movie" render ${examples}/hallway_world.yaml)
 cli_test(generate_unknown 2 "unknown world 'glider'" generate glider)
+cli_test(generate_airplane_needs_output 2 "refers to mesh files: give --output FILE" generate airplane)
 cli_test(partition_small 0 "hulls pairwise disjoint  yes" partition --random 60 --robots 3 --sets 2)
 cli_test(sweep_list 0 "^15 assembly 2 delivery 2 seed 2 uniform$" sweep ${examples}/hallway_world.yaml --assembly 1-2 --delivery 1-2 --seeds 1-2 --orderings mass,uniform --list)
 cli_test(sweep_index 0 "^13: hallway-world: complete 5/5 parts .*\\(2 assembly, 1 delivery, seed 2, uniform ordering\\), 0 violations" sweep ${examples}/hallway_world.yaml --assembly 1-2 --delivery 1-2 --seeds 1-2 --orderings mass,uniform --index 13)

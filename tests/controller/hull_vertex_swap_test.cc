@@ -232,20 +232,31 @@ TEST(HullVertexSwap, ConvergesWithEqualAndZeroMasses) {
 TEST(HullVertexSwap, RebalancesFromItsCurrentStateWhenMassesChange) {
   const PointSet set = RandomPointSet(3, 200, PointDistribution::kUniform);
   const std::vector<Eigen::Vector3d> poses{{2, 2, 0}, {8, 2, 0}, {5, 8, 0}};
-  HullVertexSwap hvs(MergeSites(set.positions, set.masses, true), poses, {});
+  // robot 0's sites go dormant below and it starts again from the edge of
+  // the others' hulls, a point: it grows by sites within comm_radius / 2 of
+  // it, so it needs a range of a few metres to take its share (with 1.5 m it
+  // takes one site, at a corner of a neighbour's hull, and is stuck: README)
+  PartitionSettings settings;
+  settings.comm_radius = 10.0;
+  HullVertexSwap hvs(MergeSites(set.positions, set.masses, true), poses, settings);
   hvs.RunToConvergence();
   const std::vector<int> owner_before = [&] {
     std::vector<int> o;
     for (std::size_t s = 0; s < hvs.sites().size(); ++s) o.push_back(hvs.owner(static_cast<int>(s)));
     return o;
   }();
-  // construction placed robot 0's parts: their masses drop to zero
-  for (int s : std::vector<int>(hvs.sites_of(0))) hvs.SetSiteMass(s, 0.0);
+  // construction placed robot 0's parts: their masses drop to zero, and the
+  // sites go dormant (no one's)
+  const std::vector<int> done = hvs.sites_of(0);
+  for (int s : done) hvs.SetSiteMass(s, 0.0);
+  EXPECT_TRUE(hvs.sites_of(0).empty());
+  for (int s : done) EXPECT_EQ(hvs.owner(s), -1);
   const double sigma_changed = hvs.MassStddev();
   EXPECT_FALSE(hvs.converged());
   hvs.RunToConvergence();
   EXPECT_TRUE(hvs.HullsPairwiseDisjoint());
   EXPECT_LT(hvs.MassStddev(), 0.5 * sigma_changed);
+  EXPECT_GT(hvs.mass_of(0), 0.0);  // the emptied robot took work from the others
   // it moved sites from where they were rather than starting over
   int kept = 0;
   for (std::size_t s = 0; s < owner_before.size(); ++s) kept += hvs.owner(static_cast<int>(s)) == owner_before[s];
