@@ -69,7 +69,6 @@ TEST(ShippedWorlds, BuildCompletelyWithoutViolations) {
         EXPECT_TRUE(r.ok()) << RunSummary(r) << (r.violations.empty() ? "" : ": " + r.violations[0].detail);
         if (w.generator == "airplane" && a == 3) {
           // the paper's 3 robots placed 220 / 232 / 234; here each within a quarter of the mean
-          // (seeds 1 and 2; README: seeds 4 and 5 are less even)
           for (int placed : r.placed_by) EXPECT_NEAR(placed, r.placed / 3.0, r.placed / 12.0) << RunSummary(r);
         }
       }
