@@ -109,6 +109,9 @@ void DemandingMass::InitFrom(std::span<const PartStatus> statuses) {
   cached_max_out_ = deg_out_hist_.max();
   cached_max_dist_ = dist_hist_.max();
   mark_.assign(n, 0);
+  in_journal_.assign(n, 0);
+  journal_.clear();
+  journal_all_ = true;
 }
 
 std::vector<int> AccessDistance(const models::Blueprint& blueprint) {
@@ -277,6 +280,7 @@ void DemandingMass::Place(PartIndex v) {
   TouchReach(v);
   dist_[v] = kUnreachable;
   deg_out_[v] = 0;
+  Journal(v);
   FinishUpdate();
 }
 
@@ -289,6 +293,7 @@ void DemandingMass::Claim(PartIndex v) {
   ++claimed_;
   RemoveRelay(v);
   TouchReach(v);
+  Journal(v);
   FinishUpdate();
 }
 
@@ -301,6 +306,7 @@ void DemandingMass::Unclaim(PartIndex v) {
   if (dist_[v] != kUnreachable) dist_hist_.Add(dist_[v]);
   AddRelay(v);
   TouchReach(v);
+  Journal(v);
   FinishUpdate();
 }
 
@@ -354,9 +360,11 @@ void DemandingMass::FinishUpdate() {
     cached_max_out_ = max_out;
     cached_max_dist_ = max_dist;
     ++epoch_;
+    journal_all_ = true;
     return;
   }
   for (PartIndex q : dirty) {
+    Journal(q);
     if (status_[q] != PartStatus::kUnplaced) continue;
     cache_log2_[q] = ComputeLog2Mass(q, nullptr);
     cache_epoch_[q] = epoch_;
@@ -415,6 +423,22 @@ double DemandingMass::ComputeLog2Mass(PartIndex v, MassTerms* terms) const {
   t.phi = LogMass::FromLog2(log2_phi);
   if (terms != nullptr) *terms = t;
   return log2_phi;
+}
+
+void DemandingMass::Journal(PartIndex v) {
+  if (journal_all_ || in_journal_[v]) return;
+  in_journal_[v] = 1;
+  journal_.push_back(v);
+}
+
+std::vector<PartIndex> DemandingMass::TakeChanges(bool* all) {
+  *all = journal_all_;
+  journal_all_ = false;
+  std::vector<PartIndex> out = std::move(journal_);
+  journal_.clear();
+  for (PartIndex v : out) in_journal_[v] = 0;
+  if (*all) out.clear();
+  return out;
 }
 
 LogMass DemandingMass::Mass(PartIndex v) const {

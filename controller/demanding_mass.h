@@ -101,6 +101,10 @@ class DemandingMass {
   int c() const { return c_; }
   /// log2 of ε, the floor of eq. 23 (smaller than any score term).
   double log2_epsilon() const { return log2_epsilon_; }
+  /// The parts whose φ may have changed since the last call, each once; none
+  /// with `all` set when a global maximum moved (every φ changed then), and
+  /// on the first call. For callers that keep sums of φ up to date.
+  std::vector<PartIndex> TakeChanges(bool* all);
   /// Number of φ evaluations so far (cache misses), for benchmarks.
   std::uint64_t mass_evaluations() const { return evaluations_; }
   const models::Blueprint& blueprint() const { return *bp_; }
@@ -154,6 +158,12 @@ class DemandingMass {
   mutable std::uint64_t evaluations_{0};
   std::uint32_t epoch_{1};
   int cached_max_in_{-1}, cached_max_out_{-1}, cached_max_dist_{-1};  // globals of the cache
+
+  // the changes not yet taken (TakeChanges)
+  void Journal(PartIndex v);
+  std::vector<PartIndex> journal_;
+  std::vector<std::uint8_t> in_journal_;
+  bool journal_all_{true};
 
   // scratch for one update
   std::vector<PartIndex> touched_reach_, touched_physics_;

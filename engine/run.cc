@@ -159,37 +159,61 @@ class Simulation {
     for (int i = 0; i < report_.assembly; ++i) Log("deploy", A(i), -1, assembly_[i].position);
     // the partition space: parts sharing a floor location form one site
     std::vector<Eigen::Vector3d> points;
-    const std::vector<double> masses = PartitionMasses();
     for (PartIndex v = 0; v < bp_.size(); ++v) points.push_back(bp_.part(v).position);
     const bool planar = world_.controller.partition_space == models::PartitionSpace::kFloor;
-    std::vector<controller::Site> sites = controller::MergeSites(points, masses, planar);
+    std::vector<controller::Site> sites = controller::MergeSites(points, std::vector<double>(bp_.size(), 0.0), planar);
     site_of_.assign(bp_.size(), -1);
     for (std::size_t s = 0; s < sites.size(); ++s) {
       for (int v : sites[s].members) site_of_[v] = static_cast<int>(s);
     }
+    site_count_ = sites.size();
+    for (const auto& [site, mass] : SiteMasses()) sites[site].mass = mass;  // the first call: every site
     controller::PartitionSettings ps;
     ps.planar = planar;
     ps.comm_radius = world_.robots.comm_radius;
     partition_ = std::make_unique<controller::HullVertexSwap>(std::move(sites), poses, ps);
-    site_mass_.clear();
-    for (const controller::Site& site : partition_->sites()) site_mass_.push_back(site.mass);
   }
 
-  // The parts' masses in the partition: φ relative to the largest, so that
-  // 2^-1000 scores do not all read 0 at once, and never 0 for a part with
-  // φ > 0 (its site must have an owner to be delivered).
-  std::vector<double> PartitionMasses() {
+  // A part's mass in the partition: φ relative to 2^ref_log2_ (a recent
+  // largest φ, so that 2^-1000 scores do not all read 0 at once), and never 0
+  // for a part with φ > 0 (its site must have an owner to be delivered). The
+  // partition's choices do not depend on the scale (SPEC §5: ΔH's sign).
+  double PartitionMass(PartIndex v) const {
+    const double log2 = mass_.Mass(v).log2();
+    if (!std::isfinite(log2)) return 0.0;
+    return std::max(std::exp2(log2 - ref_log2_), std::numeric_limits<double>::min());
+  }
+
+  // Σ PartitionMass over each site's parts, as (site, mass) for the sites
+  // whose parts' φ changed since the last call (DemandingMass::TakeChanges);
+  // every site, against a new reference, when every φ changed or a changed φ
+  // left 2^±900 of the reference.
+  std::vector<std::pair<int, double>> SiteMasses() {
     Timed ordering(report_.ordering_s);
-    double top = -std::numeric_limits<double>::infinity();
-    std::vector<double> log2(bp_.size(), -std::numeric_limits<double>::infinity());
-    for (PartIndex v = 0; v < bp_.size(); ++v) {
-      log2[v] = mass_.Mass(v).log2();
-      top = std::max(top, log2[v]);
+    bool all = false;
+    const std::vector<PartIndex> changed = mass_.TakeChanges(&all);
+    for (PartIndex v : changed) {
+      const double log2 = mass_.Mass(v).log2();
+      if (std::isfinite(log2) && std::abs(log2 - ref_log2_) > 900.0) all = true;
     }
-    std::vector<double> out(bp_.size(), 0.0);
-    if (!std::isfinite(top)) return out;
-    for (PartIndex v = 0; v < bp_.size(); ++v) {
-      if (std::isfinite(log2[v])) out[v] = std::max(std::exp2(log2[v] - top), std::numeric_limits<double>::min());
+    std::vector<std::pair<int, double>> out;
+    if (all) {
+      double top = -std::numeric_limits<double>::infinity();
+      for (PartIndex v = 0; v < bp_.size(); ++v) top = std::max(top, mass_.Mass(v).log2());
+      ref_log2_ = std::isfinite(top) ? top : 0.0;
+      std::vector<double> sums(site_count_, 0.0);
+      for (PartIndex v = 0; v < bp_.size(); ++v) sums[site_of_[v]] += PartitionMass(v);
+      for (std::size_t site = 0; site < site_count_; ++site) out.emplace_back(static_cast<int>(site), sums[site]);
+      return out;
+    }
+    std::vector<int> sites;
+    for (PartIndex v : changed) sites.push_back(site_of_[v]);
+    std::sort(sites.begin(), sites.end());
+    sites.erase(std::unique(sites.begin(), sites.end()), sites.end());
+    for (int site : sites) {
+      double sum = 0.0;
+      for (int v : partition_->sites()[site].members) sum += PartitionMass(v);
+      out.emplace_back(site, sum);
     }
     return out;
   }
@@ -681,14 +705,8 @@ class Simulation {
     if (!masses_changed_ && partition_->converged()) return;  // nothing new to balance
     masses_changed_ = false;
     Timed timed(report_.partition_s);
-    const std::vector<double> masses = PartitionMasses();
-    std::vector<double> sums(site_mass_.size(), 0.0);
-    for (PartIndex v = 0; v < bp_.size(); ++v) sums[site_of_[v]] += masses[v];
-    for (std::size_t s = 0; s < sums.size(); ++s) {
-      if (sums[s] != site_mass_[s]) {
-        partition_->SetSiteMass(static_cast<int>(s), sums[s]);
-        site_mass_[s] = sums[s];
-      }
+    for (const auto& [site, mass] : SiteMasses()) {
+      if (mass != partition_->sites()[site].mass) partition_->SetSiteMass(site, mass);
     }
     const auto before = PartitionMessages();
     for (int k = 0; k < options_.partition_steps && !partition_->converged(); ++k) partition_->Step();
@@ -766,7 +784,8 @@ class Simulation {
   std::mt19937_64 rng_;
   std::unique_ptr<controller::HullVertexSwap> partition_;
   std::vector<int> site_of_;
-  std::vector<double> site_mass_;
+  std::size_t site_count_{0};
+  double ref_log2_{0.0};  // the scale of the partition's masses (PartitionMass)
   std::vector<AssemblyRobot> assembly_;
   std::vector<DeliveryRobot> delivery_;
   std::vector<char> placed_flags_;

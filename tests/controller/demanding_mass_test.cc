@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <random>
 
 #include "models/load.h"
@@ -198,6 +200,7 @@ parts:
 struct Counts {
   int blueprints = 0;
   long placements = 0;
+  long changes = 0, all_changed = 0;
 };
 
 // Every part's mass and dist in `state` equal those of a state recomputed
@@ -240,7 +243,12 @@ TEST(DemandingMassProperty, IncrementalEqualsFullRecomputation) {
       ++counts.blueprints;
       DemandingMass state(bp, options);
       ExpectMatchesFullRecomputation(state, options);
+      bool all = false;
+      EXPECT_TRUE(state.TakeChanges(&all).empty());
+      EXPECT_TRUE(all);  // the first call: everything is new
       while (state.remaining() > 0) {
+        std::vector<double> before(bp.size());
+        for (PartIndex v = 0; v < bp.size(); ++v) before[v] = state.Mass(v).log2();
         std::vector<PartIndex> placeable, claimed;
         for (PartIndex v = 0; v < bp.size(); ++v) {
           if (state.status(v) == PartStatus::kUnplaced && state.Placeable(v)) placeable.push_back(v);
@@ -268,11 +276,21 @@ TEST(DemandingMassProperty, IncrementalEqualsFullRecomputation) {
           }
         }
         ExpectMatchesFullRecomputation(state, options);
+        // the journal names every part whose φ changed (or says all did)
+        const std::vector<PartIndex> changes = state.TakeChanges(&all);
+        if (all) ++counts.all_changed;
+        for (PartIndex v = 0; v < bp.size() && !all; ++v) {
+          if (state.Mass(v).log2() == before[v]) continue;
+          ++counts.changes;
+          ASSERT_NE(std::find(changes.begin(), changes.end(), v), changes.end()) << bp.part(v).id << " not journaled";
+        }
       }
     }
   }
-  std::printf("[ property ] incremental = full: %d blueprints x %ld placements checked\n", counts.blueprints,
-              counts.placements);
+  std::printf("[ property ] incremental = full: %d blueprints x %ld placements checked; %ld changed masses journaled, "
+              "%ld steps changed all\n",
+              counts.blueprints, counts.placements, counts.changes, counts.all_changed);
+  EXPECT_GT(counts.changes, 1000);
   EXPECT_GT(counts.placements, 10000);
 }
 

@@ -22,11 +22,11 @@ struct Shipped {
 
 const std::vector<Shipped>& ShippedWorlds() {
   const std::vector<std::pair<int, int>> matrix{{1, 1}, {3, 2}, {5, 4}, {2, 5}};
-  // the board box with the paper's 2 + 2 robots (other counts: worlds/README.md); the
-  // board rows are not built here: robots get shut in between rows in some seeds (README)
+  // the board box with the paper's 2 + 2 robots and two other counts; the board rows
+  // are not built here: they stall in one seed of five (worlds/README.md)
   static const std::vector<Shipped> all = {{"worlds/solid_box.yaml", "solid-box", {5, 4}, matrix},
                                            {"worlds/empty_box.yaml", "empty-box", {6, 4}, matrix},
-                                           {"worlds/board_box.yaml", "board-box", {5, 6}, {{2, 2}}},
+                                           {"worlds/board_box.yaml", "board-box", {5, 6}, {{1, 1}, {2, 2}, {3, 2}}},
                                            {"worlds/board_rows.yaml", "board-rows", {5, 5}, {}},
                                            {"worlds/airplane.yaml", "airplane", {18, 4}, {{1, 1}, {3, 2}, {5, 4}}}};
   return all;
