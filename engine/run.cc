@@ -432,8 +432,7 @@ class Simulation {
       const Eigen::Vector2d gap = where - at;
       const Eigen::Vector2d toward = gap.norm() > 1e-6 ? gap.normalized() : (world_.depot - at).normalized();
       const Eigen::Vector2d away = at + toward * (near + loaded_planner_.radius());
-      auto spot = loaded_planner_.NearestFree(away, 1.0, Lasting());
-      if (!spot) spot = loaded_planner_.NearestFree(away, 1.0);
+      const auto spot = loaded_planner_.NearestFree(away, 1.0, Lasting());  // never into a closing box
       if (!spot) continue;
       where = *spot;
       if (!d.moving) Log("move", D(static_cast<int>(j)), d.part, d.position);
