@@ -19,6 +19,11 @@ namespace {
 
 using controller::Message;
 using controller::PartStatus;
+
+// The direction of v, or `otherwise` when v is (nearly) zero.
+Eigen::Vector2d DirectionOr(const Eigen::Vector2d& v, const Eigen::Vector2d& otherwise) {
+  return v.norm() > 1e-6 ? v.normalized() : otherwise;
+}
 using models::PartIndex;
 using Clock = std::chrono::steady_clock;
 
@@ -402,9 +407,8 @@ class Simulation {
       others.push_back(spot);
       loaded_planner_.SetParked(others);
       // clear of the arriving robot's footprint, and where it could take a load
-      const Eigen::Vector2d gap = a.position - spot;
-      const Eigen::Vector2d toward = gap.norm() > 1e-6 ? gap.normalized() : Eigen::Vector2d::UnitX();
-      const Eigen::Vector2d away = spot + toward * (footprint + world_.robots.radius + 0.05);
+      const Eigen::Vector2d away =
+          spot + DirectionOr(a.position - spot, Eigen::Vector2d::UnitX()) * (footprint + world_.robots.radius + 0.05);
       auto free = loaded_planner_.NearestFree(away, 1.0, Lasting());
       if (!free) free = loaded_planner_.NearestFree(away, 1.0);
       if (free) {
@@ -428,9 +432,8 @@ class Simulation {
       ++report_.messages;  // "make way", and it answers by moving
       std::vector<Eigen::Vector2d> others = Parked(-1, static_cast<int>(j));
       loaded_planner_.SetParked(others);
-      // away from it; straight towards the depot from where it stands on top of it
-      const Eigen::Vector2d gap = where - at;
-      const Eigen::Vector2d toward = gap.norm() > 1e-6 ? gap.normalized() : (world_.depot - at).normalized();
+      // away from it; towards the depot from where it stands on top of it
+      const Eigen::Vector2d toward = DirectionOr(where - at, DirectionOr(world_.depot - at, Eigen::Vector2d::UnitX()));
       const Eigen::Vector2d away = at + toward * (near + loaded_planner_.radius());
       const auto spot = loaded_planner_.NearestFree(away, 1.0, Lasting());  // never into a closing box
       if (!spot) continue;
