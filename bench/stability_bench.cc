@@ -75,7 +75,6 @@ int main(int argc, char** argv) {
               nm / ls, disagree, static_cast<unsigned long long>(hash));
 
   // a convex sweep in a 10^4-part world
-  const models::World big = CubeWorld(1);
   models::World wide;
   wide.blueprint = std::make_shared<models::Blueprint>(models::Blueprint::Build(worlds::StackGrid(100, 100, 1)));
   engine::BulletScene scene(wide, {});
@@ -83,22 +82,24 @@ int main(int argc, char** argv) {
     const auto& p = wide.blueprint->part(v);
     scene.AddPart(wide.blueprint->type_of(v), p.type, {p.position, p.rotation}, false);
   }
-  std::vector<double> sweep_us;
+  std::vector<double> sweep_us, open_us, into_us;
   int hits = 0;
   for (int k = 0; k < 2000; ++k) {
     const double y = 0.05 + 0.1 * (k % 100);
     const Eigen::Vector2d from(-1.0, y), to(-0.2 + 0.001 * (k % 7), y);
     const auto t0 = Clock::now();
     const double f = scene.SweepFootprint(from, to, 0.04, 0.3, {0.05, 0.05, 0.05});
-    sweep_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    open_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    sweep_us.push_back(open_us.back());
     hits += f < 1.0;
     const Eigen::Vector2d into(5.0, y);
     const auto t1 = Clock::now();
     hits += scene.SweepFootprint(from, into, 0.04, 0.3, {0.05, 0.05, 0.05}) < 1.0;
-    sweep_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t1).count());
+    into_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t1).count());
+    sweep_us.push_back(into_us.back());
   }
-  std::printf("convex sweep (robot + load) in a %d-part world: median %.1f us over %zu sweeps (%d hits)\n",
-              wide.blueprint->size(), Median(sweep_us), sweep_us.size(), hits);
-  (void)big;
+  std::printf("convex sweep (robot + load) in a %d-part world: median %.1f us over %zu sweeps (%d hits); "
+              "0.8 m on open floor %.1f us, 6 m into the structure %.1f us\n",
+              wide.blueprint->size(), Median(sweep_us), sweep_us.size(), hits, Median(open_us), Median(into_us));
   return 0;
 }

@@ -181,32 +181,42 @@ Eigen::Vector3d BulletScene::AngularVelocity(int body) const { return Eg(impl_->
 
 double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double radius, double height,
                                    const Eigen::Vector3d& load_extents, Eigen::Vector3d* hit_point) const {
-  if ((to - from).norm() < 1e-9) return 1.0;
+  const double length = (to - from).norm();
+  if (length < 1e-9) return 1.0;
   constexpr double kClearance = 0.005;  // m above the floor, so the ground is not hit
   const btCollisionObject* ground = impl_->statics.front().get();
-  double fraction = 1.0;
-  auto sweep = [&](const btConvexShape& shape, double z) {
-    btTransform a, b;
-    a.setIdentity();
-    b.setIdentity();
-    a.setOrigin(btVector3(from.x(), from.y(), z));
-    b.setOrigin(btVector3(to.x(), to.y(), z));
-    SweepCallback callback(a.getOrigin(), b.getOrigin(), ground);
-    impl_->world.convexSweepTest(&shape, a, b, callback, 0.0);  // pass 0 allowed penetration
-    if (callback.hasHit() && callback.m_closestHitFraction < fraction) {
-      fraction = callback.m_closestHitFraction;
-      if (hit_point != nullptr) *hit_point = Eg(callback.m_hitPointWorld);
-    }
-  };
   btCylinderShapeZ body(btVector3(radius, radius, 0.5 * height));
   body.setMargin(impl_->settings.margin);
-  sweep(body, kClearance + 0.5 * height);
-  if ((load_extents.array() > 0.0).all()) {
-    btBoxShape load(Bt(0.5 * load_extents));
-    load.setMargin(impl_->settings.margin);
-    sweep(load, kClearance + height + 0.5 * load_extents.z() + 0.001);
+  const bool loaded = (load_extents.array() > 0.0).all();
+  btBoxShape load(Bt(0.5 * (loaded ? load_extents : Eigen::Vector3d::Constant(0.01))));
+  load.setMargin(impl_->settings.margin);
+  // in pieces of at most kPiece, nearest first, up to the first piece that
+  // hits: the same closest hit as one sweep, but a long drive into a dense
+  // structure does not test every part along all of it
+  constexpr double kPiece = 0.5;  // m
+  const int pieces = std::max(1, static_cast<int>(std::ceil(length / kPiece)));
+  for (int k = 0; k < pieces; ++k) {
+    const Eigen::Vector2d a2 = from + (to - from) * (static_cast<double>(k) / pieces);
+    const Eigen::Vector2d b2 = from + (to - from) * (static_cast<double>(k + 1) / pieces);
+    double fraction = 1.0;
+    auto sweep = [&](const btConvexShape& shape, double z) {
+      btTransform a, b;
+      a.setIdentity();
+      b.setIdentity();
+      a.setOrigin(btVector3(a2.x(), a2.y(), z));
+      b.setOrigin(btVector3(b2.x(), b2.y(), z));
+      SweepCallback callback(a.getOrigin(), b.getOrigin(), ground);
+      impl_->world.convexSweepTest(&shape, a, b, callback, 0.0);  // pass 0 allowed penetration
+      if (callback.hasHit() && callback.m_closestHitFraction < fraction) {
+        fraction = callback.m_closestHitFraction;
+        if (hit_point != nullptr) *hit_point = Eg(callback.m_hitPointWorld);
+      }
+    };
+    sweep(body, kClearance + 0.5 * height);
+    if (loaded) sweep(load, kClearance + height + 0.5 * load_extents.z() + 0.001);
+    if (fraction < 1.0) return (k + fraction) / pieces;
   }
-  return fraction;
+  return 1.0;
 }
 
 }  // namespace cobuild::engine
