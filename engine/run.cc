@@ -414,6 +414,7 @@ class Simulation {
       if (free) {
         a.position = *free;
         Log("move", A(static_cast<int>(i)), -1, a.position);
+        Announce(static_cast<int>(i));
       }
     }
   }
@@ -442,6 +443,13 @@ class Simulation {
     }
   }
 
+  // An assembly robot's new position, relayed through the team to every
+  // delivery robot (README: messages).
+  void Announce(int i) {
+    for (auto& d : delivery_) d.agent.Hear({Message::Kind::kHello, i, -1, -1, assembly_[i].position});
+    report_.messages += static_cast<std::int64_t>(delivery_.size());
+  }
+
   // After a placement, an assembly robot that stands off the lasting floor
   // (say, inside a box whose walls are still going up) drives back onto it,
   // to the nearest such spot within 2 m by a planned path, so that a loaded
@@ -455,6 +463,7 @@ class Simulation {
     if (const auto out = planner_.Plan(a.position, a.position, 2.0, nullptr, &lasting_loaded_)) {
       a.position = out->points.back();
       Log("move", A(i), -1, a.position);
+      Announce(i);
     }
   }
 
@@ -647,9 +656,7 @@ class Simulation {
     a.busy = true;
     a.placing = *v;
     a.position = drive->second;
-    // where it works now, relayed through the team (README: messages)
-    for (auto& d : delivery_) d.agent.Hear({Message::Kind::kHello, i, -1, -1, a.position});
-    report_.messages += static_cast<std::int64_t>(delivery_.size());
+    Announce(i);  // where it works now
     Schedule(now_ + drive->first + world_.robots.place_time, EventType::kAssemblyPlaced, i);
   }
 
