@@ -463,8 +463,10 @@ HullVertexSwap::HullVertexSwap(HullVertexSwap&&) noexcept = default;
 void HullVertexSwap::ClaimWokenSites() {
   // a site that gained mass goes to the robot whose hull holds it, else to
   // the nearest robot whose hull can take it in without meeting another hull
-  // (in the plane one always can, unless the site lies between three or more
-  // hulls: it waits for them to move); the claimer tells its neighbours
+  // (with two robots one always can; among three or more a site between
+  // hulls may wait for them to move); the claimer tells its neighbours. The
+  // check runs against every hull here, not through messages within
+  // comm_radius (README: dormant sites)
   std::vector<int> waiting;
   for (int site : woken_) {
     if (owner_[site] >= 0 || !(sites_[site].mass > 0.0)) continue;

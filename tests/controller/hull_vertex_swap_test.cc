@@ -263,6 +263,36 @@ TEST(HullVertexSwap, RebalancesFromItsCurrentStateWhenMassesChange) {
   EXPECT_GT(kept, 0);
 }
 
+TEST(HullVertexSwap, DormantSitesWakeToTheRobotThatCanTakeThemIn) {
+  // two rows of sites, y = 0 for robot 0 and y = 4 for robot 1, and a
+  // zero-mass site between them at (2, 1), nearer to robot 0's row
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> masses;
+  for (int x = 0; x < 5; ++x) {
+    points.push_back({static_cast<double>(x), 0, 0});
+    masses.push_back(1.0);
+    points.push_back({static_cast<double>(x), 4, 0});
+    masses.push_back(1.0);
+  }
+  points.push_back({2, 1, 0});
+  masses.push_back(0.0);
+  const std::vector<Eigen::Vector3d> poses{{2, -1, 0}, {2, 5, 0}};
+  HullVertexSwap hvs(MergeSites(points, masses, true), poses, {});
+  const int dormant = static_cast<int>(hvs.sites().size()) - 1;
+  ASSERT_EQ(hvs.sites()[dormant].position.y(), 1.0);
+  EXPECT_EQ(hvs.owner(dormant), -1);  // zero mass: no one's, in no hull
+  EXPECT_EQ(hvs.sites_of(0).size(), 5u);
+  EXPECT_EQ(hvs.sites_of(1).size(), 5u);
+  hvs.SetSiteMass(dormant, 1.0);  // it becomes placeable
+  EXPECT_FALSE(hvs.converged());
+  hvs.Step();
+  EXPECT_EQ(hvs.owner(dormant), 0);  // the nearer hull takes it in
+  EXPECT_TRUE(hvs.HullsPairwiseDisjoint());
+  hvs.SetSiteMass(dormant, 0.0);  // placed: dormant again
+  EXPECT_EQ(hvs.owner(dormant), -1);
+  EXPECT_EQ(hvs.sites_of(0).size(), 5u);
+}
+
 TEST(MergeSites, PointsWithinAMillimetreShareASite) {
   const std::vector<Eigen::Vector3d> pts{{0, 0, 0}, {0, 0, 0.1}, {0.0005, 0, 0.2}, {0.01, 0, 0}, {1, 1, 0}};
   const std::vector<double> masses{1, 2, 3, 4, 5};
