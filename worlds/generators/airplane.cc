@@ -147,6 +147,7 @@ GeneratedWorld AirplaneWorld(int stations, int storeys) {
   };
   auto post_id = [&](int i, int side, int k) { return id("p", i, side, k); };  // k: segment from the ground
   auto strut_id = [&](int i, int s) { return id("s", i, s); };
+  // adds an entry part; the pointer is valid until the next add
   auto add = [&](const std::string& pid, const std::string& type, Eigen::Vector3d at, std::vector<std::string> needs) {
     models::PartSpec p;
     p.id = pid;
