@@ -4,7 +4,9 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <optional>
 
 #include "models/error.h"
 
@@ -187,9 +189,11 @@ double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vec
   const btCollisionObject* ground = impl_->statics.front().get();
   btCylinderShapeZ body(btVector3(radius, radius, 0.5 * height));
   body.setMargin(impl_->settings.margin);
-  const bool loaded = (load_extents.array() > 0.0).all();
-  btBoxShape load(Bt(0.5 * (loaded ? load_extents : Eigen::Vector3d::Constant(0.01))));
-  load.setMargin(impl_->settings.margin);
+  std::optional<btBoxShape> load;
+  if ((load_extents.array() > 0.0).all()) {
+    load.emplace(Bt(0.5 * load_extents));
+    load->setMargin(impl_->settings.margin);
+  }
   // in pieces of at most kPiece, nearest first, up to the first piece that
   // hits: the same closest hit as one sweep, but a long drive into a dense
   // structure does not test every part along all of it
@@ -213,7 +217,7 @@ double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vec
       }
     };
     sweep(body, kClearance + 0.5 * height);
-    if (loaded) sweep(load, kClearance + height + 0.5 * load_extents.z() + 0.001);
+    if (load) sweep(*load, kClearance + height + 0.5 * load_extents.z() + 0.001);
     if (fraction < 1.0) return (k + fraction) / pieces;
   }
   return 1.0;

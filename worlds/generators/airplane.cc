@@ -5,7 +5,6 @@
 #include "worlds/generators/airplane.h"
 
 #include <array>
-#include <cmath>
 
 #include "models/blueprint.h"
 #include "models/blueprint_writer.h"

@@ -1,8 +1,7 @@
 #include "worlds/generators/shipped.h"
 
-#include <cmath>
-#include <cstdio>
 #include <algorithm>
+#include <cmath>
 
 #include "models/blueprint.h"
 #include "models/blueprint_writer.h"
