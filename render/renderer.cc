@@ -10,7 +10,6 @@
 #include <map>
 #include <stdexcept>
 
-#include "render/osmesa_context.h"
 
 namespace cobuild::render {
 namespace {
@@ -195,7 +194,7 @@ struct Renderer::Impl {
   int draw_calls{0};
 
   Impl(const models::World& w, const FrameSettings& s)
-      : world(w), settings(s), context(s.width, s.height) {
+      : world(w), settings(s), context(s.width, s.height, s.target) {
     program = glCreateProgram();
     const GLuint vs = Compile(GL_VERTEX_SHADER, kVertexShader);
     const GLuint fs = Compile(GL_FRAGMENT_SHADER, kFragmentShader);
@@ -258,6 +257,7 @@ struct Renderer::Impl {
 
   Image Render(const Snapshot& snap) {
     draw_calls = 0;
+    context.MakeCurrent();
     const models::Blueprint& bp = *world.blueprint;
     glViewport(0, 0, settings.width, settings.height);
     glEnable(GL_DEPTH_TEST);

@@ -11,6 +11,7 @@
 
 #include "models/world.h"
 #include "render/image.h"
+#include "render/osmesa_context.h"
 
 namespace cobuild::render {
 
@@ -44,13 +45,16 @@ struct FrameSettings {
   Camera camera;
   bool ghosts{true};      ///< draw unplaced parts faintly
   bool overlay{true};     ///< simulated time and placed / total parts
+  RenderTarget target{RenderTarget::kFramebufferObject};  ///< where GL draws
 };
 
 /// A camera that frames the world's site and structure from above and aside.
 Camera DefaultCamera(const models::World& world);
 
 /// Renders snapshots of one world. Owns an OSMesa context (OpenGL 3.3 core on
-/// llvmpipe). Throws std::runtime_error when no context can be made.
+/// llvmpipe) drawing into a framebuffer object. Throws std::runtime_error
+/// when no context can be made. Several renderers may live in one process:
+/// each frame makes its own context current.
 class Renderer {
  public:
   Renderer(const models::World& world, const FrameSettings& settings);

@@ -111,6 +111,31 @@ TEST(Renderer, GoldenTowerOrbitNoGhosts) {
   ExpectMatchesGolden(renderer.Render(all), "tower_orbit_complete");
 }
 
+// The framebuffer object (the default target) and OSMesa's own buffer give
+// the same frame, the right way up: both renderers live in one process and
+// each frame makes its own context current.
+TEST(Renderer, FramebufferObjectAndOsmesaBufferAgree) {
+  const models::World world = Tower();
+  FrameSettings settings = Small(world);
+  Renderer fbo(world, settings);
+  settings.target = RenderTarget::kOsmesaBuffer;
+  Renderer osmesa(world, settings);
+  const Image a = fbo.Render(TowerMidBuild());
+  const Image b = osmesa.Render(TowerMidBuild());
+  const Image c = fbo.Render(TowerMidBuild());
+  ASSERT_EQ(a.rgba.size(), b.rgba.size());
+  EXPECT_EQ(a.rgba, c.rgba);
+  int differing = 0;
+  for (std::size_t k = 0; k < a.rgba.size(); k += 4) {
+    differing += !std::equal(a.rgba.begin() + k, a.rgba.begin() + k + 3, b.rgba.begin() + k);
+  }
+  // depth ties on the grid lines may fall either way; nothing else differs
+  EXPECT_LT(differing, a.width * a.height / 500);
+  // and it is a real frame: the top row is the sky's light grey, the bottom
+  // row the darker floor (a frame upside down fails this)
+  EXPECT_GT(a.at(a.width / 2, 0)[0], a.at(a.width / 2, a.height - 1)[0] + 10);
+}
+
 TEST(Renderer, FrameShowsWhatIsPlacedAndNothingElse) {
   const models::World world = Tower();
   FrameSettings s = Small(world);
