@@ -168,19 +168,41 @@ Eigen::Vector3f RobotColor(int i) {
   return palette[((i % 8) + 8) % 8];
 }
 
-Camera DefaultCamera(const models::World& world) {
+Camera DefaultCamera(const models::World& world, double aspect) {
   Eigen::AlignedBox3d box;
-  box.extend(Eigen::Vector3d(world.site.min.x(), world.site.min.y(), 0.0));
-  box.extend(Eigen::Vector3d(world.site.max.x(), world.site.max.y(), 0.0));
+  if (world.blueprint->size() == 0) {
+    box.extend(Eigen::Vector3d(world.site.min.x(), world.site.min.y(), 0.0));
+    box.extend(Eigen::Vector3d(world.site.max.x(), world.site.max.y(), 0.0));
+  }
   for (models::PartIndex v = 0; v < world.blueprint->size(); ++v) {
-    box.extend(world.blueprint->part(v).position);
+    const double half = 0.5 * models::ShapeBounds(world.blueprint->type_of(v).shape).sizes().maxCoeff();
+    box.extend(world.blueprint->part(v).position + Eigen::Vector3d::Constant(half));
+    box.extend(world.blueprint->part(v).position - Eigen::Vector3d::Constant(half));
   }
   box.extend(Eigen::Vector3d(world.depot.x(), world.depot.y(), 0.0));
   Camera c;
   c.target = box.center();
   c.target.z() = 0.35 * box.max().z();
-  const double span = std::max({box.sizes().x(), box.sizes().y(), 2.0 * box.sizes().z(), 1.0});
-  c.eye = c.target + span * Eigen::Vector3d(-0.55, -0.95, 0.75);
+  // from above and aside, as close as keeps every corner of the box inside
+  // 90% of the frame (the projection shrinks as the camera backs away)
+  const Eigen::Vector3d direction = Eigen::Vector3d(-0.55, -0.95, 0.75).normalized();
+  auto fits = [&](double distance) {
+    const Eigen::Vector3d eye = c.target + distance * direction;
+    const Eigen::Matrix4f vp = Perspective(c.fov_deg, aspect, 0.01, 1e4) * LookAt(eye, c.target);
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d corner = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k));
+      const Eigen::Vector4f clip = vp * Eigen::Vector4f(static_cast<float>(corner.x()), static_cast<float>(corner.y()),
+                                                        static_cast<float>(corner.z()), 1.0f);
+      if (clip.w() <= 0.0f || std::abs(clip.x()) > 0.9f * clip.w() || std::abs(clip.y()) > 0.9f * clip.w()) {
+        return false;
+      }
+    }
+    return true;
+  };
+  double near = 0.0, far = 2.0 * std::max(box.sizes().norm(), 1.0);
+  while (!fits(far)) far *= 2.0;
+  for (int k = 0; k < 40; ++k) (fits(0.5 * (near + far)) ? far : near) = 0.5 * (near + far);
+  c.eye = c.target + far * direction;
   return c;
 }
 

@@ -48,8 +48,10 @@ struct FrameSettings {
   RenderTarget target{RenderTarget::kFramebufferObject};  ///< where GL draws
 };
 
-/// A camera that frames the world's site and structure from above and aside.
-Camera DefaultCamera(const models::World& world);
+/// A camera that frames the world's structure and depot (the site when there
+/// are no parts) from above and aside, as close as keeps them inside a frame
+/// of this width / height.
+Camera DefaultCamera(const models::World& world, double aspect = 16.0 / 9.0);
 
 /// Renders snapshots of one world. Owns an OSMesa context (OpenGL 3.3 core on
 /// llvmpipe) drawing into a framebuffer object. Throws std::runtime_error

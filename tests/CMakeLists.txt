@@ -45,6 +45,8 @@ cli_test(validate_malformed 2 "malformed.yaml:[0-9]+:[0-9]+: error: malformed YA
 cli_test(validate_unreachable 1 "unreachable: island" validate ${bad}/unreachable.yaml)
 cli_test(inspect_tower 0 "b0 +unplaced +1 +1 +0.5 +0 +0.53125 +yes" inspect ${examples}/tower3.yaml)
 add_test(NAME cli.run_movie COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/movie_check.sh ${cli} ${examples}/hallway_world.yaml)
+cli_test(run_bad_camera 2 "--camera must be X,Y,Z in metres, got '1,2'" run ${examples}/tower3.yaml --frames frames_bad --camera 1,2)
+cli_test(run_bad_fov 2 "--fov must be a number in \\[5, 150\\], got '200'" run ${examples}/tower3.yaml --movie bad.mp4 --fov 200)
 cli_test(render_needs_output 2 "needs --frames DIR and/or --movie" render ${examples}/hallway_world.yaml)
 cli_test(generate_unknown 2 "unknown world 'glider'" generate glider)
 cli_test(generate_airplane_needs_output 2 "refers to mesh files: give --output FILE" generate airplane)

@@ -285,6 +285,33 @@ double ParseDouble(const Parsed& p, const std::string& name, double fallback) {
   return v;
 }
 
+// "X,Y,Z" in metres → a point; a usage error otherwise.
+Eigen::Vector3d ParsePoint(const Parsed& p, const std::string& name, const Eigen::Vector3d& fallback) {
+  if (!p.Has(name)) return fallback;
+  const std::string text = p.Get(name);
+  double x = 0, y = 0, z = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &tail) != 3 || !std::isfinite(x) ||
+      !std::isfinite(y) || !std::isfinite(z) || std::abs(x) > 1e6 || std::abs(y) > 1e6 || std::abs(z) > 1e6) {
+    UsageError(name + " must be X,Y,Z in metres, got '" + text + "'");
+  }
+  return {x, y, z};
+}
+
+// A number in [lo, hi]; a usage error otherwise.
+double ParseBounded(const Parsed& p, const std::string& name, double fallback, double lo, double hi) {
+  if (!p.Has(name)) return fallback;
+  const std::string text = p.Get(name);
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(v >= lo && v <= hi)) {
+    char range[64];
+    std::snprintf(range, sizeof range, "[%g, %g]", lo, hi);
+    UsageError(name + " must be a number in " + range + ", got '" + text + "'");
+  }
+  return v;
+}
+
 }  // namespace
 
 int Validate(const Args& args) {
@@ -316,8 +343,8 @@ int Validate(const Args& args) {
 
 namespace {
 
-// The frame options shared by `run` and `render`.
-int RenderFrames(const Parsed& p, const models::World& world, const Replay& replay, std::string* error) {
+// The frame options shared by `run` and `render`, checked before any work.
+render::FrameSettings ParseFrameSettings(const Parsed& p, const models::World& world) {
   render::FrameSettings settings;
   settings.width = ParseInt(p, "--width", 1280, 16, 7680);
   settings.height = ParseInt(p, "--height", 720, 16, 4320);
@@ -325,9 +352,22 @@ int RenderFrames(const Parsed& p, const models::World& world, const Replay& repl
     settings.width -= settings.width % 2;
     settings.height -= settings.height % 2;
   }
-  settings.camera = render::DefaultCamera(world);
-  if (p.Has("--orbit")) settings.camera.orbit_deg_per_s = std::strtod(p.Get("--orbit").c_str(), nullptr);
+  settings.camera = render::DefaultCamera(world, static_cast<double>(settings.width) / settings.height);
+  settings.camera.eye = ParsePoint(p, "--camera", settings.camera.eye);
+  settings.camera.target = ParsePoint(p, "--look-at", settings.camera.target);
+  if ((settings.camera.eye - settings.camera.target).norm() < 1e-3) {
+    UsageError("--camera and --look-at must be apart (the camera looks from one to the other)");
+  }
+  settings.camera.fov_deg = ParseBounded(p, "--fov", settings.camera.fov_deg, 5.0, 150.0);
+  settings.camera.orbit_deg_per_s = ParseBounded(p, "--orbit", 0.0, -3600.0, 3600.0);
   settings.ghosts = !p.Has("--no-ghosts");
+  if (p.Has("--frame-every")) ParseDouble(p, "--frame-every", 1.0);
+  return settings;
+}
+
+// Renders `replay` with `settings`: the number of frames, or -1 and *error.
+int RenderFrames(const Parsed& p, const models::World& world, const render::FrameSettings& settings,
+                 const Replay& replay, std::string* error) {
   // default: about 300 frames (10 s at 30 frames/s) over the whole build
   const double every = ParseDouble(p, "--frame-every", std::max(0.1, (replay.end_time() + 1.0) / 300.0));
   return RenderReplay(world, replay, settings, every, p.Get("--frames"), p.Get("--movie"), error);
@@ -337,7 +377,8 @@ int RenderFrames(const Parsed& p, const models::World& world, const Replay& repl
 
 int Render(const Args& args) {
   const Parsed p = Parse("render", args,
-                         {"--world", "--frames", "--movie", "--frame-every", "--width", "--height", "--orbit"},
+                         {"--world", "--frames", "--movie", "--frame-every", "--width", "--height", "--orbit", "--camera",
+                          "--look-at", "--fov"},
                          {"--no-ghosts"}, 1);
   if (!p.Has("--frames") && !p.Has("--movie")) UsageError("'render' needs --frames DIR and/or --movie FILE.mp4");
   std::string world_path = p.Get("--world");
@@ -346,8 +387,9 @@ int Render(const Args& args) {
   if (world_path.empty()) world_path = logged_world;
   if (world_path.empty()) UsageError("the run log names no world: give --world WORLD");
   const models::World world = models::LoadWorldOrBlueprintFile(world_path);
+  const render::FrameSettings settings = ParseFrameSettings(p, world);
   std::string error;
-  const int frames = RenderFrames(p, world, Replay(world, std::move(events)), &error);
+  const int frames = RenderFrames(p, world, settings, Replay(world, std::move(events)), &error);
   if (frames < 0) {
     std::fprintf(stderr, "cobuild: error: %s\n", error.c_str());
     return kBadInput;
@@ -359,7 +401,8 @@ int Render(const Args& args) {
 int Run(const Args& args) {
   const Parsed p = Parse("run", args,
                          {"--assembly", "--delivery", "--seed", "--ordering", "--report", "--timeline", "--log",
-                          "--frames", "--movie", "--frame-every", "--width", "--height", "--orbit"},
+                          "--frames", "--movie", "--frame-every", "--width", "--height", "--orbit", "--camera", "--look-at",
+                          "--fov"},
                          {"--no-physics", "--no-ghosts"}, 1);
   const models::World world = models::LoadWorldOrBlueprintFile(p.positional[0]);
   engine::RunOptions options;
@@ -374,15 +417,17 @@ int Run(const Args& args) {
   }
   options.physics = !p.Has("--no-physics");
   options.timeline = p.Has("--timeline");
+  const bool frames_wanted = p.Has("--frames") || p.Has("--movie");
+  const render::FrameSettings settings = frames_wanted ? ParseFrameSettings(p, world) : render::FrameSettings{};
   const engine::RunReport report = engine::RunConstruction(world, options);
   bool written = true;
   if (p.Has("--report")) written = WriteOutput(p.Get("--report"), engine::RunReportJson(report)) && written;
   if (p.Has("--timeline")) written = WriteOutput(p.Get("--timeline"), engine::TimelineCsv(report)) && written;
   if (p.Has("--log")) written = WriteOutput(p.Get("--log"), engine::RunLogCsv(report)) && written;
   std::printf("%s\n", engine::RunSummary(report).c_str());
-  if (p.Has("--frames") || p.Has("--movie")) {
+  if (frames_wanted) {
     std::string error;
-    const int frames = RenderFrames(p, world, Replay(world, report.log), &error);
+    const int frames = RenderFrames(p, world, settings, Replay(world, report.log), &error);
     if (frames < 0) {
       std::fprintf(stderr, "cobuild: error: %s\n", error.c_str());
       return kBadInput;
@@ -606,9 +651,12 @@ std::string HelpText(const std::string& command) {
            "  --log FILE.csv        every event (t, event, robot, part, x, y) for replays\n"
            "  --no-physics          no Bullet checks and straight-line drives (fast sweeps);\n"
            "                        the ordering and reachability rules still apply\n"
-           "  --frames DIR          PNG frames (frame_000000.png ...) every --frame-every s\n"
+           "  --frames DIR          PNG frames (frame_000000.png ...) every --frame-every S s\n"
+           "                        (default: about 300 frames over the whole build)\n"
            "  --movie FILE.mp4      the same frames through ffmpeg (libx264, yuv420p)\n"
-           "  --width W --height H  frame size (default 1280 x 720); --orbit DEG/s; --no-ghosts\n"
+           "  --width W --height H  frame size (default 1280 x 720)\n"
+           "  --camera X,Y,Z --look-at X,Y,Z --fov DEG   the camera (default: framing the site)\n"
+           "  --orbit DEG/s         turn the camera around the --look-at point; --no-ghosts\n"
            "Exit: 0 complete without violations, 1 a violation or a deadlock, 2 bad input.\n";
   }
   if (command == "partition") {
@@ -639,10 +687,18 @@ std::string HelpText(const std::string& command) {
   }
   if (command == "render") {
     return "usage: cobuild render RUNLOG [--world WORLD] [--frames DIR] [--movie FILE.mp4]\n"
-           "                     [--frame-every S] [--width W] [--height H] [--orbit DEG/s] [--no-ghosts]\n"
+           "                     [--frame-every S] [--width W] [--height H] [--camera X,Y,Z]\n"
+           "                     [--look-at X,Y,Z] [--fov DEG] [--orbit DEG/s] [--no-ghosts]\n"
            "\n"
            "Replays a run log written by 'cobuild run --log' into frames or a movie, without\n"
-           "simulating again. The world is the one the log names, or --world.\n";
+           "simulating again. The world is the one the log names, or --world.\n"
+           "  --frames DIR          PNG frames (frame_000000.png ...) every --frame-every S s\n"
+           "                        (default: about 300 frames over the whole build)\n"
+           "  --movie FILE.mp4      the same frames through ffmpeg (libx264, yuv420p)\n"
+           "  --width W --height H  frame size (default 1280 x 720)\n"
+           "  --camera X,Y,Z --look-at X,Y,Z --fov DEG   the camera (default: framing the site)\n"
+           "  --orbit DEG/s         turn the camera around the --look-at point; --no-ghosts\n"
+           "Exit: 0 ok, 2 bad input (or ffmpeg missing for --movie).\n";
   }
   if (command == "generate") {
     std::string out = "usage: cobuild generate NAME [--size N] [--layers L] [--output FILE]\n\n"

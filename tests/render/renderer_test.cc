@@ -40,7 +40,7 @@ FrameSettings Small(const models::World& world) {
   FrameSettings s;
   s.width = 320;
   s.height = 240;
-  s.camera = DefaultCamera(world);
+  s.camera = DefaultCamera(world, 320.0 / 240.0);
   return s;
 }
 

@@ -32,7 +32,7 @@ TEST(Replay, FrameMidBuildMatchesTheRun) {
   render::FrameSettings settings;
   settings.width = 320;
   settings.height = 240;
-  settings.camera = render::DefaultCamera(world);
+  settings.camera = render::DefaultCamera(world, 320.0 / 240.0);
   settings.ghosts = false;
   render::Renderer renderer(world, settings);
   const render::Image a = renderer.Render(before);
