@@ -126,28 +126,46 @@ class PartitionAgent {
  public:
   PartitionAgent(int id, Eigen::Vector3d pose, const PartitionGeometry& geometry, const std::vector<Site>& sites,
                  double comm_radius)
-      : id_(id), position_(std::move(pose)), geometry_(geometry), sites_(sites), comm_radius_(comm_radius) {}
+      : id_(id),
+        position_(std::move(pose)),
+        geometry_(geometry),
+        sites_(sites),
+        comm_radius_(comm_radius),
+        member_(sites.size(), 0) {}
 
   int id() const { return id_; }
   const std::vector<int>& owned() const { return owned_; }
   const std::vector<int>& hull() const { return hull_; }
   const Eigen::Vector3d& position() const { return position_; }
+  /// Changes whenever the partition, its masses or the robot's position do.
+  std::uint64_t version() const { return version_; }
   std::int64_t messages() const { return messages_; }
   void CountMessages(std::int64_t n) { messages_ += n; }
 
-  // what the robot senses of its own partition: the masses of its sites (eq. 1)
+  // what the robot senses of its own partition: the masses of its sites
+  // (eq. 1), summed again after every kResum changes so that rounding in
+  // the running sum stays far below the transfer tolerance
   double Mass() const {
-    double m = 0.0;
-    for (int s : owned_) m += sites_[s].mass;
-    return m;
+    if (mass_changes_ < 0) {
+      mass_ = 0.0;
+      for (int s : owned_) mass_ += sites_[s].mass;
+      mass_changes_ = 0;
+    }
+    return mass_;
   }
 
   void Add(int site) {
     owned_.insert(std::lower_bound(owned_.begin(), owned_.end(), site), site);
+    member_[static_cast<std::size_t>(site)] = 1;
+    Counted(+sites_[site].mass);
+    hull_ = geometry_.HullWith(hull_, site);
     Refresh();
   }
   void Remove(int site) {
+    hull_ = geometry_.HullWithout(hull_, site, owned_, member_);
     owned_.erase(std::lower_bound(owned_.begin(), owned_.end(), site));
+    member_[static_cast<std::size_t>(site)] = 0;
+    Counted(-sites_[site].mass);
     Refresh();
     if (owned_.empty()) GoWhereTheWorkIs();
   }
@@ -173,9 +191,18 @@ class PartitionAgent {
     return {id_, Mass(), hull_, version_};
   }
   // The masses of my sites changed (construction went on).
-  void Touch() { ++version_; }
-  void Hear(const Hello& hello) { neighbours_.push_back(hello); }
-  void ForgetNeighbours() { neighbours_.clear(); }
+  void Touch() {
+    ++version_;
+    mass_changes_ = -1;
+  }
+  void Hear(const Hello& hello) {
+    neighbours_.push_back(hello);
+    neighbour_boxes_.push_back(BoxOf(hello.hull));
+  }
+  void ForgetNeighbours() {
+    neighbours_.clear();
+    neighbour_boxes_.clear();
+  }
 
   // Algorithm 2 lines 4-8: the stealable neighbour hull site with the largest
   // positive ΔH, if any. Candidates are tried in order of ΔH, so the
@@ -202,22 +229,45 @@ class PartitionAgent {
       int site;
     };
     std::vector<Candidate> candidates;
+    // a partition grows locally: a site further than `reach` from the hull is
+    // not a candidate (its box is nearer than the hull: a cheap first test);
+    // an empty robot (its sites all done) takes its first site anywhere in
+    // the hulls it hears
+    const Box own = BoxOf(hull_);
+    const double reach = 0.5 * comm_radius_;
     for (std::size_t k = 0; k < neighbours_.size(); ++k) {
+      if (!(neighbours_[k].mass > m_self)) continue;  // no site of a lighter robot helps (eq. 4)
+      if (!hull_.empty() && own.Distance(neighbour_boxes_[k]) > reach) continue;
       for (int v : neighbours_[k].hull) {
+        if (!hull_.empty() && own.Distance(geometry_.point(v)) > reach) continue;
         const double gain = TransferGain(sites_[v].mass, m_self, neighbours_[k].mass);
         if (gain > 0.0) candidates.push_back({gain, static_cast<int>(k), v});
       }
     }
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-      return a.gain != b.gain ? a.gain > b.gain : a.site < b.site;
-    });
-    for (const Candidate& c : candidates) {
+    // best first (a heap: most rounds stop at one of the first few)
+    const auto worse = [](const Candidate& a, const Candidate& b) {
+      return a.gain != b.gain ? a.gain < b.gain : a.site > b.site;
+    };
+    std::make_heap(candidates.begin(), candidates.end(), worse);
+    if (refusals_version_ != version_) {
+      refusals_.clear();
+      refusals_version_ = version_;
+    }
+    while (!candidates.empty()) {
+      std::pop_heap(candidates.begin(), candidates.end(), worse);
+      const Candidate c = candidates.back();
+      candidates.pop_back();
       const Hello& nb = neighbours_[c.donor];
-      // a partition grows locally; an empty robot (its sites all done) takes
-      // its first site anywhere in the hulls it hears
-      if (!hull_.empty() && Reach(c.site, hull_) > 0.5 * comm_radius_) continue;
+      if (const auto it = refusals_.find(c.site); it != refusals_.end() && StillRefused(it->second)) continue;
+      if (!hull_.empty() && Reach(c.site, hull_) > reach) {
+        refusals_[c.site] = {-1, 0};
+        continue;
+      }
       std::vector<int> grown = geometry_.HullWith(hull_, c.site);
-      if (!Clear(grown, nb.from, c.site, -1)) continue;
+      if (const int k = Blocker(grown, nb.from, c.site, -1); k >= 0) {
+        refusals_[c.site] = {neighbours_[k].from, neighbours_[k].version};
+        continue;
+      }
       rounds_without_steal_ = 0;
       return Request{id_, nb.from, c.site, m_self, std::move(grown), -1, sites_[c.site].mass};
     }
@@ -267,25 +317,20 @@ class PartitionAgent {
       return a.site != b.site ? a.site < b.site : a.give < b.give;
     });
     constexpr std::size_t kMaxTried = 32;  // bounded work per round
-    std::vector<int> mine, theirs;
+    std::vector<int> theirs;
     for (std::size_t t = 0; t < candidates.size() && t < kMaxTried; ++t) {
       const Candidate& c = candidates[t];
       const Hello& nb = neighbours_[c.donor];
-      mine.clear();
-      for (int s : owned_) {
-        if (s != c.give) mine.push_back(s);
-      }
-      const std::vector<int> my_rest = geometry_.Hull(mine);
+      const std::vector<int> my_rest = geometry_.HullWithout(hull_, c.give, owned_, member_);
       if (Reach(c.site, my_rest) > 0.5 * comm_radius_) continue;
       theirs.clear();
       for (int s : nb.hull) {
         if (s != c.site) theirs.push_back(s);
       }
-      if (Reach(c.give, geometry_.Hull(theirs)) > 0.5 * comm_radius_) continue;
-      mine.push_back(c.site);
-      std::vector<int> grown = geometry_.Hull(mine);
-      theirs.push_back(c.give);
-      const std::vector<int> their_grown = geometry_.Hull(theirs);  // from their hull: the donor re-checks
+      const std::vector<int> their_rest = geometry_.Hull(theirs);
+      if (Reach(c.give, their_rest) > 0.5 * comm_radius_) continue;
+      std::vector<int> grown = geometry_.HullWith(my_rest, c.site);
+      const std::vector<int> their_grown = geometry_.HullWith(their_rest, c.give);  // from their hull: the donor re-checks
       if (geometry_.Intersect(grown, their_grown)) continue;
       if (!Clear(grown, nb.from, c.site, -1) || !Clear(their_grown, nb.from, -1, id_)) continue;
       return Request{id_, nb.from, c.site, m_self, std::move(grown), c.give,
@@ -310,14 +355,9 @@ class PartitionAgent {
       // the donor knows its whole partition: hull(P \ {v}) (plus w for a
       // swap) must stay clear of the receiver's new hull and, for a swap, of
       // every other hull the donor knows
-      std::vector<int> rest;
-      rest.reserve(owned_.size() + 1);
-      for (int s : owned_) {
-        if (s != r.site) rest.push_back(s);
-      }
-      if (r.give >= 0) rest.push_back(r.give);
-      const std::vector<int> after = geometry_.Hull(rest);
-      if (geometry_.Intersect(after, r.new_hull)) continue;
+      std::vector<int> after = geometry_.HullWithout(hull_, r.site, owned_, member_);
+      if (r.give >= 0) after = geometry_.HullWith(after, r.give);
+      if (geometry_.HullsMeet(after, r.new_hull)) continue;
       if (r.give >= 0 && !Clear(after, -1, -1, r.from)) continue;
       const Priority p = TeamPriority(phi, r.receiver_mass, m_self, r.from);
       if (!best || p > best_priority) {
@@ -325,14 +365,9 @@ class PartitionAgent {
         best_priority = p;
       }
     }
-    if (best && best->give >= 0) swap_hull_ = geometry_.Hull([&] {
-      std::vector<int> rest;
-      for (int s : owned_) {
-        if (s != best->site) rest.push_back(s);
-      }
-      rest.push_back(best->give);
-      return rest;
-    }());
+    if (best && best->give >= 0) {
+      swap_hull_ = geometry_.HullWith(geometry_.HullWithout(hull_, best->site, owned_, member_), best->give);
+    }
     return best;
   }
 
@@ -340,6 +375,22 @@ class PartitionAgent {
   const std::vector<int>& swap_hull() const { return swap_hull_; }
 
  private:
+  // The bounding box of a hull: closed hulls whose boxes are apart are apart.
+  struct Box {
+    Eigen::AlignedBox3d box;
+    bool Meets(const Box& o) const { return !box.isEmpty() && !o.box.isEmpty() && box.intersects(o.box); }
+    double Distance(const Eigen::Vector3d& p) const { return box.isEmpty() ? kInf : box.exteriorDistance(p); }
+    double Distance(const Box& o) const {
+      if (box.isEmpty() || o.box.isEmpty()) return kInf;
+      return (box.min() - o.box.max()).cwiseMax(o.box.min() - box.max()).cwiseMax(Eigen::Vector3d::Zero()).norm();
+    }
+  };
+  Box BoxOf(const std::vector<int>& hull) const {
+    Box b;
+    for (int s : hull) b.box.extend(geometry_.point(s));
+    return b;
+  }
+
   // How far a site is from a hull (from the robot, when the hull is empty).
   double Reach(int site, const std::vector<int>& hull) const {
     return hull.empty() ? (geometry_.point(site) - position_).norm() : geometry_.PointDistance(geometry_.point(site), hull);
@@ -350,20 +401,43 @@ class PartitionAgent {
   // donor checks its full partition when it decides). `skip` is a robot whose
   // hull is not to be tested (the partner of a swap, tested on its own).
   bool Clear(const std::vector<int>& grown, int donor, int v, int skip) const {
+    return Blocker(grown, donor, v, skip) < 0;
+  }
+  // The neighbour (index into neighbours_) whose hull the grown hull meets,
+  // or -1 when it is clear.
+  int Blocker(const std::vector<int>& grown, int donor, int v, int skip) const {
     std::vector<int> rest;
-    for (const Hello& nb : neighbours_) {
-      if (nb.from == skip) continue;
+    const Box box = BoxOf(grown);
+    for (std::size_t k = 0; k < neighbours_.size(); ++k) {
+      const Hello& nb = neighbours_[k];
+      if (nb.from == skip || !box.Meets(neighbour_boxes_[k])) continue;
       if (nb.from == donor) {
         rest.clear();
         for (int s : nb.hull) {
           if (s != v) rest.push_back(s);
         }
-        if (geometry_.Intersect(grown, rest)) return false;
-      } else if (geometry_.Intersect(grown, nb.hull)) {
-        return false;
+        if (geometry_.HullsMeet(grown, rest)) return static_cast<int>(k);
+      } else if (geometry_.HullsMeet(grown, nb.hull)) {
+        return static_cast<int>(k);
       }
     }
-    return true;
+    return -1;
+  }
+
+  // A site the robot could not take, and why: too far from its hull (robot
+  // -1) or its grown hull met robot `robot`'s hull as broadcast at `version`.
+  // The answer stands while the robot's own partition and that hull stay the
+  // same, so the test is not repeated (the memo is the robot's own).
+  struct Refusal {
+    int robot;
+    std::uint64_t version;
+  };
+  bool StillRefused(const Refusal& r) const {
+    if (r.robot < 0) return true;
+    for (const Hello& nb : neighbours_) {
+      if (nb.from == r.robot) return nb.version == r.version;
+    }
+    return false;
   }
 
   // A robot left with nothing (its sites done) drives to the nearest hull
@@ -381,9 +455,13 @@ class PartitionAgent {
     }
   }
 
+  void Counted(double delta) {
+    if (mass_changes_ >= 0 && ++mass_changes_ < kResum) mass_ += delta;
+    else mass_changes_ = -1;
+  }
+
   void Refresh() {
     ++version_;
-    hull_ = geometry_.Hull(owned_);
     if (!owned_.empty()) {
       Eigen::Vector3d c = Eigen::Vector3d::Zero();
       for (int s : hull_) c += geometry_.point(s);
@@ -397,8 +475,15 @@ class PartitionAgent {
   const std::vector<Site>& sites_;
   double comm_radius_;
   std::vector<int> owned_;
+  std::vector<char> member_;  // per site: 1 when owned (what HullWithout asks)
   std::vector<int> hull_;
+  static constexpr int kResum = 64;
+  mutable double mass_{0.0};
+  mutable int mass_changes_{0};  // changes since the last full sum; -1: sum again
   std::vector<Hello> neighbours_;
+  std::unordered_map<int, Refusal> refusals_;  // by site, for partition version refusals_version_
+  std::uint64_t refusals_version_{0};
+  std::vector<Box> neighbour_boxes_;  // the bounding box of each neighbour's hull
   std::vector<int> swap_hull_;
   std::int64_t messages_{0};
   std::uint64_t version_{0};
@@ -513,21 +598,33 @@ StepReport HullVertexSwap::Step() {
     if (a.hull().empty()) boxes[i].extend(a.position());
     for (int s : a.hull()) boxes[i].extend(geometry_.point(s));
   }
+  range_cache_.resize(static_cast<std::size_t>(n) * n);
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
       const PartitionAgent& a = *agents_[i];
       const PartitionAgent& b = *agents_[j];
+      // the radio's answer stands while neither robot's hull or position moved
+      InRange& cached = range_cache_[static_cast<std::size_t>(i) * n + j];
+      if (cached.known && cached.version_a == a.version() && cached.version_b == b.version()) {
+        if (cached.near) {
+          in_range[i].push_back(j);
+          in_range[j].push_back(i);
+        }
+        continue;
+      }
+      cached = {true, a.version(), b.version(), false};
       const Eigen::Vector3d gap =
           (boxes[i].min() - boxes[j].max()).cwiseMax(boxes[j].min() - boxes[i].max()).cwiseMax(Eigen::Vector3d::Zero());
       if (gap.norm() > settings_.comm_radius) continue;
       const Eigen::Vector3d span = boxes[i].max().cwiseMax(boxes[j].max()) - boxes[i].min().cwiseMin(boxes[j].min());
-      double d;
-      if (span.norm() <= settings_.comm_radius) d = 0.0;  // every point of one is within range of every point of the other
-      else if (a.hull().empty() && b.hull().empty()) d = (a.position() - b.position()).norm();
-      else if (a.hull().empty()) d = geometry_.PointDistance(a.position(), b.hull());
-      else if (b.hull().empty()) d = geometry_.PointDistance(b.position(), a.hull());
-      else d = geometry_.Distance(a.hull(), b.hull());
-      if (d <= settings_.comm_radius) {
+      bool near;
+      if (span.norm() <= settings_.comm_radius) near = true;  // every point of one is within range of every point of the other
+      else if (a.hull().empty() && b.hull().empty()) near = (a.position() - b.position()).norm() <= settings_.comm_radius;
+      else if (a.hull().empty()) near = geometry_.PointDistance(a.position(), b.hull()) <= settings_.comm_radius;
+      else if (b.hull().empty()) near = geometry_.PointDistance(b.position(), a.hull()) <= settings_.comm_radius;
+      else near = geometry_.WithinDistance(a.hull(), b.hull(), settings_.comm_radius);
+      cached.near = near;
+      if (near) {
         in_range[i].push_back(j);
         in_range[j].push_back(i);
       }
@@ -578,7 +675,7 @@ StepReport HullVertexSwap::Step() {
     for (std::size_t b = 0; b < claims.size(); ++b) {
       if (claim_transfer[a] == claim_transfer[b] || withdrawn[claim_transfer[a]]) continue;
       if (std::find(hears.begin(), hears.end(), claims[b].from) == hears.end()) continue;
-      if (claims[b].priority > claims[a].priority && geometry_.Intersect(claims[a].new_hull, claims[b].new_hull)) {
+      if (claims[b].priority > claims[a].priority && geometry_.HullsMeet(claims[a].new_hull, claims[b].new_hull)) {
         withdrawn[claim_transfer[a]] = true;  // and the partner is told
         agents_[claims[a].from]->CountMessages(1);
       }
@@ -637,14 +734,17 @@ double HullVertexSwap::mass_of(int robot) const { return agents_[robot]->Mass();
 std::int64_t HullVertexSwap::messages_sent(int robot) const { return agents_[robot]->messages(); }
 
 bool HullVertexSwap::HullsPairwiseDisjoint() const {
-  std::vector<std::vector<int>> hulls;
-  for (const auto& agent : agents_) hulls.push_back(geometry_.Hull(agent->owned()));
-  for (std::size_t a = 0; a < hulls.size(); ++a) {
-    for (std::size_t b = a + 1; b < hulls.size(); ++b) {
-      if (geometry_.Intersect(hulls[a], hulls[b])) return false;
+  for (std::size_t a = 0; a < agents_.size(); ++a) {
+    for (std::size_t b = a + 1; b < agents_.size(); ++b) {
+      if (geometry_.Intersect(agents_[a]->hull(), agents_[b]->hull())) return false;
     }
   }
   return true;
+}
+
+bool HullVertexSwap::HullsMatchPartitions() const {
+  return std::all_of(agents_.begin(), agents_.end(),
+                     [&](const auto& agent) { return agent->hull() == geometry_.Hull(agent->owned()); });
 }
 
 double HullVertexSwap::MassStddev() const {

@@ -92,9 +92,13 @@ class HullVertexSwap {
   const std::vector<Site>& sites() const { return sites_; }
   const PartitionGeometry& geometry() const { return geometry_; }
 
-  /// The invariant: the closed hulls of all partitions are pairwise disjoint.
-  /// Recomputed from scratch (exact in 2-D).
+  /// The invariant: the closed hulls of all partitions (as the robots hold
+  /// and broadcast them) are pairwise disjoint. Exact in 2-D.
   bool HullsPairwiseDisjoint() const;
+  /// Every robot's hull, kept up incrementally, equals the hull of its
+  /// partition recomputed from scratch (so the invariant above is about the
+  /// true partitions).
+  bool HullsMatchPartitions() const;
   /// σ of the partition masses.
   double MassStddev() const;
 
@@ -107,6 +111,13 @@ class HullVertexSwap {
   std::vector<int> owner_;
   std::vector<int> woken_;  // sites that gained mass, to be claimed
   std::vector<std::unique_ptr<PartitionAgent>> agents_;
+  // who heard whom, per pair i < j, and at which versions of the two robots
+  struct InRange {
+    bool known{false};
+    std::uint64_t version_a{0}, version_b{0};
+    bool near{false};
+  };
+  std::vector<InRange> range_cache_;
   bool converged_{false};
 };
 

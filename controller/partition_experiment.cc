@@ -53,6 +53,9 @@ ExperimentResult RunExperiment(const ExperimentConfig& config, int points, Point
     HullVertexSwap hvs(std::move(sites), poses, config.settings);
     const double voronoi = hvs.MassStddev() / mean_point;
     bool held = hvs.HullsPairwiseDisjoint();
+    bool matched = hvs.HullsMatchPartitions();
+    const bool rebuild_every_step = static_cast<int>(set.positions.size()) <= config.rebuild_hulls_every_step_up_to;
+    out.rebuilt_every_step = out.rebuilt_every_step && rebuild_every_step;
     double wall = 0.0;
     int steps = 0;
     while (steps < config.settings.max_steps) {
@@ -60,10 +63,15 @@ ExperimentResult RunExperiment(const ExperimentConfig& config, int points, Point
       hvs.Step();
       wall += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       ++steps;
-      if (config.check_invariant_every_step && !hvs.HullsPairwiseDisjoint()) held = false;
+      if (config.check_invariant_every_step) {
+        held = held && hvs.HullsPairwiseDisjoint();
+        if (rebuild_every_step || steps % 1000 == 0) matched = matched && hvs.HullsMatchPartitions();
+      }
       if (hvs.converged()) break;
     }
-    if (!config.check_invariant_every_step && !hvs.HullsPairwiseDisjoint()) held = false;
+    held = held && hvs.HullsPairwiseDisjoint();
+    matched = matched && hvs.HullsMatchPartitions();
+    out.hulls_matched = out.hulls_matched && matched;
     out.all_converged = out.all_converged && hvs.converged();
     out.invariant_held = out.invariant_held && held;
     const double ratio = hvs.MassStddev() / mean_point;

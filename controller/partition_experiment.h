@@ -31,6 +31,9 @@ struct ExperimentConfig {
   std::uint64_t seed{1};
   PartitionSettings settings;
   bool check_invariant_every_step{true};
+  /// Recompute the hulls from scratch (HullsMatchPartitions) after every
+  /// step up to this many points, else every 1000 steps and at the end.
+  int rebuild_hulls_every_step_up_to{20000};
 };
 
 /// Figures over the sets of one configuration.
@@ -42,6 +45,8 @@ struct ExperimentResult {
   double sigma_ratio_mean{0}, sigma_ratio_worst{0};    ///< σ(M)/mean point mass, converged
   double voronoi_ratio_mean{0}, voronoi_ratio_worst{0};  ///< the same, initial Voronoi partition
   bool invariant_held{true};   ///< closed hulls pairwise disjoint after every step
+  bool hulls_matched{true};    ///< the robots' hulls equal hulls recomputed from scratch
+  bool rebuilt_every_step{true};  ///< ... checked after every step (else every 1000)
   bool all_converged{true};
 };
 

@@ -22,7 +22,44 @@ i128 Cross(const Grid& o, const Grid& a, const Grid& b) {
 // exact integer arithmetic. Axes: every edge normal and edge direction of both
 // (the directions cover collinear segments), and the offset between the first
 // vertices (for two points). Bounding boxes first: most pairs part there.
-bool Intersect2(const std::vector<Grid>& grid, std::span<const int> a, std::span<const int> b) {
+// Whether `poly` lists a strictly convex polygon counter-clockwise (what
+// Hull() returns, and any subsequence of it): every turn is to the left, and
+// the edges turn once around, not more (a pentagram's turns are all left too):
+// the x direction of the edges changes sign exactly twice.
+bool StrictlyConvexCcw(const std::vector<Grid>& grid, std::span<const int> poly) {
+  const std::size_t n = poly.size();
+  if (n < 3) return false;
+  int changes = 0, last = 0;
+  for (std::size_t i = 0; i <= n; ++i) {
+    if (i < n && Cross(grid[poly[i]], grid[poly[(i + 1) % n]], grid[poly[(i + 2) % n]]) <= 0) return false;
+    const long long dx = grid[poly[(i + 1) % n]][0] - grid[poly[i % n]][0];
+    const int sign = (dx > 0) - (dx < 0);
+    if (sign == 0) continue;
+    if (last != 0 && sign != last) ++changes;
+    last = sign;
+  }
+  return changes == 2;
+}
+
+// Some edge of p has all of q strictly on its outer (right) side. The vertex
+// of q that reaches furthest to an edge's inner side turns with the edge, so
+// one pointer walks around q once while the edges walk around p: O(|p| + |q|)
+// (rotating calipers) instead of projecting q on every edge.
+bool EdgeOfFirstSeparates(const std::vector<Grid>& grid, std::span<const int> p, std::span<const int> q) {
+  const std::size_t n = p.size(), m = q.size();
+  auto inner = [&](std::size_t i, std::size_t j) { return Cross(grid[p[i]], grid[p[(i + 1) % n]], grid[q[j % m]]); };
+  std::size_t j = 0;
+  for (std::size_t k = 1; k < m; ++k) {
+    if (inner(0, k) > inner(0, j)) j = k;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t steps = 0; steps < m && inner(i, j + 1) >= inner(i, j); ++steps) j = (j + 1) % m;
+    if (inner(i, j) < 0) return true;
+  }
+  return false;
+}
+
+bool Intersect2(const std::vector<Grid>& grid, std::span<const int> a, std::span<const int> b, bool convex_ccw) {
   if (a.empty() || b.empty()) return false;
   auto box = [&](std::span<const int> poly) {
     std::array<long long, 4> bb{grid[poly[0]][0], grid[poly[0]][0], grid[poly[0]][1], grid[poly[0]][1]};
@@ -36,6 +73,10 @@ bool Intersect2(const std::vector<Grid>& grid, std::span<const int> a, std::span
   };
   const auto ba = box(a), bb = box(b);
   if (ba[1] < bb[0] || bb[1] < ba[0] || ba[3] < bb[2] || bb[3] < ba[2]) return false;
+  if (convex_ccw ? a.size() >= 3 && b.size() >= 3 : StrictlyConvexCcw(grid, a) && StrictlyConvexCcw(grid, b)) {
+    // two convex polygons are apart iff an edge of one separates them
+    return !EdgeOfFirstSeparates(grid, a, b) && !EdgeOfFirstSeparates(grid, b, a);
+  }
   auto separated_along = [&](long long ax, long long ay) {
     if (ax == 0 && ay == 0) return false;
     auto range = [&](std::span<const int> poly) {
@@ -157,6 +198,87 @@ PartitionGeometry::PartitionGeometry(std::vector<Eigen::Vector3d> points, bool p
       grid_.push_back({std::llround(p.x() * kGridPerMetre), std::llround(p.y() * kGridPerMetre)});
     }
   }
+  if (planar_ && !points_.empty()) {
+    Eigen::Vector2d lo = points_[0].head<2>(), hi = lo;
+    for (const auto& p : points_) {
+      lo = lo.cwiseMin(p.head<2>());
+      hi = hi.cwiseMax(p.head<2>());
+    }
+    const Eigen::Vector2d extent = (hi - lo).cwiseMax(Eigen::Vector2d::Constant(1e-3));
+    cell_size_ = std::sqrt(extent.x() * extent.y() * 2.0 / static_cast<double>(points_.size()));
+    cell_size_ = std::max({cell_size_, extent.maxCoeff() / 4096.0, 1e-6});
+    cell_origin_ = lo;
+    cells_x_ = static_cast<int>(extent.x() / cell_size_) + 1;
+    cells_y_ = static_cast<int>(extent.y() / cell_size_) + 1;
+    std::vector<int> cell_of(points_.size());
+    cell_start_.assign(static_cast<std::size_t>(cells_x_) * cells_y_ + 1, 0);
+    for (std::size_t s = 0; s < points_.size(); ++s) {
+      const int cx = std::min(cells_x_ - 1, static_cast<int>((points_[s].x() - lo.x()) / cell_size_));
+      const int cy = std::min(cells_y_ - 1, static_cast<int>((points_[s].y() - lo.y()) / cell_size_));
+      cell_of[s] = cy * cells_x_ + cx;
+      ++cell_start_[static_cast<std::size_t>(cell_of[s]) + 1];
+    }
+    for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+    cell_sites_.resize(points_.size());
+    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t s = 0; s < points_.size(); ++s) cell_sites_[fill[cell_of[s]]++] = static_cast<int>(s);
+  }
+}
+
+std::vector<int> PartitionGeometry::HullWithout(const std::vector<int>& hull, int site, std::span<const int> sites,
+                                                const std::vector<char>& member) const {
+  const auto at = std::find(hull.begin(), hull.end(), site);
+  const std::size_t n = hull.size();
+  auto everything_else = [&] {
+    std::vector<int> rest;
+    rest.reserve(sites.size());
+    for (int s : sites) {
+      if (s != site) rest.push_back(s);
+    }
+    return Hull(rest);
+  };
+  if (at == hull.end()) {
+    // not a vertex: the hull stays, unless it was an inner point of a
+    // degenerate (collinear) hull, which Hull() keeps as its two end points
+    return n >= 3 ? hull : everything_else();
+  }
+  if (!planar_ || n < 3) return everything_else();
+  const std::size_t k = static_cast<std::size_t>(at - hull.begin());
+  const int prev = hull[(k + n - 1) % n], next = hull[(k + 1) % n];
+  const Grid& a = grid_[prev];
+  const Grid& b = grid_[site];
+  const Grid& c = grid_[next];
+  std::vector<int> candidates;
+  candidates.reserve(n + 8);
+  for (int s : hull) {
+    if (s != site) candidates.push_back(s);
+  }
+  // the sites of the partition in the closed triangle (prev, site, next),
+  // counter-clockwise like the hull
+  const Eigen::Vector2d pa = points_[prev].head<2>(), pb = points_[site].head<2>(), pc = points_[next].head<2>();
+  const Eigen::Vector2d lo = pa.cwiseMin(pb).cwiseMin(pc), hi = pa.cwiseMax(pb).cwiseMax(pc);
+  auto cell = [&](double v, double origin, int count) {
+    return std::clamp(static_cast<int>(std::floor((v - origin) / cell_size_)), 0, count - 1);
+  };
+  const int x0 = cell(lo.x(), cell_origin_.x(), cells_x_), x1 = cell(hi.x(), cell_origin_.x(), cells_x_);
+  const int y0 = cell(lo.y(), cell_origin_.y(), cells_y_), y1 = cell(hi.y(), cell_origin_.y(), cells_y_);
+  const long long cells = static_cast<long long>(x1 - x0 + 1) * (y1 - y0 + 1);
+  auto consider = [&](int s) {
+    if (s == site || s == prev || s == next || !member[static_cast<std::size_t>(s)]) return;
+    const Grid& p = grid_[s];
+    if (Cross(a, b, p) >= 0 && Cross(b, c, p) >= 0 && Cross(c, a, p) >= 0) candidates.push_back(s);
+  };
+  if (cells > static_cast<long long>(sites.size())) {
+    for (int s : sites) consider(s);  // a large triangle: the partition's own list is shorter
+  } else {
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const std::size_t c0 = static_cast<std::size_t>(y) * static_cast<std::size_t>(cells_x_) + static_cast<std::size_t>(x);
+        for (int t = cell_start_[c0]; t < cell_start_[c0 + 1]; ++t) consider(cell_sites_[static_cast<std::size_t>(t)]);
+      }
+    }
+  }
+  return Hull(candidates);
 }
 
 std::vector<int> PartitionGeometry::Hull(std::span<const int> sites) const {
@@ -261,8 +383,14 @@ std::vector<int> PartitionGeometry::HullWith(const std::vector<int>& hull, int s
 bool PartitionGeometry::Intersect(std::span<const int> a, std::span<const int> b) const {
   if (a.empty() || b.empty()) return false;
   if (planar_) {
-    return Intersect2(grid_, a, b);
+    return Intersect2(grid_, a, b, false);
   }
+  return Distance(a, b) <= kTouch3d;
+}
+
+bool PartitionGeometry::HullsMeet(std::span<const int> a, std::span<const int> b) const {
+  if (a.empty() || b.empty()) return false;
+  if (planar_) return Intersect2(grid_, a, b, true);
   return Distance(a, b) <= kTouch3d;
 }
 
@@ -279,6 +407,23 @@ double PartitionGeometry::Distance(std::span<const int> a, std::span<const int> 
   for (int s : a) best = std::min(best, PointDistance(points_[s], b));
   for (int s : b) best = std::min(best, PointDistance(points_[s], a));
   return best;
+}
+
+bool PartitionGeometry::WithinDistance(std::span<const int> a, std::span<const int> b, double range) const {
+  if (a.empty() || b.empty()) return false;
+  if (!planar_) return Distance(a, b) <= range;
+  Eigen::AlignedBox2d ba, bb;
+  for (int s : a) ba.extend(points_[s].head<2>());
+  for (int s : b) bb.extend(points_[s].head<2>());
+  const Eigen::Vector2d gap = (ba.min() - bb.max()).cwiseMax(bb.min() - ba.max()).cwiseMax(Eigen::Vector2d::Zero());
+  if (gap.norm() > range) return false;
+  const double range2 = range * range;
+  for (int s : a) {
+    for (int t : b) {
+      if ((points_[s].head<2>() - points_[t].head<2>()).squaredNorm() <= range2) return true;
+    }
+  }
+  return Distance(a, b) <= range;
 }
 
 double PartitionGeometry::PointDistance(const Eigen::Vector3d& p, std::span<const int> hull) const {

@@ -4,6 +4,7 @@
 // arithmetic on a 1 µm grid) or in 3-D (GJK on point sets, for the cone space).
 
 #include <Eigen/Core>
+#include <array>
 #include <span>
 #include <vector>
 
@@ -29,13 +30,32 @@ class PartitionGeometry {
   /// O(|hull|) insertion, with the same result as Hull().
   std::vector<int> HullWith(const std::vector<int>& hull, int site) const;
 
-  /// Whether the closed convex hulls of two vertex sets meet (touching counts).
-  /// Empty sets meet nothing. Exact in 2-D.
+  /// Hull(sites \ {site}) for `hull` = Hull(sites), where `sites` is ascending
+  /// and `member` tells membership of it: the same result as Hull(). In the
+  /// plane only the sites in the triangle that the removed vertex spans with
+  /// its two neighbours can become vertices, and a grid over all sites finds
+  /// them, so a large partition is not sorted again.
+  std::vector<int> HullWithout(const std::vector<int>& hull, int site, std::span<const int> sites,
+                               const std::vector<char>& member) const;
+
+  /// Whether the closed convex hulls of two vertex lists meet (touching
+  /// counts). In the plane the lists must be hulls in order (as Hull()
+  /// returns them, or reversed): their edges are the axes tested. Empty
+  /// lists meet nothing. Exact in 2-D.
   bool Intersect(std::span<const int> a, std::span<const int> b) const;
+
+  /// Intersect() for vertex lists that Hull(), HullWith() or HullWithout()
+  /// returned (or subsequences of them): counter-clockwise convex polygons in
+  /// the plane, tested in O(|a| + |b|) without checking that they are.
+  bool HullsMeet(std::span<const int> a, std::span<const int> b) const;
 
   /// Euclidean distance between the convex hulls of two vertex sets (0 when
   /// they meet; +inf when either is empty), m.
   double Distance(std::span<const int> a, std::span<const int> b) const;
+
+  /// Distance(a, b) <= range, deciding early where it can (bounding boxes,
+  /// then a pair of vertices in range) instead of computing the distance.
+  bool WithinDistance(std::span<const int> a, std::span<const int> b, double range) const;
 
   /// Distance from a point to the hull of a vertex set, m (+inf when empty).
   double PointDistance(const Eigen::Vector3d& p, std::span<const int> hull) const;
@@ -44,6 +64,12 @@ class PartitionGeometry {
   std::vector<Eigen::Vector3d> points_;
   std::vector<std::array<long long, 2>> grid_;  // 2-D: x, y in µm
   bool planar_;
+  // 2-D: a bucket grid over all sites (about two per cell), for HullWithout
+  double cell_size_{1.0};
+  Eigen::Vector2d cell_origin_{Eigen::Vector2d::Zero()};
+  int cells_x_{0}, cells_y_{0};
+  std::vector<int> cell_start_;  // sites of cell c: cell_sites_[cell_start_[c] .. cell_start_[c + 1])
+  std::vector<int> cell_sites_;
 };
 
 }  // namespace cobuild::controller

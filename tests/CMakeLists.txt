@@ -50,6 +50,7 @@ cli_test(run_bad_fov 2 "--fov must be a number in \\[5, 150\\], got '200'" run $
 cli_test(render_needs_output 2 "needs --frames DIR and/or --movie" render ${examples}/hallway_world.yaml)
 cli_test(generate_unknown 2 "unknown world 'glider'" generate glider)
 cli_test(generate_airplane_needs_output 2 "refers to mesh files: give --output FILE" generate airplane)
+cli_test(partition_far_points 2 "far_points.csv:3:1: error: coordinate 1e300 is absurd \\(limit 10000 m\\)" partition --points ${bad}/far_points.csv --robots 2)
 cli_test(partition_small 0 "hulls pairwise disjoint  yes" partition --random 60 --robots 3 --sets 2)
 cli_test(sweep_list 0 "^15 assembly 2 delivery 2 seed 2 uniform$" sweep ${examples}/hallway_world.yaml --assembly 1-2 --delivery 1-2 --seeds 1-2 --orderings mass,uniform --list)
 cli_test(sweep_index 0 "^13: hallway-world: complete 5/5 parts .*\\(2 assembly, 1 delivery, seed 2, uniform ordering\\), 0 violations" sweep ${examples}/hallway_world.yaml --assembly 1-2 --delivery 1-2 --seeds 1-2 --orderings mass,uniform --index 13)

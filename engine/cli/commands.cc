@@ -257,6 +257,13 @@ controller::PointSet ReadPointsCsv(const std::string& path) {
     }
     const double mass = v.back();
     if (mass < 0.0) throw InputError({path, line, column}, "mass must be >= 0");
+    for (std::size_t k = 0; k + 1 < v.size(); ++k) {
+      if (std::abs(v[k]) > models::BlueprintLimits::kMaxCoordinate) {
+        throw InputError({path, line, 1}, "coordinate " + cells[k] + " is absurd (limit " +
+                                              std::to_string(static_cast<int>(models::BlueprintLimits::kMaxCoordinate)) +
+                                              " m)");
+      }
+    }
     set.positions.push_back({v[0], v[1], columns == 4 ? v[2] : 0.0});
     set.masses.push_back(mass);
   }
@@ -592,7 +599,8 @@ int Partition(const Args& args) {
     json.Key("sigma_ratio_mean").Number(r.sigma_ratio_mean).Key("sigma_ratio_worst").Number(r.sigma_ratio_worst);
     json.Key("voronoi_sigma_ratio_mean").Number(r.voronoi_ratio_mean);
     json.Key("voronoi_sigma_ratio_worst").Number(r.voronoi_ratio_worst);
-    json.Key("disjoint_hulls").Bool(r.invariant_held).Key("converged").Bool(r.all_converged);
+    json.Key("disjoint_hulls").Bool(r.invariant_held).Key("hulls_match_partitions").Bool(r.hulls_matched);
+    json.Key("hulls_rebuilt_every_step").Bool(r.rebuilt_every_step).Key("converged").Bool(r.all_converged);
     json.EndObject();
     std::printf("%s\n", json.str().c_str());
   } else {
@@ -607,9 +615,11 @@ int Partition(const Args& args) {
     std::printf("  sigma(M)/mean point mass mean %.3f, worst %.3f\n", r.sigma_ratio_mean, r.sigma_ratio_worst);
     std::printf("  initial Voronoi          mean %.3f, worst %.3f\n", r.voronoi_ratio_mean, r.voronoi_ratio_worst);
     std::printf("  hulls pairwise disjoint  %s (checked after every step)\n", r.invariant_held ? "yes" : "NO");
+    std::printf("  hulls match partitions   %s (recomputed from scratch %s)\n", r.hulls_matched ? "yes" : "NO",
+                r.rebuilt_every_step ? "after every step" : "every 1000 steps and at the end");
     std::printf("  converged                %s\n", r.all_converged ? "all sets" : "NOT all sets");
   }
-  return r.invariant_held && r.all_converged ? kOk : kFailed;
+  return r.invariant_held && r.hulls_matched && r.all_converged ? kOk : kFailed;
 }
 
 std::string HelpText(const std::string& command) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -173,6 +174,82 @@ TEST(HullVertexSwap, EveryStepIncreasesH) {
 
 // ---- the invariant and convergence on many random runs ----
 
+TEST(PartitionGeometry, HullWithoutEqualsHull) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0, 10);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 600; ++i) {
+    // half on a coarse grid (collinear and coincident runs), half anywhere
+    pts.push_back(i % 2 ? Eigen::Vector3d(std::round(u(rng)), std::round(u(rng)), 0) : Eigen::Vector3d(u(rng), u(rng), 0));
+  }
+  const PartitionGeometry g = Plane(pts);
+  auto coords = [&](const std::vector<int>& h) {
+    std::vector<std::pair<double, double>> c;
+    for (int s : h) c.push_back({g.point(s).x(), g.point(s).y()});
+    std::sort(c.begin(), c.end());
+    return c;
+  };
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<int> set;
+    for (int k = 0; k < 1 + trial % 60; ++k) set.push_back(static_cast<int>(rng() % pts.size()));
+    std::sort(set.begin(), set.end());
+    set.erase(std::unique(set.begin(), set.end()), set.end());
+    std::vector<char> member(pts.size(), 0);
+    for (int s : set) member[static_cast<std::size_t>(s)] = 1;
+    const std::vector<int> hull = g.Hull(set);
+    // remove a hull vertex (the usual case) or any member
+    const int gone = trial % 3 == 0 ? set[rng() % set.size()] : hull[rng() % hull.size()];
+    std::vector<int> rest;
+    for (int s : set) {
+      if (s != gone) rest.push_back(s);
+    }
+    ASSERT_EQ(coords(g.HullWithout(hull, gone, set, member)), coords(g.Hull(rest))) << trial;
+  }
+}
+
+TEST(PartitionGeometry, HullsMeetAgreesWithTheSeparatingAxisTest) {
+  // HullsMeet walks both hulls at once (rotating calipers); Intersect on the
+  // same polygon listed clockwise cannot, and projects on every edge's axis
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(0, 10);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 500; ++i) pts.push_back({u(rng), u(rng), 0});
+  const PartitionGeometry g = Plane(pts);
+  int meet = 0, apart = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    // two clusters around random centres, so that hulls are near each other
+    auto cluster = [&] {
+      const Eigen::Vector3d c(u(rng), u(rng), 0);
+      std::vector<int> set;
+      for (int s = 0; s < static_cast<int>(pts.size()); ++s) {
+        if ((pts[s] - c).norm() < 1.5 && rng() % 2) set.push_back(s);
+      }
+      return g.Hull(set);
+    };
+    const std::vector<int> a = cluster(), b = cluster();
+    if (a.size() < 3 || b.size() < 3) continue;
+    const std::vector<int> clockwise(b.rbegin(), b.rend());
+    const bool expected = g.Intersect(a, clockwise);
+    ASSERT_EQ(g.HullsMeet(a, b), expected) << trial;
+    ASSERT_EQ(g.Intersect(a, b), expected) << trial;
+    (expected ? meet : apart) += 1;
+  }
+  EXPECT_GT(meet, 100);
+  EXPECT_GT(apart, 100);
+  // touching: two squares sharing an edge, and sharing one corner only
+  const PartitionGeometry t = Plane({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0, 0}, {2, 1, 0}, {2, 2, 0}, {1, 2, 0}});
+  EXPECT_TRUE(t.HullsMeet(t.Hull(std::vector<int>{0, 1, 2, 3}), t.Hull(std::vector<int>{1, 4, 5, 2})));
+  EXPECT_TRUE(t.HullsMeet(t.Hull(std::vector<int>{0, 1, 2, 3}), t.Hull(std::vector<int>{2, 5, 6, 7})));
+  EXPECT_FALSE(t.HullsMeet(t.Hull(std::vector<int>{0, 1, 3}), t.Hull(std::vector<int>{5, 6, 7})));
+  // a pentagram lists convex-position points with every turn to the left;
+  // Intersect must not take it for a convex polygon
+  std::vector<Eigen::Vector3d> star;
+  for (int k = 0; k < 5; ++k) star.push_back({std::cos(2 * M_PI * k / 5), std::sin(2 * M_PI * k / 5), 0});
+  star.push_back({0, 0, 0});
+  const PartitionGeometry sg = Plane(star);
+  EXPECT_TRUE(sg.Intersect(std::vector<int>{0, 2, 4, 1, 3}, std::vector<int>{5}));
+}
+
 TEST(HullVertexSwap, HullsStayDisjointWithLimitedRange2d) {
   for (const auto distribution : {PointDistribution::kUniform, PointDistribution::kGauss}) {
     for (const bool swaps : {false, true}) {
@@ -184,6 +261,8 @@ TEST(HullVertexSwap, HullsStayDisjointWithLimitedRange2d) {
       config.settings.pair_swaps = swaps;
       const ExperimentResult r = RunExperiment(config, 150, distribution);
       EXPECT_TRUE(r.invariant_held);
+      EXPECT_TRUE(r.hulls_matched);  // the robots' incremental hulls, after every step
+      EXPECT_TRUE(r.rebuilt_every_step);
       EXPECT_TRUE(r.all_converged);
       EXPECT_LT(r.sigma_ratio_mean, r.voronoi_ratio_mean);
     }
@@ -198,6 +277,7 @@ TEST(HullVertexSwap, HullsStayDisjointWithLimitedRange3d) {
   config.settings.comm_radius = 4.0;
   const ExperimentResult r = RunExperiment(config, 60, PointDistribution::kUniform);
   EXPECT_TRUE(r.invariant_held);
+  EXPECT_TRUE(r.hulls_matched);
   EXPECT_TRUE(r.all_converged);
   EXPECT_LT(r.sigma_ratio_mean, r.voronoi_ratio_mean);
 }
