@@ -162,6 +162,7 @@ class PartitionAgent {
     Refresh();
   }
   void Remove(int site) {
+    ++losses_;
     hull_ = geometry_.HullWithout(hull_, site, owned_, member_);
     owned_.erase(std::lower_bound(owned_.begin(), owned_.end(), site));
     member_[static_cast<std::size_t>(site)] = 0;
@@ -249,9 +250,9 @@ class PartitionAgent {
       return a.gain != b.gain ? a.gain < b.gain : a.site > b.site;
     };
     std::make_heap(candidates.begin(), candidates.end(), worse);
-    if (refusals_version_ != version_) {
-      refusals_.clear();
-      refusals_version_ = version_;
+    if (refusals_losses_ != losses_) {
+      refusals_.clear();  // none of them stands any more
+      refusals_losses_ = losses_;
     }
     while (!candidates.empty()) {
       std::pop_heap(candidates.begin(), candidates.end(), worse);
@@ -260,12 +261,12 @@ class PartitionAgent {
       const Hello& nb = neighbours_[c.donor];
       if (const auto it = refusals_.find(c.site); it != refusals_.end() && StillRefused(it->second)) continue;
       if (!hull_.empty() && Reach(c.site, hull_) > reach) {
-        refusals_[c.site] = {-1, 0};
+        refusals_[c.site] = {-1, 0, version_};
         continue;
       }
       std::vector<int> grown = geometry_.HullWith(hull_, c.site);
       if (const int k = Blocker(grown, nb.from, c.site, -1); k >= 0) {
-        refusals_[c.site] = {neighbours_[k].from, neighbours_[k].version};
+        refusals_[c.site] = {neighbours_[k].from, neighbours_[k].version, losses_};
         continue;
       }
       rounds_without_steal_ = 0;
@@ -425,15 +426,19 @@ class PartitionAgent {
   }
 
   // A site the robot could not take, and why: too far from its hull (robot
-  // -1) or its grown hull met robot `robot`'s hull as broadcast at `version`.
-  // The answer stands while the robot's own partition and that hull stay the
-  // same, so the test is not repeated (the memo is the robot's own).
+  // -1, while its partition is the same: `own` is its version) or its grown
+  // hull met robot `robot`'s hull as broadcast at `version` (while its own
+  // partition has only grown since: `own` counts its losses, since a larger
+  // grown hull meets that hull all the more). The test is not repeated while
+  // the answer stands; the memo is the robot's own.
   struct Refusal {
     int robot;
     std::uint64_t version;
+    std::uint64_t own;
   };
   bool StillRefused(const Refusal& r) const {
-    if (r.robot < 0) return true;
+    if (r.robot < 0) return r.own == version_;
+    if (r.own != losses_) return false;
     for (const Hello& nb : neighbours_) {
       if (nb.from == r.robot) return nb.version == r.version;
     }
@@ -481,8 +486,9 @@ class PartitionAgent {
   mutable double mass_{0.0};
   mutable int mass_changes_{0};  // changes since the last full sum; -1: sum again
   std::vector<Hello> neighbours_;
-  std::unordered_map<int, Refusal> refusals_;  // by site, for partition version refusals_version_
-  std::uint64_t refusals_version_{0};
+  std::unordered_map<int, Refusal> refusals_;  // by site
+  std::uint64_t refusals_losses_{0};
+  std::uint64_t losses_{0};  // sites this robot has given up (its hull may have shrunk)
   std::vector<Box> neighbour_boxes_;  // the bounding box of each neighbour's hull
   std::vector<int> swap_hull_;
   std::int64_t messages_{0};
@@ -719,12 +725,11 @@ void HullVertexSwap::SetSiteMass(int site, double mass) {
   const double before = sites_[site].mass;
   sites_[site].mass = mass;
   converged_ = false;
+  if (owner_[site] >= 0) agents_[owner_[site]]->Touch();  // its sum is stale: the robot sums again
   if (owner_[site] >= 0 && !(mass > 0.0)) {
     agents_[owner_[site]]->Remove(site);  // dormant: it leaves its robot's hull
     owner_[site] = -1;
-  } else if (owner_[site] >= 0) {
-    agents_[owner_[site]]->Touch();
-  } else if (mass > 0.0 && !(before > 0.0)) {
+  } else if (owner_[site] < 0 && mass > 0.0 && !(before > 0.0)) {
     woken_.push_back(site);  // claimed at the next step
   }
 }

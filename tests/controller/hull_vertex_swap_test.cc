@@ -341,6 +341,21 @@ TEST(HullVertexSwap, RebalancesFromItsCurrentStateWhenMassesChange) {
   int kept = 0;
   for (std::size_t s = 0; s < owner_before.size(); ++s) kept += hvs.owner(static_cast<int>(s)) == owner_before[s];
   EXPECT_GT(kept, 0);
+  // masses going up and down (and to zero) as construction goes on: each
+  // robot's M_P (eq. 1, kept as a running sum) stays the sum of its sites
+  std::mt19937 rng(4);
+  for (int round = 0; round < 50; ++round) {
+    for (int k = 0; k < 20; ++k) {
+      const int s = static_cast<int>(rng() % hvs.sites().size());
+      hvs.SetSiteMass(s, rng() % 4 == 0 ? 0.0 : 0.1 + 0.01 * static_cast<double>(rng() % 90));
+    }
+    hvs.Step();
+    for (int r = 0; r < hvs.robots(); ++r) {
+      double sum = 0.0;
+      for (int s : hvs.sites_of(r)) sum += hvs.sites()[s].mass;
+      ASSERT_NEAR(hvs.mass_of(r), sum, 1e-9 * std::max(1.0, sum)) << round << " robot " << r;
+    }
+  }
 }
 
 TEST(HullVertexSwap, DormantSitesWakeToTheRobotThatCanTakeThemIn) {
