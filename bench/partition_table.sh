@@ -16,13 +16,13 @@ for variant in plain swap; do
         python3 -c "
 import json,sys
 r=json.load(sys.stdin)
-print(f\"| {r['variant']} | {r['source']} | {r['points']}/{r['robots']} | {r['steps_mean']:.1f}/{r['steps_max']:.0f} | {r['messages_per_robot']:.0f} | {r['wall_ms_median']:.2f} / {r['wall_ms_max']:.2f} | {r['sigma_ratio_mean']:.3f} / {r['sigma_ratio_worst']:.3f} | {r['voronoi_sigma_ratio_mean']:.1f} | {'yes' if r['disjoint_hulls'] else 'NO'} |\")"
+print(f\"| {r['variant']} | {r['source']} | {r['points']}/{r['robots']} | {r['steps_mean']:.1f}/{r['steps_max']:.0f} | {r['messages_per_robot']:.0f} | {r['wall_ms_median']:.2f} / {r['wall_ms_max']:.2f} | {r['sigma_ratio_mean']:.3f} / {r['sigma_ratio_worst']:.3f} | {r['voronoi_sigma_ratio_mean']:.1f} | {'yes' if r['disjoint_hulls'] and r['hulls_match_partitions'] else 'NO'} |\")"
     done
   done
 done
 echo
 echo "growth, 32 robots, uniform, comm_radius 3 m, one set:"
-for n in 1000 10000; do
+for n in 1000 10000 100000; do
   $cobuild partition --random "$n" --robots 32 --comm-radius 3 --json |
     python3 -c "import json,sys; r=json.load(sys.stdin); print(f\"  {r['points']} points: {r['wall_ms_median']/1000:.2f} s, {r['steps_mean']:.0f} steps, σ ratio {r['sigma_ratio_mean']:.3f}\")"
 done

@@ -264,13 +264,14 @@ class PartitionAgent {
         refusals_[c.site] = {-1, 0, version_};
         continue;
       }
-      std::vector<int> grown = geometry_.HullWith(hull_, c.site);
-      if (const int k = Blocker(grown, nb.from, c.site, -1); k >= 0) {
+      // my hull meets no one's, so the grown one meets a hull iff what it
+      // adds (the cap) does
+      if (const int k = Blocker(geometry_.HullCap(hull_, c.site), nb.from, c.site, -1); k >= 0) {
         refusals_[c.site] = {neighbours_[k].from, neighbours_[k].version, losses_};
         continue;
       }
       rounds_without_steal_ = 0;
-      return Request{id_, nb.from, c.site, m_self, std::move(grown), -1, sites_[c.site].mass};
+      return Request{id_, nb.from, c.site, m_self, geometry_.HullWith(hull_, c.site), -1, sites_[c.site].mass};
     }
     // swaps are the fallback of a robot whose single steals have run dry for a
     // few rounds: early on, single steals do the work more cheaply
@@ -290,7 +291,7 @@ class PartitionAgent {
     std::vector<Candidate> candidates;
     // only sites facing each other can change hands without crossing a hull:
     // the few of each hull nearest the other
-    constexpr std::size_t kFacing = 6;
+    constexpr std::size_t kFacing = 10;
     auto facing = [&](const std::vector<int>& from, const std::vector<int>& toward) {
       std::vector<std::pair<double, int>> by_distance;
       for (int s : from) by_distance.push_back({geometry_.PointDistance(geometry_.point(s), toward), s});
@@ -303,10 +304,13 @@ class PartitionAgent {
     for (std::size_t k = 0; k < neighbours_.size(); ++k) {
       const Hello& nb = neighbours_[k];
       if (!(nb.mass > m_self) || hull_.empty()) continue;
-      const std::vector<int> theirs_facing = facing(nb.hull, hull_);
-      const std::vector<int> mine_facing = facing(hull_, nb.hull);
-      for (int v : theirs_facing) {
-        for (int w : mine_facing) {
+      // the facing sites depend on the two hulls only: kept while both stay
+      Facing& f = facing_[nb.from];
+      if (!f.known || f.their_version != nb.version || f.own_version != version_) {
+        f = {true, nb.version, version_, facing(nb.hull, hull_), facing(hull_, nb.hull)};
+      }
+      for (int v : f.theirs) {
+        for (int w : f.mine) {
           const double delta = sites_[v].mass - sites_[w].mass;
           const double gain = TransferGain(delta, m_self, nb.mass);
           if (gain > 0.0) candidates.push_back({gain, static_cast<int>(k), v, w});
@@ -317,23 +321,51 @@ class PartitionAgent {
       if (a.gain != b.gain) return a.gain > b.gain;
       return a.site != b.site ? a.site < b.site : a.give < b.give;
     });
-    constexpr std::size_t kMaxTried = 32;  // bounded work per round
-    std::vector<int> theirs;
-    for (std::size_t t = 0; t < candidates.size() && t < kMaxTried; ++t) {
+    constexpr std::size_t kMaxTried = 64;  // bounded work per round
+    // hull(P \ {w}) for each w offered, computed once
+    std::vector<std::pair<int, std::vector<int>>> my_rests;
+    auto my_rest_without = [&](int w) -> const std::vector<int>& {
+      for (const auto& [give, rest] : my_rests) {
+        if (give == w) return rest;
+      }
+      return my_rests.emplace_back(w, geometry_.HullWithout(hull_, w, owned_, member_)).second;
+    };
+    if (swap_refusals_version_ != version_) {
+      swap_refusals_.clear();  // my partition changed: none of them stands any more
+      swap_refusals_version_ = version_;
+    }
+    std::vector<int> their_rest;
+    std::size_t tried = 0;
+    for (std::size_t t = 0; t < candidates.size() && tried < kMaxTried; ++t) {
       const Candidate& c = candidates[t];
       const Hello& nb = neighbours_[c.donor];
-      const std::vector<int> my_rest = geometry_.HullWithout(hull_, c.give, owned_, member_);
-      if (Reach(c.site, my_rest) > 0.5 * comm_radius_) continue;
-      theirs.clear();
+      if (SwapRefused(c.site, c.give, nb)) continue;
+      ++tried;
+      const std::vector<int>& my_rest = my_rest_without(c.give);
+      // their hull's vertices without v are still a convex polygon in order
+      // (the donor knows its interior sites too, and checks again)
+      their_rest.clear();
       for (int s : nb.hull) {
-        if (s != c.site) theirs.push_back(s);
+        if (s != c.site) their_rest.push_back(s);
       }
-      const std::vector<int> their_rest = geometry_.Hull(theirs);
-      if (Reach(c.give, their_rest) > 0.5 * comm_radius_) continue;
+      if (Reach(c.site, my_rest) > 0.5 * comm_radius_ || Reach(c.give, their_rest) > 0.5 * comm_radius_) {
+        RefuseSwap(c.site, c.give, nb, nullptr);
+        continue;
+      }
       std::vector<int> grown = geometry_.HullWith(my_rest, c.site);
       const std::vector<int> their_grown = geometry_.HullWith(their_rest, c.give);  // from their hull: the donor re-checks
-      if (geometry_.Intersect(grown, their_grown)) continue;
-      if (!Clear(grown, nb.from, c.site, -1) || !Clear(their_grown, nb.from, -1, id_)) continue;
+      if (geometry_.HullsMeet(grown, their_grown)) {
+        RefuseSwap(c.site, c.give, nb, nullptr);
+        continue;
+      }
+      // mine against everyone's (the donor's without v); theirs against
+      // everyone's but mine and the donor's own (tested just above)
+      int k = Blocker(grown, nb.from, c.site, -1);
+      if (k < 0) k = Blocker(their_grown, -1, -1, id_, nb.from);
+      if (k >= 0) {
+        RefuseSwap(c.site, c.give, nb, &neighbours_[static_cast<std::size_t>(k)]);
+        continue;
+      }
       return Request{id_, nb.from, c.site, m_self, std::move(grown), c.give,
                      sites_[c.site].mass - sites_[c.give].mass};
     }
@@ -372,6 +404,16 @@ class PartitionAgent {
     return best;
   }
 
+  /// The donor weighed my request and said no. A swap it refused is not
+  /// offered again while neither partition changes (else every robot may
+  /// keep asking for a refused swap, and a robot asking gives nothing).
+  void Denied(const Request& r) {
+    if (r.give < 0) return;  // single steals: the paper's algorithm, unchanged
+    for (const Hello& nb : neighbours_) {
+      if (nb.from == r.to) RefuseSwap(r.site, r.give, nb, nullptr);
+    }
+  }
+
   /// After granting a swap: the donor's own new hull (it grows by w).
   const std::vector<int>& swap_hull() const { return swap_hull_; }
 
@@ -392,6 +434,41 @@ class PartitionAgent {
     return b;
   }
 
+  // A swap (take v, give w) that failed, and why: the donor refused it, or
+  // it does not fit (too far, the two grown hulls meet) while my partition
+  // and the donor's stay the same, or it meets `blocker`'s hull while that
+  // one stays the same too. Like Refusal, the robot's own memo.
+  struct Facing {
+    bool known{false};
+    std::uint64_t their_version{0}, own_version{0};
+    std::vector<int> theirs, mine;
+  };
+
+  struct SwapRefusal {
+    int donor;
+    std::uint64_t donor_version;
+    int blocker;
+    std::uint64_t blocker_version;
+  };
+  static std::uint64_t SwapKey(int site, int give) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(site)) << 32) | static_cast<std::uint32_t>(give);
+  }
+  void RefuseSwap(int site, int give, const Hello& donor, const Hello* blocker) {
+    swap_refusals_[SwapKey(site, give)] = {donor.from, donor.version, blocker ? blocker->from : -1,
+                                           blocker ? blocker->version : 0};
+  }
+  bool SwapRefused(int site, int give, const Hello& donor) const {
+    const auto it = swap_refusals_.find(SwapKey(site, give));
+    if (it == swap_refusals_.end()) return false;
+    const SwapRefusal& r = it->second;
+    if (r.donor != donor.from || r.donor_version != donor.version) return false;
+    if (r.blocker < 0) return true;
+    for (const Hello& nb : neighbours_) {
+      if (nb.from == r.blocker) return nb.version == r.blocker_version;
+    }
+    return false;
+  }
+
   // How far a site is from a hull (from the robot, when the hull is empty).
   double Reach(int site, const std::vector<int>& hull) const {
     return hull.empty() ? (geometry_.point(site) - position_).norm() : geometry_.PointDistance(geometry_.point(site), hull);
@@ -399,19 +476,20 @@ class PartitionAgent {
 
   // Paper Fig. 1: a grown hull must not meet any other known hull; the
   // donor's hull is counted without v (its hull vertices without v here: the
-  // donor checks its full partition when it decides). `skip` is a robot whose
-  // hull is not to be tested (the partner of a swap, tested on its own).
-  bool Clear(const std::vector<int>& grown, int donor, int v, int skip) const {
-    return Blocker(grown, donor, v, skip) < 0;
+  // donor checks its full partition when it decides). `skip` and `skip_too`
+  // are robots whose hulls are not to be tested (the partners of a swap,
+  // tested on their own).
+  bool Clear(const std::vector<int>& grown, int donor, int v, int skip, int skip_too = -1) const {
+    return Blocker(grown, donor, v, skip, skip_too) < 0;
   }
   // The neighbour (index into neighbours_) whose hull the grown hull meets,
   // or -1 when it is clear.
-  int Blocker(const std::vector<int>& grown, int donor, int v, int skip) const {
+  int Blocker(const std::vector<int>& grown, int donor, int v, int skip, int skip_too = -1) const {
     std::vector<int> rest;
     const Box box = BoxOf(grown);
     for (std::size_t k = 0; k < neighbours_.size(); ++k) {
       const Hello& nb = neighbours_[k];
-      if (nb.from == skip || !box.Meets(neighbour_boxes_[k])) continue;
+      if (nb.from == skip || nb.from == skip_too || !box.Meets(neighbour_boxes_[k])) continue;
       if (nb.from == donor) {
         rest.clear();
         for (int s : nb.hull) {
@@ -491,6 +569,9 @@ class PartitionAgent {
   std::uint64_t losses_{0};  // sites this robot has given up (its hull may have shrunk)
   std::vector<Box> neighbour_boxes_;  // the bounding box of each neighbour's hull
   std::vector<int> swap_hull_;
+  std::unordered_map<int, Facing> facing_;  // by neighbour: the sites of each hull facing the other
+  std::unordered_map<std::uint64_t, SwapRefusal> swap_refusals_;  // for partition version swap_refusals_version_
+  std::uint64_t swap_refusals_version_{0};
   std::int64_t messages_{0};
   std::uint64_t version_{0};
   static constexpr int kSwapPatience = 3;
@@ -657,7 +738,13 @@ StepReport HullVertexSwap::Step() {
   std::vector<Request> granted;
   for (int j = 0; j < n; ++j) {
     if (inbox[j].empty()) continue;
-    if (auto grant = agents_[j]->Decide(inbox[j], requesting[j])) granted.push_back(std::move(*grant));
+    auto grant = agents_[j]->Decide(inbox[j], requesting[j]);
+    if (!requesting[j]) {  // the donor weighed them: the others hear "no"
+      for (const Request& r : inbox[j]) {
+        if (!grant || r.from != grant->from) agents_[r.from]->Denied(r);
+      }
+    }
+    if (grant) granted.push_back(std::move(*grant));
   }
   // round 4: granted receivers tell their neighbours their new hulls; of two
   // that would meet, the lower priority withdraws (and tells its donor)

@@ -380,6 +380,26 @@ std::vector<int> PartitionGeometry::HullWith(const std::vector<int>& hull, int s
   return out;
 }
 
+std::vector<int> PartitionGeometry::HullCap(const std::vector<int>& hull, int site) const {
+  const std::size_t n = hull.size();
+  if (!planar_ || n < 3) return HullWith(hull, site);
+  const Grid& p = grid_[site];
+  std::vector<char> visible(n);
+  std::size_t seen = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    visible[i] = Cross(grid_[hull[i]], grid_[hull[(i + 1) % n]], p) <= 0;  // as HullWith
+    seen += visible[i] ? 1 : 0;
+  }
+  if (seen == 0) return {};  // inside: nothing is added
+  if (seen == n) return HullWith(hull, site);
+  // the visible chain bulges toward the site, inside the triangle of the
+  // site and the chain's two ends: that triangle is the cap's hull
+  std::size_t start = 0;
+  while (!(visible[start] && !visible[(start + n - 1) % n])) ++start;
+  const std::array<int, 3> cap{hull[start], site, hull[(start + seen) % n]};
+  return Hull(cap);
+}
+
 bool PartitionGeometry::Intersect(std::span<const int> a, std::span<const int> b) const {
   if (a.empty() || b.empty()) return false;
   if (planar_) {

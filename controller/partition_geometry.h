@@ -30,6 +30,14 @@ class PartitionGeometry {
   /// O(|hull|) insertion, with the same result as Hull().
   std::vector<int> HullWith(const std::vector<int>& hull, int site) const;
 
+  /// What HullWith(hull, site) adds to the hull, within its hull: the
+  /// triangle of the site and the two ends of the chain of edges it sees
+  /// (empty when the site is inside). A
+  /// hull disjoint from another stays so after the growth iff this cap does:
+  /// a small polygon to test instead of the whole grown hull. Outside the
+  /// plane, and for hulls of fewer than 3 vertices, the whole grown hull.
+  std::vector<int> HullCap(const std::vector<int>& hull, int site) const;
+
   /// Hull(sites \ {site}) for `hull` = Hull(sites), where `sites` is ascending
   /// and `member` tells membership of it: the same result as Hull(). In the
   /// plane only the sites in the triangle that the removed vertex spans with

@@ -250,6 +250,36 @@ TEST(PartitionGeometry, HullsMeetAgreesWithTheSeparatingAxisTest) {
   EXPECT_TRUE(sg.Intersect(std::vector<int>{0, 2, 4, 1, 3}, std::vector<int>{5}));
 }
 
+TEST(PartitionGeometry, TheCapMeetsWhatTheGrownHullMeets) {
+  // for a hull X apart from H: HullWith(H, s) meets X iff HullCap(H, s) does
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0, 10);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 400; ++i) pts.push_back({u(rng), u(rng), 0});
+  const PartitionGeometry g = Plane(pts);
+  auto cluster = [&] {
+    const Eigen::Vector3d c(u(rng), u(rng), 0);
+    std::vector<int> set;
+    for (int s = 0; s < static_cast<int>(pts.size()); ++s) {
+      if ((pts[s] - c).norm() < 2.0 && rng() % 2) set.push_back(s);
+    }
+    return g.Hull(set);
+  };
+  int tested = 0, meets = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const std::vector<int> h = cluster(), x = cluster();
+    if (h.size() < 3 || x.empty() || g.HullsMeet(h, x)) continue;
+    const int site = static_cast<int>(rng() % pts.size());
+    const bool grown_meets = g.HullsMeet(g.HullWith(h, site), x);
+    ASSERT_EQ(g.HullsMeet(g.HullCap(h, site), x), grown_meets) << trial;
+    ++tested;
+    meets += grown_meets;
+  }
+  EXPECT_GT(tested, 500);
+  EXPECT_GT(meets, 50);
+  EXPECT_LT(meets, tested - 50);
+}
+
 TEST(HullVertexSwap, HullsStayDisjointWithLimitedRange2d) {
   for (const auto distribution : {PointDistribution::kUniform, PointDistribution::kGauss}) {
     for (const bool swaps : {false, true}) {
