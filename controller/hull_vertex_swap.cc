@@ -359,9 +359,10 @@ class PartitionAgent {
         continue;
       }
       // mine against everyone's (the donor's without v); theirs against
-      // everyone's but mine and the donor's own (tested just above)
-      int k = Blocker(grown, nb.from, c.site, -1);
-      if (k < 0) k = Blocker(their_grown, -1, -1, id_, nb.from);
+      // everyone's but mine and the donor's own (tested just above); the
+      // rests meet no one's, so the caps the sites add are what to test
+      int k = Blocker(geometry_.HullCap(my_rest, c.site), nb.from, c.site, -1);
+      if (k < 0) k = Blocker(geometry_.HullCap(their_rest, c.give), -1, -1, id_, nb.from);
       if (k >= 0) {
         RefuseSwap(c.site, c.give, nb, &neighbours_[static_cast<std::size_t>(k)]);
         continue;
@@ -484,19 +485,30 @@ class PartitionAgent {
   }
   // The neighbour (index into neighbours_) whose hull the grown hull meets,
   // or -1 when it is clear.
+  // The neighbour that blocked the last test is tried first: the next
+  // candidates tend to lie behind the same hull (the answer is the same in
+  // any order).
   int Blocker(const std::vector<int>& grown, int donor, int v, int skip, int skip_too = -1) const {
     std::vector<int> rest;
     const Box box = BoxOf(grown);
-    for (std::size_t k = 0; k < neighbours_.size(); ++k) {
+    const std::size_t n = neighbours_.size();
+    const std::size_t first = last_blocker_ < n ? last_blocker_ : 0;
+    for (std::size_t t = 0; t < n; ++t) {
+      const std::size_t k = (first + t) % n;
       const Hello& nb = neighbours_[k];
       if (nb.from == skip || nb.from == skip_too || !box.Meets(neighbour_boxes_[k])) continue;
+      bool meets;
       if (nb.from == donor) {
         rest.clear();
         for (int s : nb.hull) {
           if (s != v) rest.push_back(s);
         }
-        if (geometry_.HullsMeet(grown, rest)) return static_cast<int>(k);
-      } else if (geometry_.HullsMeet(grown, nb.hull)) {
+        meets = geometry_.HullsMeet(grown, rest);
+      } else {
+        meets = geometry_.HullsMeet(grown, nb.hull);
+      }
+      if (meets) {
+        last_blocker_ = k;
         return static_cast<int>(k);
       }
     }
@@ -568,6 +580,7 @@ class PartitionAgent {
   std::uint64_t refusals_losses_{0};
   std::uint64_t losses_{0};  // sites this robot has given up (its hull may have shrunk)
   std::vector<Box> neighbour_boxes_;  // the bounding box of each neighbour's hull
+  mutable std::size_t last_blocker_{0};  // index into neighbours_
   std::vector<int> swap_hull_;
   std::unordered_map<int, Facing> facing_;  // by neighbour: the sites of each hull facing the other
   std::unordered_map<std::uint64_t, SwapRefusal> swap_refusals_;  // for partition version swap_refusals_version_
