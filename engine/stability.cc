@@ -67,6 +67,7 @@ Structure::Structure(const models::World& world, StabilitySettings settings)
   const PartIndex n = bp.size();
   placed_.assign(n, false);
   touching_.assign(n, {});
+  bearing_.assign(n, {});
   // the contact graph of the target poses: bounding boxes within contact_gap, by sort and sweep on x
   const auto bounds = PartBounds(bp);
   std::vector<PartIndex> order(n);
@@ -81,10 +82,18 @@ Structure::Structure(const models::World& world, StabilitySettings settings)
       if ((a.min().array() <= b.max().array() + gap).all() && (b.min().array() <= a.max().array() + gap).all()) {
         touching_[order[i]].push_back(order[j]);
         touching_[order[j]].push_back(order[i]);
+        // a face contact: the boxes overlap over an area (in two axes), not
+        // along an edge or at a corner only
+        const Eigen::Array3d overlap = a.max().cwiseMin(b.max()).array() - a.min().cwiseMax(b.min()).array();
+        if ((overlap > gap).count() >= 2) {
+          bearing_[order[i]].push_back(order[j]);
+          bearing_[order[j]].push_back(order[i]);
+        }
       }
     }
   }
   for (auto& t : touching_) std::sort(t.begin(), t.end());
+  for (auto& t : bearing_) std::sort(t.begin(), t.end());
   // canonical insertion order: by id
   std::vector<PartIndex> by_id(n);
   std::iota(by_id.begin(), by_id.end(), 0);
@@ -123,7 +132,7 @@ CheckResult Structure::CheckLocal(PartIndex v) {
   for (std::size_t head = 0; head < dynamic.size(); ++head) {
     const PartIndex u = dynamic[head];
     if (depth[u] == settings_.local_hops) continue;
-    for (PartIndex w : touching_[u]) {
+    for (PartIndex w : bearing_[u]) {
       if (placed_[w] && depth[w] < 0) {
         depth[w] = depth[u] + 1;
         dynamic.push_back(w);

@@ -67,7 +67,9 @@ class Structure {
 
   /// Places v (joining it to the placed parts it touches when fasten: true)
   /// and checks it locally: v and the placed parts within local_hops contact
-  /// hops move, the parts touching those are held fixed, the rest are left out.
+  /// hops move (a hop: boxes in face contact, overlapping over an area; an
+  /// edge or a corner carries next to nothing), the parts touching those are
+  /// held fixed, the rest are left out.
   CheckResult Place(PartIndex v);
   /// Marks v placed without a check (to set up a state).
   void Add(PartIndex v);
@@ -97,6 +99,7 @@ class Structure {
   std::vector<bool> placed_;
   int placed_count_{0};
   std::vector<std::vector<PartIndex>> touching_;
+  std::vector<std::vector<PartIndex>> bearing_;  // the face contacts among touching_: the hops of a local check
   std::vector<int> id_rank_;  // canonical insertion order: by id
   std::vector<Joint> joints_;
 };
