@@ -45,6 +45,7 @@ struct BulletScene::Impl {
   std::vector<std::unique_ptr<btRigidBody>> statics;  // ground and walls
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<Eigen::Vector3d> body_offsets;
+  std::vector<char> present;  // per body: in the world
   std::vector<std::unique_ptr<btTypedConstraint>> joints;
   double time{0.0};
 
@@ -52,7 +53,9 @@ struct BulletScene::Impl {
 
   ~Impl() {
     for (auto& j : joints) world.removeConstraint(j.get());
-    for (auto& b : bodies) world.removeRigidBody(b.get());
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+      if (present[k]) world.removeRigidBody(bodies[k].get());
+    }
     for (auto& b : statics) world.removeRigidBody(b.get());
   }
 
@@ -142,7 +145,24 @@ int BulletScene::AddPart(const models::PartType& type, int type_index, const Pos
   impl_->world.addRigidBody(body.get());
   impl_->bodies.push_back(std::move(body));
   impl_->body_offsets.push_back(offset);
+  impl_->present.push_back(1);
   return static_cast<int>(impl_->bodies.size()) - 1;
+}
+
+void BulletScene::MoveFixed(int body, const Pose& pose) {
+  btRigidBody& b = *impl_->bodies[body];
+  COBUILD_DEMAND(b.getInvMass() == 0.0);
+  const btTransform at(Bt(pose.rotation), Bt(pose.position + pose.rotation * impl_->body_offsets[body]));
+  b.setWorldTransform(at);
+  if (b.getMotionState() != nullptr) b.getMotionState()->setWorldTransform(at);
+  if (impl_->present[body]) impl_->world.updateSingleAabb(&b);
+}
+
+void BulletScene::SetPresent(int body, bool present) {
+  if (static_cast<bool>(impl_->present[body]) == present) return;
+  impl_->present[body] = present ? 1 : 0;
+  if (present) impl_->world.addRigidBody(impl_->bodies[body].get());
+  else impl_->world.removeRigidBody(impl_->bodies[body].get());
 }
 
 void BulletScene::Fasten(int a, int b, double strength_n) {

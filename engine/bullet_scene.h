@@ -45,6 +45,11 @@ class BulletScene {
   /// Adds a body of the part type's shape, mass and friction at `pose`;
   /// `dynamic` false makes it fixed (mass 0). Returns its handle (0, 1, ...).
   int AddPart(const models::PartType& type, int type_index, const Pose& pose, bool dynamic);
+  /// Moves a fixed body (mass 0) to `pose`.
+  void MoveFixed(int body, const Pose& pose);
+  /// Takes a body out of the world (it collides with nothing) or puts it back.
+  void SetPresent(int body, bool present);
+
   /// A fixed joint between two bodies at their current poses that breaks when
   /// it has to carry more than `strength_n` newtons (an impulse of strength·dt
   /// in one step; Bullet compares thresholds with per-step impulses).

@@ -3,6 +3,7 @@
 // physical check of its paths with convex sweeps in Bullet.
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -84,11 +85,37 @@ class FloorPlanner {
   std::vector<char> blocked_;
 };
 
+class BulletScene;
+
 /// The physical check of a path: sweeps of the robot's body (a vertical
 /// cylinder of the robot radius) and its load (a box of `load_extents` on top)
 /// along every segment, with zero allowed penetration, against the walls, the
-/// placed parts and the parked robots. Returns the first segment that hits
-/// something, or -1 when the path is clear; `hit_point` receives where.
+/// placed parts and the parked robots. Keeps its Bullet scene between drives:
+/// parts join it as they are placed (and leave it if unplaced), parked robots
+/// are moved to where they are, so a drive costs its sweeps, not a new world.
+class DriveChecker {
+ public:
+  /// `world` must outlive the checker.
+  DriveChecker(const models::World& world, double robot_height = 0.3);
+  ~DriveChecker();
+  DriveChecker(const DriveChecker&) = delete;
+  DriveChecker& operator=(const DriveChecker&) = delete;
+
+  /// The first segment of `path` that hits something with these parts placed
+  /// and robots parked, or -1 when the path is clear; `hit_point` receives where.
+  int FirstCollidingSegment(std::span<const char> placed, std::span<const Eigen::Vector2d> parked,
+                            const FloorPath& path, const Eigen::Vector3d& load_extents,
+                            Eigen::Vector3d* hit_point = nullptr);
+
+ private:
+  const models::World* world_;
+  double robot_height_;
+  std::unique_ptr<BulletScene> scene_;
+  std::vector<int> part_body_;   // per part: its body in the scene, or -1
+  std::vector<int> robot_body_;  // bodies for parked robots, reused
+};
+
+/// DriveChecker::FirstCollidingSegment in a checker of its own (one drive).
 int FirstCollidingSegment(const models::World& world, std::span<const char> placed,
                           std::span<const Eigen::Vector2d> parked, const FloorPath& path,
                           const Eigen::Vector3d& load_extents, double robot_height = 0.3,

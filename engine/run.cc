@@ -77,6 +77,7 @@ class Simulation {
         structure_(world, StabilitySettings::FromWorld(world.physics)),
         planner_(world),
         loaded_planner_(world, {.radius = LoadedRadius(world)}),
+        drive_checker_(world),
         rng_(options.seed.value_or(world.seed)) {
     report_.world = world.name;
     report_.world_source = world.source;
@@ -305,7 +306,7 @@ class Simulation {
     Eigen::Vector3d load_extents = Eigen::Vector3d::Zero();
     if (load >= 0) load_extents = models::ShapeBounds(bp_.type_of(load).shape).sizes();
     Eigen::Vector3d at = Eigen::Vector3d::Zero();
-    const int hit = FirstCollidingSegment(world_, placed_flags_, parked, *path, load_extents, 0.3, &at);
+    const int hit = drive_checker_.FirstCollidingSegment(placed_flags_, parked, *path, load_extents, &at);
     if (hit >= 0) {
       char where[96];
       std::snprintf(where, sizeof where, " hits something at (%.3f, %.3f, %.3f)", at.x(), at.y(), at.z());
@@ -790,6 +791,7 @@ class Simulation {
   Structure structure_;
   FloorPlanner planner_;         // for robots without a load
   FloorPlanner loaded_planner_;  // for robots carrying a part (the widest load)
+  DriveChecker drive_checker_;   // the sweeps of every drive
   std::mt19937_64 rng_;
   std::unique_ptr<controller::HullVertexSwap> partition_;
   std::vector<int> site_of_;
