@@ -622,6 +622,15 @@ int Partition(const Args& args) {
   return r.invariant_held && r.hulls_matched && r.all_converged ? kOk : kFailed;
 }
 
+// The frame options of `run` and `render`.
+constexpr const char* kFrameOptionsHelp =
+    "  --frames DIR          PNG frames (frame_000000.png ...) every --frame-every S s\n"
+    "                        (default: about 300 frames over the whole build)\n"
+    "  --movie FILE.mp4      the same frames through ffmpeg (libx264, yuv420p)\n"
+    "  --width W --height H  frame size (default 1280 x 720)\n"
+    "  --camera X,Y,Z --look-at X,Y,Z --fov DEG   the camera (default: framing the structure)\n"
+    "  --orbit DEG/s         turn the camera around the --look-at point; --no-ghosts\n";
+
 std::string HelpText(const std::string& command) {
   if (command == "validate") {
     return "usage: cobuild validate BLUEPRINT|WORLD [--report FILE.json] [--orders N] [--seed S]\n"
@@ -652,6 +661,7 @@ std::string HelpText(const std::string& command) {
     return "usage: cobuild run WORLD [--assembly N] [--delivery M] [--seed S]\n"
            "                  [--ordering mass|uniform] [--report FILE.json] [--timeline FILE.csv]\n"
            "                  [--log FILE.csv] [--no-physics] [--frames DIR] [--movie FILE.mp4]\n"
+           "                  [frame options below]\n"
            "\n"
            "Simulates a build: assembly robots partition the parts (hull vertex swap), delivery\n"
            "robots fetch the highest-mass part of a random assembly robot from the depot, every\n"
@@ -660,13 +670,8 @@ std::string HelpText(const std::string& command) {
            "  --timeline FILE.csv   t, placed, availability, throughput, mass per assembly robot\n"
            "  --log FILE.csv        every event (t, event, robot, part, x, y) for replays\n"
            "  --no-physics          no Bullet checks and straight-line drives (fast sweeps);\n"
-           "                        the ordering and reachability rules still apply\n"
-           "  --frames DIR          PNG frames (frame_000000.png ...) every --frame-every S s\n"
-           "                        (default: about 300 frames over the whole build)\n"
-           "  --movie FILE.mp4      the same frames through ffmpeg (libx264, yuv420p)\n"
-           "  --width W --height H  frame size (default 1280 x 720)\n"
-           "  --camera X,Y,Z --look-at X,Y,Z --fov DEG   the camera (default: framing the site)\n"
-           "  --orbit DEG/s         turn the camera around the --look-at point; --no-ghosts\n"
+           "                        the ordering and reachability rules still apply\n" +
+           std::string(kFrameOptionsHelp) +
            "Exit: 0 complete without violations, 1 a violation or a deadlock, 2 bad input.\n";
   }
   if (command == "partition") {
@@ -678,8 +683,9 @@ std::string HelpText(const std::string& command) {
            "Q = [0, 10 m]^2 (random masses in (0.1, 1]; z in [0, 3] m for cones3d) or on the\n"
            "points of a CSV file (header x,y,mass or x,y,z,mass), robots deployed at random\n"
            "poses. Prints steps, messages per robot, wall time, sigma(M)/mean point mass for\n"
-           "the result and the initial Voronoi partition, and whether the closed hulls stayed\n"
-           "pairwise disjoint after every step.\n"
+           "the result and the initial Voronoi partition, whether the closed hulls stayed\n"
+           "pairwise disjoint after every step, and whether the robots' hulls equal hulls\n"
+           "recomputed from scratch (every step up to 20000 points, else every 1000 and at the end).\n"
            "  --comm-radius M  robots whose hulls are within M metres talk (default: all)\n"
            "  --variant swap   also let neighbours swap a site each when no steal helps\n"
            "Exit: 0 ok, 1 the invariant failed or a set did not converge, 2 bad input.\n";
@@ -701,14 +707,8 @@ std::string HelpText(const std::string& command) {
            "                     [--look-at X,Y,Z] [--fov DEG] [--orbit DEG/s] [--no-ghosts]\n"
            "\n"
            "Replays a run log written by 'cobuild run --log' into frames or a movie, without\n"
-           "simulating again. The world is the one the log names, or --world.\n"
-           "  --frames DIR          PNG frames (frame_000000.png ...) every --frame-every S s\n"
-           "                        (default: about 300 frames over the whole build)\n"
-           "  --movie FILE.mp4      the same frames through ffmpeg (libx264, yuv420p)\n"
-           "  --width W --height H  frame size (default 1280 x 720)\n"
-           "  --camera X,Y,Z --look-at X,Y,Z --fov DEG   the camera (default: framing the site)\n"
-           "  --orbit DEG/s         turn the camera around the --look-at point; --no-ghosts\n"
-           "Exit: 0 ok, 2 bad input (or ffmpeg missing for --movie).\n";
+           "simulating again. The world is the one the log names, or --world.\n" +
+           std::string(kFrameOptionsHelp) + "Exit: 0 ok, 2 bad input (or ffmpeg missing for --movie).\n";
   }
   if (command == "generate") {
     std::string out = "usage: cobuild generate NAME [--size N] [--layers L] [--output FILE]\n\n"

@@ -207,26 +207,38 @@ TEST(PartitionGeometry, HullWithoutEqualsHull) {
   }
 }
 
+// Random points in [0, 10]² and the hulls of random clusters of them: hulls
+// near each other, some meeting and some apart.
+struct RandomHulls {
+  RandomHulls(unsigned seed, int n) : rng(seed), g(Points(rng, n), true) {}
+  static std::vector<Eigen::Vector3d> Points(std::mt19937& rng, int n) {
+    std::uniform_real_distribution<double> u(0, 10);
+    std::vector<Eigen::Vector3d> pts;
+    for (int i = 0; i < n; ++i) pts.push_back({u(rng), u(rng), 0});
+    return pts;
+  }
+  // about half of the points within `radius` of a random centre
+  std::vector<int> Cluster(double radius) {
+    std::uniform_real_distribution<double> u(0, 10);
+    const Eigen::Vector3d c(u(rng), u(rng), 0);
+    std::vector<int> set;
+    for (int s = 0; s < static_cast<int>(g.size()); ++s) {
+      if ((g.point(s) - c).norm() < radius && rng() % 2) set.push_back(s);
+    }
+    return g.Hull(set);
+  }
+  std::mt19937 rng;
+  PartitionGeometry g;
+};
+
 TEST(PartitionGeometry, HullsMeetAgreesWithTheSeparatingAxisTest) {
   // HullsMeet walks both hulls at once (rotating calipers); Intersect on the
   // same polygon listed clockwise cannot, and projects on every edge's axis
-  std::mt19937 rng(13);
-  std::uniform_real_distribution<double> u(0, 10);
-  std::vector<Eigen::Vector3d> pts;
-  for (int i = 0; i < 500; ++i) pts.push_back({u(rng), u(rng), 0});
-  const PartitionGeometry g = Plane(pts);
+  RandomHulls random(13, 500);
+  const PartitionGeometry& g = random.g;
   int meet = 0, apart = 0;
   for (int trial = 0; trial < 3000; ++trial) {
-    // two clusters around random centres, so that hulls are near each other
-    auto cluster = [&] {
-      const Eigen::Vector3d c(u(rng), u(rng), 0);
-      std::vector<int> set;
-      for (int s = 0; s < static_cast<int>(pts.size()); ++s) {
-        if ((pts[s] - c).norm() < 1.5 && rng() % 2) set.push_back(s);
-      }
-      return g.Hull(set);
-    };
-    const std::vector<int> a = cluster(), b = cluster();
+    const std::vector<int> a = random.Cluster(1.5), b = random.Cluster(1.5);
     if (a.size() < 3 || b.size() < 3) continue;
     const std::vector<int> clockwise(b.rbegin(), b.rend());
     const bool expected = g.Intersect(a, clockwise);
@@ -252,24 +264,13 @@ TEST(PartitionGeometry, HullsMeetAgreesWithTheSeparatingAxisTest) {
 
 TEST(PartitionGeometry, TheCapMeetsWhatTheGrownHullMeets) {
   // for a hull X apart from H: HullWith(H, s) meets X iff HullCap(H, s) does
-  std::mt19937 rng(17);
-  std::uniform_real_distribution<double> u(0, 10);
-  std::vector<Eigen::Vector3d> pts;
-  for (int i = 0; i < 400; ++i) pts.push_back({u(rng), u(rng), 0});
-  const PartitionGeometry g = Plane(pts);
-  auto cluster = [&] {
-    const Eigen::Vector3d c(u(rng), u(rng), 0);
-    std::vector<int> set;
-    for (int s = 0; s < static_cast<int>(pts.size()); ++s) {
-      if ((pts[s] - c).norm() < 2.0 && rng() % 2) set.push_back(s);
-    }
-    return g.Hull(set);
-  };
+  RandomHulls random(17, 400);
+  const PartitionGeometry& g = random.g;
   int tested = 0, meets = 0;
   for (int trial = 0; trial < 4000; ++trial) {
-    const std::vector<int> h = cluster(), x = cluster();
+    const std::vector<int> h = random.Cluster(2.0), x = random.Cluster(2.0);
     if (h.size() < 3 || x.empty() || g.HullsMeet(h, x)) continue;
-    const int site = static_cast<int>(rng() % pts.size());
+    const int site = static_cast<int>(random.rng() % g.size());
     const bool grown_meets = g.HullsMeet(g.HullWith(h, site), x);
     ASSERT_EQ(g.HullsMeet(g.HullCap(h, site), x), grown_meets) << trial;
     ++tested;
