@@ -47,6 +47,8 @@ cli_test(inspect_tower 0 "b0 +unplaced +1 +1 +0.5 +0 +0.53125 +yes" inspect ${ex
 add_test(NAME cli.run_movie COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/movie_check.sh ${cli} ${examples}/hallway_world.yaml)
 cli_test(run_bad_camera 2 "--camera must be X,Y,Z in metres, got '1,2'" run ${examples}/tower3.yaml --frames frames_bad --camera 1,2)
 cli_test(run_bad_fov 2 "--fov must be a number in \\[5, 150\\], got '200'" run ${examples}/tower3.yaml --movie bad.mp4 --fov 200)
+add_test(NAME cli.movie_without_ffmpeg COMMAND ${expect} 2 "--movie needs ffmpeg, which is not installed"
+  /usr/bin/env PATH=/nonexistent ${cli} run ${examples}/tower3.yaml --movie never.mp4)
 cli_test(render_needs_output 2 "needs --frames DIR and/or --movie" render ${examples}/hallway_world.yaml)
 cli_test(generate_unknown 2 "unknown world 'glider'" generate glider)
 cli_test(generate_airplane_needs_output 2 "refers to mesh files: give --output FILE" generate airplane)

@@ -15,6 +15,7 @@
 #include "models/atomic_file.h"
 #include "models/json_writer.h"
 #include "models/load.h"
+#include "render/frame_writer.h"
 #include "worlds/generators/shipped.h"
 
 namespace cobuild::cli {
@@ -369,6 +370,9 @@ render::FrameSettings ParseFrameSettings(const Parsed& p, const models::World& w
   settings.camera.orbit_deg_per_s = ParseBounded(p, "--orbit", 0.0, -3600.0, 3600.0);
   settings.ghosts = !p.Has("--no-ghosts");
   if (p.Has("--frame-every")) ParseDouble(p, "--frame-every", 1.0);
+  if (p.Has("--movie") && !render::FfmpegAvailable()) {
+    UsageError("--movie needs ffmpeg, which is not installed (apt-get install ffmpeg, or run scripts/setup.sh)");
+  }
   return settings;
 }
 
