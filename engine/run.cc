@@ -279,7 +279,7 @@ class Simulation {
     }
     Timed timed(report_.paths_s);
     FloorPlanner& planner = load >= 0 ? loaded_planner_ : planner_;
-    const std::vector<Eigen::Vector2d> parked = Parked(except_assembly, except_delivery);
+    std::vector<Eigen::Vector2d> parked = Parked(except_assembly, except_delivery);
     planner.SetParked(parked);
     // where to end up: preferably where the finished structure still leaves a
     // way to the depot (no later placement can shut a robot in there); else,
@@ -295,6 +295,11 @@ class Simulation {
       path = planner.Plan(from, target, within, keep_clear, goals);
     } else if (!path) {
       path = planner.Plan(from, target, within, keep_clear, nullptr);
+    }
+    if (!path && ClearTheWay(planner, from, target, within, keep_clear, goals, except_assembly, except_delivery)) {
+      parked = Parked(except_assembly, except_delivery);  // where they stand now
+      planner.SetParked(parked);
+      path = planner.Plan(from, target, within, keep_clear, goals);
     }
     if (!path) {
       planner.SetParked({});
@@ -418,6 +423,48 @@ class Simulation {
         Announce(static_cast<int>(i));
       }
     }
+  }
+
+  // A drive blocked by robots only: when the way is free of delivery robots
+  // (assembly robots at work stay where they are), the delivery robots at
+  // rest on or beside that way are asked to step off it (one message each;
+  // untimed, like every step aside). Whether any moved.
+  bool ClearTheWay(FloorPlanner& planner, const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
+                   const Eigen::AlignedBox2d* keep_clear, const std::vector<char>* goals, int except_assembly,
+                   int except_delivery) {
+    std::vector<Eigen::Vector2d> at_work;
+    for (std::size_t i = 0; i < assembly_.size(); ++i) {
+      const AssemblyRobot& a = assembly_[i];
+      if (static_cast<int>(i) != except_assembly && (a.busy || a.agent.held() > 0)) at_work.push_back(a.position);
+    }
+    planner.SetParked(at_work);
+    const std::optional<FloorPath> way = planner.Plan(from, target, within, keep_clear, goals);
+    if (!way) return false;
+    const double clearance = planner.radius() + loaded_planner_.radius() + 0.05;
+    auto distance_to_way = [&](const Eigen::Vector2d& p) {
+      double best = (p - way->points.front()).norm();
+      for (std::size_t k = 1; k < way->points.size(); ++k) {
+        const Eigen::Vector2d a = way->points[k - 1], ab = way->points[k] - a;
+        const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+        best = std::min(best, (p - (a + t * ab)).norm());
+      }
+      return best;
+    };
+    bool moved = false;
+    for (std::size_t j = 0; j < delivery_.size(); ++j) {
+      DeliveryRobot& d = delivery_[j];
+      if (static_cast<int>(j) == except_delivery || d.moving || distance_to_way(d.position) >= clearance) continue;
+      ++report_.messages;  // "make way"
+      std::vector<Eigen::Vector2d> others = Everyone(-1, static_cast<int>(j));
+      for (const auto& q : way->points) others.push_back(q);  // keep off the way itself
+      loaded_planner_.SetParked(others);
+      const auto spot = loaded_planner_.NearestFree(d.position, 2.0, Lasting());
+      if (!spot || distance_to_way(*spot) < clearance) continue;
+      d.position = *spot;
+      Log("move", D(static_cast<int>(j)), d.part, d.position);
+      moved = true;
+    }
+    return moved;
   }
 
   // An assembly robot that cannot drive off because delivery robots wait

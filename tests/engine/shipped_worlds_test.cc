@@ -2,6 +2,8 @@
 // built completely by the run.
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <algorithm>
 
 #include "engine/run.h"
@@ -73,6 +75,24 @@ TEST(ShippedWorlds, BuildCompletelyWithoutViolations) {
         }
       }
     }
+  }
+}
+
+TEST(ShippedWorlds, DeliveryRobotsOnABlockedWayStepOffIt) {
+  // two runs of the full matrix where robots stood in each other's ways: the
+  // airplane with 4 + 3 robots stalled after 72 parts (an empty delivery
+  // robot boxed in among the stations, the loaded ones unable to pass it),
+  // the empty box with 5 + 5 recorded `unreachable`. Delivery robots at rest
+  // on a way that only robots block are now asked to step off it.
+  const std::vector<std::tuple<std::string, int, int>> runs{{"worlds/airplane.yaml", 4, 3}, {"worlds/empty_box.yaml", 5, 5}};
+  for (const auto& [file, a, d] : runs) {
+    const models::World world = models::LoadWorldFile(kSource + "/" + file);
+    RunOptions options;
+    options.assembly = a;
+    options.delivery = d;
+    options.seed = 1;
+    const RunReport r = RunConstruction(world, options);
+    EXPECT_TRUE(r.ok()) << RunSummary(r) << (r.violations.empty() ? "" : ": " + r.violations[0].detail);
   }
 }
 
