@@ -392,7 +392,7 @@ class PartitionAgent {
       std::vector<int> after = geometry_.HullWithout(hull_, r.site, owned_, member_);
       if (r.give >= 0) after = geometry_.HullWith(after, r.give);
       if (geometry_.HullsMeet(after, r.new_hull)) continue;
-      if (r.give >= 0 && !Clear(after, -1, -1, r.from)) continue;
+      if (r.give >= 0 && Blocker(after, -1, -1, r.from) >= 0) continue;
       const Priority p = TeamPriority(phi, r.receiver_mass, m_self, r.from);
       if (!best || p > best_priority) {
         best = r;
@@ -435,16 +435,18 @@ class PartitionAgent {
     return b;
   }
 
-  // A swap (take v, give w) that failed, and why: the donor refused it, or
-  // it does not fit (too far, the two grown hulls meet) while my partition
-  // and the donor's stay the same, or it meets `blocker`'s hull while that
-  // one stays the same too. Like Refusal, the robot's own memo.
+  // The sites of a neighbour's hull facing mine and of mine facing its,
+  // for the two hulls at these versions.
   struct Facing {
     bool known{false};
     std::uint64_t their_version{0}, own_version{0};
     std::vector<int> theirs, mine;
   };
 
+  // A swap (take v, give w) that failed, and why: the donor refused it, or
+  // it does not fit (too far, the two grown hulls meet) while my partition
+  // and the donor's stay the same, or it meets `blocker`'s hull while that
+  // one stays the same too. Like Refusal, the robot's own memo.
   struct SwapRefusal {
     int donor;
     std::uint64_t donor_version;
@@ -479,15 +481,10 @@ class PartitionAgent {
   // donor's hull is counted without v (its hull vertices without v here: the
   // donor checks its full partition when it decides). `skip` and `skip_too`
   // are robots whose hulls are not to be tested (the partners of a swap,
-  // tested on their own).
-  bool Clear(const std::vector<int>& grown, int donor, int v, int skip, int skip_too = -1) const {
-    return Blocker(grown, donor, v, skip, skip_too) < 0;
-  }
-  // The neighbour (index into neighbours_) whose hull the grown hull meets,
-  // or -1 when it is clear.
-  // The neighbour that blocked the last test is tried first: the next
-  // candidates tend to lie behind the same hull (the answer is the same in
-  // any order).
+  // tested on their own). Returns the neighbour (index into neighbours_)
+  // whose hull the grown hull meets, or -1 when it is clear. The neighbour
+  // that blocked the last test is tried first: the next candidates tend to
+  // lie behind the same hull (the answer is the same in any order).
   int Blocker(const std::vector<int>& grown, int donor, int v, int skip, int skip_too = -1) const {
     std::vector<int> rest;
     const Box box = BoxOf(grown);

@@ -19,13 +19,13 @@ namespace {
 
 using controller::Message;
 using controller::PartStatus;
+using models::PartIndex;
+using Clock = std::chrono::steady_clock;
 
 // The direction of v, or `otherwise` when v is (nearly) zero.
 Eigen::Vector2d DirectionOr(const Eigen::Vector2d& v, const Eigen::Vector2d& otherwise) {
   return v.norm() > 1e-6 ? v.normalized() : otherwise;
 }
-using models::PartIndex;
-using Clock = std::chrono::steady_clock;
 
 // Wall time spent in a block, added to `total` (the run's shares).
 class Timed {
@@ -228,15 +228,21 @@ class Simulation {
   // assembly robots at work (placing, or holding parts). An idle assembly
   // robot steps aside for a robot that needs to pass (README: congestion).
   std::vector<Eigen::Vector2d> Parked(int except_assembly, int except_delivery) const {
-    std::vector<Eigen::Vector2d> out;
-    for (std::size_t i = 0; i < assembly_.size(); ++i) {
-      const AssemblyRobot& a = assembly_[i];
-      if (static_cast<int>(i) != except_assembly && (a.busy || a.agent.held() > 0)) out.push_back(a.position);
-    }
+    std::vector<Eigen::Vector2d> out = AtWork(except_assembly);
     // a moving delivery robot has its destination reserved
     for (std::size_t j = 0; j < delivery_.size(); ++j) {
       if (static_cast<int>(j) == except_delivery) continue;
       out.push_back(delivery_[j].moving ? delivery_[j].destination : delivery_[j].position);
+    }
+    return out;
+  }
+
+  // The assembly robots at work (placing, or holding parts): they stay put.
+  std::vector<Eigen::Vector2d> AtWork(int except_assembly) const {
+    std::vector<Eigen::Vector2d> out;
+    for (std::size_t i = 0; i < assembly_.size(); ++i) {
+      const AssemblyRobot& a = assembly_[i];
+      if (static_cast<int>(i) != except_assembly && (a.busy || a.agent.held() > 0)) out.push_back(a.position);
     }
     return out;
   }
@@ -432,12 +438,7 @@ class Simulation {
   bool ClearTheWay(FloorPlanner& planner, const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
                    const Eigen::AlignedBox2d* keep_clear, const std::vector<char>* goals, int except_assembly,
                    int except_delivery) {
-    std::vector<Eigen::Vector2d> at_work;
-    for (std::size_t i = 0; i < assembly_.size(); ++i) {
-      const AssemblyRobot& a = assembly_[i];
-      if (static_cast<int>(i) != except_assembly && (a.busy || a.agent.held() > 0)) at_work.push_back(a.position);
-    }
-    planner.SetParked(at_work);
+    planner.SetParked(AtWork(except_assembly));
     const std::optional<FloorPath> way = planner.Plan(from, target, within, keep_clear, goals);
     if (!way) return false;
     const double clearance = planner.radius() + loaded_planner_.radius() + 0.05;
