@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -102,6 +103,7 @@ struct Hello {  // broadcast every round: who I am, my mass, my hull
   double mass;
   std::vector<int> hull;
   std::uint64_t version;  // changes whenever the sender's partition or masses change
+  std::uint64_t losses;   // changes whenever the sender gives up a site (its hull may shrink)
 };
 
 struct Request {  // "give me site v": Algorithm 2 line 9 asks the donor
@@ -117,6 +119,80 @@ struct Claim {  // a granted receiver's new hull, so that neighbours can resolve
   int from;
   Priority priority;
   std::vector<int> new_hull;
+};
+
+// ---------------------------------------------------------------------------
+// a robot's memo of refused steals: an open-addressing hash table keyed by
+// site (or site pair), cleared in O(1) by moving to a new generation
+
+template <typename Value>
+class SiteMemo {
+ public:
+  /// The entry of `key` in the current generation, or null.
+  const Value* Find(std::uint64_t key) const {
+    if (slots_.empty()) return nullptr;
+    for (std::size_t i = Home(key);; i = (i + 1) & (slots_.size() - 1)) {
+      const Slot& s = slots_[i];
+      if (s.generation != generation_) return nullptr;
+      if (s.key == key) return &s.value;
+    }
+  }
+  /// Starts loading the entry of `key` (a robot's memo is cold each round:
+  /// the other robots ran in between), so that Find() does not wait for it.
+  void Prefetch(std::uint64_t key) const {
+    if (!slots_.empty()) __builtin_prefetch(&slots_[Home(key)]);
+  }
+  void Put(std::uint64_t key, const Value& value) {
+    if (2 * (size_ + 1) > slots_.size()) Grow();
+    for (std::size_t i = Home(key);; i = (i + 1) & (slots_.size() - 1)) {
+      Slot& s = slots_[i];
+      if (s.generation != generation_) {
+        s = {key, generation_, value};
+        ++size_;
+        return;
+      }
+      if (s.key == key) {
+        s.value = value;
+        return;
+      }
+    }
+  }
+  void Clear() {
+    // a table much larger than what it held is mostly stale entries: start
+    // smaller, so that lookups stay in the cache
+    if (slots_.size() > 64 && 8 * size_ < slots_.size()) {
+      slots_.assign(std::max<std::size_t>(64, std::bit_ceil(4 * size_)), Slot{});
+      shift_ = 64 - std::countr_zero(slots_.size());
+      generation_ = 0;
+    }
+    ++generation_;
+    size_ = 0;
+  }
+
+ private:
+  struct Slot {
+    std::uint64_t key{0};
+    std::uint64_t generation{0};  // the slot is empty unless this is the memo's
+    Value value{};
+  };
+  std::size_t Home(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift_);
+  }
+  void Grow() {
+    std::vector<Slot> old = std::move(slots_);
+    const std::uint64_t old_generation = generation_;
+    slots_.assign(old.empty() ? 64 : 2 * old.size(), Slot{});
+    shift_ = 64 - std::countr_zero(slots_.size());
+    generation_ = 1;
+    size_ = 0;
+    for (const Slot& s : old) {
+      if (s.generation == old_generation) Put(s.key, s.value);
+    }
+  }
+  std::vector<Slot> slots_;
+  std::uint64_t generation_{1};
+  std::size_t size_{0};
+  int shift_{64};
 };
 
 // ---------------------------------------------------------------------------
@@ -139,6 +215,8 @@ class PartitionAgent {
   const Eigen::Vector3d& position() const { return position_; }
   /// Changes whenever the partition, its masses or the robot's position do.
   std::uint64_t version() const { return version_; }
+  /// Changes whenever the robot gives up a site: while it stays, the hull only grows.
+  std::uint64_t losses() const { return losses_; }
   std::int64_t messages() const { return messages_; }
   void CountMessages(std::int64_t n) { messages_ += n; }
 
@@ -163,7 +241,10 @@ class PartitionAgent {
   }
   void Remove(int site) {
     ++losses_;
-    hull_ = geometry_.HullWithout(hull_, site, owned_, member_);
+    // the hull without the site that Decide computed, while nothing changed since
+    if (rest_site_ == site && rest_version_ == version_) hull_ = std::move(rest_hull_);
+    else hull_ = geometry_.HullWithout(hull_, site, owned_, member_);
+    rest_site_ = -1;
     owned_.erase(std::lower_bound(owned_.begin(), owned_.end(), site));
     member_[static_cast<std::size_t>(site)] = 0;
     Counted(-sites_[site].mass);
@@ -189,7 +270,7 @@ class PartitionAgent {
 
   Hello Greeting() {
     ++messages_;
-    return {id_, Mass(), hull_, version_};
+    return {id_, Mass(), hull_, version_, losses_};
   }
   // The masses of my sites changed (construction went on).
   void Touch() {
@@ -240,9 +321,12 @@ class PartitionAgent {
       if (!(neighbours_[k].mass > m_self)) continue;  // no site of a lighter robot helps (eq. 4)
       if (!hull_.empty() && own.Distance(neighbour_boxes_[k]) > reach) continue;
       for (int v : neighbours_[k].hull) {
-        if (!hull_.empty() && own.Distance(geometry_.point(v)) > reach) continue;
+        if (!hull_.empty() && own.box.squaredExteriorDistance(geometry_.point(v)) > reach * reach) continue;
         const double gain = TransferGain(sites_[v].mass, m_self, neighbours_[k].mass);
-        if (gain > 0.0) candidates.push_back({gain, static_cast<int>(k), v});
+        if (gain > 0.0) {
+          candidates.push_back({gain, static_cast<int>(k), v});
+          refusals_.Prefetch(static_cast<std::uint64_t>(v));
+        }
       }
     }
     // best first (a heap: most rounds stop at one of the first few)
@@ -251,7 +335,7 @@ class PartitionAgent {
     };
     std::make_heap(candidates.begin(), candidates.end(), worse);
     if (refusals_losses_ != losses_) {
-      refusals_.clear();  // none of them stands any more
+      refusals_.Clear();  // none of them stands any more
       refusals_losses_ = losses_;
     }
     while (!candidates.empty()) {
@@ -259,15 +343,17 @@ class PartitionAgent {
       const Candidate c = candidates.back();
       candidates.pop_back();
       const Hello& nb = neighbours_[c.donor];
-      if (const auto it = refusals_.find(c.site); it != refusals_.end() && StillRefused(it->second)) continue;
+      if (const Refusal* r = refusals_.Find(static_cast<std::uint64_t>(c.site)); r && StillRefused(*r, nb.from)) continue;
       if (!hull_.empty() && Reach(c.site, hull_) > reach) {
-        refusals_[c.site] = {-1, 0, version_};
+        refusals_.Put(static_cast<std::uint64_t>(c.site), {-1, 0, 0, false, version_});
         continue;
       }
       // my hull meets no one's, so the grown one meets a hull iff what it
       // adds (the cap) does
       if (const int k = Blocker(geometry_.HullCap(hull_, c.site), nb.from, c.site, -1); k >= 0) {
-        refusals_[c.site] = {neighbours_[k].from, neighbours_[k].version, losses_};
+        const Hello& blocker = neighbours_[static_cast<std::size_t>(k)];
+        refusals_.Put(static_cast<std::uint64_t>(c.site),
+                      {blocker.from, blocker.version, blocker.losses, blocker.from == nb.from, losses_});
         continue;
       }
       rounds_without_steal_ = 0;
@@ -331,7 +417,7 @@ class PartitionAgent {
       return my_rests.emplace_back(w, geometry_.HullWithout(hull_, w, owned_, member_)).second;
     };
     if (swap_refusals_version_ != version_) {
-      swap_refusals_.clear();  // my partition changed: none of them stands any more
+      swap_refusals_.Clear();  // my partition changed: none of them stands any more
       swap_refusals_version_ = version_;
     }
     std::vector<int> their_rest;
@@ -379,30 +465,29 @@ class PartitionAgent {
     messages_ += static_cast<std::int64_t>(requests.size());  // one answer to each
     if (busy) return std::nullopt;
     const double m_self = Mass();
-    std::optional<Request> best;
-    Priority best_priority;
-    best_priority.value = -kInf;
+    // the requests that help, best first (receivers differ, so priorities do)
+    std::vector<std::pair<Priority, const Request*>> helpful;
     for (const Request& r : requests) {
       if (!std::binary_search(owned_.begin(), owned_.end(), r.site)) continue;
-      const double phi = r.moved();
-      if (TransferGain(phi, r.receiver_mass, m_self) <= 0.0) continue;
+      if (TransferGain(r.moved(), r.receiver_mass, m_self) <= 0.0) continue;
+      helpful.push_back({TeamPriority(r.moved(), r.receiver_mass, m_self, r.from), &r});
+    }
+    std::sort(helpful.begin(), helpful.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& [priority, r] : helpful) {
       // the donor knows its whole partition: hull(P \ {v}) (plus w for a
       // swap) must stay clear of the receiver's new hull and, for a swap, of
       // every other hull the donor knows
-      std::vector<int> after = geometry_.HullWithout(hull_, r.site, owned_, member_);
-      if (r.give >= 0) after = geometry_.HullWith(after, r.give);
-      if (geometry_.HullsMeet(after, r.new_hull)) continue;
-      if (r.give >= 0 && Blocker(after, -1, -1, r.from) >= 0) continue;
-      const Priority p = TeamPriority(phi, r.receiver_mass, m_self, r.from);
-      if (!best || p > best_priority) {
-        best = r;
-        best_priority = p;
-      }
+      std::vector<int> rest = geometry_.HullWithout(hull_, r->site, owned_, member_);
+      std::vector<int> after = r->give >= 0 ? geometry_.HullWith(rest, r->give) : rest;
+      if (geometry_.HullsMeet(after, r->new_hull)) continue;
+      if (r->give >= 0 && Blocker(after, -1, -1, r->from) >= 0) continue;
+      rest_site_ = r->site;
+      rest_version_ = version_;
+      rest_hull_ = std::move(rest);
+      if (r->give >= 0) swap_hull_ = std::move(after);
+      return *r;
     }
-    if (best && best->give >= 0) {
-      swap_hull_ = geometry_.HullWith(geometry_.HullWithout(hull_, best->site, owned_, member_), best->give);
-    }
-    return best;
+    return std::nullopt;
   }
 
   /// The donor weighed my request and said no. A swap it refused is not
@@ -423,7 +508,6 @@ class PartitionAgent {
   struct Box {
     Eigen::AlignedBox3d box;
     bool Meets(const Box& o) const { return !box.isEmpty() && !o.box.isEmpty() && box.intersects(o.box); }
-    double Distance(const Eigen::Vector3d& p) const { return box.isEmpty() ? kInf : box.exteriorDistance(p); }
     double Distance(const Box& o) const {
       if (box.isEmpty() || o.box.isEmpty()) return kInf;
       return (box.min() - o.box.max()).cwiseMax(o.box.min() - box.max()).cwiseMax(Eigen::Vector3d::Zero()).norm();
@@ -457,13 +541,13 @@ class PartitionAgent {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(site)) << 32) | static_cast<std::uint32_t>(give);
   }
   void RefuseSwap(int site, int give, const Hello& donor, const Hello* blocker) {
-    swap_refusals_[SwapKey(site, give)] = {donor.from, donor.version, blocker ? blocker->from : -1,
-                                           blocker ? blocker->version : 0};
+    swap_refusals_.Put(SwapKey(site, give), {donor.from, donor.version, blocker ? blocker->from : -1,
+                                             blocker ? blocker->version : 0});
   }
   bool SwapRefused(int site, int give, const Hello& donor) const {
-    const auto it = swap_refusals_.find(SwapKey(site, give));
-    if (it == swap_refusals_.end()) return false;
-    const SwapRefusal& r = it->second;
+    const SwapRefusal* found = swap_refusals_.Find(SwapKey(site, give));
+    if (!found) return false;
+    const SwapRefusal& r = *found;
     if (r.donor != donor.from || r.donor_version != donor.version) return false;
     if (r.blocker < 0) return true;
     for (const Hello& nb : neighbours_) {
@@ -514,20 +598,26 @@ class PartitionAgent {
 
   // A site the robot could not take, and why: too far from its hull (robot
   // -1, while its partition is the same: `own` is its version) or its grown
-  // hull met robot `robot`'s hull as broadcast at `version` (while its own
-  // partition has only grown since: `own` counts its losses, since a larger
-  // grown hull meets that hull all the more). The test is not repeated while
-  // the answer stands; the memo is the robot's own.
+  // hull met robot `robot`'s hull as broadcast at `version` with `losses`.
+  // That stands while the robot's own partition has only grown since (`own`
+  // counts its losses): a larger grown hull meets that hull all the more. If
+  // the blocker was not the site's donor, also while the blocker has only
+  // grown and is not the donor now; if it was (its hull was tested without
+  // the site), while its partition is the same. The test is not repeated
+  // while the answer stands; the memo is the robot's own.
   struct Refusal {
     int robot;
     std::uint64_t version;
+    std::uint64_t losses;
+    bool donor;
     std::uint64_t own;
   };
-  bool StillRefused(const Refusal& r) const {
+  bool StillRefused(const Refusal& r, int donor) const {
     if (r.robot < 0) return r.own == version_;
     if (r.own != losses_) return false;
+    if (!r.donor && donor == r.robot) return false;  // the site went to the blocker: test it without the site
     for (const Hello& nb : neighbours_) {
-      if (nb.from == r.robot) return nb.version == r.version;
+      if (nb.from == r.robot) return r.donor ? nb.version == r.version : nb.losses == r.losses;
     }
     return false;
   }
@@ -573,14 +663,18 @@ class PartitionAgent {
   mutable double mass_{0.0};
   mutable int mass_changes_{0};  // changes since the last full sum; -1: sum again
   std::vector<Hello> neighbours_;
-  std::unordered_map<int, Refusal> refusals_;  // by site
+  SiteMemo<Refusal> refusals_;  // by site
   std::uint64_t refusals_losses_{0};
   std::uint64_t losses_{0};  // sites this robot has given up (its hull may have shrunk)
   std::vector<Box> neighbour_boxes_;  // the bounding box of each neighbour's hull
   mutable std::size_t last_blocker_{0};  // index into neighbours_
   std::vector<int> swap_hull_;
+  // hull(P \ {rest_site_}) as Decide computed it at version rest_version_, for Remove
+  int rest_site_{-1};
+  std::uint64_t rest_version_{0};
+  std::vector<int> rest_hull_;
   std::unordered_map<int, Facing> facing_;  // by neighbour: the sites of each hull facing the other
-  std::unordered_map<std::uint64_t, SwapRefusal> swap_refusals_;  // for partition version swap_refusals_version_
+  SiteMemo<SwapRefusal> swap_refusals_;  // for partition version swap_refusals_version_
   std::uint64_t swap_refusals_version_{0};
   std::int64_t messages_{0};
   std::uint64_t version_{0};
@@ -700,16 +794,20 @@ StepReport HullVertexSwap::Step() {
     for (int j = i + 1; j < n; ++j) {
       const PartitionAgent& a = *agents_[i];
       const PartitionAgent& b = *agents_[j];
-      // the radio's answer stands while neither robot's hull or position moved
+      // the radio's answer stands while neither robot's hull or position
+      // moved, and "in range" also while two hulls only grew
       InRange& cached = range_cache_[static_cast<std::size_t>(i) * n + j];
-      if (cached.known && cached.version_a == a.version() && cached.version_b == b.version()) {
+      const bool same = cached.known && cached.version_a == a.version() && cached.version_b == b.version();
+      const bool grew = cached.known && cached.near && cached.hulls && cached.losses_a == a.losses() &&
+                        cached.losses_b == b.losses();
+      if (same || grew) {
         if (cached.near) {
           in_range[i].push_back(j);
           in_range[j].push_back(i);
         }
         continue;
       }
-      cached = {true, a.version(), b.version(), false};
+      cached = {true, a.version(), b.version(), a.losses(), b.losses(), !a.hull().empty() && !b.hull().empty(), false};
       const Eigen::Vector3d gap =
           (boxes[i].min() - boxes[j].max()).cwiseMax(boxes[j].min() - boxes[i].max()).cwiseMax(Eigen::Vector3d::Zero());
       if (gap.norm() > settings_.comm_radius) continue;

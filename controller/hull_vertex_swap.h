@@ -111,10 +111,13 @@ class HullVertexSwap {
   std::vector<int> owner_;
   std::vector<int> woken_;  // sites that gained mass, to be claimed
   std::vector<std::unique_ptr<PartitionAgent>> agents_;
-  // who heard whom, per pair i < j, and at which versions of the two robots
+  // who heard whom, per pair i < j, and at which versions and losses of the
+  // two robots (whether both had hulls then)
   struct InRange {
     bool known{false};
     std::uint64_t version_a{0}, version_b{0};
+    std::uint64_t losses_a{0}, losses_b{0};
+    bool hulls{false};
     bool near{false};
   };
   std::vector<InRange> range_cache_;

@@ -14,9 +14,14 @@ constexpr double kGridPerMetre = 1e6;  // 1 µm
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTouch3d = 1e-9;  // m: 3-D hulls this close count as touching
 
-i128 Cross(const Grid& o, const Grid& a, const Grid& b) {
-  return static_cast<i128>(a[0] - o[0]) * (b[1] - o[1]) - static_cast<i128>(a[1] - o[1]) * (b[0] - o[0]);
+// The orientation of o -> a -> b, exactly: in `Wide` = 128 bits for any
+// coordinates, or in 64 bits when they are within ±kNarrowLimit (then each
+// product is below 2^60).
+template <typename Wide = i128>
+Wide Cross(const Grid& o, const Grid& a, const Grid& b) {
+  return static_cast<Wide>(a[0] - o[0]) * (b[1] - o[1]) - static_cast<Wide>(a[1] - o[1]) * (b[0] - o[0]);
 }
+constexpr long long kNarrowLimit = 1LL << 29;  // µm: about 537 m
 
 // Separating-axis test on closed convex polygons, segments and points, in
 // exact integer arithmetic. Axes: every edge normal and edge direction of both
@@ -45,21 +50,36 @@ bool StrictlyConvexCcw(const std::vector<Grid>& grid, std::span<const int> poly)
 // of q that reaches furthest to an edge's inner side turns with the edge, so
 // one pointer walks around q once while the edges walk around p: O(|p| + |q|)
 // (rotating calipers) instead of projecting q on every edge.
+template <typename Wide>
 bool EdgeOfFirstSeparates(const std::vector<Grid>& grid, std::span<const int> p, std::span<const int> q) {
   const std::size_t n = p.size(), m = q.size();
-  auto inner = [&](std::size_t i, std::size_t j) { return Cross(grid[p[i]], grid[p[(i + 1) % n]], grid[q[j % m]]); };
+  auto inner = [&](std::size_t i, std::size_t j) {
+    return Cross<Wide>(grid[p[i]], grid[p[i + 1 < n ? i + 1 : 0]], grid[q[j < m ? j : j - m]]);
+  };
   std::size_t j = 0;
+  Wide best = inner(0, 0);
   for (std::size_t k = 1; k < m; ++k) {
-    if (inner(0, k) > inner(0, j)) j = k;
+    const Wide v = inner(0, k);
+    if (v > best) {
+      best = v;
+      j = k;
+    }
   }
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t steps = 0; steps < m && inner(i, j + 1) >= inner(i, j); ++steps) j = (j + 1) % m;
-    if (inner(i, j) < 0) return true;
+    Wide here = inner(i, j);
+    for (std::size_t steps = 0; steps < m; ++steps) {
+      const Wide ahead = inner(i, j + 1);
+      if (ahead < here) break;
+      here = ahead;
+      j = j + 1 < m ? j + 1 : 0;
+    }
+    if (here < 0) return true;
   }
   return false;
 }
 
-bool Intersect2(const std::vector<Grid>& grid, std::span<const int> a, std::span<const int> b, bool convex_ccw) {
+bool Intersect2(const std::vector<Grid>& grid, std::span<const int> a, std::span<const int> b, bool convex_ccw,
+                bool narrow) {
   if (a.empty() || b.empty()) return false;
   auto box = [&](std::span<const int> poly) {
     std::array<long long, 4> bb{grid[poly[0]][0], grid[poly[0]][0], grid[poly[0]][1], grid[poly[0]][1]};
@@ -75,7 +95,8 @@ bool Intersect2(const std::vector<Grid>& grid, std::span<const int> a, std::span
   if (ba[1] < bb[0] || bb[1] < ba[0] || ba[3] < bb[2] || bb[3] < ba[2]) return false;
   if (convex_ccw ? a.size() >= 3 && b.size() >= 3 : StrictlyConvexCcw(grid, a) && StrictlyConvexCcw(grid, b)) {
     // two convex polygons are apart iff an edge of one separates them
-    return !EdgeOfFirstSeparates(grid, a, b) && !EdgeOfFirstSeparates(grid, b, a);
+    if (narrow) return !EdgeOfFirstSeparates<long long>(grid, a, b) && !EdgeOfFirstSeparates<long long>(grid, b, a);
+    return !EdgeOfFirstSeparates<i128>(grid, a, b) && !EdgeOfFirstSeparates<i128>(grid, b, a);
   }
   auto separated_along = [&](long long ax, long long ay) {
     if (ax == 0 && ay == 0) return false;
@@ -107,11 +128,11 @@ bool Intersect2(const std::vector<Grid>& grid, std::span<const int> a, std::span
   return !separated_along(pb[0] - pa[0], pb[1] - pa[1]);
 }
 
-double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+double SegmentSquaredDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
+  return (p - (a + t * ab)).squaredNorm();
 }
 
 // ---- 3-D: GJK distance between convex hulls of point sets ----
@@ -196,6 +217,7 @@ PartitionGeometry::PartitionGeometry(std::vector<Eigen::Vector3d> points, bool p
     for (auto& p : points_) {
       p.z() = 0.0;
       grid_.push_back({std::llround(p.x() * kGridPerMetre), std::llround(p.y() * kGridPerMetre)});
+      narrow_ = narrow_ && std::abs(grid_.back()[0]) <= kNarrowLimit && std::abs(grid_.back()[1]) <= kNarrowLimit;
     }
   }
   if (planar_ && !points_.empty()) {
@@ -248,11 +270,9 @@ std::vector<int> PartitionGeometry::HullWithout(const std::vector<int>& hull, in
   const Grid& a = grid_[prev];
   const Grid& b = grid_[site];
   const Grid& c = grid_[next];
-  std::vector<int> candidates;
-  candidates.reserve(n + 8);
-  for (int s : hull) {
-    if (s != site) candidates.push_back(s);
-  }
+  // the sites that can become vertices: prev, next and the partition's sites
+  // in the triangle (for a triangle hull, that is all of them)
+  std::vector<int> candidates{prev, next};
   // the sites of the partition in the closed triangle (prev, site, next),
   // counter-clockwise like the hull
   const Eigen::Vector2d pa = points_[prev].head<2>(), pb = points_[site].head<2>(), pc = points_[next].head<2>();
@@ -271,14 +291,60 @@ std::vector<int> PartitionGeometry::HullWithout(const std::vector<int>& hull, in
   if (cells > static_cast<long long>(sites.size())) {
     for (int s : sites) consider(s);  // a large triangle: the partition's own list is shorter
   } else {
+    // row by row, only the cells the triangle's slice of the row can touch
+    // (one cell of slack each side: rounding can only add cells)
+    const std::array<Eigen::Vector2d, 3> corners{pa, pb, pc};
     for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
+      const double band_lo = cell_origin_.y() + y * cell_size_, band_hi = band_lo + cell_size_;
+      double slice_lo = kInf, slice_hi = -kInf;
+      for (std::size_t e = 0; e < 3; ++e) {
+        const Eigen::Vector2d& p = corners[e];
+        const Eigen::Vector2d& q = corners[(e + 1) % 3];
+        if (std::max(p.y(), q.y()) < band_lo || std::min(p.y(), q.y()) > band_hi) continue;
+        double t0 = 0.0, t1 = 1.0;
+        if (p.y() != q.y()) {
+          t0 = std::clamp((band_lo - p.y()) / (q.y() - p.y()), 0.0, 1.0);
+          t1 = std::clamp((band_hi - p.y()) / (q.y() - p.y()), 0.0, 1.0);
+        }
+        for (const double t : {t0, t1}) {
+          const double x = p.x() + t * (q.x() - p.x());
+          slice_lo = std::min(slice_lo, x);
+          slice_hi = std::max(slice_hi, x);
+        }
+      }
+      if (slice_lo > slice_hi) continue;
+      const int from = std::max(x0, cell(slice_lo, cell_origin_.x(), cells_x_) - 1);
+      const int to = std::min(x1, cell(slice_hi, cell_origin_.x(), cells_x_) + 1);
+      for (int x = from; x <= to; ++x) {
         const std::size_t c0 = static_cast<std::size_t>(y) * static_cast<std::size_t>(cells_x_) + static_cast<std::size_t>(x);
         for (int t = cell_start_[c0]; t < cell_start_[c0 + 1]; ++t) consider(cell_sites_[static_cast<std::size_t>(t)]);
       }
     }
   }
-  return Hull(candidates);
+  if (n == 3) return Hull(candidates);
+  // The hull of prev, next and the triangle's sites is counter-clockwise
+  // with the edge next -> prev (all of it lies beyond that chord, on the
+  // removed site's side): its chain from prev to next replaces the site. The
+  // turns at prev and next stay strictly convex, since the triangle lies
+  // strictly inside the old hull's angles there.
+  const std::vector<int> cap = Hull(candidates);
+  std::vector<int> out;
+  out.reserve(n + cap.size());
+  for (std::size_t i = 0; i < k; ++i) out.push_back(hull[i]);
+  if (cap.size() >= 3) {
+    const std::size_t from = static_cast<std::size_t>(std::find(cap.begin(), cap.end(), prev) - cap.begin());
+    for (std::size_t i = (from + 1) % cap.size(); cap[i] != next; i = (i + 1) % cap.size()) out.push_back(cap[i]);
+  }
+  for (std::size_t i = k + 1; i < n; ++i) out.push_back(hull[i]);
+  // canonical order: Hull() starts at the lowest-leftmost point
+  std::size_t first = 0;
+  for (std::size_t i = 1; i < out.size(); ++i) {
+    const Grid& p = grid_[out[i]];
+    const Grid& q = grid_[out[first]];
+    if (p[0] < q[0] || (p[0] == q[0] && p[1] < q[1])) first = i;
+  }
+  std::rotate(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+  return out;
 }
 
 std::vector<int> PartitionGeometry::Hull(std::span<const int> sites) const {
@@ -403,14 +469,14 @@ std::vector<int> PartitionGeometry::HullCap(const std::vector<int>& hull, int si
 bool PartitionGeometry::Intersect(std::span<const int> a, std::span<const int> b) const {
   if (a.empty() || b.empty()) return false;
   if (planar_) {
-    return Intersect2(grid_, a, b, false);
+    return Intersect2(grid_, a, b, false, narrow_);
   }
   return Distance(a, b) <= kTouch3d;
 }
 
 bool PartitionGeometry::HullsMeet(std::span<const int> a, std::span<const int> b) const {
   if (a.empty() || b.empty()) return false;
-  if (planar_) return Intersect2(grid_, a, b, true);
+  if (planar_) return Intersect2(grid_, a, b, true, narrow_);
   return Distance(a, b) <= kTouch3d;
 }
 
@@ -437,13 +503,30 @@ bool PartitionGeometry::WithinDistance(std::span<const int> a, std::span<const i
   for (int s : b) bb.extend(points_[s].head<2>());
   const Eigen::Vector2d gap = (ba.min() - bb.max()).cwiseMax(bb.min() - ba.max()).cwiseMax(Eigen::Vector2d::Zero());
   if (gap.norm() > range) return false;
+  // the distance of two convex polygons is that of a vertex of one to the
+  // other: only vertices within range of the other's box can attain it
+  auto near_box = [&](std::span<const int> from, const Eigen::AlignedBox2d& box) {
+    std::vector<int> out;
+    for (int s : from) {
+      if (box.exteriorDistance(points_[s].head<2>()) <= range) out.push_back(s);
+    }
+    return out;
+  };
+  const std::vector<int> na = near_box(a, bb), nbv = near_box(b, ba);
   const double range2 = range * range;
-  for (int s : a) {
-    for (int t : b) {
+  for (int s : na) {
+    for (int t : nbv) {
       if ((points_[s].head<2>() - points_[t].head<2>()).squaredNorm() <= range2) return true;
     }
   }
-  return Distance(a, b) <= range;
+  if (Intersect(a, b)) return true;
+  for (int s : na) {
+    if (PointDistance(points_[s], b) <= range) return true;
+  }
+  for (int t : nbv) {
+    if (PointDistance(points_[t], a) <= range) return true;
+  }
+  return false;
 }
 
 double PartitionGeometry::PointDistance(const Eigen::Vector3d& p, std::span<const int> hull) const {
@@ -457,14 +540,14 @@ double PartitionGeometry::PointDistance(const Eigen::Vector3d& p, std::span<cons
   const std::size_t n = hull.size();
   if (n == 1) return (q - points_[hull[0]].head<2>()).norm();
   bool inside = n >= 3;
-  double best = kInf;
+  double best2 = kInf;
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d a = points_[hull[i]].head<2>(), b = points_[hull[(i + 1) % n]].head<2>();
-    best = std::min(best, SegmentDistance(q, a, b));
+    const Eigen::Vector2d a = points_[hull[i]].head<2>(), b = points_[hull[i + 1 < n ? i + 1 : 0]].head<2>();
+    best2 = std::min(best2, SegmentSquaredDistance(q, a, b));
     const Eigen::Vector2d e = b - a, w = q - a;
     if (e.x() * w.y() - e.y() * w.x() < 0) inside = false;  // hull is counter-clockwise
   }
-  return inside ? 0.0 : best;
+  return inside ? 0.0 : std::sqrt(best2);
 }
 
 }  // namespace cobuild::controller

@@ -72,6 +72,7 @@ class PartitionGeometry {
   std::vector<Eigen::Vector3d> points_;
   std::vector<std::array<long long, 2>> grid_;  // 2-D: x, y in µm
   bool planar_;
+  bool narrow_{true};  // 2-D: every coordinate small enough for 64-bit predicates
   // 2-D: a bucket grid over all sites (about two per cell), for HullWithout
   double cell_size_{1.0};
   Eigen::Vector2d cell_origin_{Eigen::Vector2d::Zero()};
