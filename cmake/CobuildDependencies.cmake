@@ -30,5 +30,10 @@ foreach(lib IN LISTS BULLET_LIBRARIES)
     PATHS "${BULLET_ROOT_DIR}/${BULLET_LIBRARY_DIRS}" REQUIRED NO_DEFAULT_PATH)
   target_link_libraries(cobuild_bullet INTERFACE ${_bullet_${lib}})
 endforeach()
+# HACD, the convex decomposition of Bullet's extras (libbullet-extras-dev),
+# built with the same precision; its headers are under the Bullet include dir.
+find_library(COBUILD_HACD_LIBRARY NAMES HACD-float64
+  PATHS "${BULLET_ROOT_DIR}/${BULLET_LIBRARY_DIRS}" REQUIRED NO_DEFAULT_PATH)
+target_link_libraries(cobuild_bullet INTERFACE ${COBUILD_HACD_LIBRARY})
 add_library(cobuild::bullet ALIAS cobuild_bullet)
 message(STATUS "Bullet ${BULLET_VERSION_STRING} (${BULLET_DEFINITIONS})")

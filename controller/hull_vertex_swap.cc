@@ -758,7 +758,7 @@ void HullVertexSwap::ClaimWokenSites() {
       const std::vector<int> grown = geometry_.HullWith(agents_[r]->hull(), site);
       bool clear = true;
       for (int q = 0; q < robots() && clear; ++q) {
-        if (q != r && !agents_[q]->hull().empty() && geometry_.Intersect(grown, agents_[q]->hull())) clear = false;
+        if (q != r && !agents_[q]->hull().empty() && geometry_.HullsMeet(grown, agents_[q]->hull())) clear = false;
       }
       if (clear) {
         taker = r;

@@ -2,6 +2,7 @@
 # Depends on controller and models; Bullet is linked PRIVATE.
 add_library(cobuild_engine
   bullet_scene.cc
+  convex_decomposition.cc
   path_planner.cc
   run.cc
   stability.cc

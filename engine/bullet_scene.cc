@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 
+#include "engine/convex_decomposition.h"
 #include "models/error.h"
 
 namespace cobuild::engine {
@@ -69,6 +70,23 @@ struct BulletScene::Impl {
     return statics.back().get();
   }
 
+  // A convex hull of the points shrunk by the collision margin, which Bullet
+  // adds around a hull: the collision surface is the mesh's own, as a box's is.
+  std::unique_ptr<btConvexHullShape> HullShape(const std::vector<Eigen::Vector3d>& points) const {
+    std::vector<double> coords;
+    coords.reserve(3 * points.size());
+    for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+    btConvexHullComputer computer;
+    const btScalar shrunk =
+        computer.compute(coords.data(), 3 * sizeof(double), static_cast<int>(points.size()), settings.margin, 0.25);
+    auto hull = std::make_unique<btConvexHullShape>();
+    for (int k = 0; k < computer.vertices.size(); ++k) hull->addPoint(computer.vertices[k], false);
+    hull->recalcLocalAabb();
+    hull->optimizeConvexHull();
+    hull->setMargin(std::max<btScalar>(shrunk, 0.0));
+    return hull;
+  }
+
   btCollisionShape* ShapeFor(const models::PartType& type, int type_index) {
     auto it = type_shapes.find(type_index);
     if (it != type_shapes.end()) return it->second;
@@ -79,27 +97,28 @@ struct BulletScene::Impl {
     } else if (const auto* cylinder = std::get_if<models::Cylinder>(&type.shape)) {
       shape = std::make_unique<btCylinderShapeZ>(btVector3(cylinder->radius, cylinder->radius, 0.5 * cylinder->length));
     } else {
-      // a convex hull of the mesh about its bounds' centre (the body frame is
-      // its centre of mass), shrunk by the collision margin, which Bullet adds
-      // around a hull: the collision surface is the mesh's own, as a box's is
+      // the mesh's convex pieces (one for a convex mesh) about its bounds'
+      // centre, which is the body frame (its centre of mass); a concave mesh
+      // is a compound of its pieces, with the inertia of its bounding box
       const auto& mesh = std::get<models::TriangleMesh>(type.shape);
       offset = mesh.bounds.center();
-      std::vector<double> coords;
-      for (const auto& v : mesh.vertices) {
-        const Eigen::Vector3d p = v.cast<double>() - offset;
-        coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+      std::vector<std::vector<Eigen::Vector3d>> pieces = ConvexPieces(mesh, offset);
+      if (pieces.size() == 1) {
+        shape = HullShape(pieces[0]);
+      } else {
+        auto compound = std::make_unique<btCompoundShape>();
+        btTransform identity;
+        identity.setIdentity();
+        for (const auto& piece : pieces) {
+          shapes.push_back(HullShape(piece));
+          compound->addChildShape(identity, shapes.back().get());
+        }
+        shape = std::move(compound);
       }
-      btConvexHullComputer computer;
-      const btScalar shrunk = computer.compute(coords.data(), 3 * sizeof(double), static_cast<int>(mesh.vertices.size()),
-                                               settings.margin, 0.25);
-      auto hull = std::make_unique<btConvexHullShape>();
-      for (int k = 0; k < computer.vertices.size(); ++k) hull->addPoint(computer.vertices[k], false);
-      hull->recalcLocalAabb();
-      hull->optimizeConvexHull();
-      hull->setMargin(std::max<btScalar>(shrunk, 0.0));
-      shape = std::move(hull);
     }
-    if (shape->getShapeType() != CONVEX_HULL_SHAPE_PROXYTYPE) shape->setMargin(settings.margin);
+    if (shape->getShapeType() == BOX_SHAPE_PROXYTYPE || shape->getShapeType() == CYLINDER_SHAPE_PROXYTYPE) {
+      shape->setMargin(settings.margin);
+    }
     btCollisionShape* raw = shape.get();
     shapes.push_back(std::move(shape));
     type_shapes[type_index] = raw;

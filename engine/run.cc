@@ -128,8 +128,8 @@ class Simulation {
  private:
   void Schedule(double t, EventType type, int robot) { events_.push({t, next_seq_++, type, robot}); }
 
-  void Log(const std::string& event, const std::string& robot, PartIndex part, const Eigen::Vector2d& p) {
-    report_.log.push_back({now_, event, robot, part >= 0 ? bp_.part(part).id : "", p});
+  void Log(const char* event, std::string robot, PartIndex part, const Eigen::Vector2d& p) {
+    report_.log.push_back({now_, event, std::move(robot), part >= 0 ? bp_.part(part).id : std::string(), p});
   }
   static std::string A(int i) { return "a" + std::to_string(i); }
   static std::string D(int j) { return "d" + std::to_string(j); }

@@ -5,6 +5,7 @@ add_executable(cobuild_tests
   controller/demanding_mass_test.cc
   controller/hull_vertex_swap_test.cc
   controller/mass_function_test.cc
+  engine/convex_decomposition_test.cc
   engine/path_planner_test.cc
   engine/run_test.cc
   engine/shipped_worlds_test.cc
@@ -36,6 +37,8 @@ cli_test(run_tower 0 "tower-3: complete 3/3 parts .* 0 violations" run ${example
 cli_test(run_bad_option 2 "--assembly must be an integer" run ${examples}/tower3.yaml --assembly zero)
 cli_test(validate_tower 0 "^ok$" validate ${examples}/tower3.yaml)
 cli_test(validate_hallway_world 0 "^ok$" validate ${examples}/hallway_world.yaml)
+# a concave mesh, simulated as its convex pieces (engine/convex_decomposition.h)
+cli_test(validate_cradle 0 "^ok$" validate ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/cradle.yaml)
 cli_test(validate_missing_file 2 "nothere.yaml: error: no such file" validate ${bad}/nothere.yaml)
 cli_test(validate_unknown_key 2 "unknown_key.yaml:6:5: error: unknown key 'colour'" validate ${bad}/unknown_key.yaml)
 cli_test(validate_wrong_type 2 "wrong_type.yaml:3:39: error: expected a number for 'mass'" validate ${bad}/wrong_type.yaml)

@@ -1,0 +1,34 @@
+#pragma once
+// How a mesh part is simulated: as convex pieces. Bullet collides convex
+// shapes (and compounds of them), so a concave mesh (a cradle, a U-channel)
+// is split by HACD, Bullet's hierarchical approximate convex decomposition
+// (libbullet-extras-dev); a convex mesh stays one piece. HACD's and Bullet's
+// types stay inside this module's .cc.
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "models/blueprint.h"
+
+namespace cobuild::engine {
+
+/// The volume of a closed, consistently oriented triangle mesh (divergence
+/// theorem), m^3; nullopt when some edge is not shared by exactly two
+/// triangles running it in opposite directions (an open or non-manifold mesh).
+std::optional<double> ClosedMeshVolume(const models::TriangleMesh& mesh);
+
+/// The volume of the convex hull of the mesh's vertices, m^3 (0 when flat).
+double HullVolume(const models::TriangleMesh& mesh);
+
+/// A closed mesh whose volume is under 99 % of its hull's is concave; an open
+/// mesh counts as convex (its inside is not defined: it is simulated as its hull).
+bool IsConcave(const models::TriangleMesh& mesh);
+
+/// The point sets of the convex pieces the mesh is simulated as, relative to
+/// `origin`: for a convex mesh, one piece (all its vertices); for a concave
+/// one, HACD's clusters, leaving out flat ones (HACD returns some for single
+/// faces; the solid clusters cover those faces). Deterministic.
+std::vector<std::vector<Eigen::Vector3d>> ConvexPieces(const models::TriangleMesh& mesh, const Eigen::Vector3d& origin);
+
+}  // namespace cobuild::engine
