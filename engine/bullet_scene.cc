@@ -30,11 +30,21 @@ struct SweepCallback : btCollisionWorld::ClosestConvexResultCallback {
   const btCollisionObject* ground_;
 };
 
+// Bullet's default pools hold 4096 manifolds and algorithms, allocated (and
+// touched) for every world: a check of a few dozen parts needs far fewer, and
+// beyond a pool Bullet allocates on the heap.
+btDefaultCollisionConstructionInfo SmallPools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 256;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+  return info;
+}
+
 }  // namespace
 
 struct BulletScene::Impl {
   SceneSettings settings;
-  btDefaultCollisionConfiguration config;
+  btDefaultCollisionConfiguration config{SmallPools()};
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
@@ -132,6 +142,7 @@ BulletScene::BulletScene(const models::World& world, const SceneSettings& settin
   auto& w = impl_->world;
   w.setGravity(btVector3(0, 0, -9.81));
   w.getSolverInfo().m_numIterations = settings.solver_iterations;
+  w.getSolverInfo().m_leastSquaresResidualThreshold = settings.residual_threshold;
   auto ground = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0);
   btTransform identity;
   identity.setIdentity();

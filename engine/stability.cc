@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstring>
 #include <numeric>
@@ -18,6 +19,9 @@ std::uint64_t Mix(std::uint64_t h, double x) {
   return h * 0x100000001b3ULL;
 }
 
+// Motion below this share of the rest thresholds is negligible.
+constexpr double kNegligibleMotion = 0.05;
+
 }  // namespace
 
 StabilitySettings StabilitySettings::FromWorld(const models::PhysicsConfig& physics) {
@@ -29,6 +33,11 @@ StabilitySettings StabilitySettings::FromWorld(const models::PhysicsConfig& phys
   s.local_scene = s.scene;
   s.local_scene.solver_iterations = 60;
   s.local_scene.substeps = 1;
+  // the local solver stops iterating once an iteration changes no contact's
+  // velocity by more than 0.3 mm/s (Bullet's residual is that velocity
+  // squared): 1/16 of the rest threshold. Ten times looser, the balanced
+  // plank of the seesaw test is reported tipping.
+  s.local_scene.residual_threshold = 1e-7;
   return s;
 }
 
@@ -191,9 +200,10 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
   int at_rest = 0;
   bool failed = false;
   bool moving = true;
+  double last_motion = std::numeric_limits<double>::infinity();
   for (int step = 1; step <= max_steps; ++step) {
     scene.Step();
-    bool rest = true;
+    double fastest = 0.0;
     for (PartIndex v : dynamic_parts) {
       const models::Part& part = bp.part(v);
       const Pose pose = scene.PoseOf(body[v]);
@@ -208,15 +218,19 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
         w.t_s = scene.time();
         failed = true;
       }
-      if (scene.LinearVelocity(body[v]).norm() > settings_.rest_linear ||
-          scene.AngularVelocity(body[v]).norm() > settings_.rest_angular) {
-        rest = false;
-      }
+      fastest = std::max({fastest, scene.LinearVelocity(body[v]).norm() / settings_.rest_linear,
+                          scene.AngularVelocity(body[v]).norm() / settings_.rest_angular});
     }
-    at_rest = rest ? at_rest + 1 : 0;
+    const bool rest = fastest <= 1.0;
     moving = !rest;
-    // stop early once motion has died out (never while a part is out of tolerance:
-    // then the check runs on to name every part that falls)
+    // motion dies out: at rest and slowing down (or too slow to matter) for
+    // rest_steps steps in a row. A part that starts to tip slowly is at rest
+    // at first, but it speeds up.
+    const bool dying = rest && (fastest <= last_motion || fastest <= kNegligibleMotion);
+    last_motion = fastest;
+    at_rest = dying ? at_rest + 1 : 0;
+    // stop early once motion has died out (never while a part is out of
+    // tolerance: then the check runs on to name every part that falls)
     if (early_stop && !failed && step >= min_steps && at_rest >= settings_.rest_steps) break;
   }
   result.simulated_s = scene.time();

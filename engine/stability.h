@@ -20,10 +20,10 @@ struct StabilitySettings {
   double tol_position{0.002};  ///< m a placed part may move
   double tol_angle_deg{1.0};   ///< degrees a placed part may turn
   int local_hops{2};           ///< contact hops around a new part that move freely
-  double min_settle{0.05};     ///< s before a local check may stop early
+  double min_settle{0.025};    ///< s before a local check may stop early
   double rest_linear{0.005};   ///< m/s: slower counts as at rest
   double rest_angular{0.05};   ///< rad/s
-  int rest_steps{6};           ///< consecutive steps at rest before an early stop
+  int rest_steps{6};           ///< consecutive steps at rest and slowing down before an early stop
   double fasten_strength{2000.0};  ///< N a fastened joint carries before it breaks
   double contact_gap{0.002};   ///< m: parts whose bounding boxes are this close touch
   bool early_stop{true};       ///< local checks only: a full check always runs `settle`

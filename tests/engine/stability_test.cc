@@ -160,6 +160,38 @@ TEST(Stability, OverloadedJointBreaks) {
   EXPECT_FALSE(r.broken_joints.empty()) << r.Describe(*world.blueprint);
 }
 
+// A long plank across a narrow pivot, its centre of mass `offset` to one
+// side: it turns about the pivot, slowly at first.
+models::World Plank(double offset) {
+  return Blueprint("types:\n  pivot: {box: [0.02, 0.2, 0.1], mass: 1.0}\n  plank: {box: [1.0, 0.2, 0.02], mass: 1.0}\n"
+                   "parts:\n  - {id: pivot, type: pivot, at: [0, 0, 0.05]}\n"
+                   "  - {id: plank, type: plank, at: [" + std::to_string(offset) + ", 0, 0.11], needs: [pivot]}\n");
+}
+
+// The early stop must not take a slow start for rest. With its centre of
+// mass 2 mm beyond the pivot's edge the plank turns at about 0.24 rad/s^2:
+// its ends stay under the rest threshold (0.005 m/s) for the first 0.04 s,
+// it passes 1 degree after about 0.3 s. (An early stop after 6 steps at rest,
+// without asking that the motion slow down, called it stable at 0.046 s.)
+TEST(Stability, SlowTipIsNotTakenForRest) {
+  const models::World world = Plank(0.012);
+  Structure s(world, StabilitySettings::FromWorld(world.physics));
+  ASSERT_TRUE(s.Place(0).stable);
+  const CheckResult r = s.Place(1);
+  EXPECT_FALSE(r.stable);
+  ASSERT_FALSE(r.moved.empty());
+  EXPECT_EQ(r.moved[0].part, 1);
+  EXPECT_GT(r.moved[0].turned_deg, 1.0);
+  EXPECT_GT(r.moved[0].t_s, 0.1) << r.Describe(*world.blueprint);
+  // 1 mm inside the edge it stands, and the check stops early
+  const models::World inside = Plank(0.009);
+  Structure t(inside, StabilitySettings::FromWorld(inside.physics));
+  ASSERT_TRUE(t.Place(0).stable);
+  const CheckResult ok = t.Place(1);
+  EXPECT_TRUE(ok.stable) << ok.Describe(*inside.blueprint);
+  EXPECT_LT(ok.simulated_s, 0.25);
+}
+
 // ---- cobuild validate, physically ----
 
 ValidationReport Validate(const std::string& blueprint) {
