@@ -101,9 +101,10 @@ std::vector<Site> MergeSites(std::span<const Eigen::Vector3d> points, std::span<
 struct Hello {  // broadcast every round: who I am, my mass, my hull
   int from;
   double mass;
-  std::vector<int> hull;
+  std::shared_ptr<const std::vector<int>> shared_hull;  // one copy for all who hear it
   std::uint64_t version;  // changes whenever the sender's partition or masses change
   std::uint64_t losses;   // changes whenever the sender gives up a site (its hull may shrink)
+  const std::vector<int>& hull() const { return *shared_hull; }
 };
 
 struct Request {  // "give me site v": Algorithm 2 line 9 asks the donor
@@ -270,7 +271,12 @@ class PartitionAgent {
 
   Hello Greeting() {
     ++messages_;
-    return {id_, Mass(), hull_, version_, losses_};
+    // the hull as broadcast: copied once per change, shared by every receiver
+    if (!broadcast_ || broadcast_version_ != version_) {
+      broadcast_ = std::make_shared<const std::vector<int>>(hull_);
+      broadcast_version_ = version_;
+    }
+    return {id_, Mass(), broadcast_, version_, losses_};
   }
   // The masses of my sites changed (construction went on).
   void Touch() {
@@ -279,7 +285,7 @@ class PartitionAgent {
   }
   void Hear(const Hello& hello) {
     neighbours_.push_back(hello);
-    neighbour_boxes_.push_back(BoxOf(hello.hull));
+    neighbour_boxes_.push_back(BoxOf(hello.hull()));
   }
   void ForgetNeighbours() {
     neighbours_.clear();
@@ -320,7 +326,7 @@ class PartitionAgent {
     for (std::size_t k = 0; k < neighbours_.size(); ++k) {
       if (!(neighbours_[k].mass > m_self)) continue;  // no site of a lighter robot helps (eq. 4)
       if (!hull_.empty() && own.Distance(neighbour_boxes_[k]) > reach) continue;
-      for (int v : neighbours_[k].hull) {
+      for (int v : neighbours_[k].hull()) {
         if (!hull_.empty() && own.box.squaredExteriorDistance(geometry_.point(v)) > reach * reach) continue;
         const double gain = TransferGain(sites_[v].mass, m_self, neighbours_[k].mass);
         if (gain > 0.0) {
@@ -393,7 +399,7 @@ class PartitionAgent {
       // the facing sites depend on the two hulls only: kept while both stay
       Facing& f = facing_[nb.from];
       if (!f.known || f.their_version != nb.version || f.own_version != version_) {
-        f = {true, nb.version, version_, facing(nb.hull, hull_), facing(hull_, nb.hull)};
+        f = {true, nb.version, version_, facing(nb.hull(), hull_), facing(hull_, nb.hull())};
       }
       for (int v : f.theirs) {
         for (int w : f.mine) {
@@ -431,7 +437,7 @@ class PartitionAgent {
       // their hull's vertices without v are still a convex polygon in order
       // (the donor knows its interior sites too, and checks again)
       their_rest.clear();
-      for (int s : nb.hull) {
+      for (int s : nb.hull()) {
         if (s != c.site) their_rest.push_back(s);
       }
       if (Reach(c.site, my_rest) > 0.5 * comm_radius_ || Reach(c.give, their_rest) > 0.5 * comm_radius_) {
@@ -581,12 +587,12 @@ class PartitionAgent {
       bool meets;
       if (nb.from == donor) {
         rest.clear();
-        for (int s : nb.hull) {
+        for (int s : nb.hull()) {
           if (s != v) rest.push_back(s);
         }
         meets = geometry_.HullsMeet(grown, rest);
       } else {
-        meets = geometry_.HullsMeet(grown, nb.hull);
+        meets = geometry_.HullsMeet(grown, nb.hull());
       }
       if (meets) {
         last_blocker_ = k;
@@ -627,7 +633,7 @@ class PartitionAgent {
   void GoWhereTheWorkIs() {
     double best = kInf;
     for (const Hello& nb : neighbours_) {
-      for (int s : nb.hull) {
+      for (int s : nb.hull()) {
         const double d = (geometry_.point(s) - position_).squaredNorm();
         if (d < best) {
           best = d;
@@ -659,6 +665,8 @@ class PartitionAgent {
   std::vector<int> owned_;
   std::vector<char> member_;  // per site: 1 when owned (what HullWithout asks)
   std::vector<int> hull_;
+  std::shared_ptr<const std::vector<int>> broadcast_;  // hull_ at version broadcast_version_
+  std::uint64_t broadcast_version_{0};
   static constexpr int kResum = 64;
   mutable double mass_{0.0};
   mutable int mass_changes_{0};  // changes since the last full sum; -1: sum again
@@ -781,7 +789,9 @@ StepReport HullVertexSwap::Step() {
   StepReport report;
   const int n = robots();
   // who hears whom: robots whose hulls (or positions, when empty) are within comm_radius
-  std::vector<std::vector<int>> in_range(n);
+  std::vector<std::vector<int>>& in_range = in_range_;  // kept between steps: no allocations
+  in_range.resize(static_cast<std::size_t>(n));
+  for (auto& heard : in_range) heard.clear();
   // bounding boxes first: apart by more than comm_radius, or within it corner to corner
   std::vector<Eigen::AlignedBox3d> boxes(n);
   for (int i = 0; i < n; ++i) {

@@ -121,6 +121,7 @@ class HullVertexSwap {
     bool near{false};
   };
   std::vector<InRange> range_cache_;
+  std::vector<std::vector<int>> in_range_;  // per robot, the robots it hears this step
   bool converged_{false};
 };
 

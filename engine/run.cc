@@ -89,6 +89,7 @@ class Simulation {
     report_.physics = options.physics;
     report_.placed_by.assign(report_.assembly, 0);
     placed_flags_.assign(bp_.size(), 0);
+    report_.log.reserve(8 * static_cast<std::size_t>(bp_.size()) + 64);  // about 6 events a part: no regrowth
     Deploy();
     if (options.physics) {
       // the floor that stays connected to the depot when everything is built
