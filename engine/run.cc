@@ -344,6 +344,30 @@ class Simulation {
     return false;  // delivery robots are sent out of the way instead (ClearFootprint)
   }
 
+  // Whether the parts the other assembly robots are putting down now, once
+  // down, cut `spot` off from the depot (it is not cut off now). A robot must
+  // not start work there: WouldTrapWorkingRobot let those placements go
+  // ahead because it was idle, and idle robots are sent out first.
+  bool ShutInByWorkInProgress(const Eigen::Vector2d& spot, int i) {
+    std::vector<char> after = placed_flags_;
+    bool any = false;
+    for (std::size_t k = 0; k < assembly_.size(); ++k) {
+      const AssemblyRobot& other = assembly_[k];
+      if (static_cast<int>(k) == i || !other.busy || other.placing < 0) continue;
+      if (part_bounds_[other.placing].min().z() >= 0.6) continue;  // above the robots
+      after[other.placing] = 1;
+      any = true;
+    }
+    if (!any) return false;
+    Timed timed(report_.paths_s);
+    planner_.SetParked({});
+    const bool now_out = planner_.Reachable(spot, world_.depot, 1.0);
+    planner_.SetPlaced(after);
+    const bool then_out = planner_.Reachable(spot, world_.depot, 1.0);
+    planner_.SetPlaced(placed_flags_);
+    return now_out && !then_out;
+  }
+
   // Robots standing where part v goes (delivery robots at rest, idle assembly
   // robots) move out of its way before it is put down.
   void ClearFootprint(PartIndex v, int placer) {
@@ -370,7 +394,9 @@ class Simulation {
     };
     for (std::size_t k = 0; k < assembly_.size(); ++k) {
       if (static_cast<int>(k) == placer || assembly_[k].busy) continue;
+      const Eigen::Vector2d before = assembly_[k].position;
       move(assembly_[k].position, A(static_cast<int>(k)), static_cast<int>(k), -1);
+      if (assembly_[k].position != before) Announce(static_cast<int>(k));  // where to find it now
     }
     // a delivery robot on its way stops short of the part instead
     for (std::size_t j = 0; j < delivery_.size(); ++j) {
@@ -399,7 +425,9 @@ class Simulation {
     };
     for (std::size_t k = 0; k < assembly_.size(); ++k) {
       if (static_cast<int>(k) != placer && !assembly_[k].busy) {
+        const Eigen::Vector2d before = assembly_[k].position;
         evacuate(assembly_[k].position, A(static_cast<int>(k)), static_cast<int>(k), -1);
+        if (assembly_[k].position != before) Announce(static_cast<int>(k));
       }
     }
     for (std::size_t j = 0; j < delivery_.size(); ++j) {
@@ -703,6 +731,12 @@ class Simulation {
       a.agent.Receive(*v);  // keep it; try again soon
       return Schedule(now_ + kRetry, EventType::kAssemblyRetry, i);
     }
+    if (options_.physics && ShutInByWorkInProgress(drive->second, i)) {
+      // a part another robot is putting down would close the way out behind
+      // it: wait (idle robots are sent out before such a part goes down)
+      a.agent.Receive(*v);
+      return Schedule(now_ + kRetry, EventType::kAssemblyRetry, i);
+    }
     a.busy = true;
     a.placing = *v;
     a.position = drive->second;
@@ -724,6 +758,9 @@ class Simulation {
       mass_.Place(v);
     }
     masses_changed_ = true;
+    // robots in its way, or that it would shut in, move first (with v not yet
+    // down: the way out of a closing box is through v's place)
+    if (options_.physics) ClearFootprint(v, i);
     placed_flags_[v] = 1;
     last_placement_t_ = now_;
     for (PartIndex u : bp_.Accessors(v)) {
@@ -731,7 +768,6 @@ class Simulation {
         Violate("shut_in", v, "placing it left " + bp_.part(u).id + " with no access chain to an entry");
       }
     }
-    if (options_.physics) ClearFootprint(v, i);
     if (options_.physics) {
       Timed timed(report_.physics_s);
       const CheckResult r = structure_.Place(v);
