@@ -117,6 +117,21 @@ std::optional<Eigen::Vector2d> FloorPlanner::NearestFree(const Eigen::Vector2d& 
   return out;
 }
 
+bool FloorPlanner::AnyStandingSpot(const std::vector<char>& cells, const Eigen::Vector2d& target, double reach,
+                                   const Eigen::AlignedBox2d* keep_clear) const {
+  const int cx = static_cast<int>(std::floor((target.x() - origin_.x()) / settings_.cell));
+  const int cy = static_cast<int>(std::floor((target.y() - origin_.y()) / settings_.cell));
+  const int range = static_cast<int>(std::ceil(reach / settings_.cell));
+  for (int y = std::max(0, cy - range); y <= std::min(ny_ - 1, cy + range); ++y) {
+    for (int x = std::max(0, cx - range); x <= std::min(nx_ - 1, cx + range); ++x) {
+      const Eigen::Vector2d c = Centre(x, y);
+      if (blocked_[Index(x, y)] || !cells[Index(x, y)] || (c - target).norm() > reach) continue;
+      if (keep_clear == nullptr || BoxDistance(*keep_clear, c) > settings_.radius + settings_.clearance) return true;
+    }
+  }
+  return false;
+}
+
 std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const {
   const double r = settings_.radius + settings_.clearance;
   auto open = [&](int x, int y) { return !blocked_[Index(x, y)] && BoxDistance(extra, Centre(x, y)) > r; };

@@ -55,6 +55,12 @@ class FloorPlanner {
   /// be placed) is an obstacle too; for Plan's `goal_cells`, so that a robot
   /// never places a part from where the part then shuts it in.
   std::vector<char> ConnectedCells(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const;
+  /// Whether some free grid point among `cells` (from ConnectedCells) is
+  /// within `reach` of `target` and keeps the footprint clear of `keep_clear`
+  /// when given: whether a robot that can get to `cells` can place a part at
+  /// `target` (Plan's goal test, without the path).
+  bool AnyStandingSpot(const std::vector<char>& cells, const Eigen::Vector2d& target, double reach,
+                       const Eigen::AlignedBox2d* keep_clear) const;
   /// Whether p lies in one of `cells` (from ConnectedCells).
   bool InCells(const std::vector<char>& cells, const Eigen::Vector2d& p) const;
   /// Whether any robot at `from` can drive to within `reach` of `target`.

@@ -344,6 +344,42 @@ class Simulation {
     return false;  // delivery robots are sent out of the way instead (ClearFootprint)
   }
 
+  // Whether putting v down now would leave a placeable part nearby that a
+  // robot with a load can drive to and place now with no way to it after.
+  // The reachability graph says where a part can be reached from, not
+  // whether a loaded robot fits there (a board's place between two laid
+  // boards is too narrow for a robot carrying one): so v waits until that
+  // part is placed.
+  bool WouldShutOut(PartIndex v) {
+    Timed timed(report_.paths_s);
+    const double near = world_.robots.reach + 2.0 * loaded_planner_.radius() + 0.5;
+    const Eigen::Vector2d at = bp_.part(v).position.head<2>();
+    const Eigen::AlignedBox3d vb = part_bounds_[v];
+    loaded_planner_.SetParked({});
+    loaded_planner_.SetPlaced(placed_flags_);
+    const std::vector<char> before = loaded_planner_.ConnectedCells(
+        world_.depot, Eigen::AlignedBox2d(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9)));
+    const std::vector<char> after =
+        loaded_planner_.ConnectedCells(world_.depot, Eigen::AlignedBox2d(vb.min().head<2>(), vb.max().head<2>()));
+    bool shut_out = false;
+    for (PartIndex u = 0; u < bp_.size() && !shut_out; ++u) {
+      if (u == v || placed_flags_[u] || (bp_.part(u).position.head<2>() - at).norm() > near) continue;
+      bool placeable;
+      {
+        Timed ordering(report_.ordering_s);
+        placeable = mass_.Placeable(u);
+      }
+      if (!placeable) continue;
+      const Eigen::AlignedBox3d ub = part_bounds_[u];
+      const Eigen::AlignedBox2d ufoot(ub.min().head<2>(), ub.max().head<2>());
+      const Eigen::AlignedBox2d* keep = ub.min().z() < 0.6 ? &ufoot : nullptr;
+      const Eigen::Vector2d target = bp_.part(u).position.head<2>();
+      shut_out = loaded_planner_.AnyStandingSpot(before, target, world_.robots.reach, keep) &&
+                 !loaded_planner_.AnyStandingSpot(after, target, world_.robots.reach, keep);
+    }
+    return shut_out;
+  }
+
   // Whether the parts the other assembly robots are putting down now, once
   // down, cut `spot` off from the depot (it is not cut off now). A robot must
   // not start work there: WouldTrapWorkingRobot let those placements go
@@ -383,10 +419,10 @@ class Simulation {
     };
     auto move = [&](Eigen::Vector2d& position, const std::string& who, int except_a, int except_d) {
       if (!in_the_way(position)) return;
-      loaded_planner_.SetPlaced(placed_flags_);
+      const std::vector<char> reachable = FloorReachableNow();
       loaded_planner_.SetParked(Everyone(except_a, except_d));
       auto free = loaded_planner_.NearestFree(position, 1.5, Lasting());
-      if (!free) free = loaded_planner_.NearestFree(position, 1.5);
+      if (!free) free = loaded_planner_.NearestFree(position, 1.5, &reachable);
       if (free) {
         position = *free;
         Log("move", who, -1, position);
@@ -437,6 +473,15 @@ class Simulation {
     placed_flags_[v] = was;
   }
 
+  // The floor a loaded robot can reach from the depot now (the placed parts
+  // as they are, no robots): where a robot steps aside to when the lasting
+  // floor has no room nearby, so that it never ends up behind a wall.
+  std::vector<char> FloorReachableNow() {
+    loaded_planner_.SetPlaced(placed_flags_);
+    loaded_planner_.SetParked({});
+    return loaded_planner_.ConnectedCells(world_.depot, Eigen::AlignedBox2d(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9)));
+  }
+
   // An idle assembly robot standing where a robot is going moves to the
   // nearest free spot (it yields; the few centimetres take no modelled time).
   void StepAside(const Eigen::Vector2d& spot, double footprint, int except_assembly) {
@@ -446,12 +491,13 @@ class Simulation {
       if ((a.position - spot).norm() >= footprint + world_.robots.radius + 0.04) continue;
       std::vector<Eigen::Vector2d> others = Everyone(static_cast<int>(i), -1);
       others.push_back(spot);
+      const std::vector<char> reachable = FloorReachableNow();
       loaded_planner_.SetParked(others);
       // clear of the arriving robot's footprint, and where it could take a load
       const Eigen::Vector2d away =
           spot + DirectionOr(a.position - spot, Eigen::Vector2d::UnitX()) * (footprint + world_.robots.radius + 0.05);
       auto free = loaded_planner_.NearestFree(away, 1.0, Lasting());
-      if (!free) free = loaded_planner_.NearestFree(away, 1.0);
+      if (!free) free = loaded_planner_.NearestFree(away, 1.0, &reachable);
       if (free) {
         a.position = *free;
         Log("move", A(static_cast<int>(i)), -1, a.position);
@@ -720,8 +766,8 @@ class Simulation {
     // stand where the part, once placed, will not be in the way of the robot
     const Eigen::AlignedBox3d box = part_bounds_[*v];
     const Eigen::AlignedBox2d foot(box.min().head<2>(), box.max().head<2>());
-    if (options_.physics && box.min().z() < 0.6 && WouldTrapWorkingRobot(foot, i)) {
-      a.agent.Receive(*v);  // a robot at work would be shut in: wait until it is done
+    if (options_.physics && box.min().z() < 0.6 && (WouldTrapWorkingRobot(foot, i) || WouldShutOut(*v))) {
+      a.agent.Receive(*v);  // a robot at work would be shut in, or a part out: wait
       return Schedule(now_ + kRetry, EventType::kAssemblyRetry, i);
     }
     const auto drive = Drive(a.position, target, world_.robots.reach, i, -1, *v, A(i) + " to place " + bp_.part(*v).id,

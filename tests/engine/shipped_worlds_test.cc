@@ -24,12 +24,12 @@ struct Shipped {
 
 const std::vector<Shipped>& ShippedWorlds() {
   const std::vector<std::pair<int, int>> matrix{{1, 1}, {3, 2}, {5, 4}, {2, 5}};
-  // the board box with the paper's 2 + 2 robots and two other counts; the board rows
-  // are not built here: they stall in one seed of five (worlds/README.md)
+  // the board box with the paper's 2 + 2 robots and two other counts, the
+  // board rows with the paper's 2 + 2
   static const std::vector<Shipped> all = {{"worlds/solid_box.yaml", "solid-box", {5, 4}, matrix},
                                            {"worlds/empty_box.yaml", "empty-box", {6, 4}, matrix},
                                            {"worlds/board_box.yaml", "board-box", {5, 6}, {{1, 1}, {2, 2}, {3, 2}}},
-                                           {"worlds/board_rows.yaml", "board-rows", {5, 5}, {}},
+                                           {"worlds/board_rows.yaml", "board-rows", {5, 5}, {{2, 2}}},
                                            {"worlds/airplane.yaml", "airplane", {18, 4}, {{1, 1}, {3, 2}, {5, 4}}}};
   return all;
 }
@@ -91,6 +91,29 @@ TEST(ShippedWorlds, DeliveryRobotsOnABlockedWayStepOffIt) {
     options.assembly = a;
     options.delivery = d;
     options.seed = 1;
+    const RunReport r = RunConstruction(world, options);
+    EXPECT_TRUE(r.ok()) << RunSummary(r) << (r.violations.empty() ? "" : ": " + r.violations[0].detail);
+  }
+}
+
+TEST(ShippedWorlds, NoRobotOrPartIsShutInByAPlacement) {
+  // runs of the session 3 matrix that recorded `unreachable`: in the empty
+  // box a robot was left inside as the last gap of a ring closed (the
+  // robots a part would shut in were to leave first, but the check ran
+  // with the part already down, so the way out was shut and nobody left;
+  // and a robot could start work inside while another was putting down the
+  // part that closed it); in the board rows (2 + 2, seed 2) a row was laid
+  // beside a board's place too narrow for a loaded robot to stand in
+  const std::vector<std::tuple<std::string, int, int, int>> runs{{"worlds/empty_box.yaml", 3, 5, 1},
+                                                                 {"worlds/empty_box.yaml", 4, 4, 3},
+                                                                 {"worlds/empty_box.yaml", 4, 5, 3},
+                                                                 {"worlds/board_rows.yaml", 2, 2, 2}};
+  for (const auto& [file, a, d, seed] : runs) {
+    const models::World world = models::LoadWorldFile(kSource + "/" + file);
+    RunOptions options;
+    options.assembly = a;
+    options.delivery = d;
+    options.seed = static_cast<std::uint64_t>(seed);
     const RunReport r = RunConstruction(world, options);
     EXPECT_TRUE(r.ok()) << RunSummary(r) << (r.violations.empty() ? "" : ": " + r.violations[0].detail);
   }
