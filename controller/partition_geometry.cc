@@ -128,6 +128,17 @@ bool Intersect2(const std::vector<Grid>& grid, std::span<const int> a, std::span
   return !separated_along(pb[0] - pa[0], pb[1] - pa[1]);
 }
 
+// The canonical order of a hull: Hull() starts at the lowest-leftmost point.
+void StartAtLowestLeftmost(const std::vector<Grid>& grid, std::vector<int>& hull) {
+  std::size_t first = 0;
+  for (std::size_t k = 1; k < hull.size(); ++k) {
+    const Grid& a = grid[hull[k]];
+    const Grid& b = grid[hull[first]];
+    if (a[0] < b[0] || (a[0] == b[0] && a[1] < b[1])) first = k;
+  }
+  std::rotate(hull.begin(), hull.begin() + static_cast<std::ptrdiff_t>(first), hull.end());
+}
+
 double SegmentSquaredDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double len2 = ab.squaredNorm();
@@ -336,14 +347,7 @@ std::vector<int> PartitionGeometry::HullWithout(const std::vector<int>& hull, in
     for (std::size_t i = (from + 1) % cap.size(); cap[i] != next; i = (i + 1) % cap.size()) out.push_back(cap[i]);
   }
   for (std::size_t i = k + 1; i < n; ++i) out.push_back(hull[i]);
-  // canonical order: Hull() starts at the lowest-leftmost point
-  std::size_t first = 0;
-  for (std::size_t i = 1; i < out.size(); ++i) {
-    const Grid& p = grid_[out[i]];
-    const Grid& q = grid_[out[first]];
-    if (p[0] < q[0] || (p[0] == q[0] && p[1] < q[1])) first = i;
-  }
-  std::rotate(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+  StartAtLowestLeftmost(grid_, out);
   return out;
 }
 
@@ -435,14 +439,7 @@ std::vector<int> PartitionGeometry::HullWith(const std::vector<int>& hull, int s
       }
     }
   }
-  // canonical order: Hull() starts at the lowest-leftmost point
-  std::size_t first = 0;
-  for (std::size_t k = 1; k < out.size(); ++k) {
-    const Grid& a = grid_[out[k]];
-    const Grid& b = grid_[out[first]];
-    if (a[0] < b[0] || (a[0] == b[0] && a[1] < b[1])) first = k;
-  }
-  std::rotate(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+  StartAtLowestLeftmost(grid_, out);
   return out;
 }
 
