@@ -142,7 +142,6 @@ BulletScene::BulletScene(const models::World& world, const SceneSettings& settin
   auto& w = impl_->world;
   w.setGravity(btVector3(0, 0, -9.81));
   w.getSolverInfo().m_numIterations = settings.solver_iterations;
-  w.getSolverInfo().m_leastSquaresResidualThreshold = settings.residual_threshold;
   auto ground = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0);
   btTransform identity;
   identity.setIdentity();

@@ -21,10 +21,7 @@ struct Pose {
 /// Solver settings of a scene.
 struct SceneSettings {
   double dt{1.0 / 240.0};        ///< fixed step, s
-  int solver_iterations{60};     ///< per substep, at most
-  /// The solver stops iterating once the squared residual of its impulses is
-  /// below this (0: always all iterations).
-  double residual_threshold{0.0};
+  int solver_iterations{60};     ///< per substep
   /// Solver substeps per fixed step: stacks of 20 boxes hold to 2 mm with 2
   /// (taller stacks need a smaller physics.dt).
   int substeps{2};

@@ -33,11 +33,6 @@ StabilitySettings StabilitySettings::FromWorld(const models::PhysicsConfig& phys
   s.local_scene = s.scene;
   s.local_scene.solver_iterations = 60;
   s.local_scene.substeps = 1;
-  // the local solver stops iterating once an iteration changes no contact's
-  // velocity by more than 0.3 mm/s (Bullet's residual is that velocity
-  // squared): 1/16 of the rest threshold. Ten times looser, the balanced
-  // plank of the seesaw test is reported tipping.
-  s.local_scene.residual_threshold = 1e-7;
   return s;
 }
 
