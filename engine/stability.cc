@@ -194,7 +194,7 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
   const int min_steps = static_cast<int>(std::ceil(settings_.min_settle / solver.dt - 1e-9));
   int at_rest = 0;
   bool failed = false;
-  bool moving = true;
+  int moving = 0;  // steps in a row above the rest thresholds
   double last_motion = std::numeric_limits<double>::infinity();
   for (int step = 1; step <= max_steps; ++step) {
     scene.Step();
@@ -217,7 +217,7 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
                           scene.AngularVelocity(body[v]).norm() / settings_.rest_angular});
     }
     const bool rest = fastest <= 1.0;
-    moving = !rest;
+    moving = rest ? 0 : moving + 1;
     // motion dies out: at rest and slowing down (or too slow to matter) for
     // rest_steps steps in a row. A part that starts to tip slowly is at rest
     // at first, but it speeds up.
@@ -229,7 +229,9 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
     if (early_stop && !failed && step >= min_steps && at_rest >= settings_.rest_steps) break;
   }
   result.simulated_s = scene.time();
-  result.still_moving = moving;
+  // still moving: above the rest thresholds for the last rest_steps steps
+  // (one step over them, among steps under them, is jitter)
+  result.still_moving = moving >= settings_.rest_steps;
   std::uint64_t hash = 0xcbf29ce484222325ULL;
   for (PartIndex v : members) {
     if (role[v] != 1) continue;
