@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <numeric>
 
 namespace cobuild::engine {
@@ -192,7 +192,7 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
   std::vector<bool> out_of_tolerance(placed_.size(), false);
   const int max_steps = static_cast<int>(std::ceil(settings_.settle / solver.dt - 1e-9));
   const int min_steps = static_cast<int>(std::ceil(settings_.min_settle / solver.dt - 1e-9));
-  int at_rest = 0;
+  int dying_steps = 0;  // steps in a row at rest and slowing down
   bool failed = false;
   int moving = 0;  // steps in a row above the rest thresholds
   double last_motion = std::numeric_limits<double>::infinity();
@@ -223,10 +223,10 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
     // at first, but it speeds up.
     const bool dying = rest && (fastest <= last_motion || fastest <= kNegligibleMotion);
     last_motion = fastest;
-    at_rest = dying ? at_rest + 1 : 0;
+    dying_steps = dying ? dying_steps + 1 : 0;
     // stop early once motion has died out (never while a part is out of
     // tolerance: then the check runs on to name every part that falls)
-    if (early_stop && !failed && step >= min_steps && at_rest >= settings_.rest_steps) break;
+    if (early_stop && !failed && step >= min_steps && dying_steps >= settings_.rest_steps) break;
   }
   result.simulated_s = scene.time();
   // still moving: above the rest thresholds for the last rest_steps steps
