@@ -22,6 +22,9 @@ using controller::PartStatus;
 using models::PartIndex;
 using Clock = std::chrono::steady_clock;
 
+// For ConnectedCells: no part about to be placed (a box far off the floor).
+const Eigen::AlignedBox2d kNoPart(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9));
+
 // The direction of v, or `otherwise` when v is (nearly) zero.
 Eigen::Vector2d DirectionOr(const Eigen::Vector2d& v, const Eigen::Vector2d& otherwise) {
   return v.norm() > 1e-6 ? v.normalized() : otherwise;
@@ -96,9 +99,8 @@ class Simulation {
       std::vector<char> all(bp_.size(), 1);
       planner_.SetPlaced(all);
       loaded_planner_.SetPlaced(all);
-      const Eigen::AlignedBox2d nothing(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9));
-      lasting_empty_ = planner_.ConnectedCells(world.depot, nothing);
-      lasting_loaded_ = loaded_planner_.ConnectedCells(world.depot, nothing);
+      lasting_empty_ = planner_.ConnectedCells(world.depot, kNoPart);
+      lasting_loaded_ = loaded_planner_.ConnectedCells(world.depot, kNoPart);
       planner_.SetPlaced(placed_flags_);
       loaded_planner_.SetPlaced(placed_flags_);
     }
@@ -335,7 +337,7 @@ class Simulation {
   bool WouldTrapWorkingRobot(const Eigen::AlignedBox2d& foot, int placer) {
     Timed timed(report_.paths_s);
     planner_.SetParked({});
-    const std::vector<char> before = planner_.ConnectedCells(world_.depot, Eigen::AlignedBox2d(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9)));
+    const std::vector<char> before = planner_.ConnectedCells(world_.depot, kNoPart);
     const std::vector<char> after = planner_.ConnectedCells(world_.depot, foot);
     auto trapped = [&](const Eigen::Vector2d& p) { return planner_.InCells(before, p) && !planner_.InCells(after, p); };
     for (std::size_t k = 0; k < assembly_.size(); ++k) {
@@ -357,8 +359,7 @@ class Simulation {
     const Eigen::AlignedBox3d vb = part_bounds_[v];
     loaded_planner_.SetParked({});
     loaded_planner_.SetPlaced(placed_flags_);
-    const std::vector<char> before = loaded_planner_.ConnectedCells(
-        world_.depot, Eigen::AlignedBox2d(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9)));
+    const std::vector<char> before = loaded_planner_.ConnectedCells(world_.depot, kNoPart);
     const std::vector<char> after =
         loaded_planner_.ConnectedCells(world_.depot, Eigen::AlignedBox2d(vb.min().head<2>(), vb.max().head<2>()));
     bool shut_out = false;
@@ -479,7 +480,7 @@ class Simulation {
   std::vector<char> FloorReachableNow() {
     loaded_planner_.SetPlaced(placed_flags_);
     loaded_planner_.SetParked({});
-    return loaded_planner_.ConnectedCells(world_.depot, Eigen::AlignedBox2d(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9)));
+    return loaded_planner_.ConnectedCells(world_.depot, kNoPart);
   }
 
   // An idle assembly robot standing where a robot is going moves to the
