@@ -357,9 +357,7 @@ class Simulation {
     const double near = world_.robots.reach + 2.0 * loaded_planner_.radius() + 0.5;
     const Eigen::Vector2d at = bp_.part(v).position.head<2>();
     const Eigen::AlignedBox3d vb = part_bounds_[v];
-    loaded_planner_.SetParked({});
-    loaded_planner_.SetPlaced(placed_flags_);
-    const std::vector<char> before = loaded_planner_.ConnectedCells(world_.depot, kNoPart);
+    const std::vector<char> before = FloorReachableNow();
     const std::vector<char> after =
         loaded_planner_.ConnectedCells(world_.depot, Eigen::AlignedBox2d(vb.min().head<2>(), vb.max().head<2>()));
     bool shut_out = false;
@@ -420,10 +418,15 @@ class Simulation {
     };
     auto move = [&](Eigen::Vector2d& position, const std::string& who, int except_a, int except_d) {
       if (!in_the_way(position)) return;
-      const std::vector<char> reachable = FloorReachableNow();
-      loaded_planner_.SetParked(Everyone(except_a, except_d));
+      loaded_planner_.SetPlaced(placed_flags_);
+      const std::vector<Eigen::Vector2d> others = Everyone(except_a, except_d);
+      loaded_planner_.SetParked(others);
       auto free = loaded_planner_.NearestFree(position, 1.5, Lasting());
-      if (!free) free = loaded_planner_.NearestFree(position, 1.5, &reachable);
+      if (!free) {
+        const std::vector<char> reachable = FloorReachableNow();
+        loaded_planner_.SetParked(others);
+        free = loaded_planner_.NearestFree(position, 1.5, &reachable);
+      }
       if (free) {
         position = *free;
         Log("move", who, -1, position);
@@ -492,13 +495,16 @@ class Simulation {
       if ((a.position - spot).norm() >= footprint + world_.robots.radius + 0.04) continue;
       std::vector<Eigen::Vector2d> others = Everyone(static_cast<int>(i), -1);
       others.push_back(spot);
-      const std::vector<char> reachable = FloorReachableNow();
       loaded_planner_.SetParked(others);
       // clear of the arriving robot's footprint, and where it could take a load
       const Eigen::Vector2d away =
           spot + DirectionOr(a.position - spot, Eigen::Vector2d::UnitX()) * (footprint + world_.robots.radius + 0.05);
       auto free = loaded_planner_.NearestFree(away, 1.0, Lasting());
-      if (!free) free = loaded_planner_.NearestFree(away, 1.0, &reachable);
+      if (!free) {
+        const std::vector<char> reachable = FloorReachableNow();  // only when needed: it rebuilds the grid
+        loaded_planner_.SetParked(others);
+        free = loaded_planner_.NearestFree(away, 1.0, &reachable);
+      }
       if (free) {
         a.position = *free;
         Log("move", A(static_cast<int>(i)), -1, a.position);
