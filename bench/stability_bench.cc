@@ -6,6 +6,7 @@
 // the verdicts next to the times.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
   naive_settings.early_stop = false;
   engine::Structure local(world, local_settings);
   engine::Structure naive(world, naive_settings);
-  std::vector<double> local_ms, naive_ms, local_at_sample;
+  std::vector<double> local_ms, naive_ms, local_at_sample, local_steps, local_dynamic, local_fixed;
   int unstable_local = 0, unstable_naive = 0, disagree = 0;
   std::uint64_t hash = 0xcbf29ce484222325ULL;
   for (models::PartIndex v = 0; v < parts; ++v) {
@@ -52,6 +53,9 @@ int main(int argc, char** argv) {
     const engine::CheckResult r = local.Place(v);
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     local_ms.push_back(ms);
+    local_steps.push_back(std::round(r.simulated_s / local_settings.scene.dt));
+    local_dynamic.push_back(r.dynamic_parts);
+    local_fixed.push_back(r.fixed_parts);
     unstable_local += !r.stable;
     hash = (hash ^ (r.stable ? 1u : 2u)) * 0x100000001b3ULL;
     naive.Add(v);
@@ -73,6 +77,8 @@ int main(int argc, char** argv) {
   std::printf("| naive (all placed parts dynamic, full settle) | %zu | %.3f | %d |\n", naive_ms.size(), nm, unstable_naive);
   std::printf("ratio naive/local at the same placements: %.1fx; verdicts that disagree: %d; verdict hash %016llx\n",
               nm / ls, disagree, static_cast<unsigned long long>(hash));
+  std::printf("local checks, medians: %.0f steps, %.0f dynamic and %.0f fixed parts\n", Median(local_steps),
+              Median(local_dynamic), Median(local_fixed));
 
   // a convex sweep in a 10^4-part world
   models::World wide;

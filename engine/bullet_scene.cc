@@ -11,6 +11,9 @@
 #include "engine/convex_decomposition.h"
 #include "models/error.h"
 
+// Bullet's, in BulletCollision/BroadphaseCollision/btDbvtBroadphase.cpp
+extern btScalar gDbvtMargin;
+
 namespace cobuild::engine {
 namespace {
 
@@ -31,20 +34,35 @@ struct SweepCallback : btCollisionWorld::ClosestConvexResultCallback {
 };
 
 // Bullet's default pools hold 4096 manifolds and algorithms, allocated (and
-// touched) for every world: a check of a few dozen parts needs far fewer, and
-// beyond a pool Bullet allocates on the heap.
-btDefaultCollisionConstructionInfo SmallPools() {
+// touched) for every world; beyond a pool Bullet allocates on the heap.
+btDefaultCollisionConstructionInfo Pools(int capacity) {
   btDefaultCollisionConstructionInfo info;
-  info.m_defaultMaxPersistentManifoldPoolSize = 256;
-  info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+  info.m_defaultMaxPersistentManifoldPoolSize = capacity;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = capacity;
   return info;
 }
 
+// Bullet's broadphase fattens the bounds of moving bodies by gDbvtMargin
+// (5 cm) so that its tree is updated less often. Bodies in a check move by
+// millimetres, and 5 cm pairs each of them with every body within 14 cm: a
+// manifold each, that the narrow phase visits every step. 5 mm keeps the
+// pairs to the neighbours.
+constexpr btScalar kBroadphaseMargin = 0.005;
+
 }  // namespace
+
+struct ScenePools::Impl {
+  explicit Impl(int capacity) : config(Pools(capacity)) {}
+  btDefaultCollisionConfiguration config;
+};
+
+ScenePools::ScenePools(int capacity) : impl_(std::make_unique<Impl>(capacity)) {}
+ScenePools::~ScenePools() = default;
 
 struct BulletScene::Impl {
   SceneSettings settings;
-  btDefaultCollisionConfiguration config{SmallPools()};
+  std::unique_ptr<btDefaultCollisionConfiguration> own_config;  // without shared pools
+  btDefaultCollisionConfiguration& config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
@@ -60,7 +78,11 @@ struct BulletScene::Impl {
   std::vector<std::unique_ptr<btTypedConstraint>> joints;
   double time{0.0};
 
-  explicit Impl(const SceneSettings& s) : settings(s) {}
+  // a scene of its own needs few contacts: small pools
+  Impl(const SceneSettings& s, ScenePools* pools)
+      : settings(s),
+        own_config(pools ? nullptr : std::make_unique<btDefaultCollisionConfiguration>(Pools(256))),
+        config(pools ? pools->impl_->config : *own_config) {}
 
   ~Impl() {
     for (auto& j : joints) world.removeConstraint(j.get());
@@ -103,7 +125,7 @@ struct BulletScene::Impl {
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();
     std::unique_ptr<btCollisionShape> shape;
     if (const auto* box = std::get_if<models::Box>(&type.shape)) {
-      shape = std::make_unique<btBoxShape>(Bt(0.5 * box->extents));
+      shape = std::make_unique<btBoxShape>(Bt(0.5 * box->extents + Eigen::Vector3d::Constant(settings.box_skin)));
     } else if (const auto* cylinder = std::get_if<models::Cylinder>(&type.shape)) {
       shape = std::make_unique<btCylinderShapeZ>(btVector3(cylinder->radius, cylinder->radius, 0.5 * cylinder->length));
     } else {
@@ -137,8 +159,9 @@ struct BulletScene::Impl {
   }
 };
 
-BulletScene::BulletScene(const models::World& world, const SceneSettings& settings)
-    : impl_(std::make_unique<Impl>(settings)) {
+BulletScene::BulletScene(const models::World& world, const SceneSettings& settings, ScenePools* pools)
+    : impl_(std::make_unique<Impl>(settings, pools)) {
+  gDbvtMargin = kBroadphaseMargin;  // before the first body goes in
   auto& w = impl_->world;
   w.setGravity(btVector3(0, 0, -9.81));
   w.getSolverInfo().m_numIterations = settings.solver_iterations;

@@ -26,6 +26,11 @@ struct SceneSettings {
   /// (taller stacks need a smaller physics.dt).
   int substeps{2};
   double margin{0.001};          ///< m, explicit collision margin of convex shapes
+  /// m a box collides larger than it is on each side. Bullet's box-box test
+  /// finds no contact between boxes that only touch when rounding leaves them
+  /// 1e-17 m apart: parts placed at their target poses would fall one step
+  /// (0.17 mm) onto each other and bounce for four more.
+  double box_skin{1e-6};
   double ground_friction{0.8};
   /// Bullet's sleeping (deactivation). Off in every check: it hides
   /// instabilities (a tipping tower is put to sleep mid-fall). On only to
@@ -33,11 +38,29 @@ struct SceneSettings {
   bool allow_sleeping{false};
 };
 
+/// Bullet's pools of contact manifolds and collision algorithms, for one
+/// scene after another (never two at once): a fresh scene that uses them
+/// allocates and touches no memory for its contacts. Memory only: the
+/// scenes' results do not depend on it.
+class ScenePools {
+ public:
+  explicit ScenePools(int capacity = 2048);
+  ~ScenePools();
+  ScenePools(const ScenePools&) = delete;
+  ScenePools& operator=(const ScenePools&) = delete;
+
+ private:
+  friend class BulletScene;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// One fresh Bullet world: ground plane z = 0, the world's walls, and bodies
 /// added one by one (add them in a canonical order for determinism).
 class BulletScene {
  public:
-  BulletScene(const models::World& world, const SceneSettings& settings);
+  /// Without `pools` the scene has small pools of its own.
+  BulletScene(const models::World& world, const SceneSettings& settings, ScenePools* pools = nullptr);
   ~BulletScene();
   BulletScene(const BulletScene&) = delete;
   BulletScene& operator=(const BulletScene&) = delete;

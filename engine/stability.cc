@@ -66,7 +66,7 @@ std::vector<Eigen::AlignedBox3d> PartBounds(const models::Blueprint& bp) {
 }
 
 Structure::Structure(const models::World& world, StabilitySettings settings)
-    : world_(&world), settings_(settings) {
+    : world_(&world), settings_(settings), pools_(std::make_unique<ScenePools>()) {
   const models::Blueprint& bp = *world.blueprint;
   const PartIndex n = bp.size();
   placed_.assign(n, false);
@@ -171,7 +171,7 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
     }
   }
   std::sort(members.begin(), members.end(), [&](PartIndex a, PartIndex b) { return id_rank_[a] < id_rank_[b]; });
-  BulletScene scene(*world_, solver);
+  BulletScene scene(*world_, solver, pools_.get());
   std::vector<int> body(placed_.size(), -1);
   for (PartIndex v : members) {
     const models::Part& part = bp.part(v);

@@ -3,6 +3,7 @@
 // placed part still where the blueprint wants it after `settle` seconds?
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -102,6 +103,7 @@ class Structure {
   std::vector<std::vector<PartIndex>> bearing_;  // the face contacts among touching_: the hops of a local check
   std::vector<int> id_rank_;  // canonical insertion order: by id
   std::vector<Joint> joints_;
+  std::unique_ptr<ScenePools> pools_;  // the checks' contacts, one check after another
 };
 
 /// The world-frame bounding boxes of every part at its target pose.
