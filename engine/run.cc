@@ -131,8 +131,8 @@ class Simulation {
  private:
   void Schedule(double t, EventType type, int robot) { events_.push({t, next_seq_++, type, robot}); }
 
-  void Log(const char* event, std::string robot, PartIndex part, const Eigen::Vector2d& p) {
-    report_.log.push_back({now_, event, std::move(robot), part >= 0 ? bp_.part(part).id : std::string(), p});
+  void Log(LogKind kind, bool delivery, int robot, PartIndex part, const Eigen::Vector2d& p) {
+    report_.log.push_back({now_, kind, delivery, robot, part, p});
   }
   static std::string A(int i) { return "a" + std::to_string(i); }
   static std::string D(int j) { return "d" + std::to_string(j); }
@@ -162,10 +162,10 @@ class Simulation {
       delivery_.push_back(std::move(robot));
       // the team's roster: every assembly robot announced itself at deployment
       for (const auto& a : assembly_) delivery_[j].agent.Hear({Message::Kind::kHello, a.agent.id(), -1, -1, a.position});
-      Log("deploy", D(j), -1, p);
+      Log(LogKind::kDeploy, true, j, -1, p);
     }
     report_.messages += report_.assembly;  // the deployment hellos
-    for (int i = 0; i < report_.assembly; ++i) Log("deploy", A(i), -1, assembly_[i].position);
+    for (int i = 0; i < report_.assembly; ++i) Log(LogKind::kDeploy, false, i, -1, assembly_[i].position);
     // the partition space: parts sharing a floor location form one site
     std::vector<Eigen::Vector3d> points;
     for (PartIndex v = 0; v < bp_.size(); ++v) points.push_back(bp_.part(v).position);
@@ -416,7 +416,7 @@ class Simulation {
       const Eigen::Vector2d d = (foot.min() - p).cwiseMax(p - foot.max()).cwiseMax(Eigen::Vector2d::Zero());
       return d.norm() < loaded_planner_.radius() + 0.04;
     };
-    auto move = [&](Eigen::Vector2d& position, const std::string& who, int except_a, int except_d) {
+    auto move = [&](Eigen::Vector2d& position, int except_a, int except_d) {
       if (!in_the_way(position)) return;
       loaded_planner_.SetPlaced(placed_flags_);
       const std::vector<Eigen::Vector2d> others = Everyone(except_a, except_d);
@@ -429,25 +429,25 @@ class Simulation {
       }
       if (free) {
         position = *free;
-        Log("move", who, -1, position);
+        Log(LogKind::kMove, except_d >= 0, except_d >= 0 ? except_d : except_a, -1, position);
       }
     };
     for (std::size_t k = 0; k < assembly_.size(); ++k) {
       if (static_cast<int>(k) == placer || assembly_[k].busy) continue;
       const Eigen::Vector2d before = assembly_[k].position;
-      move(assembly_[k].position, A(static_cast<int>(k)), static_cast<int>(k), -1);
+      move(assembly_[k].position, static_cast<int>(k), -1);
       if (assembly_[k].position != before) Announce(static_cast<int>(k));  // where to find it now
     }
     // a delivery robot on its way stops short of the part instead
     for (std::size_t j = 0; j < delivery_.size(); ++j) {
       DeliveryRobot& d = delivery_[j];
-      move(d.moving ? d.destination : d.position, D(static_cast<int>(j)), -1, static_cast<int>(j));
+      move(d.moving ? d.destination : d.position, -1, static_cast<int>(j));
     }
     // a robot the part would shut in (a door closing behind it) leaves first,
     // for the depot side (the drive out is not timed: README)
     planner_.SetParked({});
     planner_.SetPlaced(placed_flags_);
-    auto evacuate = [&](Eigen::Vector2d& position, const std::string& who, int except_a, int except_d) {
+    auto evacuate = [&](Eigen::Vector2d& position, int except_a, int except_d) {
       if (planner_.Reachable(position, world_.depot, 1.0)) return;
       placed_flags_[v] = was;
       planner_.SetPlaced(placed_flags_);
@@ -460,19 +460,19 @@ class Simulation {
       loaded_planner_.SetParked(Everyone(except_a, except_d));
       if (const auto spot = loaded_planner_.NearestFree(out->points.back(), 1.5, Lasting())) {
         position = *spot;
-        Log("move", who, -1, position);
+        Log(LogKind::kMove, except_d >= 0, except_d >= 0 ? except_d : except_a, -1, position);
       }
     };
     for (std::size_t k = 0; k < assembly_.size(); ++k) {
       if (static_cast<int>(k) != placer && !assembly_[k].busy) {
         const Eigen::Vector2d before = assembly_[k].position;
-        evacuate(assembly_[k].position, A(static_cast<int>(k)), static_cast<int>(k), -1);
+        evacuate(assembly_[k].position, static_cast<int>(k), -1);
         if (assembly_[k].position != before) Announce(static_cast<int>(k));
       }
     }
     for (std::size_t j = 0; j < delivery_.size(); ++j) {
       DeliveryRobot& d = delivery_[j];
-      evacuate(d.moving ? d.destination : d.position, D(static_cast<int>(j)), -1, static_cast<int>(j));
+      evacuate(d.moving ? d.destination : d.position, -1, static_cast<int>(j));
     }
     placed_flags_[v] = was;
   }
@@ -507,7 +507,7 @@ class Simulation {
       }
       if (free) {
         a.position = *free;
-        Log("move", A(static_cast<int>(i)), -1, a.position);
+        Log(LogKind::kMove, false, static_cast<int>(i), -1, a.position);
         Announce(static_cast<int>(i));
       }
     }
@@ -544,7 +544,7 @@ class Simulation {
       const auto spot = loaded_planner_.NearestFree(d.position, 2.0, Lasting());
       if (!spot || distance_to_way(*spot) < clearance) continue;
       d.position = *spot;
-      Log("move", D(static_cast<int>(j)), d.part, d.position);
+      Log(LogKind::kMove, true, static_cast<int>(j), d.part, d.position);
       moved = true;
     }
     return moved;
@@ -570,7 +570,7 @@ class Simulation {
       const auto spot = loaded_planner_.NearestFree(away, 1.0, Lasting());  // never into a closing box
       if (!spot) continue;
       where = *spot;
-      if (!d.moving) Log("move", D(static_cast<int>(j)), d.part, d.position);
+      if (!d.moving) Log(LogKind::kMove, true, static_cast<int>(j), d.part, d.position);
     }
   }
 
@@ -593,7 +593,7 @@ class Simulation {
     planner_.SetParked(Parked(i, -1));
     if (const auto out = planner_.Plan(a.position, a.position, 2.0, nullptr, &lasting_loaded_)) {
       a.position = out->points.back();
-      Log("move", A(i), -1, a.position);
+      Log(LogKind::kMove, false, i, -1, a.position);
       Announce(i);
     }
   }
@@ -619,7 +619,7 @@ class Simulation {
     if (!loaded_planner_.Free(d.position)) {
       if (const auto spot = loaded_planner_.NearestFree(d.position, 3.0, Lasting())) {
         d.position = *spot;
-        Log("move", D(j), d.part, d.position);
+        Log(LogKind::kMove, true, j, d.part, d.position);
       }
     }
     Schedule(now_ + kRetry, again, j);
@@ -627,7 +627,7 @@ class Simulation {
 
   void DeliveryBackedOff(int j, EventType again) {
     DeliveryRobot& d = Arrive(j);
-    Log("move", D(j), d.part, d.position);
+    Log(LogKind::kMove, true, j, d.part, d.position);
     Handle({now_, 0, again, j});
   }
 
@@ -687,7 +687,7 @@ class Simulation {
   // Algorithm 3 line 3: ask for the highest-mass unclaimed part of its partition.
   void DeliveryAtAssembler(int j) {
     DeliveryRobot& d = Arrive(j);
-    Log("move", D(j), -1, d.position);
+    Log(LogKind::kMove, true, j, -1, d.position);
     AssemblyRobot& a = assembly_[d.assembler];
     if ((a.position - d.position).norm() > world_.robots.comm_radius) {
       // it moved away since we last heard from it: try again
@@ -719,7 +719,7 @@ class Simulation {
     }
     masses_changed_ = true;
     d.part = reply.part;
-    Log("claim", D(j), reply.part, d.position);
+    Log(LogKind::kClaim, true, j, reply.part, d.position);
     DeliveryToDepot(j);
   }
 
@@ -731,7 +731,7 @@ class Simulation {
 
   void DeliveryAtDepot(int j) {
     DeliveryRobot& d = Arrive(j);
-    Log("load", D(j), d.part, d.position);
+    Log(LogKind::kLoad, true, j, d.part, d.position);
     Schedule(now_ + world_.robots.load_time, EventType::kDeliveryLoaded, j);
   }
 
@@ -751,7 +751,7 @@ class Simulation {
       // the assembly robot moved while we loaded: follow it
       return Schedule(now_, EventType::kDeliveryLoaded, j);  // drive again, to where it is now
     }
-    Log("handover", D(j), d.part, d.position);
+    Log(LogKind::kHandover, true, j, d.part, d.position);
     a.agent.Receive(d.part);
     ++report_.messages;
     d.part = -1;
@@ -828,7 +828,7 @@ class Simulation {
       planner_.SetPlaced(placed_flags_);
       loaded_planner_.SetPlaced(placed_flags_);
     }
-    Log("place", A(i), v, a.position);
+    Log(LogKind::kPlace, false, i, v, a.position);
     if (options_.physics) StepBackOntoLastingFloor(i);
     report_.placements.push_back({now_, bp_.part(v).id, i});
     ++report_.placed_by[i];
@@ -1029,12 +1029,25 @@ std::string TimelineCsv(const RunReport& r) {
   return out;
 }
 
-std::string RunLogCsv(const RunReport& r) {
+namespace {
+constexpr const char* kLogWords[] = {"deploy", "move", "claim", "load", "handover", "place"};
+}  // namespace
+
+const char* LogKindName(LogKind kind) { return kLogWords[static_cast<int>(kind)]; }
+
+std::optional<LogKind> ParseLogKind(std::string_view word) {
+  for (int k = 0; k < static_cast<int>(std::size(kLogWords)); ++k) {
+    if (word == kLogWords[k]) return static_cast<LogKind>(k);
+  }
+  return std::nullopt;
+}
+
+std::string RunLogCsv(const RunReport& r, const models::Blueprint& blueprint) {
   std::string out = "# world: " + r.world_source + "\nt,event,robot,part,x,y\n";
-  char buf[160];
+  char buf[200];
   for (const auto& e : r.log) {
-    std::snprintf(buf, sizeof buf, "%.3f,%s,%s,%s,%.4f,%.4f\n", e.t, e.event.c_str(), e.robot.c_str(), e.part.c_str(),
-                  e.position.x(), e.position.y());
+    std::snprintf(buf, sizeof buf, "%.3f,%s,%c%d,%s,%.4f,%.4f\n", e.t, LogKindName(e.kind), e.delivery ? 'd' : 'a',
+                  e.robot, e.part >= 0 ? blueprint.part(e.part).id.c_str() : "", e.position.x(), e.position.y());
     out += buf;
   }
   return out;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "models/world.h"
@@ -50,12 +51,21 @@ struct TimelineRow {
   std::vector<double> robot_mass;  ///< M_P of each assembly robot (scaled, see README)
 };
 
-/// An event of the run log, for replays (`cobuild render`).
+/// What a run log row records.
+enum class LogKind : std::uint8_t { kDeploy, kMove, kClaim, kLoad, kHandover, kPlace };
+/// "deploy", "move", "claim", "load", "handover", "place" (the log's words).
+const char* LogKindName(LogKind kind);
+/// The kind a log word names, if any.
+std::optional<LogKind> ParseLogKind(std::string_view word);
+
+/// An event of the run log, for replays (`cobuild render`). Compact: a run
+/// logs about six a part, and the names are written out only in the CSV.
 struct LogEvent {
   double t{0.0};
-  std::string event;  ///< deploy, move, claim, load, handover, place
-  std::string robot;  ///< "a0", "d1", ...
-  std::string part;   ///< or empty
+  LogKind kind{LogKind::kMove};
+  bool delivery{false};  ///< a delivery robot ("d1"), else an assembly robot ("a0")
+  int robot{0};          ///< its index in its team
+  models::PartIndex part{-1};  ///< or -1
   Eigen::Vector2d position{Eigen::Vector2d::Zero()};
 };
 
@@ -96,6 +106,6 @@ std::string RunSummary(const RunReport& report);
 /// t,placed,availability,throughput,mass_a0,mass_a1,...
 std::string TimelineCsv(const RunReport& report);
 /// t,event,robot,part,x,y
-std::string RunLogCsv(const RunReport& report);
+std::string RunLogCsv(const RunReport& report, const models::Blueprint& blueprint);
 
 }  // namespace cobuild::engine

@@ -52,6 +52,7 @@ cli_test(run_bad_camera 2 "--camera must be X,Y,Z in metres, got '1,2'" run ${ex
 cli_test(run_bad_fov 2 "--fov must be a number in \\[5, 150\\], got '200'" run ${examples}/tower3.yaml --movie bad.mp4 --fov 200)
 add_test(NAME cli.movie_without_ffmpeg COMMAND ${expect} 2 "--movie needs ffmpeg, which is not installed"
   /usr/bin/env PATH=/nonexistent ${cli} run ${examples}/tower3.yaml --movie never.mp4)
+cli_test(render_unknown_part 2 "unknown_part_log.csv:4:1: error: part 'h9' is not in the world's blueprint" render ${bad}/unknown_part_log.csv --world ${examples}/hallway_world.yaml --frames frames_bad)
 cli_test(render_needs_output 2 "needs --frames DIR and/or --movie" render ${examples}/hallway_world.yaml)
 cli_test(generate_unknown 2 "unknown world 'glider'" generate glider)
 cli_test(generate_airplane_needs_output 2 "refers to mesh files: give --output FILE" generate airplane)

@@ -393,11 +393,10 @@ int Render(const Args& args) {
                          {"--no-ghosts"}, 1);
   if (!p.Has("--frames") && !p.Has("--movie")) UsageError("'render' needs --frames DIR and/or --movie FILE.mp4");
   std::string world_path = p.Get("--world");
-  std::string logged_world;
-  std::vector<engine::LogEvent> events = Replay::ReadLog(p.positional[0], &logged_world);
-  if (world_path.empty()) world_path = logged_world;
+  if (world_path.empty()) world_path = Replay::LoggedWorld(p.positional[0]);
   if (world_path.empty()) UsageError("the run log names no world: give --world WORLD");
   const models::World world = models::LoadWorldOrBlueprintFile(world_path);
+  std::vector<engine::LogEvent> events = Replay::ReadLog(p.positional[0], world);
   const render::FrameSettings settings = ParseFrameSettings(p, world);
   std::string error;
   const int frames = RenderFrames(p, world, settings, Replay(world, std::move(events)), &error);
@@ -434,7 +433,7 @@ int Run(const Args& args) {
   bool written = true;
   if (p.Has("--report")) written = WriteOutput(p.Get("--report"), engine::RunReportJson(report)) && written;
   if (p.Has("--timeline")) written = WriteOutput(p.Get("--timeline"), engine::TimelineCsv(report)) && written;
-  if (p.Has("--log")) written = WriteOutput(p.Get("--log"), engine::RunLogCsv(report)) && written;
+  if (p.Has("--log")) written = WriteOutput(p.Get("--log"), engine::RunLogCsv(report, *world.blueprint)) && written;
   std::printf("%s\n", engine::RunSummary(report).c_str());
   if (frames_wanted) {
     std::string error;

@@ -11,26 +11,20 @@ namespace cobuild::cli {
 
 Replay::Replay(const models::World& world, std::vector<engine::LogEvent> events) : world_(world) {
   std::stable_sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
-  auto track = [&](const std::string& name) -> Track& {
+  auto track = [&](bool delivery, int index) -> Track& {
     for (auto& t : tracks_) {
-      if (t.name == name) return t;
+      if (t.delivery == delivery && t.index == index) return t;
     }
-    Track t;
-    t.name = name;
-    t.delivery = !name.empty() && name[0] == 'd';
-    t.index = name.size() > 1 ? std::atoi(name.c_str() + 1) : 0;
-    tracks_.push_back(t);
+    tracks_.push_back({delivery, index, {}, {}});
     return tracks_.back();
   };
   for (const auto& e : events) {
     end_ = std::max(end_, e.t);
-    Track& t = track(e.robot);
+    Track& t = track(e.delivery, e.robot);
     t.positions.push_back({e.t, e.position});
-    models::PartIndex part = -1;
-    if (!e.part.empty()) part = world.blueprint->Find(e.part).value_or(-1);
-    if (e.event == "load" && part >= 0) t.loads.push_back({e.t, part});
-    if (e.event == "handover") t.loads.push_back({e.t, -1});
-    if (e.event == "place" && part >= 0) placements_.push_back({e.t, {part, t.index}});
+    if (e.kind == engine::LogKind::kLoad && e.part >= 0) t.loads.push_back({e.t, e.part});
+    if (e.kind == engine::LogKind::kHandover) t.loads.push_back({e.t, -1});
+    if (e.kind == engine::LogKind::kPlace && e.part >= 0) placements_.push_back({e.t, {e.part, t.index}});
   }
   std::sort(tracks_.begin(), tracks_.end(), [](const Track& a, const Track& b) {
     return a.delivery != b.delivery ? !a.delivery : a.index < b.index;
@@ -66,7 +60,16 @@ render::Snapshot Replay::At(double t) const {
   return s;
 }
 
-std::vector<engine::LogEvent> Replay::ReadLog(const std::string& path, std::string* world_path) {
+std::string Replay::LoggedWorld(const std::string& path) {
+  std::istringstream in(models::ReadInputFile(path));
+  std::string line;
+  while (std::getline(in, line) && !line.empty() && line[0] == '#') {
+    if (line.rfind("# world: ", 0) == 0) return line.substr(9);
+  }
+  return "";
+}
+
+std::vector<engine::LogEvent> Replay::ReadLog(const std::string& path, const models::World& world) {
   const std::string text = models::ReadInputFile(path);
   std::vector<engine::LogEvent> out;
   std::istringstream in(text);
@@ -75,10 +78,6 @@ std::vector<engine::LogEvent> Replay::ReadLog(const std::string& path, std::stri
   bool header = false;
   while (std::getline(in, line)) {
     ++number;
-    if (line.rfind("# world: ", 0) == 0) {
-      if (world_path) *world_path = line.substr(9);
-      continue;
-    }
     if (line.empty() || line[0] == '#') continue;
     if (!header) {
       if (line != "t,event,robot,part,x,y") throw models::InputError({path, number, 1}, "not a cobuild run log (header t,event,robot,part,x,y)");
@@ -95,9 +94,23 @@ std::vector<engine::LogEvent> Replay::ReadLog(const std::string& path, std::stri
     char* end = nullptr;
     e.t = std::strtod(cells[0].c_str(), &end);
     if (*end != '\0') throw models::InputError({path, number, 1}, "bad time '" + cells[0] + "'");
-    e.event = cells[1];
-    e.robot = cells[2];
-    e.part = cells[3];
+    const std::optional<engine::LogKind> kind = engine::ParseLogKind(cells[1]);
+    if (!kind) throw models::InputError({path, number, 1}, "unknown event '" + cells[1] + "'");
+    e.kind = *kind;
+    // the robot: a (assembly) or d (delivery) and its index in the team
+    const std::string& robot = cells[2];
+    const bool team = !robot.empty() && (robot[0] == 'a' || robot[0] == 'd');
+    const long index = robot.size() > 1 ? std::strtol(robot.c_str() + 1, &end, 10) : -1;
+    if (!team || *end != '\0' || index < 0 || index > 100000) {
+      throw models::InputError({path, number, 1}, "bad robot '" + robot + "' (a0, d1, ...)");
+    }
+    e.delivery = robot[0] == 'd';
+    e.robot = static_cast<int>(index);
+    if (!cells[3].empty()) {
+      const std::optional<models::PartIndex> part = world.blueprint->Find(cells[3]);
+      if (!part) throw models::InputError({path, number, 1}, "part '" + cells[3] + "' is not in the world's blueprint");
+      e.part = *part;
+    }
     e.position = {std::strtod(cells[4].c_str(), nullptr), std::strtod(cells[5].c_str(), nullptr)};
     out.push_back(e);
   }

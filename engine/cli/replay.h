@@ -15,8 +15,11 @@ namespace cobuild::cli {
 class Replay {
  public:
   Replay(const models::World& world, std::vector<engine::LogEvent> events);
-  /// Reads a run log file; throws models::InputError for a bad file.
-  static std::vector<engine::LogEvent> ReadLog(const std::string& path, std::string* world_path);
+  /// The world a run log file names ("# world: PATH"), or "".
+  static std::string LoggedWorld(const std::string& path);
+  /// Reads a run log file of a run of `world`; throws models::InputError for
+  /// a bad file (a part or robot `world` does not have, among others).
+  static std::vector<engine::LogEvent> ReadLog(const std::string& path, const models::World& world);
 
   /// The world at time t: placed parts and who placed them, robots where they
   /// were (interpolated between their logged positions), loads carried.
@@ -25,7 +28,6 @@ class Replay {
 
  private:
   struct Track {
-    std::string name;
     bool delivery{false};
     int index{0};
     std::vector<std::pair<double, Eigen::Vector2d>> positions;
