@@ -31,6 +31,24 @@ double BoxDistance(const Eigen::AlignedBox2d& box, const Eigen::Vector2d& p) {
   return d.norm();
 }
 
+// Whether the segment a-b passes through the inside of `box` (slab test).
+bool SegmentCrosses(const Eigen::AlignedBox2d& box, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  double t0 = 0.0, t1 = 1.0;
+  const Eigen::Vector2d d = b - a;
+  for (int i = 0; i < 2; ++i) {
+    if (std::abs(d[i]) < 1e-12) {
+      if (a[i] <= box.min()[i] || a[i] >= box.max()[i]) return false;
+      continue;
+    }
+    double lo = (box.min()[i] - a[i]) / d[i], hi = (box.max()[i] - a[i]) / d[i];
+    if (lo > hi) std::swap(lo, hi);
+    t0 = std::max(t0, lo);
+    t1 = std::min(t1, hi);
+    if (t0 >= t1) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 double LoadedRadius(const models::World& world) {
@@ -47,7 +65,8 @@ FloorPlanner::FloorPlanner(const models::World& world, PlannerSettings settings)
   if (settings_.radius <= 0.0) settings_.radius = world.robots.radius;
   Eigen::AlignedBox2d extent(world.site.min, world.site.max);
   extent.extend(world.depot);
-  for (const auto& wall : world.walls) extent.extend(Footprint(WallBounds(wall)));
+  for (const auto& wall : world.walls) walls_.push_back(Footprint(WallBounds(wall)));
+  for (const auto& wall : walls_) extent.extend(wall);
   bounds_ = PartBounds(*world.blueprint);
   for (const auto& box : bounds_) extent.extend(Footprint(box));
   const Eigen::Vector2d margin = Eigen::Vector2d::Constant(1.0 + world.robots.radius);
@@ -69,6 +88,11 @@ void FloorPlanner::SetParked(std::vector<Eigen::Vector2d> robots) {
   Rebuild();
 }
 
+bool FloorPlanner::CanReach(const Eigen::Vector2d& spot, const Eigen::Vector2d& target, double reach) const {
+  if ((spot - target).norm() > reach) return false;
+  return std::none_of(walls_.begin(), walls_.end(), [&](const auto& wall) { return SegmentCrosses(wall, spot, target); });
+}
+
 Eigen::Vector2d FloorPlanner::Centre(int x, int y) const {
   return origin_ + settings_.cell * Eigen::Vector2d(x + 0.5, y + 0.5);
 }
@@ -87,7 +111,7 @@ void FloorPlanner::Rebuild() {
       }
     }
   };
-  for (const auto& wall : world_->walls) mark_box(Footprint(WallBounds(wall)));
+  for (const auto& wall : walls_) mark_box(wall);
   // a part is in the way when its bottom is below a robot carrying a part (body + 0.3 m)
   const double overhead = settings_.robot_height + 0.3;
   for (std::size_t v = 0; v < placed_.size(); ++v) {
@@ -125,7 +149,7 @@ bool FloorPlanner::AnyStandingSpot(const std::vector<char>& cells, const Eigen::
   for (int y = std::max(0, cy - range); y <= std::min(ny_ - 1, cy + range); ++y) {
     for (int x = std::max(0, cx - range); x <= std::min(nx_ - 1, cx + range); ++x) {
       const Eigen::Vector2d c = Centre(x, y);
-      if (blocked_[Index(x, y)] || !cells[Index(x, y)] || (c - target).norm() > reach) continue;
+      if (blocked_[Index(x, y)] || !cells[Index(x, y)] || !CanReach(c, target, reach)) continue;
       if (keep_clear == nullptr || BoxDistance(*keep_clear, c) > settings_.radius + settings_.clearance) return true;
     }
   }
@@ -198,7 +222,7 @@ std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const E
   }
   auto is_goal = [&](int x, int y) {
     const Eigen::Vector2d c = Centre(x, y);
-    if ((c - target).norm() > reach) return false;
+    if (!CanReach(c, target, reach)) return false;
     if (goal_cells != nullptr && !(*goal_cells)[Index(x, y)]) return false;
     return keep_clear == nullptr || BoxDistance(*keep_clear, c) > settings_.radius + settings_.clearance;
   };

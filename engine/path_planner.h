@@ -80,12 +80,16 @@ class FloorPlanner {
   void Rebuild();
   int Index(int x, int y) const { return y * nx_ + x; }
   Eigen::Vector2d Centre(int x, int y) const;
+  /// Whether a robot at `spot` can place a part at `target`: within `reach`,
+  /// and no wall between them (an arm does not reach across a wall).
+  bool CanReach(const Eigen::Vector2d& spot, const Eigen::Vector2d& target, double reach) const;
 
   const models::World* world_;
   PlannerSettings settings_;
   Eigen::Vector2d origin_;
   int nx_{0}, ny_{0};
   std::vector<Eigen::AlignedBox3d> bounds_;  // of every part at its target pose
+  std::vector<Eigen::AlignedBox2d> walls_;   // the walls' footprints
   std::vector<char> placed_;
   std::vector<Eigen::Vector2d> parked_;
   std::vector<char> blocked_;

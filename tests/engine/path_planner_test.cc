@@ -53,6 +53,26 @@ TEST(FloorPlanner, WallBetweenDepotAndSiteIsGoneAround) {
   EXPECT_EQ(FirstCollidingSegment(w, placed, {}, *path, {0.2, 0.2, 0.2}), -1);
 }
 
+TEST(FloorPlanner, NoPartIsPlacedAcrossAWall) {
+  // a thin wall 0.5 m in front of the goal, open above y = 0.5: a robot with
+  // a 0.8 m reach could reach the goal across it from x = 4.79, but an arm
+  // does not pass through a wall; it must go round to the goal's side
+  const models::World w = Room("  - {box: [0.04, 1.5, 1], at: [5.0, -0.25, 0.5]}\n");
+  FloorPlanner planner(w);
+  const Eigen::Vector2d goal(5.5, 0);
+  const auto path = planner.Plan(w.depot, goal, 0.8);
+  ASSERT_TRUE(path.has_value());
+  const Eigen::Vector2d spot = path->points.back();
+  EXPECT_LE((spot - goal).norm(), 0.8);
+  // the line from the spot to the goal passes the wall's plane x = 5 above its end
+  const double a = (5.0 - spot.x()) / (goal.x() - spot.x());
+  EXPECT_TRUE(spot.x() > 5.02 || (a >= 0.0 && a <= 1.0 && spot.y() + a * (goal.y() - spot.y()) > 0.5))
+      << spot.transpose();
+  // with the wall's gap closed, no spot is left at all
+  const models::World closed = Room("  - {box: [0.04, 2.1, 1], at: [5.0, 0, 0.5]}\n");
+  EXPECT_FALSE(FloorPlanner(closed).Plan(closed.depot, goal, 0.8).has_value());
+}
+
 TEST(FloorPlanner, BlockedCorridorHasNoPath) {
   const models::World w = Room("  - {box: [0.1, 2.2, 1], at: [3, 0, 0.5]}\n");
   FloorPlanner planner(w);
