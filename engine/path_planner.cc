@@ -89,8 +89,11 @@ void FloorPlanner::SetParked(std::vector<Eigen::Vector2d> robots) {
 }
 
 bool FloorPlanner::CanReach(const Eigen::Vector2d& spot, const Eigen::Vector2d& target, double reach) const {
-  if ((spot - target).norm() > reach) return false;
-  return std::none_of(walls_.begin(), walls_.end(), [&](const auto& wall) { return SegmentCrosses(wall, spot, target); });
+  return (spot - target).norm() <= reach && InSight(spot, target);
+}
+
+bool FloorPlanner::InSight(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  return std::none_of(walls_.begin(), walls_.end(), [&](const auto& wall) { return SegmentCrosses(wall, a, b); });
 }
 
 Eigen::Vector2d FloorPlanner::Centre(int x, int y) const {
@@ -122,8 +125,10 @@ void FloorPlanner::Rebuild() {
 }
 
 std::optional<Eigen::Vector2d> FloorPlanner::NearestFree(const Eigen::Vector2d& p, double search,
-                                                        const std::vector<char>* cells) const {
-  if (Free(p) && (cells == nullptr || InCells(*cells, p))) return p;
+                                                        const std::vector<char>* cells,
+                                                        const Eigen::Vector2d* from) const {
+  auto seen = [&](const Eigen::Vector2d& q) { return from == nullptr || InSight(*from, q); };
+  if (Free(p) && (cells == nullptr || InCells(*cells, p)) && seen(p)) return p;
   const int cx = static_cast<int>(std::floor((p.x() - origin_.x()) / settings_.cell));
   const int cy = static_cast<int>(std::floor((p.y() - origin_.y()) / settings_.cell));
   const int range = static_cast<int>(std::ceil(search / settings_.cell));
@@ -132,7 +137,7 @@ std::optional<Eigen::Vector2d> FloorPlanner::NearestFree(const Eigen::Vector2d& 
   for (int y = std::max(0, cy - range); y <= std::min(ny_ - 1, cy + range); ++y) {
     for (int x = std::max(0, cx - range); x <= std::min(nx_ - 1, cx + range); ++x) {
       const double d = (Centre(x, y) - p).norm();
-      if (!blocked_[Index(x, y)] && (cells == nullptr || (*cells)[Index(x, y)]) && d < best) {
+      if (!blocked_[Index(x, y)] && (cells == nullptr || (*cells)[Index(x, y)]) && d < best && seen(Centre(x, y))) {
         best = d;
         out = Centre(x, y);
       }

@@ -68,9 +68,11 @@ class FloorPlanner {
     return Plan(from, target, reach).has_value();
   }
   /// The free grid point nearest p within `search` metres (p itself when
-  /// free), among `cells` when given.
+  /// free), among `cells` when given, and with no wall between it and
+  /// `from` when given (a robot at `from` steps there: never through a wall).
   std::optional<Eigen::Vector2d> NearestFree(const Eigen::Vector2d& p, double search,
-                                             const std::vector<char>* cells = nullptr) const;
+                                             const std::vector<char>* cells = nullptr,
+                                             const Eigen::Vector2d* from = nullptr) const;
   /// The footprint radius it keeps clear, m.
   double radius() const { return settings_.radius; }
   /// Whether a robot centred at p is clear of every obstacle (grid test).
@@ -83,6 +85,8 @@ class FloorPlanner {
   /// Whether a robot at `spot` can place a part at `target`: within `reach`,
   /// and no wall between them (an arm does not reach across a wall).
   bool CanReach(const Eigen::Vector2d& spot, const Eigen::Vector2d& target, double reach) const;
+  /// Whether no wall stands between a and b.
+  bool InSight(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
 
   const models::World* world_;
   PlannerSettings settings_;

@@ -240,12 +240,13 @@ class Simulation {
     return out;
   }
 
-  // The assembly robots at work (placing, or holding parts): they stay put.
+  // The assembly robots at work (placing a part): they stay put. One that
+  // holds a part it may not place yet waits, and steps aside like an idle one.
   std::vector<Eigen::Vector2d> AtWork(int except_assembly) const {
     std::vector<Eigen::Vector2d> out;
     for (std::size_t i = 0; i < assembly_.size(); ++i) {
       const AssemblyRobot& a = assembly_[i];
-      if (static_cast<int>(i) != except_assembly && (a.busy || a.agent.held() > 0)) out.push_back(a.position);
+      if (static_cast<int>(i) != except_assembly && a.busy) out.push_back(a.position);
     }
     return out;
   }
@@ -357,12 +358,23 @@ class Simulation {
     const double near = world_.robots.reach + 2.0 * loaded_planner_.radius() + 0.5;
     const Eigen::Vector2d at = bp_.part(v).position.head<2>();
     const Eigen::AlignedBox3d vb = part_bounds_[v];
+    // the parts other robots are putting down now count as down: two
+    // placements that each leave a spot may together leave none
+    std::vector<PartIndex> going_down;
+    for (const AssemblyRobot& other : assembly_) {
+      if (other.busy && other.placing >= 0 && other.placing != v && !placed_flags_[other.placing]) {
+        going_down.push_back(other.placing);
+        placed_flags_[other.placing] = 1;
+      }
+    }
     const std::vector<char> before = FloorReachableNow();
     const std::vector<char> after =
         loaded_planner_.ConnectedCells(world_.depot, Eigen::AlignedBox2d(vb.min().head<2>(), vb.max().head<2>()));
+    for (PartIndex u : going_down) placed_flags_[u] = 0;
     bool shut_out = false;
     for (PartIndex u = 0; u < bp_.size() && !shut_out; ++u) {
       if (u == v || placed_flags_[u] || (bp_.part(u).position.head<2>() - at).norm() > near) continue;
+      if (std::find(going_down.begin(), going_down.end(), u) != going_down.end()) continue;
       bool placeable;
       {
         Timed ordering(report_.ordering_s);
@@ -376,6 +388,7 @@ class Simulation {
       shut_out = loaded_planner_.AnyStandingSpot(before, target, world_.robots.reach, keep) &&
                  !loaded_planner_.AnyStandingSpot(after, target, world_.robots.reach, keep);
     }
+    loaded_planner_.SetPlaced(placed_flags_);  // without the parts going down
     return shut_out;
   }
 
@@ -421,11 +434,11 @@ class Simulation {
       loaded_planner_.SetPlaced(placed_flags_);
       const std::vector<Eigen::Vector2d> others = Everyone(except_a, except_d);
       loaded_planner_.SetParked(others);
-      auto free = loaded_planner_.NearestFree(position, 1.5, Lasting());
+      auto free = loaded_planner_.NearestFree(position, 1.5, Lasting(), &position);
       if (!free) {
         const std::vector<char> reachable = FloorReachableNow();
         loaded_planner_.SetParked(others);
-        free = loaded_planner_.NearestFree(position, 1.5, &reachable);
+        free = loaded_planner_.NearestFree(position, 1.5, &reachable, &position);
       }
       if (free) {
         position = *free;
@@ -458,7 +471,7 @@ class Simulation {
       // a free spot there, clear of every other robot
       loaded_planner_.SetPlaced(placed_flags_);
       loaded_planner_.SetParked(Everyone(except_a, except_d));
-      if (const auto spot = loaded_planner_.NearestFree(out->points.back(), 1.5, Lasting())) {
+      if (const auto spot = loaded_planner_.NearestFree(out->points.back(), 1.5, Lasting(), &out->points.back())) {
         position = *spot;
         Log(LogKind::kMove, except_d >= 0, except_d >= 0 ? except_d : except_a, -1, position);
       }
@@ -491,7 +504,7 @@ class Simulation {
   void StepAside(const Eigen::Vector2d& spot, double footprint, int except_assembly) {
     for (std::size_t i = 0; i < assembly_.size(); ++i) {
       AssemblyRobot& a = assembly_[i];
-      if (static_cast<int>(i) == except_assembly || a.busy || a.agent.held() > 0) continue;
+      if (static_cast<int>(i) == except_assembly || a.busy) continue;
       if ((a.position - spot).norm() >= footprint + world_.robots.radius + 0.04) continue;
       std::vector<Eigen::Vector2d> others = Everyone(static_cast<int>(i), -1);
       others.push_back(spot);
@@ -499,11 +512,11 @@ class Simulation {
       // clear of the arriving robot's footprint, and where it could take a load
       const Eigen::Vector2d away =
           spot + DirectionOr(a.position - spot, Eigen::Vector2d::UnitX()) * (footprint + world_.robots.radius + 0.05);
-      auto free = loaded_planner_.NearestFree(away, 1.0, Lasting());
+      auto free = loaded_planner_.NearestFree(away, 1.0, Lasting(), &a.position);
       if (!free) {
         const std::vector<char> reachable = FloorReachableNow();  // only when needed: it rebuilds the grid
         loaded_planner_.SetParked(others);
-        free = loaded_planner_.NearestFree(away, 1.0, &reachable);
+        free = loaded_planner_.NearestFree(away, 1.0, &reachable, &a.position);
       }
       if (free) {
         a.position = *free;
@@ -541,7 +554,7 @@ class Simulation {
       std::vector<Eigen::Vector2d> others = Everyone(-1, static_cast<int>(j));
       for (const auto& q : way->points) others.push_back(q);  // keep off the way itself
       loaded_planner_.SetParked(others);
-      const auto spot = loaded_planner_.NearestFree(d.position, 2.0, Lasting());
+      const auto spot = loaded_planner_.NearestFree(d.position, 2.0, Lasting(), &d.position);
       if (!spot || distance_to_way(*spot) < clearance) continue;
       d.position = *spot;
       Log(LogKind::kMove, true, static_cast<int>(j), d.part, d.position);
@@ -567,7 +580,7 @@ class Simulation {
       // away from it; towards the depot from where it stands on top of it
       const Eigen::Vector2d toward = DirectionOr(where - at, DirectionOr(world_.depot - at, Eigen::Vector2d::UnitX()));
       const Eigen::Vector2d away = at + toward * (near + loaded_planner_.radius());
-      const auto spot = loaded_planner_.NearestFree(away, 1.0, Lasting());  // never into a closing box
+      const auto spot = loaded_planner_.NearestFree(away, 1.0, Lasting(), &where);  // never into a closing box
       if (!spot) continue;
       where = *spot;
       if (!d.moving) Log(LogKind::kMove, true, static_cast<int>(j), d.part, d.position);
@@ -590,8 +603,32 @@ class Simulation {
     AssemblyRobot& a = assembly_[i];
     if (lasting_loaded_.empty() || loaded_planner_.InCells(lasting_loaded_, a.position)) return;
     Timed timed(report_.paths_s);
-    planner_.SetParked(Parked(i, -1));
-    if (const auto out = planner_.Plan(a.position, a.position, 2.0, nullptr, &lasting_loaded_)) {
+    // where it waits for its next part (lasting floor where a loaded robot
+    // fits): driving as if loaded, clear of every robot, idle ones too, so
+    // that two robots at work side by side can each leave; else, from where
+    // a loaded robot does not fit, empty; else a spot that idle robots step
+    // aside from (two robots never stand in one place). Delivery robots on
+    // their way to it are not in the way: they meet it wherever it is.
+    std::vector<Eigen::Vector2d> everyone;
+    for (std::size_t k = 0; k < assembly_.size(); ++k) {
+      if (static_cast<int>(k) != i) everyone.push_back(assembly_[k].position);
+    }
+    for (const DeliveryRobot& d : delivery_) {
+      if (d.moving && d.assembler == i) continue;
+      everyone.push_back(d.moving ? d.destination : d.position);
+    }
+    loaded_planner_.SetParked(everyone);
+    std::optional<FloorPath> out = loaded_planner_.Plan(a.position, a.position, 4.0, nullptr, &lasting_loaded_);
+    if (!out) {
+      planner_.SetParked(everyone);
+      out = planner_.Plan(a.position, a.position, 4.0, nullptr, &lasting_loaded_);
+    }
+    if (!out) {
+      planner_.SetParked(Parked(i, -1));
+      out = planner_.Plan(a.position, a.position, 4.0, nullptr, &lasting_loaded_);
+      if (out) StepAside(out->points.back(), planner_.radius(), i);
+    }
+    if (out) {
       a.position = out->points.back();
       Log(LogKind::kMove, false, i, -1, a.position);
       Announce(i);
@@ -617,7 +654,7 @@ class Simulation {
     // already by the depot: make room, moving to where a loaded robot fits
     loaded_planner_.SetParked(Everyone(-1, j));
     if (!loaded_planner_.Free(d.position)) {
-      if (const auto spot = loaded_planner_.NearestFree(d.position, 3.0, Lasting())) {
+      if (const auto spot = loaded_planner_.NearestFree(d.position, 3.0, Lasting(), &d.position)) {
         d.position = *spot;
         Log(LogKind::kMove, true, j, d.part, d.position);
       }

@@ -6,8 +6,8 @@ seed: 1
 site: {min: [-0.5, 0.0], max: [2.52, 1.8399999999999999]}
 depot: [-2.5, 0.9199999999999999]
 walls:
-  - {box: [5.52, 0.1, 0.6], at: [-0.24, -0.05, 0.3]}
-  - {box: [5.52, 0.1, 0.6], at: [-0.24, 1.89, 0.3]}
+  - {box: [3.02, 0.1, 0.6], at: [1.01, -0.05, 0.3]}
+  - {box: [3.02, 0.1, 0.6], at: [1.01, 1.89, 0.3]}
   - {box: [0.1, 2.04, 0.6], at: [2.57, 0.9199999999999999, 0.3]}
 robots: {assembly: 2, delivery: 2, radius: 0.12, speed: 0.5, place_time: 4.0, load_time: 1.0, reach: 0.85, comm_radius: 4.0}
 controller: {ordering: mass, gamma: 0, partition_space: floor}

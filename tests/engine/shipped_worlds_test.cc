@@ -25,11 +25,11 @@ struct Shipped {
 const std::vector<Shipped>& ShippedWorlds() {
   const std::vector<std::pair<int, int>> matrix{{1, 1}, {3, 2}, {5, 4}, {2, 5}};
   // the board box with the paper's 2 + 2 robots and two other counts, the
-  // board rows with the paper's 2 + 2
+  // board rows with the paper's 2 + 2 and the boxes' counts
   static const std::vector<Shipped> all = {{"worlds/solid_box.yaml", "solid-box", {5, 4}, matrix},
                                            {"worlds/empty_box.yaml", "empty-box", {6, 4}, matrix},
                                            {"worlds/board_box.yaml", "board-box", {5, 6}, {{1, 1}, {2, 2}, {3, 2}}},
-                                           {"worlds/board_rows.yaml", "board-rows", {5, 5}, {{2, 2}}},
+                                           {"worlds/board_rows.yaml", "board-rows", {5, 5}, {{2, 2}, {1, 1}, {3, 2}, {5, 4}, {2, 5}}},
                                            {"worlds/airplane.yaml", "airplane", {18, 4}, {{1, 1}, {3, 2}, {5, 4}}}};
   return all;
 }
@@ -96,6 +96,16 @@ TEST(ShippedWorlds, DeliveryRobotsOnABlockedWayStepOffIt) {
   }
 }
 
+// A run of `world` with these robots and seed completes without violations.
+void ExpectBuilds(const models::World& world, int assembly, int delivery, int seed) {
+  RunOptions options;
+  options.assembly = assembly;
+  options.delivery = delivery;
+  options.seed = static_cast<std::uint64_t>(seed);
+  const RunReport r = RunConstruction(world, options);
+  EXPECT_TRUE(r.ok()) << RunSummary(r) << (r.violations.empty() ? "" : ": " + r.violations[0].detail);
+}
+
 TEST(ShippedWorlds, NoRobotOrPartIsShutInByAPlacement) {
   // runs of the session 3 matrix that recorded `unreachable`: in the empty
   // box a robot was left inside as the last gap of a ring closed (the
@@ -108,15 +118,7 @@ TEST(ShippedWorlds, NoRobotOrPartIsShutInByAPlacement) {
                                                                  {"worlds/empty_box.yaml", 4, 4, 3},
                                                                  {"worlds/empty_box.yaml", 4, 5, 3},
                                                                  {"worlds/board_rows.yaml", 2, 2, 2}};
-  for (const auto& [file, a, d, seed] : runs) {
-    const models::World world = models::LoadWorldFile(kSource + "/" + file);
-    RunOptions options;
-    options.assembly = a;
-    options.delivery = d;
-    options.seed = static_cast<std::uint64_t>(seed);
-    const RunReport r = RunConstruction(world, options);
-    EXPECT_TRUE(r.ok()) << RunSummary(r) << (r.violations.empty() ? "" : ": " + r.violations[0].detail);
-  }
+  for (const auto& [file, a, d, seed] : runs) ExpectBuilds(models::LoadWorldFile(kSource + "/" + file), a, d, seed);
 }
 
 TEST(ShippedWorlds, AirplaneStrutWithoutOneOfItsPostsIsAMissingDependency) {
@@ -137,6 +139,21 @@ TEST(ShippedWorlds, AirplaneStrutWithoutOneOfItsPostsIsAMissingDependency) {
   EXPECT_NE(strut->detail.find("stable once any of these is placed too: p3_1_5"), std::string::npos) << strut->detail;
   // what stands on the strut (the posts above, the stringers beside) is missing it too, nothing else
   for (const MissingDependency& m : r.missing) EXPECT_NE(m.detail.find("s3_1 moved"), std::string::npos) << m.part << ": " << m.detail;
+}
+
+TEST(ShippedWorlds, BoardRowsBuildWithMoreRobotsThanThePapers) {
+  // runs of the board rows that stalled or recorded `unreachable` before
+  // session 5's fixes to the controller (19 of 75 did, on this world): two
+  // robots stepped back onto one spot and neither could leave loaded; two
+  // placements under way at once left a board's place too narrow for a
+  // loaded robot (each alone left room); a robot stepping back was blocked
+  // by the spot reserved for the delivery robot on its way to it; a robot
+  // holding a part it could not place yet stood where the part it waited
+  // for had to be placed from (it now steps aside like an idle robot)
+  const std::vector<std::tuple<int, int, int>> runs{{2, 1, 2}, {2, 2, 3}, {2, 5, 1}, {3, 2, 1}, {3, 5, 2},
+                                                    {4, 1, 2}, {4, 3, 1}, {5, 1, 1}, {5, 3, 3}};
+  const models::World world = models::LoadWorldFile(kSource + "/worlds/board_rows.yaml");
+  for (const auto& [a, d, seed] : runs) ExpectBuilds(world, a, d, seed);
 }
 
 }  // namespace

@@ -156,8 +156,11 @@ std::string BoardRowsWorld(int rows) {
   const double gap = 0.02;  // m between the boards and the walls
   const double depth = w * rows + gap, width = length * per_row + 2 * gap;
   auto num = [](double x) { return FormatNumber(x); };
-  const std::string walls = "  - {box: [" + num(depth + 3.0) + ", 0.1, 0.6], at: [" + num(0.5 * depth - 1.5) + ", -0.05, 0.3]}\n" +
-                            "  - {box: [" + num(depth + 3.0) + ", 0.1, 0.6], at: [" + num(0.5 * depth - 1.5) + ", " + num(width + 0.05) + ", 0.3]}\n" +
+  // the walls run along the rows and 0.5 m beyond the first; in front of
+  // them, open floor with the depot, where robots wait and pass each other
+  const double lead = 0.5;
+  const std::string walls = "  - {box: [" + num(depth + lead) + ", 0.1, 0.6], at: [" + num(0.5 * (depth - lead)) + ", -0.05, 0.3]}\n" +
+                            "  - {box: [" + num(depth + lead) + ", 0.1, 0.6], at: [" + num(0.5 * (depth - lead)) + ", " + num(width + 0.05) + ", 0.3]}\n" +
                             "  - {box: [0.1, " + num(width + 0.2) + ", 0.6], at: [" + num(depth + 0.05) + ", " + num(0.5 * width) + ", 0.3]}\n";
   return WorldHeader("board-rows", "Rows of boards (paper V-B, reachability constraints): laid from the far end.",
                      "{min: [-0.5, 0.0], max: [" + num(depth) + ", " + num(width) + "]}", "[-2.5, " + num(0.5 * width) + "]",
