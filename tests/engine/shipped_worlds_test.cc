@@ -53,7 +53,23 @@ TEST(ShippedWorlds, ValidatePhysically) {
     const ValidationReport r = ValidateWorld(world, {});
     EXPECT_TRUE(r.ok) << ValidationSummary(r);
     EXPECT_TRUE(r.missing.empty());
-    EXPECT_TRUE(r.superfluous.empty()) << w.file;  // every part stands on exactly what it needs
+    if (w.generator != "airplane") {
+      EXPECT_TRUE(r.superfluous.empty()) << w.file;  // every part stands on exactly what it needs
+      continue;
+    }
+    // the airplane's ordering edges (paper V-A) are the only ones it does not
+    // stand on: a skin panel needs the stringers under it (the scaffolding is
+    // complete first), a wing spar its station's upper storeys (stable
+    // scaffolding first)
+    const models::Blueprint& bp = *world.blueprint;
+    EXPECT_FALSE(r.superfluous.empty());
+    for (const auto& e : r.superfluous) {
+      const std::string& from = bp.type_of(*bp.Find(e.from)).name;
+      const std::string& to = bp.type_of(*bp.Find(e.to)).name;
+      EXPECT_TRUE((from == "stringer" && to == "skin_panel") ||
+                  (to == "wing_spar" && (from == "post" || from == "strut" || from == "center_strut")))
+          << e.from << " -> " << e.to;
+    }
   }
 }
 

@@ -159,6 +159,15 @@ GeneratedWorld AirplaneWorld(int stations, int storeys) {
   };
 
   const int segs = storeys * kSegsPerStorey;
+  // the scaffolding of station i: its posts' segments and its cross struts
+  auto station = [&](int i) {
+    std::vector<std::string> out;
+    for (int side = 0; side < 2; ++side) {
+      for (int k = 0; k < segs; ++k) out.push_back(post_id(i, side, k));
+    }
+    for (int s = 0; s < storeys; ++s) out.push_back(strut_id(i, s));
+    return out;
+  };
   for (int i = 0; i < stations; ++i) {
     // the fuselage posts: segment k stands on segment k - 1, or on the strut below
     for (int side = 0; side < 2; ++side) {
@@ -189,8 +198,11 @@ GeneratedWorld AirplaneWorld(int stations, int storeys) {
         add(id("c", i, side, k), "post", {x_of(i), column_y, kSeg * (k + 0.5)}, needs);
       }
       const double inner = (side ? kWidth : 0.0) + out * 0.02, outer = column_y + out * 0.5 * kSeg;
-      add(id("w", i, side), "wing_spar", {x_of(i), 0.5 * (inner + outer), strut_top(0) - 0.5 * kStrutT},
-          {id("c", i, side, kSegsPerStorey - 1), post_id(i, side, kSegsPerStorey - 1)});
+      // it rests on the column and the post; and a wing comes only after
+      // stable scaffolding (paper V-A): the spar needs its whole station
+      std::vector<std::string> spar_needs{id("c", i, side, kSegsPerStorey - 1)};
+      for (const std::string& part : station(i)) spar_needs.push_back(part);
+      add(id("w", i, side), "wing_spar", {x_of(i), 0.5 * (inner + outer), strut_top(0) - 0.5 * kStrutT}, spar_needs);
       models::PartSpec* clamp =
           add(id("k", i, side), "clamp", {x_of(i), (side ? kWidth : 0.0) + out * kClampY, strut_top(0) + 0.02},
               {id("w", i, side)});
@@ -215,8 +227,15 @@ GeneratedWorld AirplaneWorld(int stations, int storeys) {
         p->access_from.push_back(id("t", i, 0));
       }
     }
+    // it rests on the two top struts; and the scaffolding under it is complete
+    // before it goes on (paper V-A): both stations and the stringers between
+    std::vector<std::string> panel_needs = station(i);
+    for (const std::string& part : station(i + 1)) panel_needs.push_back(part);
+    for (int s = 0; s + 1 < storeys; ++s) {
+      for (int k = 1; k <= 2; ++k) panel_needs.push_back(id("r", i, s, k));
+    }
     add(id("t", i, 0), "skin_panel", {x, 0.5 * kWidth, strut_top(storeys - 1) + 0.5 * (kSkinT + kSkinCamber)},
-        {strut_id(i, storeys - 1), strut_id(i + 1, storeys - 1)});
+        panel_needs);
     if (wing_station(i) && wing_station(i + 1)) {
       for (int side = 0; side < 2; ++side) {
         for (int k = 0; k < 2; ++k) {  // the inner panel, then the outer one
