@@ -255,16 +255,17 @@ class Simulation {
   const std::vector<char>* Lasting() const { return lasting_loaded_.empty() ? nullptr : &lasting_loaded_; }
 
   // Every other robot, idle or not (where a moving one is going): the spots a
-  // robot that steps aside must keep clear of.
-  std::vector<Eigen::Vector2d> Everyone(int except_assembly, int except_delivery) const {
+  // robot that steps aside must keep clear of. Delivery robots driving to
+  // assembly robot `coming_to` are left out (they meet it wherever it is).
+  std::vector<Eigen::Vector2d> Everyone(int except_assembly, int except_delivery, int coming_to = -1) const {
     std::vector<Eigen::Vector2d> out;
     for (std::size_t i = 0; i < assembly_.size(); ++i) {
       if (static_cast<int>(i) != except_assembly) out.push_back(assembly_[i].position);
     }
     for (std::size_t j = 0; j < delivery_.size(); ++j) {
-      if (static_cast<int>(j) != except_delivery) {
-        out.push_back(delivery_[j].moving ? delivery_[j].destination : delivery_[j].position);
-      }
+      const DeliveryRobot& d = delivery_[j];
+      if (static_cast<int>(j) == except_delivery || (coming_to >= 0 && d.moving && d.assembler == coming_to)) continue;
+      out.push_back(d.moving ? d.destination : d.position);
     }
     return out;
   }
@@ -358,23 +359,16 @@ class Simulation {
     const double near = world_.robots.reach + 2.0 * loaded_planner_.radius() + 0.5;
     const Eigen::Vector2d at = bp_.part(v).position.head<2>();
     const Eigen::AlignedBox3d vb = part_bounds_[v];
-    // the parts other robots are putting down now count as down: two
-    // placements that each leave a spot may together leave none
-    std::vector<PartIndex> going_down;
-    for (const AssemblyRobot& other : assembly_) {
-      if (other.busy && other.placing >= 0 && other.placing != v && !placed_flags_[other.placing]) {
-        going_down.push_back(other.placing);
-        placed_flags_[other.placing] = 1;
-      }
-    }
+    // the parts other robots are putting down now count as down (here only):
+    // two placements that each leave a spot may together leave none
+    const std::vector<PartIndex> going_down = PartsGoingDown(-1);
+    for (PartIndex u : going_down) placed_flags_[u] = 1;
     const std::vector<char> before = FloorReachableNow();
     const std::vector<char> after =
         loaded_planner_.ConnectedCells(world_.depot, Eigen::AlignedBox2d(vb.min().head<2>(), vb.max().head<2>()));
-    for (PartIndex u : going_down) placed_flags_[u] = 0;
     bool shut_out = false;
     for (PartIndex u = 0; u < bp_.size() && !shut_out; ++u) {
       if (u == v || placed_flags_[u] || (bp_.part(u).position.head<2>() - at).norm() > near) continue;
-      if (std::find(going_down.begin(), going_down.end(), u) != going_down.end()) continue;
       bool placeable;
       {
         Timed ordering(report_.ordering_s);
@@ -388,8 +382,21 @@ class Simulation {
       shut_out = loaded_planner_.AnyStandingSpot(before, target, world_.robots.reach, keep) &&
                  !loaded_planner_.AnyStandingSpot(after, target, world_.robots.reach, keep);
     }
+    for (PartIndex u : going_down) placed_flags_[u] = 0;
     loaded_planner_.SetPlaced(placed_flags_);  // without the parts going down
     return shut_out;
+  }
+
+  // The parts the assembly robots other than `except` are putting down now.
+  std::vector<PartIndex> PartsGoingDown(int except) const {
+    std::vector<PartIndex> out;
+    for (std::size_t k = 0; k < assembly_.size(); ++k) {
+      const AssemblyRobot& other = assembly_[k];
+      if (static_cast<int>(k) != except && other.busy && other.placing >= 0 && !placed_flags_[other.placing]) {
+        out.push_back(other.placing);
+      }
+    }
+    return out;
   }
 
   // Whether the parts the other assembly robots are putting down now, once
@@ -399,11 +406,9 @@ class Simulation {
   bool ShutInByWorkInProgress(const Eigen::Vector2d& spot, int i) {
     std::vector<char> after = placed_flags_;
     bool any = false;
-    for (std::size_t k = 0; k < assembly_.size(); ++k) {
-      const AssemblyRobot& other = assembly_[k];
-      if (static_cast<int>(k) == i || !other.busy || other.placing < 0) continue;
-      if (part_bounds_[other.placing].min().z() >= 0.6) continue;  // above the robots
-      after[other.placing] = 1;
+    for (PartIndex u : PartsGoingDown(i)) {
+      if (part_bounds_[u].min().z() >= 0.6) continue;  // above the robots
+      after[u] = 1;
       any = true;
     }
     if (!any) return false;
@@ -609,14 +614,7 @@ class Simulation {
     // a loaded robot does not fit, empty; else a spot that idle robots step
     // aside from (two robots never stand in one place). Delivery robots on
     // their way to it are not in the way: they meet it wherever it is.
-    std::vector<Eigen::Vector2d> everyone;
-    for (std::size_t k = 0; k < assembly_.size(); ++k) {
-      if (static_cast<int>(k) != i) everyone.push_back(assembly_[k].position);
-    }
-    for (const DeliveryRobot& d : delivery_) {
-      if (d.moving && d.assembler == i) continue;
-      everyone.push_back(d.moving ? d.destination : d.position);
-    }
+    const std::vector<Eigen::Vector2d> everyone = Everyone(i, -1, i);
     loaded_planner_.SetParked(everyone);
     std::optional<FloorPath> out = loaded_planner_.Plan(a.position, a.position, 4.0, nullptr, &lasting_loaded_);
     if (!out) {
