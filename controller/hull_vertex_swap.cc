@@ -98,12 +98,23 @@ std::vector<Site> MergeSites(std::span<const Eigen::Vector3d> points, std::span<
 // ---------------------------------------------------------------------------
 // messages
 
+// The bounding box of a hull: closed hulls whose boxes are apart are apart.
+struct Box {
+  Eigen::AlignedBox3d box;
+  bool Meets(const Box& o) const { return !box.isEmpty() && !o.box.isEmpty() && box.intersects(o.box); }
+  double Distance(const Box& o) const {
+    if (box.isEmpty() || o.box.isEmpty()) return kInf;
+    return (box.min() - o.box.max()).cwiseMax(o.box.min() - box.max()).cwiseMax(Eigen::Vector3d::Zero()).norm();
+  }
+};
+
 struct Hello {  // broadcast every round: who I am, my mass, my hull
   int from;
   double mass;
   std::shared_ptr<const std::vector<int>> shared_hull;  // one copy for all who hear it
   std::uint64_t version;  // changes whenever the sender's partition or masses change
   std::uint64_t losses;   // changes whenever the sender gives up a site (its hull may shrink)
+  Box box;                // of the hull
   const std::vector<int>& hull() const { return *shared_hull; }
 };
 
@@ -216,6 +227,10 @@ class PartitionAgent {
   const Eigen::Vector3d& position() const { return position_; }
   /// Changes whenever the partition, its masses or the robot's position do.
   std::uint64_t version() const { return version_; }
+  /// Changes whenever the hull or the robot's position do (not the masses).
+  std::uint64_t shape_version() const { return shape_version_; }
+  /// The bounding box of the hull (empty when the hull is).
+  const Eigen::AlignedBox3d& hull_box() const { return box_.box; }
   /// Changes whenever the robot gives up a site: while it stays, the hull only grows.
   std::uint64_t losses() const { return losses_; }
   std::int64_t messages() const { return messages_; }
@@ -272,25 +287,19 @@ class PartitionAgent {
   Hello Greeting() {
     ++messages_;
     // the hull as broadcast: copied once per change, shared by every receiver
-    if (!broadcast_ || broadcast_version_ != version_) {
+    if (!broadcast_ || broadcast_version_ != shape_version_) {
       broadcast_ = std::make_shared<const std::vector<int>>(hull_);
-      broadcast_version_ = version_;
+      broadcast_version_ = shape_version_;
     }
-    return {id_, Mass(), broadcast_, version_, losses_};
+    return {id_, Mass(), broadcast_, version_, losses_, box_};
   }
   // The masses of my sites changed (construction went on).
   void Touch() {
     ++version_;
     mass_changes_ = -1;
   }
-  void Hear(const Hello& hello) {
-    neighbours_.push_back(hello);
-    neighbour_boxes_.push_back(BoxOf(hello.hull()));
-  }
-  void ForgetNeighbours() {
-    neighbours_.clear();
-    neighbour_boxes_.clear();
-  }
+  void Hear(const Hello& hello) { neighbours_.push_back(hello); }
+  void ForgetNeighbours() { neighbours_.clear(); }
 
   // Algorithm 2 lines 4-8: the stealable neighbour hull site with the largest
   // positive ΔH, if any. Candidates are tried in order of ΔH, so the
@@ -321,11 +330,11 @@ class PartitionAgent {
     // not a candidate (its box is nearer than the hull: a cheap first test);
     // an empty robot (its sites all done) takes its first site anywhere in
     // the hulls it hears
-    const Box own = BoxOf(hull_);
+    const Box& own = box_;
     const double reach = 0.5 * comm_radius_;
     for (std::size_t k = 0; k < neighbours_.size(); ++k) {
       if (!(neighbours_[k].mass > m_self)) continue;  // no site of a lighter robot helps (eq. 4)
-      if (!hull_.empty() && own.Distance(neighbour_boxes_[k]) > reach) continue;
+      if (!hull_.empty() && own.Distance(neighbours_[k].box) > reach) continue;
       for (int v : neighbours_[k].hull()) {
         if (!hull_.empty() && own.box.squaredExteriorDistance(geometry_.point(v)) > reach * reach) continue;
         const double gain = TransferGain(sites_[v].mass, m_self, neighbours_[k].mass);
@@ -510,15 +519,6 @@ class PartitionAgent {
   const std::vector<int>& swap_hull() const { return swap_hull_; }
 
  private:
-  // The bounding box of a hull: closed hulls whose boxes are apart are apart.
-  struct Box {
-    Eigen::AlignedBox3d box;
-    bool Meets(const Box& o) const { return !box.isEmpty() && !o.box.isEmpty() && box.intersects(o.box); }
-    double Distance(const Box& o) const {
-      if (box.isEmpty() || o.box.isEmpty()) return kInf;
-      return (box.min() - o.box.max()).cwiseMax(o.box.min() - box.max()).cwiseMax(Eigen::Vector3d::Zero()).norm();
-    }
-  };
   Box BoxOf(const std::vector<int>& hull) const {
     Box b;
     for (int s : hull) b.box.extend(geometry_.point(s));
@@ -583,7 +583,7 @@ class PartitionAgent {
     for (std::size_t t = 0; t < n; ++t) {
       const std::size_t k = (first + t) % n;
       const Hello& nb = neighbours_[k];
-      if (nb.from == skip || nb.from == skip_too || !box.Meets(neighbour_boxes_[k])) continue;
+      if (nb.from == skip || nb.from == skip_too || !box.Meets(nb.box)) continue;
       bool meets;
       if (nb.from == donor) {
         rest.clear();
@@ -638,6 +638,7 @@ class PartitionAgent {
         if (d < best) {
           best = d;
           position_ = geometry_.point(s);
+          ++shape_version_;
         }
       }
     }
@@ -650,6 +651,8 @@ class PartitionAgent {
 
   void Refresh() {
     ++version_;
+    ++shape_version_;
+    box_ = BoxOf(hull_);
     if (!owned_.empty()) {
       Eigen::Vector3d c = Eigen::Vector3d::Zero();
       for (int s : hull_) c += geometry_.point(s);
@@ -665,7 +668,7 @@ class PartitionAgent {
   std::vector<int> owned_;
   std::vector<char> member_;  // per site: 1 when owned (what HullWithout asks)
   std::vector<int> hull_;
-  std::shared_ptr<const std::vector<int>> broadcast_;  // hull_ at version broadcast_version_
+  std::shared_ptr<const std::vector<int>> broadcast_;  // hull_ at shape version broadcast_version_
   std::uint64_t broadcast_version_{0};
   static constexpr int kResum = 64;
   mutable double mass_{0.0};
@@ -674,7 +677,6 @@ class PartitionAgent {
   SiteMemo<Refusal> refusals_;  // by site
   std::uint64_t refusals_losses_{0};
   std::uint64_t losses_{0};  // sites this robot has given up (its hull may have shrunk)
-  std::vector<Box> neighbour_boxes_;  // the bounding box of each neighbour's hull
   mutable std::size_t last_blocker_{0};  // index into neighbours_
   std::vector<int> swap_hull_;
   // hull(P \ {rest_site_}) as Decide computed it at version rest_version_, for Remove
@@ -686,6 +688,8 @@ class PartitionAgent {
   std::uint64_t swap_refusals_version_{0};
   std::int64_t messages_{0};
   std::uint64_t version_{0};
+  std::uint64_t shape_version_{0};
+  Box box_;  // of hull_
   static constexpr int kSwapPatience = 3;
   int rounds_without_steal_{0};
   bool searched_swaps_{false};
@@ -797,7 +801,7 @@ StepReport HullVertexSwap::Step() {
   for (int i = 0; i < n; ++i) {
     const PartitionAgent& a = *agents_[i];
     if (a.hull().empty()) boxes[i].extend(a.position());
-    for (int s : a.hull()) boxes[i].extend(geometry_.point(s));
+    else boxes[i] = a.hull_box();
   }
   range_cache_.resize(static_cast<std::size_t>(n) * n);
   for (int i = 0; i < n; ++i) {
@@ -807,7 +811,8 @@ StepReport HullVertexSwap::Step() {
       // the radio's answer stands while neither robot's hull or position
       // moved, and "in range" also while two hulls only grew
       InRange& cached = range_cache_[static_cast<std::size_t>(i) * n + j];
-      const bool same = cached.known && cached.version_a == a.version() && cached.version_b == b.version();
+      const bool same =
+          cached.known && cached.version_a == a.shape_version() && cached.version_b == b.shape_version();
       const bool grew = cached.known && cached.near && cached.hulls && cached.losses_a == a.losses() &&
                         cached.losses_b == b.losses();
       if (same || grew) {
@@ -817,7 +822,7 @@ StepReport HullVertexSwap::Step() {
         }
         continue;
       }
-      cached = {true, a.version(), b.version(), a.losses(), b.losses(), !a.hull().empty() && !b.hull().empty(), false};
+      cached = {true, a.shape_version(), b.shape_version(), a.losses(), b.losses(), !a.hull().empty() && !b.hull().empty(), false};
       const Eigen::Vector3d gap =
           (boxes[i].min() - boxes[j].max()).cwiseMax(boxes[j].min() - boxes[i].max()).cwiseMax(Eigen::Vector3d::Zero());
       if (gap.norm() > settings_.comm_radius) continue;

@@ -111,7 +111,7 @@ class HullVertexSwap {
   std::vector<int> owner_;
   std::vector<int> woken_;  // sites that gained mass, to be claimed
   std::vector<std::unique_ptr<PartitionAgent>> agents_;
-  // who heard whom, per pair i < j, and at which versions and losses of the
+  // who heard whom, per pair i < j, and at which shape versions and losses of the
   // two robots (whether both had hulls then)
   struct InRange {
     bool known{false};

@@ -887,8 +887,9 @@ class Simulation {
     if (mass_.remaining() > 0) Schedule(now_ + options_.partition_period_s, EventType::kPartitionRound, -1);
     if (!masses_changed_ && partition_->converged()) return;  // nothing new to balance
     masses_changed_ = false;
+    const std::vector<std::pair<int, double>> changes = SiteMasses();  // ordering's share
     Timed timed(report_.partition_s);
-    for (const auto& [site, mass] : SiteMasses()) {
+    for (const auto& [site, mass] : changes) {
       if (mass != partition_->sites()[site].mass) partition_->SetSiteMass(site, mass);
     }
     const auto before = PartitionMessages();
