@@ -233,6 +233,8 @@ class PartitionAgent {
   const Eigen::AlignedBox3d& hull_box() const { return box_.box; }
   /// Changes whenever the robot gives up a site: while it stays, the hull only grows.
   std::uint64_t losses() const { return losses_; }
+  /// Changes whenever the robot takes a site: while it stays, the hull only shrinks.
+  std::uint64_t gains() const { return gains_; }
   std::int64_t messages() const { return messages_; }
   void CountMessages(std::int64_t n) { messages_ += n; }
 
@@ -249,6 +251,7 @@ class PartitionAgent {
   }
 
   void Add(int site) {
+    ++gains_;
     owned_.insert(std::lower_bound(owned_.begin(), owned_.end(), site), site);
     member_[static_cast<std::size_t>(site)] = 1;
     Counted(+sites_[site].mass);
@@ -677,6 +680,7 @@ class PartitionAgent {
   SiteMemo<Refusal> refusals_;  // by site
   std::uint64_t refusals_losses_{0};
   std::uint64_t losses_{0};  // sites this robot has given up (its hull may have shrunk)
+  std::uint64_t gains_{0};   // sites this robot has taken (its hull may have grown)
   mutable std::size_t last_blocker_{0};  // index into neighbours_
   std::vector<int> swap_hull_;
   // hull(P \ {rest_site_}) as Decide computed it at version rest_version_, for Remove
@@ -809,30 +813,40 @@ StepReport HullVertexSwap::Step() {
       const PartitionAgent& a = *agents_[i];
       const PartitionAgent& b = *agents_[j];
       // the radio's answer stands while neither robot's hull or position
-      // moved, and "in range" also while two hulls only grew
+      // moved, "in range" also while two hulls only grew or the two sites
+      // that were in range of each other are still the robots', and "out
+      // of range" while two hulls only shrank (and are still there)
       InRange& cached = range_cache_[static_cast<std::size_t>(i) * n + j];
       const bool same =
           cached.known && cached.version_a == a.shape_version() && cached.version_b == b.shape_version();
       const bool grew = cached.known && cached.near && cached.hulls && cached.losses_a == a.losses() &&
                         cached.losses_b == b.losses();
-      if (same || grew) {
+      const bool shrank = cached.known && !cached.near && cached.hulls && !a.hull().empty() && !b.hull().empty() &&
+                          cached.gains_a == a.gains() && cached.gains_b == b.gains();
+      const bool kept = cached.known && cached.near && cached.witness[0] >= 0 && owner_[cached.witness[0]] == i &&
+                        owner_[cached.witness[1]] == j;
+      if (same || grew || shrank || kept) {
         if (cached.near) {
           in_range[i].push_back(j);
           in_range[j].push_back(i);
         }
         continue;
       }
-      cached = {true, a.shape_version(), b.shape_version(), a.losses(), b.losses(), !a.hull().empty() && !b.hull().empty(), false};
+      cached = {true,        a.shape_version(), b.shape_version(), a.losses(), b.losses(), a.gains(), b.gains(),
+                !a.hull().empty() && !b.hull().empty(), false};
       const Eigen::Vector3d gap =
           (boxes[i].min() - boxes[j].max()).cwiseMax(boxes[j].min() - boxes[i].max()).cwiseMax(Eigen::Vector3d::Zero());
       if (gap.norm() > settings_.comm_radius) continue;
       const Eigen::Vector3d span = boxes[i].max().cwiseMax(boxes[j].max()) - boxes[i].min().cwiseMin(boxes[j].min());
       bool near;
-      if (span.norm() <= settings_.comm_radius) near = true;  // every point of one is within range of every point of the other
+      if (span.norm() <= settings_.comm_radius) {  // every point of one is within range of every point of the other
+        near = true;
+        if (cached.hulls) cached.witness = {a.hull()[0], b.hull()[0]};
+      }
       else if (a.hull().empty() && b.hull().empty()) near = (a.position() - b.position()).norm() <= settings_.comm_radius;
       else if (a.hull().empty()) near = geometry_.PointDistance(a.position(), b.hull()) <= settings_.comm_radius;
       else if (b.hull().empty()) near = geometry_.PointDistance(b.position(), a.hull()) <= settings_.comm_radius;
-      else near = geometry_.WithinDistance(a.hull(), b.hull(), settings_.comm_radius);
+      else near = geometry_.WithinDistance(a.hull(), b.hull(), settings_.comm_radius, &cached.witness);
       cached.near = near;
       if (near) {
         in_range[i].push_back(j);

@@ -5,6 +5,7 @@
 // comm_radius; a step is one synchronous round of messages.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -111,14 +112,17 @@ class HullVertexSwap {
   std::vector<int> owner_;
   std::vector<int> woken_;  // sites that gained mass, to be claimed
   std::vector<std::unique_ptr<PartitionAgent>> agents_;
-  // who heard whom, per pair i < j, and at which shape versions and losses of the
-  // two robots (whether both had hulls then)
+  // who heard whom, per pair i < j, and at which shape versions, losses and
+  // gains of the two robots (whether both had hulls then); for a pair in
+  // range, a site of each within range of each other, if known
   struct InRange {
     bool known{false};
     std::uint64_t version_a{0}, version_b{0};
     std::uint64_t losses_a{0}, losses_b{0};
+    std::uint64_t gains_a{0}, gains_b{0};
     bool hulls{false};
     bool near{false};
+    std::array<int, 2> witness{-1, -1};
   };
   std::vector<InRange> range_cache_;
   std::vector<std::vector<int>> in_range_;  // per robot, the robots it hears this step

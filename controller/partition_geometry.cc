@@ -492,7 +492,8 @@ double PartitionGeometry::Distance(std::span<const int> a, std::span<const int> 
   return best;
 }
 
-bool PartitionGeometry::WithinDistance(std::span<const int> a, std::span<const int> b, double range) const {
+bool PartitionGeometry::WithinDistance(std::span<const int> a, std::span<const int> b, double range,
+                                       std::array<int, 2>* witness) const {
   if (a.empty() || b.empty()) return false;
   if (!planar_) return Distance(a, b) <= range;
   Eigen::AlignedBox2d ba, bb;
@@ -513,7 +514,10 @@ bool PartitionGeometry::WithinDistance(std::span<const int> a, std::span<const i
   const double range2 = range * range;
   for (int s : na) {
     for (int t : nbv) {
-      if ((points_[s].head<2>() - points_[t].head<2>()).squaredNorm() <= range2) return true;
+      if ((points_[s].head<2>() - points_[t].head<2>()).squaredNorm() <= range2) {
+        if (witness) *witness = {s, t};
+        return true;
+      }
     }
   }
   if (Intersect(a, b)) return true;

@@ -63,7 +63,10 @@ class PartitionGeometry {
 
   /// Distance(a, b) <= range, deciding early where it can (bounding boxes,
   /// then a pair of vertices in range) instead of computing the distance.
-  bool WithinDistance(std::span<const int> a, std::span<const int> b, double range) const;
+  /// When a pair of vertices (one of a, one of b) in range decided it, they
+  /// go to `witness` (else it is left as it was).
+  bool WithinDistance(std::span<const int> a, std::span<const int> b, double range,
+                      std::array<int, 2>* witness = nullptr) const;
 
   /// Distance from a point to the hull of a vertex set, m (+inf when empty).
   double PointDistance(const Eigen::Vector3d& p, std::span<const int> hull) const;
