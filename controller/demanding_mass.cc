@@ -359,13 +359,19 @@ void DemandingMass::FinishUpdate() {
     cached_max_in_ = max_in;
     cached_max_out_ = max_out;
     cached_max_dist_ = max_dist;
+    // a zero φ stays zero under new maxima (φc, eq. 10, is local), unless
+    // the part's own neighbourhood changed
+    for (PartIndex q : dirty) cache_epoch_[q] = 0;
     ++epoch_;
     journal_all_ = true;
     return;
   }
   for (PartIndex q : dirty) {
     Journal(q);
-    if (status_[q] != PartStatus::kUnplaced) continue;
+    if (status_[q] != PartStatus::kUnplaced) {
+      cache_epoch_[q] = 0;  // computed again if it becomes unplaced
+      continue;
+    }
     cache_log2_[q] = ComputeLog2Mass(q, nullptr);
     cache_epoch_[q] = epoch_;
     ++evaluations_;
@@ -444,9 +450,12 @@ std::vector<PartIndex> DemandingMass::TakeChanges(bool* all) {
 LogMass DemandingMass::Mass(PartIndex v) const {
   if (status_[v] != PartStatus::kUnplaced) return {};
   if (cache_epoch_[v] != epoch_) {
-    cache_log2_[v] = ComputeLog2Mass(v, nullptr);
+    // a zero from an earlier epoch stands: the maxima do not enter φc (eq. 10)
+    if (cache_epoch_[v] == 0 || cache_log2_[v] != kNegInf) {
+      cache_log2_[v] = ComputeLog2Mass(v, nullptr);
+      ++evaluations_;
+    }
     cache_epoch_[v] = epoch_;
-    ++evaluations_;
   }
   return LogMass::FromLog2(cache_log2_[v]);
 }

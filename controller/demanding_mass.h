@@ -152,7 +152,8 @@ class DemandingMass {
   Histogram dist_hist_;       // over unplaced parts with finite dist
 
   // φ cache: valid when cache_epoch_[v] == epoch_; the epoch moves when a
-  // global quantity (max deg, max dist) changes, which changes every φ.
+  // global quantity (max deg, max dist) changes, which changes every
+  // positive φ. A zero φ of an earlier epoch stays valid; 0: never valid.
   mutable std::vector<double> cache_log2_;
   mutable std::vector<std::uint32_t> cache_epoch_;
   mutable std::uint64_t evaluations_{0};

@@ -187,8 +187,8 @@ class Simulation {
   // largest φ, so that 2^-1000 scores do not all read 0 at once), and never 0
   // for a part with φ > 0 (its site must have an owner to be delivered). The
   // partition's choices do not depend on the scale (SPEC §5: ΔH's sign).
-  double PartitionMass(PartIndex v) const {
-    const double log2 = mass_.Mass(v).log2();
+  double PartitionMass(PartIndex v) const { return PartitionMass(mass_.Mass(v).log2()); }
+  double PartitionMass(double log2) const {  // of a part whose φ is 2^log2
     if (!std::isfinite(log2)) return 0.0;
     return std::max(std::exp2(log2 - ref_log2_), std::numeric_limits<double>::min());
   }
@@ -207,11 +207,13 @@ class Simulation {
     }
     std::vector<std::pair<int, double>> out;
     if (all) {
+      std::vector<double>& log2 = scratch_log2_;  // every φ, read once
+      log2.resize(static_cast<std::size_t>(bp_.size()));
       double top = -std::numeric_limits<double>::infinity();
-      for (PartIndex v = 0; v < bp_.size(); ++v) top = std::max(top, mass_.Mass(v).log2());
+      for (PartIndex v = 0; v < bp_.size(); ++v) top = std::max(top, log2[v] = mass_.Mass(v).log2());
       ref_log2_ = std::isfinite(top) ? top : 0.0;
       std::vector<double> sums(site_count_, 0.0);
-      for (PartIndex v = 0; v < bp_.size(); ++v) sums[site_of_[v]] += PartitionMass(v);
+      for (PartIndex v = 0; v < bp_.size(); ++v) sums[site_of_[v]] += PartitionMass(log2[v]);
       for (std::size_t site = 0; site < site_count_; ++site) out.emplace_back(static_cast<int>(site), sums[site]);
       return out;
     }
@@ -971,6 +973,7 @@ class Simulation {
   std::vector<int> site_of_;
   std::size_t site_count_{0};
   double ref_log2_{0.0};  // the scale of the partition's masses (PartitionMass)
+  std::vector<double> scratch_log2_;  // SiteMasses: every part's log2 φ
   std::vector<AssemblyRobot> assembly_;
   std::vector<DeliveryRobot> delivery_;
   std::vector<char> placed_flags_;
