@@ -172,8 +172,13 @@ class Simulation {
     const bool planar = world_.controller.partition_space == models::PartitionSpace::kFloor;
     std::vector<controller::Site> sites = controller::MergeSites(points, std::vector<double>(bp_.size(), 0.0), planar);
     site_of_.assign(bp_.size(), -1);
+    site_start_.assign(1, 0);
     for (std::size_t s = 0; s < sites.size(); ++s) {
-      for (int v : sites[s].members) site_of_[v] = static_cast<int>(s);
+      for (int v : sites[s].members) {
+        site_of_[v] = static_cast<int>(s);
+        site_parts_.push_back(v);
+      }
+      site_start_.push_back(static_cast<int>(site_parts_.size()));
     }
     site_count_ = sites.size();
     for (const auto& [site, mass] : SiteMasses()) sites[site].mass = mass;  // the first call: every site
@@ -217,13 +222,14 @@ class Simulation {
       for (std::size_t site = 0; site < site_count_; ++site) out.emplace_back(static_cast<int>(site), sums[site]);
       return out;
     }
-    std::vector<int> sites;
+    std::vector<int>& sites = scratch_sites_;
+    sites.clear();
     for (PartIndex v : changed) sites.push_back(site_of_[v]);
     std::sort(sites.begin(), sites.end());
     sites.erase(std::unique(sites.begin(), sites.end()), sites.end());
     for (int site : sites) {
       double sum = 0.0;
-      for (int v : partition_->sites()[site].members) sum += PartitionMass(v);
+      for (int k = site_start_[site]; k < site_start_[site + 1]; ++k) sum += PartitionMass(site_parts_[k]);
       out.emplace_back(site, sum);
     }
     return out;
@@ -972,6 +978,8 @@ class Simulation {
   std::unique_ptr<controller::HullVertexSwap> partition_;
   std::vector<int> site_of_;
   std::size_t site_count_{0};
+  std::vector<int> site_start_, site_parts_;  // the parts of site s: site_parts_[site_start_[s] .. site_start_[s + 1])
+  std::vector<int> scratch_sites_;           // SiteMasses: the sites whose parts changed
   double ref_log2_{0.0};  // the scale of the partition's masses (PartitionMass)
   std::vector<double> scratch_log2_;  // SiteMasses: every part's log2 φ
   std::vector<AssemblyRobot> assembly_;
