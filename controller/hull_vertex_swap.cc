@@ -250,12 +250,14 @@ class PartitionAgent {
     return mass_;
   }
 
-  void Add(int site) {
+  void Add(int site) { Add(site, geometry_.HullWith(hull_, site)); }
+  /// Add() with the grown hull known: `grown` is HullWith(hull(), site).
+  void Add(int site, std::vector<int> grown) {
     ++gains_;
     owned_.insert(std::lower_bound(owned_.begin(), owned_.end(), site), site);
     member_[static_cast<std::size_t>(site)] = 1;
     Counted(+sites_[site].mass);
-    hull_ = geometry_.HullWith(hull_, site);
+    hull_ = std::move(grown);
     Refresh();
   }
   void Remove(int site) {
@@ -770,11 +772,16 @@ void HullVertexSwap::ClaimWokenSites() {
     }
     std::sort(nearest.begin(), nearest.end());
     int taker = -1;
+    std::vector<int> grown;
     for (const auto& [distance, r] : nearest) {
-      const std::vector<int> grown = geometry_.HullWith(agents_[r]->hull(), site);
+      grown = geometry_.HullWith(agents_[r]->hull(), site);
+      Eigen::AlignedBox3d box = agents_[r]->hull_box();  // holds the grown hull
+      box.extend(p);
       bool clear = true;
       for (int q = 0; q < robots() && clear; ++q) {
-        if (q != r && !agents_[q]->hull().empty() && geometry_.HullsMeet(grown, agents_[q]->hull())) clear = false;
+        const PartitionAgent& other = *agents_[q];
+        if (q == r || other.hull().empty() || geometry_.BoxesApart(box, other.hull_box())) continue;
+        if (geometry_.HullsMeet(grown, other.hull())) clear = false;
       }
       if (clear) {
         taker = r;
@@ -785,7 +792,7 @@ void HullVertexSwap::ClaimWokenSites() {
       waiting.push_back(site);
       continue;
     }
-    agents_[taker]->Add(site);
+    agents_[taker]->Add(site, std::move(grown));
     agents_[taker]->CountMessages(1);
     owner_[site] = taker;
   }
@@ -916,9 +923,10 @@ StepReport HullVertexSwap::Step() {
       ++report.aborted;
       continue;
     }
-    const Request& g = granted[k];
+    Request& g = granted[k];
     agents_[g.to]->Remove(g.site);
-    agents_[g.from]->Add(g.site);
+    if (g.give < 0) agents_[g.from]->Add(g.site, std::move(g.new_hull));  // the hull it asked with
+    else agents_[g.from]->Add(g.site);
     owner_[g.site] = g.from;
     ++report.transfers;
     if (g.give >= 0) {

@@ -477,6 +477,17 @@ bool PartitionGeometry::HullsMeet(std::span<const int> a, std::span<const int> b
   return Distance(a, b) <= kTouch3d;
 }
 
+bool PartitionGeometry::BoxesApart(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) const {
+  if (a.isEmpty() || b.isEmpty()) return true;
+  // 10 µm: more than the 1 µm grid's rounding (2-D) or the touching distance (3-D)
+  constexpr double kMargin = 1e-5;
+  const int dims = planar_ ? 2 : 3;
+  for (int d = 0; d < dims; ++d) {
+    if (a.min()[d] > b.max()[d] + kMargin || b.min()[d] > a.max()[d] + kMargin) return true;
+  }
+  return false;
+}
+
 double PartitionGeometry::Distance(std::span<const int> a, std::span<const int> b) const {
   if (a.empty() || b.empty()) return kInf;
   if (!planar_) {

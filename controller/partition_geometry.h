@@ -4,6 +4,7 @@
 // arithmetic on a 1 µm grid) or in 3-D (GJK on point sets, for the cone space).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <span>
 #include <vector>
@@ -56,6 +57,11 @@ class PartitionGeometry {
   /// returned (or subsequences of them): counter-clockwise convex polygons in
   /// the plane, tested in O(|a| + |b|) without checking that they are.
   bool HullsMeet(std::span<const int> a, std::span<const int> b) const;
+
+  /// Whether hulls with vertices in these two boxes are certainly apart for
+  /// HullsMeet (the boxes are apart by more than its rounding and touching
+  /// tolerance): a cheap test before it.
+  bool BoxesApart(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) const;
 
   /// Euclidean distance between the convex hulls of two vertex sets (0 when
   /// they meet; +inf when either is empty), m.
