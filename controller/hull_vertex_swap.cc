@@ -111,11 +111,13 @@ struct Box {
 struct Hello {  // broadcast every round: who I am, my mass, my hull
   int from;
   double mass;
-  std::shared_ptr<const std::vector<int>> shared_hull;  // one copy for all who hear it
+  // the sender's copy of its hull as broadcast, one for all who hear it;
+  // it stands until the sender's next greeting (the next step)
+  const std::vector<int>* broadcast_hull;
   std::uint64_t version;  // changes whenever the sender's partition or masses change
   std::uint64_t losses;   // changes whenever the sender gives up a site (its hull may shrink)
   Box box;                // of the hull
-  const std::vector<int>& hull() const { return *shared_hull; }
+  const std::vector<int>& hull() const { return *broadcast_hull; }
 };
 
 struct Request {  // "give me site v": Algorithm 2 line 9 asks the donor
@@ -292,11 +294,11 @@ class PartitionAgent {
   Hello Greeting() {
     ++messages_;
     // the hull as broadcast: copied once per change, shared by every receiver
-    if (!broadcast_ || broadcast_version_ != shape_version_) {
-      broadcast_ = std::make_shared<const std::vector<int>>(hull_);
+    if (broadcast_version_ != shape_version_) {
+      broadcast_ = hull_;
       broadcast_version_ = shape_version_;
     }
-    return {id_, Mass(), broadcast_, version_, losses_, box_};
+    return {id_, Mass(), &broadcast_, version_, losses_, box_};
   }
   // The masses of my sites changed (construction went on).
   void Touch() {
@@ -673,8 +675,8 @@ class PartitionAgent {
   std::vector<int> owned_;
   std::vector<char> member_;  // per site: 1 when owned (what HullWithout asks)
   std::vector<int> hull_;
-  std::shared_ptr<const std::vector<int>> broadcast_;  // hull_ at shape version broadcast_version_
-  std::uint64_t broadcast_version_{0};
+  std::vector<int> broadcast_;  // hull_ at shape version broadcast_version_ (what hellos point to)
+  std::uint64_t broadcast_version_{~std::uint64_t{0}};
   static constexpr int kResum = 64;
   mutable double mass_{0.0};
   mutable int mass_changes_{0};  // changes since the last full sum; -1: sum again
@@ -808,7 +810,8 @@ StepReport HullVertexSwap::Step() {
   in_range.resize(static_cast<std::size_t>(n));
   for (auto& heard : in_range) heard.clear();
   // bounding boxes first: apart by more than comm_radius, or within it corner to corner
-  std::vector<Eigen::AlignedBox3d> boxes(n);
+  std::vector<Eigen::AlignedBox3d>& boxes = boxes_;
+  boxes.assign(static_cast<std::size_t>(n), Eigen::AlignedBox3d());
   for (int i = 0; i < n; ++i) {
     const PartitionAgent& a = *agents_[i];
     if (a.hull().empty()) boxes[i].extend(a.position());
@@ -868,11 +871,14 @@ StepReport HullVertexSwap::Step() {
     for (int j : in_range[i]) agents_[j]->Hear(hello);
   }
   // round 2: requests to donors
-  std::vector<std::vector<Request>> inbox(n);
-  std::vector<bool> requesting(n, false);
+  std::vector<std::vector<Request>>& inbox = inbox_;
+  inbox.resize(static_cast<std::size_t>(n));
+  for (auto& requests : inbox) requests.clear();
+  std::vector<char>& requesting = requesting_;
+  requesting.assign(static_cast<std::size_t>(n), 0);
   for (int i = 0; i < n; ++i) {
     if (auto request = agents_[i]->Propose(settings_.pair_swaps)) {
-      requesting[i] = true;
+      requesting[i] = 1;
       ++report.requests;
       inbox[request->to].push_back(std::move(*request));
     }

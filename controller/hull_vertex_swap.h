@@ -5,6 +5,7 @@
 // comm_radius; a step is one synchronous round of messages.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -55,6 +56,7 @@ struct StepReport {
 };
 
 class PartitionAgent;
+struct Request;
 
 /// The team of assembly robots running hull vertex swap over a set of sites.
 class HullVertexSwap {
@@ -126,6 +128,10 @@ class HullVertexSwap {
   };
   std::vector<InRange> range_cache_;
   std::vector<std::vector<int>> in_range_;  // per robot, the robots it hears this step
+  // Step's per-robot buffers, kept between steps so that a quiet step allocates nothing
+  std::vector<Eigen::AlignedBox3d> boxes_;
+  std::vector<std::vector<Request>> inbox_;
+  std::vector<char> requesting_;
   bool converged_{false};
 };
 
