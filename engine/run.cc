@@ -135,6 +135,26 @@ class Simulation {
     report_.log.push_back({now_, kind, delivery, robot, part, p});
   }
   static std::string A(int i) { return "a" + std::to_string(i); }
+
+  // A drive, as a violation names it ("d0 carrying b3 to a1"); spelt out
+  // only then.
+  enum class LegKind { kToAssembler, kToDepot, kBackingOff, kCarrying, kToPlace };
+  struct Leg {
+    LegKind kind;
+    int robot;            // the driver: a delivery robot, or an assembly robot for kToPlace
+    int assembler{-1};    // where it goes (kToAssembler, kCarrying)
+    PartIndex part{-1};   // what it carries or places
+  };
+  std::string Describe(const Leg& leg) const {
+    switch (leg.kind) {
+      case LegKind::kToAssembler: return D(leg.robot) + " to " + A(leg.assembler);
+      case LegKind::kToDepot: return D(leg.robot) + " to the depot";
+      case LegKind::kBackingOff: return D(leg.robot) + " backing off";
+      case LegKind::kCarrying: return D(leg.robot) + " carrying " + bp_.part(leg.part).id + " to " + A(leg.assembler);
+      case LegKind::kToPlace: return A(leg.robot) + " to place " + bp_.part(leg.part).id;
+    }
+    return {};
+  }
   static std::string D(int j) { return "d" + std::to_string(j); }
 
   void Violate(const std::string& kind, PartIndex part, const std::string& detail) {
@@ -285,7 +305,7 @@ class Simulation {
   // robot is assumed to get there so that the run goes on and reports all.
   std::optional<std::pair<double, Eigen::Vector2d>> Drive(const Eigen::Vector2d& from, const Eigen::Vector2d& target,
                                                           double within, int except_assembly, int except_delivery,
-                                                          PartIndex load, const std::string& leg,
+                                                          PartIndex load, const Leg& leg,
                                                           const Eigen::AlignedBox2d* keep_clear = nullptr,
                                                           bool must_arrive = true) {
     std::vector<char> connected;
@@ -324,7 +344,7 @@ class Simulation {
       planner.SetParked({});
       const bool structure_blocks = !planner.Plan(from, target, within, keep_clear, goals).has_value();
       if (!structure_blocks || !must_arrive) return std::nullopt;
-      Violate("unreachable", load, "no way for " + leg + " even with no other robot on the floor");
+      Violate("unreachable", load, "no way for " + Describe(leg) + " even with no other robot on the floor");
       return std::pair{(target - from).norm() / speed, target};
     }
     Eigen::Vector3d load_extents = Eigen::Vector3d::Zero();
@@ -334,7 +354,7 @@ class Simulation {
     if (hit >= 0) {
       char where[96];
       std::snprintf(where, sizeof where, " hits something at (%.3f, %.3f, %.3f)", at.x(), at.y(), at.z());
-      Violate("path_collision", load, leg + ": segment " + std::to_string(hit) + " of " +
+      Violate("path_collision", load, Describe(leg) + ": segment " + std::to_string(hit) + " of " +
                                           std::to_string(path->points.size() - 1) + where);
     }
     StepAside(path->points.back(), planner.radius(), except_assembly);
@@ -648,7 +668,7 @@ class Simulation {
   void Retreat(int j, EventType again) {
     DeliveryRobot& d = delivery_[j];
     if ((d.position - world_.depot).norm() > 1.0) {
-      const auto back = Drive(d.position, world_.depot, 1.0, -1, j, d.part, D(j) + " backing off", nullptr, false);
+      const auto back = Drive(d.position, world_.depot, 1.0, -1, j, d.part, {LegKind::kBackingOff, j}, nullptr, false);
       if (back) {
         d.moving = true;
         d.destination = back->second;
@@ -696,7 +716,7 @@ class Simulation {
   }
 
   // Starts delivery robot j's drive; false when others block the way.
-  bool StartDrive(int j, const Eigen::Vector2d& target, double within, PartIndex load, const std::string& leg,
+  bool StartDrive(int j, const Eigen::Vector2d& target, double within, PartIndex load, const Leg& leg,
                   EventType arrival) {
     DeliveryRobot& d = delivery_[j];
     const auto drive = Drive(d.position, target, within, -1, j, load, leg);
@@ -722,7 +742,7 @@ class Simulation {
     if (!r) return Schedule(now_ + 1.0, EventType::kDeliveryDecide, j);
     d.assembler = *r;
     const Eigen::Vector2d target = *d.agent.LastKnownPosition(*r);
-    if (!StartDrive(j, target, MeetDistance(false), -1, D(j) + " to " + A(*r), EventType::kDeliveryAtAssembler)) {
+    if (!StartDrive(j, target, MeetDistance(false), -1, {LegKind::kToAssembler, j, *r}, EventType::kDeliveryAtAssembler)) {
       Retreat(j, EventType::kDeliveryDecide);
     }
   }
@@ -767,7 +787,7 @@ class Simulation {
   }
 
   void DeliveryToDepot(int j) {
-    if (!StartDrive(j, world_.depot, 0.5, -1, D(j) + " to the depot", EventType::kDeliveryAtDepot)) {
+    if (!StartDrive(j, world_.depot, 0.5, -1, {LegKind::kToDepot, j}, EventType::kDeliveryAtDepot)) {
       Schedule(now_ + kRetry, EventType::kDeliveryToDepot, j);
     }
   }
@@ -781,7 +801,7 @@ class Simulation {
   void DeliveryLoaded(int j) {
     DeliveryRobot& d = delivery_[j];
     const Eigen::Vector2d target = assembly_[d.assembler].position;  // it answered our request: we know where
-    if (!StartDrive(j, target, MeetDistance(true), d.part, D(j) + " carrying " + bp_.part(d.part).id + " to " + A(d.assembler),
+    if (!StartDrive(j, target, MeetDistance(true), d.part, {LegKind::kCarrying, j, d.assembler, d.part},
                     EventType::kDeliveryHandOver)) {
       Retreat(j, EventType::kDeliveryLoaded);
     }
@@ -805,7 +825,7 @@ class Simulation {
   // Algorithm 4 lines 10-12: place a held part once it may be placed.
   void TryPlace(int i) {
     AssemblyRobot& a = assembly_[i];
-    if (a.busy) return;
+    if (a.busy || a.agent.held() == 0) return;
     std::optional<PartIndex> v;
     {
       Timed timed(report_.ordering_s);
@@ -820,7 +840,7 @@ class Simulation {
       a.agent.Receive(*v);  // a robot at work would be shut in, or a part out: wait
       return Schedule(now_ + kRetry, EventType::kAssemblyRetry, i);
     }
-    const auto drive = Drive(a.position, target, world_.robots.reach, i, -1, *v, A(i) + " to place " + bp_.part(*v).id,
+    const auto drive = Drive(a.position, target, world_.robots.reach, i, -1, *v, {LegKind::kToPlace, i, -1, *v},
                              box.min().z() < 0.6 ? &foot : nullptr);
     if (!drive) {
       MakeWay(i);
