@@ -92,7 +92,8 @@ class Simulation {
     report_.physics = options.physics;
     report_.placed_by.assign(report_.assembly, 0);
     placed_flags_.assign(bp_.size(), 0);
-    report_.log.reserve(8 * static_cast<std::size_t>(bp_.size()) + 64);  // about 6 events a part: no regrowth
+    if (options.log) report_.log.reserve(8 * static_cast<std::size_t>(bp_.size()) + 64);  // about 6 events a part: no regrowth
+    report_.placements.reserve(static_cast<std::size_t>(bp_.size()));
     Deploy();
     if (options.physics) {
       // the floor that stays connected to the depot when everything is built
@@ -131,8 +132,10 @@ class Simulation {
  private:
   void Schedule(double t, EventType type, int robot) { events_.push({t, next_seq_++, type, robot}); }
 
+  static_assert(sizeof(LogEvent) == 32, "the run log's events stay compact");
   void Log(LogKind kind, bool delivery, int robot, PartIndex part, const Eigen::Vector2d& p) {
-    report_.log.push_back({now_, kind, delivery, robot, part, p});
+    if (!options_.log) return;
+    report_.log.push_back({now_, part, static_cast<std::int16_t>(robot), kind, delivery, p});
   }
   static std::string A(int i) { return "a" + std::to_string(i); }
 

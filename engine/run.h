@@ -26,6 +26,7 @@ struct RunOptions {
   int partition_steps{8};                  ///< hull vertex swap rounds per partition round
   double stall_limit_s{3000.0};            ///< no placement for this long ends the run as stalled
   bool timeline{false};                    ///< record availability / throughput after each placement
+  bool log{true};                          ///< record the run log (RunReport::log: replays, rendering)
 };
 
 /// A violation of a rule or a physical check, recorded, never thrown.
@@ -58,14 +59,15 @@ const char* LogKindName(LogKind kind);
 /// The kind a log word names, if any.
 std::optional<LogKind> ParseLogKind(std::string_view word);
 
-/// An event of the run log, for replays (`cobuild render`). Compact: a run
-/// logs about six a part, and the names are written out only in the CSV.
+/// An event of the run log, for replays (`cobuild render`). Compact (32
+/// bytes): a run logs about six a part, and the names are written out only
+/// in the CSV.
 struct LogEvent {
   double t{0.0};
+  models::PartIndex part{-1};  ///< or -1
+  std::int16_t robot{0};       ///< its index in its team (a team has at most 1000)
   LogKind kind{LogKind::kMove};
   bool delivery{false};  ///< a delivery robot ("d1"), else an assembly robot ("a0")
-  int robot{0};          ///< its index in its team
-  models::PartIndex part{-1};  ///< or -1
   Eigen::Vector2d position{Eigen::Vector2d::Zero()};
 };
 

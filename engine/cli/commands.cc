@@ -428,6 +428,7 @@ int Run(const Args& args) {
   options.physics = !p.Has("--no-physics");
   options.timeline = p.Has("--timeline");
   const bool frames_wanted = p.Has("--frames") || p.Has("--movie");
+  options.log = p.Has("--log") || frames_wanted;  // recorded only for what uses it
   const render::FrameSettings settings = frames_wanted ? ParseFrameSettings(p, world) : render::FrameSettings{};
   const engine::RunReport report = engine::RunConstruction(world, options);
   bool written = true;
@@ -521,6 +522,7 @@ int Sweep(const Args& args) {
     options.seed = static_cast<std::uint64_t>(c.seed);
     options.ordering = c.ordering;
     options.physics = !p.Has("--no-physics");
+    options.log = false;  // a sweep keeps only the summary rows
     const engine::RunReport r = engine::RunConstruction(world, options);
     all_ok = all_ok && r.ok();
     char row[256];

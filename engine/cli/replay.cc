@@ -101,11 +101,11 @@ std::vector<engine::LogEvent> Replay::ReadLog(const std::string& path, const mod
     const std::string& robot = cells[2];
     const bool team = !robot.empty() && (robot[0] == 'a' || robot[0] == 'd');
     const long index = robot.size() > 1 ? std::strtol(robot.c_str() + 1, &end, 10) : -1;
-    if (!team || *end != '\0' || index < 0 || index > 100000) {
+    if (!team || *end != '\0' || index < 0 || index > 32767) {
       throw models::InputError({path, number, 1}, "bad robot '" + robot + "' (a0, d1, ...)");
     }
     e.delivery = robot[0] == 'd';
-    e.robot = static_cast<int>(index);
+    e.robot = static_cast<std::int16_t>(index);
     if (!cells[3].empty()) {
       const std::optional<models::PartIndex> part = world.blueprint->Find(cells[3]);
       if (!part) throw models::InputError({path, number, 1}, "part '" + cells[3] + "' is not in the world's blueprint");
