@@ -14,6 +14,21 @@ constexpr double kGridPerMetre = 1e6;  // 1 µm
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTouch3d = 1e-9;  // m: 3-D hulls this close count as touching
 
+// A flag per edge of a hull, on the stack for hulls of up to 64 vertices
+// (the hot growth tests run once per candidate site).
+class EdgeFlags {
+ public:
+  explicit EdgeFlags(std::size_t n) {
+    if (n > kInline) heap_.resize(n);
+  }
+  char& operator[](std::size_t i) { return heap_.empty() ? inline_[i] : heap_[i]; }
+
+ private:
+  static constexpr std::size_t kInline = 64;
+  std::array<char, kInline> inline_{};
+  std::vector<char> heap_;
+};
+
 // The orientation of o -> a -> b, exactly: in `Wide` = 128 bits for any
 // coordinates, or in 64 bits when they are within ±kNarrowLimit (then each
 // product is below 2^60).
@@ -405,7 +420,7 @@ std::vector<int> PartitionGeometry::HullWith(const std::vector<int>& hull, int s
   // the edges of the counter-clockwise hull that `site` sees (strictly on their
   // right... their outer side) form one chain; replace it by the site
   const Grid& p = grid_[site];
-  std::vector<char> visible(n);
+  EdgeFlags visible(n);
   bool any = false;
   for (std::size_t i = 0; i < n; ++i) {
     visible[i] = Cross(grid_[hull[i]], grid_[hull[(i + 1) % n]], p) <= 0;  // collinear counts: drop the middle point
@@ -413,7 +428,7 @@ std::vector<int> PartitionGeometry::HullWith(const std::vector<int>& hull, int s
   }
   if (!any) return hull;  // inside
   bool all = true;
-  for (char v : visible) all = all && v;
+  for (std::size_t i = 0; i < n; ++i) all = all && visible[i];
   if (all) {
     std::vector<int> pts = hull;
     pts.push_back(site);
@@ -447,7 +462,7 @@ std::vector<int> PartitionGeometry::HullCap(const std::vector<int>& hull, int si
   const std::size_t n = hull.size();
   if (!planar_ || n < 3) return HullWith(hull, site);
   const Grid& p = grid_[site];
-  std::vector<char> visible(n);
+  EdgeFlags visible(n);
   std::size_t seen = 0;
   for (std::size_t i = 0; i < n; ++i) {
     visible[i] = Cross(grid_[hull[i]], grid_[hull[(i + 1) % n]], p) <= 0;  // as HullWith
