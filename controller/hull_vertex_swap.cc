@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
+#include <queue>
 #include <unordered_map>
 
 #include "models/error.h"
@@ -767,15 +769,32 @@ void HullVertexSwap::ClaimWokenSites() {
   for (int site : woken_) {
     if (owner_[site] >= 0 || !(sites_[site].mass > 0.0)) continue;
     const Eigen::Vector3d& p = geometry_.point(site);
-    std::vector<std::pair<double, int>> nearest;
+    // the robots nearest first (ties to the lower index), by the distance
+    // from the site to their hulls, computed only for robots whose hull
+    // boxes (never farther than their hulls) could come before the next
+    std::vector<std::pair<double, int>>& bound = claim_bounds_;  // (lower bound, robot), ascending
+    bound.clear();
     for (int r = 0; r < robots(); ++r) {
       const PartitionAgent& a = *agents_[r];
-      nearest.push_back({a.hull().empty() ? (p - a.position()).norm() : geometry_.PointDistance(p, a.hull()), r});
+      bound.push_back({a.hull().empty() ? (p - a.position()).norm() : geometry_.BoxDistanceBound(p, a.hull_box()), r});
     }
-    std::sort(nearest.begin(), nearest.end());
+    std::sort(bound.begin(), bound.end());
+    std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> exact;
+    std::size_t next_bound = 0;
+    auto next_nearest = [&]() -> int {
+      while (next_bound < bound.size() && (exact.empty() || bound[next_bound] < exact.top())) {
+        const int r = bound[next_bound++].second;
+        const PartitionAgent& a = *agents_[r];
+        exact.push({a.hull().empty() ? (p - a.position()).norm() : geometry_.PointDistance(p, a.hull()), r});
+      }
+      if (exact.empty()) return -1;
+      const int r = exact.top().second;
+      exact.pop();
+      return r;
+    };
     int taker = -1;
     std::vector<int> grown;
-    for (const auto& [distance, r] : nearest) {
+    for (int r = next_nearest(); r >= 0; r = next_nearest()) {
       grown = geometry_.HullWith(agents_[r]->hull(), site);
       Eigen::AlignedBox3d box = agents_[r]->hull_box();  // holds the grown hull
       box.extend(p);

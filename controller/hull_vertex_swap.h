@@ -113,6 +113,7 @@ class HullVertexSwap {
   PartitionSettings settings_;
   std::vector<int> owner_;
   std::vector<int> woken_;  // sites that gained mass, to be claimed
+  std::vector<std::pair<double, int>> claim_bounds_;  // ClaimWokenSites' buffer
   std::vector<std::unique_ptr<PartitionAgent>> agents_;
   // who heard whom, per pair i < j, and at which shape versions, losses and
   // gains of the two robots (whether both had hulls then); for a pair in

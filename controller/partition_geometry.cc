@@ -556,6 +556,19 @@ bool PartitionGeometry::WithinDistance(std::span<const int> a, std::span<const i
   return false;
 }
 
+double PartitionGeometry::BoxDistanceBound(const Eigen::Vector3d& p, const Eigen::AlignedBox3d& box) const {
+  if (box.isEmpty()) return kInf;
+  const int dims = planar_ ? 2 : 3;
+  double d2 = 0.0;
+  for (int d = 0; d < dims; ++d) {
+    const double gap = std::max({box.min()[d] - p[d], p[d] - box.max()[d], 0.0});
+    d2 += gap * gap;
+  }
+  // a relative hair below: PointDistance rounds differently, and ties among
+  // robots must be broken by the exact distances
+  return std::max(0.0, std::sqrt(d2) * (1.0 - 1e-9) - 1e-12);
+}
+
 double PartitionGeometry::PointDistance(const Eigen::Vector3d& p, std::span<const int> hull) const {
   if (hull.empty()) return kInf;
   if (!planar_) {

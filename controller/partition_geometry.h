@@ -74,6 +74,11 @@ class PartitionGeometry {
   bool WithinDistance(std::span<const int> a, std::span<const int> b, double range,
                       std::array<int, 2>* witness = nullptr) const;
 
+  /// A lower bound of PointDistance(p, hull) for a hull whose vertices lie
+  /// in `box` (the distance to the box, in the plane when planar, less a
+  /// hair for rounding); +inf for an empty box.
+  double BoxDistanceBound(const Eigen::Vector3d& p, const Eigen::AlignedBox3d& box) const;
+
   /// Distance from a point to the hull of a vertex set, m (+inf when empty).
   double PointDistance(const Eigen::Vector3d& p, std::span<const int> hull) const;
 

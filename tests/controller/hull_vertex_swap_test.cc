@@ -281,6 +281,39 @@ TEST(PartitionGeometry, TheCapMeetsWhatTheGrownHullMeets) {
   EXPECT_LT(meets, tested - 50);
 }
 
+TEST(PartitionGeometry, BoxTestsNeverContradictTheExactOnes) {
+  // a hand-worked case: the unit square, a point 2 m right of it and 0.5 m
+  // above its top: 2.0616 m from both the square and its box
+  const PartitionGeometry sq = Plane({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {3, 1.5, 0}});
+  const std::vector<int> square = sq.Hull(std::vector<int>{0, 1, 2, 3});
+  const Eigen::AlignedBox3d unit(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 0));
+  EXPECT_NEAR(sq.PointDistance(sq.point(4), square), std::sqrt(4.25), 1e-12);
+  EXPECT_NEAR(sq.BoxDistanceBound(sq.point(4), unit), std::sqrt(4.25), 1e-8);
+  EXPECT_LE(sq.BoxDistanceBound(sq.point(4), unit), sq.PointDistance(sq.point(4), square));
+  EXPECT_EQ(sq.BoxDistanceBound(Eigen::Vector3d(0.5, 0.5, 7.0), unit), 0.0);  // in the plane: z does not count
+  // random hulls: the box bound never exceeds the distance, and boxes apart
+  // mean hulls apart (ClaimWokenSites relies on both)
+  RandomHulls random(19, 400);
+  const PartitionGeometry& g = random.g;
+  auto box_of = [&](const std::vector<int>& hull) {
+    Eigen::AlignedBox3d box;
+    for (int s : hull) box.extend(g.point(s));
+    return box;
+  };
+  int apart = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const std::vector<int> a = random.Cluster(1.5), b = random.Cluster(1.5);
+    if (a.empty() || b.empty()) continue;
+    const int site = static_cast<int>(random.rng() % g.size());
+    ASSERT_LE(g.BoxDistanceBound(g.point(site), box_of(a)), g.PointDistance(g.point(site), a)) << trial;
+    if (g.BoxesApart(box_of(a), box_of(b))) {
+      ASSERT_FALSE(g.HullsMeet(a, b)) << trial;
+      ++apart;
+    }
+  }
+  EXPECT_GT(apart, 500);
+}
+
 TEST(HullVertexSwap, HullsStayDisjointWithLimitedRange2d) {
   for (const auto distribution : {PointDistribution::kUniform, PointDistribution::kGauss}) {
     for (const bool swaps : {false, true}) {
