@@ -315,7 +315,8 @@ void DemandingMass::Unclaim(PartIndex v) {
 // and deg⁺ of its Accessors and the deg⁻ of its Gp children (paper IV-A).
 void DemandingMass::FinishUpdate() {
   const models::Blueprint& bp = *bp_;
-  std::vector<PartIndex> changed;  // parts whose reach quantities changed
+  std::vector<PartIndex>& changed = scratch_changed_;  // parts whose reach quantities changed
+  changed.clear();
   auto add_changed = [&](PartIndex q) {
     if (mark_[q] & 1) return;
     mark_[q] |= 1;
@@ -333,7 +334,8 @@ void DemandingMass::FinishUpdate() {
       }
     }
   }
-  std::vector<PartIndex> dirty;
+  std::vector<PartIndex>& dirty = scratch_dirty_;  // parts whose φ may have changed
+  dirty.clear();
   auto add_dirty = [&](PartIndex q) {
     if (mark_[q] & 2) return;
     mark_[q] |= 2;
@@ -437,10 +439,11 @@ void DemandingMass::Journal(PartIndex v) {
   journal_.push_back(v);
 }
 
-std::vector<PartIndex> DemandingMass::TakeChanges(bool* all) {
+const std::vector<PartIndex>& DemandingMass::TakeChanges(bool* all) {
   *all = journal_all_;
   journal_all_ = false;
-  std::vector<PartIndex> out = std::move(journal_);
+  std::vector<PartIndex>& out = taken_;
+  out.swap(journal_);  // the journal keeps the old list's room
   journal_.clear();
   for (PartIndex v : out) in_journal_[v] = 0;
   if (*all) out.clear();

@@ -104,7 +104,8 @@ class DemandingMass {
   /// The parts whose φ may have changed since the last call, each once; none
   /// with `all` set when a global maximum moved (every φ changed then), and
   /// on the first call. For callers that keep sums of φ up to date.
-  std::vector<PartIndex> TakeChanges(bool* all);
+  /// The list stands until the next call.
+  const std::vector<PartIndex>& TakeChanges(bool* all);
   /// Number of φ evaluations so far (cache misses), for benchmarks.
   std::uint64_t mass_evaluations() const { return evaluations_; }
   const models::Blueprint& blueprint() const { return *bp_; }
@@ -163,12 +164,14 @@ class DemandingMass {
   // the changes not yet taken (TakeChanges)
   void Journal(PartIndex v);
   std::vector<PartIndex> journal_;
+  std::vector<PartIndex> taken_;  // what TakeChanges returned last
   std::vector<std::uint8_t> in_journal_;
   bool journal_all_{true};
 
   // scratch for one update
   std::vector<PartIndex> touched_reach_, touched_physics_;
   std::vector<std::uint8_t> mark_;
+  std::vector<PartIndex> scratch_changed_, scratch_dirty_;  // FinishUpdate's buffers
 };
 
 /// Access distance of every part with nothing placed (Algorithm 4): 1 for

@@ -225,15 +225,17 @@ class Simulation {
   // whose parts' φ changed since the last call (DemandingMass::TakeChanges);
   // every site, against a new reference, when every φ changed or a changed φ
   // left 2^±900 of the reference.
-  std::vector<std::pair<int, double>> SiteMasses() {
+  // The list stands until the next call.
+  const std::vector<std::pair<int, double>>& SiteMasses() {
     Timed ordering(report_.ordering_s);
     bool all = false;
-    const std::vector<PartIndex> changed = mass_.TakeChanges(&all);
+    const std::vector<PartIndex>& changed = mass_.TakeChanges(&all);
     for (PartIndex v : changed) {
       const double log2 = mass_.Mass(v).log2();
       if (std::isfinite(log2) && std::abs(log2 - ref_log2_) > 900.0) all = true;
     }
-    std::vector<std::pair<int, double>> out;
+    std::vector<std::pair<int, double>>& out = site_masses_;
+    out.clear();
     if (all) {
       std::vector<double>& log2 = scratch_log2_;  // every φ, read once
       log2.resize(static_cast<std::size_t>(bp_.size()));
@@ -761,7 +763,9 @@ class Simulation {
     }
     d.agent.Hear({Message::Kind::kHello, d.assembler, -1, -1, a.position});
     const Message request{Message::Kind::kRequestPart, j, d.assembler, -1, d.position};
-    controller::PartitionView view;
+    controller::PartitionView& view = view_;  // kept between requests: no allocations
+    view.parts.clear();
+    view.masses.clear();
     {
       Timed timed(report_.ordering_s);
       for (int s : partition_->sites_of(d.assembler)) {
@@ -918,7 +922,7 @@ class Simulation {
     if (mass_.remaining() > 0) Schedule(now_ + options_.partition_period_s, EventType::kPartitionRound, -1);
     if (!masses_changed_ && partition_->converged()) return;  // nothing new to balance
     masses_changed_ = false;
-    const std::vector<std::pair<int, double>> changes = SiteMasses();  // ordering's share
+    const std::vector<std::pair<int, double>>& changes = SiteMasses();  // ordering's share
     Timed timed(report_.partition_s);
     for (const auto& [site, mass] : changes) {
       if (mass != partition_->sites()[site].mass) partition_->SetSiteMass(site, mass);
@@ -1001,8 +1005,10 @@ class Simulation {
   std::unique_ptr<controller::HullVertexSwap> partition_;
   std::vector<int> site_of_;
   std::size_t site_count_{0};
+  controller::PartitionView view_;  // DeliveryAtAssembler: the assembler's parts
   std::vector<int> site_start_, site_parts_;  // the parts of site s: site_parts_[site_start_[s] .. site_start_[s + 1])
   std::vector<int> scratch_sites_;           // SiteMasses: the sites whose parts changed
+  std::vector<std::pair<int, double>> site_masses_;  // what SiteMasses returned last
   double ref_log2_{0.0};  // the scale of the partition's masses (PartitionMass)
   std::vector<double> scratch_log2_;  // SiteMasses: every part's log2 φ
   std::vector<AssemblyRobot> assembly_;
