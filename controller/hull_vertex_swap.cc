@@ -51,11 +51,20 @@ Priority TeamPriority(double phi, double m_receiver, double m_donor, int receive
 
 }  // namespace
 
+namespace {
+
+// What TransferGain tests before it multiplies: the transfer leaves the donor
+// heavier than the receiver by more than the tolerance. Never true for a
+// larger φ when false for a smaller one (rounding is monotone).
+bool Imbalanced(double phi, double m_receiver, double m_donor) {
+  return m_donor > 0.0 && m_donor - m_receiver - phi > kRelativeTolerance * m_donor;
+}
+
+}  // namespace
+
 double TransferGain(double phi, double m_receiver, double m_donor) {
-  if (!(phi > 0.0) || !(m_donor > 0.0)) return 0.0;
-  const double imbalance = m_donor - m_receiver - phi;
-  if (!(imbalance > kRelativeTolerance * m_donor)) return 0.0;
-  return phi * imbalance / m_donor;  // eq. 4 over Π_{k∈N} M_k (eq. 5)
+  if (!(phi > 0.0) || !Imbalanced(phi, m_receiver, m_donor)) return 0.0;
+  return phi * (m_donor - m_receiver - phi) / m_donor;  // eq. 4 over Π_{k∈N} M_k (eq. 5)
 }
 
 std::vector<Site> MergeSites(std::span<const Eigen::Vector3d> points, std::span<const double> masses,
@@ -119,6 +128,7 @@ struct Hello {  // broadcast every round: who I am, my mass, my hull
   std::uint64_t version;  // changes whenever the sender's partition or masses change
   std::uint64_t losses;   // changes whenever the sender gives up a site (its hull may shrink)
   Box box;                // of the hull
+  double lightest;        // the smallest mass of a hull site (+inf for an empty hull)
   const std::vector<int>& hull() const { return *broadcast_hull; }
 };
 
@@ -300,7 +310,12 @@ class PartitionAgent {
       broadcast_ = hull_;
       broadcast_version_ = shape_version_;
     }
-    return {id_, Mass(), &broadcast_, version_, losses_, box_};
+    if (lightest_version_ != version_) {
+      lightest_ = kInf;
+      for (int s : hull_) lightest_ = std::min(lightest_, sites_[s].mass);
+      lightest_version_ = version_;
+    }
+    return {id_, Mass(), &broadcast_, version_, losses_, box_, lightest_};
   }
   // The masses of my sites changed (construction went on).
   void Touch() {
@@ -343,6 +358,9 @@ class PartitionAgent {
     const double reach = 0.5 * comm_radius_;
     for (std::size_t k = 0; k < neighbours_.size(); ++k) {
       if (!(neighbours_[k].mass > m_self)) continue;  // no site of a lighter robot helps (eq. 4)
+      // nor any when its lightest hull site leaves no imbalance: it only
+      // shrinks as φ grows
+      if (!Imbalanced(neighbours_[k].lightest, m_self, neighbours_[k].mass)) continue;
       if (!hull_.empty() && own.Distance(neighbours_[k].box) > reach) continue;
       for (int v : neighbours_[k].hull()) {
         if (!hull_.empty() && own.box.squaredExteriorDistance(geometry_.point(v)) > reach * reach) continue;
@@ -679,6 +697,8 @@ class PartitionAgent {
   std::vector<int> hull_;
   std::vector<int> broadcast_;  // hull_ at shape version broadcast_version_ (what hellos point to)
   std::uint64_t broadcast_version_{~std::uint64_t{0}};
+  double lightest_{kInf};  // the smallest mass of a hull site, at version lightest_version_
+  std::uint64_t lightest_version_{~std::uint64_t{0}};
   static constexpr int kResum = 64;
   mutable double mass_{0.0};
   mutable int mass_changes_{0};  // changes since the last full sum; -1: sum again
