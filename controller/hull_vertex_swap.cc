@@ -49,10 +49,6 @@ Priority TeamPriority(double phi, double m_receiver, double m_donor, int receive
   return p;
 }
 
-}  // namespace
-
-namespace {
-
 // What TransferGain tests before it multiplies: the transfer leaves the donor
 // heavier than the receiver by more than the tolerance. Never true for a
 // larger φ when false for a smaller one (rounding is monotone).
@@ -109,6 +105,8 @@ std::vector<Site> MergeSites(std::span<const Eigen::Vector3d> points, std::span<
 // ---------------------------------------------------------------------------
 // messages
 
+namespace {
+
 // The bounding box of a hull: closed hulls whose boxes are apart are apart.
 struct Box {
   Eigen::AlignedBox3d box;
@@ -118,6 +116,8 @@ struct Box {
     return (box.min() - o.box.max()).cwiseMax(o.box.min() - box.max()).cwiseMax(Eigen::Vector3d::Zero()).norm();
   }
 };
+
+}  // namespace
 
 struct Hello {  // broadcast every round: who I am, my mass, my hull
   int from;

@@ -12,6 +12,7 @@
 #include "controller/hull_vertex_swap.h"
 #include "engine/path_planner.h"
 #include "engine/stability.h"
+#include "models/error.h"
 #include "models/json_writer.h"
 
 namespace cobuild::engine {
@@ -91,6 +92,7 @@ class Simulation {
     report_.parts = bp_.size();
     report_.physics = options.physics;
     report_.placed_by.assign(report_.assembly, 0);
+    COBUILD_DEMAND(report_.assembly <= 32767 && report_.delivery <= 32767);  // LogEvent::robot
     placed_flags_.assign(bp_.size(), 0);
     if (options.log) report_.log.reserve(8 * static_cast<std::size_t>(bp_.size()) + 64);  // about 6 events a part: no regrowth
     report_.placements.reserve(static_cast<std::size_t>(bp_.size()));
@@ -138,6 +140,7 @@ class Simulation {
     report_.log.push_back({now_, part, static_cast<std::int16_t>(robot), kind, delivery, p});
   }
   static std::string A(int i) { return "a" + std::to_string(i); }
+  static std::string D(int j) { return "d" + std::to_string(j); }
 
   // A drive, as a violation names it ("d0 carrying b3 to a1"); spelt out
   // only then.
@@ -158,7 +161,6 @@ class Simulation {
     }
     return {};
   }
-  static std::string D(int j) { return "d" + std::to_string(j); }
 
   void Violate(const std::string& kind, PartIndex part, const std::string& detail) {
     report_.violations.push_back({kind, part >= 0 ? bp_.part(part).id : "", now_, detail});
@@ -224,8 +226,7 @@ class Simulation {
   // Σ PartitionMass over each site's parts, as (site, mass) for the sites
   // whose parts' φ changed since the last call (DemandingMass::TakeChanges);
   // every site, against a new reference, when every φ changed or a changed φ
-  // left 2^±900 of the reference.
-  // The list stands until the next call.
+  // left 2^±900 of the reference. The list stands until the next call.
   const std::vector<std::pair<int, double>>& SiteMasses() {
     Timed ordering(report_.ordering_s);
     bool all = false;
