@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <queue>
 #include <random>
+#include <span>
 
 #include "controller/agents.h"
 #include "controller/demanding_mass.h"
@@ -217,6 +218,11 @@ class Simulation {
   // largest φ, so that 2^-1000 scores do not all read 0 at once), and never 0
   // for a part with φ > 0 (its site must have an owner to be delivered). The
   // partition's choices do not depend on the scale (SPEC §5: ΔH's sign).
+  // The parts of a site of the partition space.
+  std::span<const int> SiteParts(int site) const {
+    return {site_parts_.data() + site_start_[site], site_parts_.data() + site_start_[site + 1]};
+  }
+
   double PartitionMass(PartIndex v) const { return PartitionMass(mass_.Mass(v).log2()); }
   double PartitionMass(double log2) const {  // of a part whose φ is 2^log2
     if (!std::isfinite(log2)) return 0.0;
@@ -255,7 +261,7 @@ class Simulation {
     sites.erase(std::unique(sites.begin(), sites.end()), sites.end());
     for (int site : sites) {
       double sum = 0.0;
-      for (int k = site_start_[site]; k < site_start_[site + 1]; ++k) sum += PartitionMass(site_parts_[k]);
+      for (int v : SiteParts(site)) sum += PartitionMass(v);
       out.emplace_back(site, sum);
     }
     return out;
@@ -770,7 +776,7 @@ class Simulation {
     {
       Timed timed(report_.ordering_s);
       for (int s : partition_->sites_of(d.assembler)) {
-        for (int v : partition_->sites()[s].members) {
+        for (int v : SiteParts(s)) {
           if (mass_.status(v) != PartStatus::kUnplaced) continue;
           view.parts.push_back(v);
           view.masses.push_back(mass_.Mass(v));
@@ -966,7 +972,7 @@ class Simulation {
       double m = 0.0;
       bool has = false;
       for (int s : partition_->sites_of(i)) {
-        for (int v : partition_->sites()[s].members) {
+        for (int v : SiteParts(s)) {
           const auto phi = mass_.Mass(v);
           if (phi.is_positive()) has = true;
           m += phi.ToDouble();
