@@ -7,6 +7,7 @@ add_executable(cobuild_tests
   controller/mass_function_test.cc
   engine/convex_decomposition_test.cc
   engine/path_planner_test.cc
+  engine/golden_runs_test.cc
   engine/run_test.cc
   engine/shipped_worlds_test.cc
   engine/stability_test.cc
