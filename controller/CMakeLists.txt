@@ -3,6 +3,7 @@
 add_library(cobuild_controller
   agents.cc
   demanding_mass.cc
+  floor_planner.cc
   hull_vertex_swap.cc
   log_mass.cc
   mass_function.cc

@@ -3,7 +3,7 @@
 add_library(cobuild_engine
   bullet_scene.cc
   convex_decomposition.cc
-  path_planner.cc
+  drive_checker.cc
   run.cc
   stability.cc
   validation.cc)

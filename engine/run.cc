@@ -11,9 +11,11 @@
 #include "controller/agents.h"
 #include "controller/demanding_mass.h"
 #include "controller/hull_vertex_swap.h"
-#include "engine/path_planner.h"
+#include "controller/floor_planner.h"
+#include "engine/drive_checker.h"
 #include "engine/stability.h"
 #include "models/error.h"
+#include "models/geometry.h"
 #include "models/json_writer.h"
 
 namespace cobuild::engine {
@@ -21,6 +23,9 @@ namespace {
 
 using controller::Message;
 using controller::PartStatus;
+using controller::FloorPath;
+using controller::FloorPlanner;
+using controller::LoadedRadius;
 using models::PartIndex;
 using Clock = std::chrono::steady_clock;
 
@@ -417,7 +422,7 @@ class Simulation {
       if (!placeable) continue;
       const Eigen::AlignedBox3d ub = part_bounds_[u];
       const Eigen::AlignedBox2d ufoot(ub.min().head<2>(), ub.max().head<2>());
-      const Eigen::AlignedBox2d* keep = ub.min().z() < 0.6 ? &ufoot : nullptr;
+      const Eigen::AlignedBox2d* keep = controller::InTheWayOfRobots(ub) ? &ufoot : nullptr;
       const Eigen::Vector2d target = bp_.part(u).position.head<2>();
       shut_out = loaded_planner_.AnyStandingSpot(before, target, world_.robots.reach, keep) &&
                  !loaded_planner_.AnyStandingSpot(after, target, world_.robots.reach, keep);
@@ -447,7 +452,7 @@ class Simulation {
     std::vector<char> after = placed_flags_;
     bool any = false;
     for (PartIndex u : PartsGoingDown(i)) {
-      if (part_bounds_[u].min().z() >= 0.6) continue;  // above the robots
+      if (!controller::InTheWayOfRobots(part_bounds_[u])) continue;  // above the robots
       after[u] = 1;
       any = true;
     }
@@ -467,12 +472,11 @@ class Simulation {
     Timed timed(report_.paths_s);
     const Eigen::AlignedBox3d box = part_bounds_[v];
     const Eigen::AlignedBox2d foot(box.min().head<2>(), box.max().head<2>());
-    if (box.min().z() > 0.6) return;  // above the robots
+    if (!controller::InTheWayOfRobots(box)) return;  // above the robots
     const char was = placed_flags_[v];
     placed_flags_[v] = 1;
     auto in_the_way = [&](const Eigen::Vector2d& p) {
-      const Eigen::Vector2d d = (foot.min() - p).cwiseMax(p - foot.max()).cwiseMax(Eigen::Vector2d::Zero());
-      return d.norm() < loaded_planner_.radius() + 0.04;
+      return models::BoxDistance(foot, p) < loaded_planner_.radius() + 0.04;
     };
     auto move = [&](Eigen::Vector2d& position, int except_a, int except_d) {
       if (!in_the_way(position)) return;
@@ -850,12 +854,12 @@ class Simulation {
     // stand where the part, once placed, will not be in the way of the robot
     const Eigen::AlignedBox3d box = part_bounds_[*v];
     const Eigen::AlignedBox2d foot(box.min().head<2>(), box.max().head<2>());
-    if (options_.physics && box.min().z() < 0.6 && (WouldTrapWorkingRobot(foot, i) || WouldShutOut(*v))) {
+    if (options_.physics && controller::InTheWayOfRobots(box) && (WouldTrapWorkingRobot(foot, i) || WouldShutOut(*v))) {
       a.agent.Receive(*v);  // a robot at work would be shut in, or a part out: wait
       return Schedule(now_ + kRetry, EventType::kAssemblyRetry, i);
     }
     const auto drive = Drive(a.position, target, world_.robots.reach, i, -1, *v, {LegKind::kToPlace, i, -1, *v},
-                             box.min().z() < 0.6 ? &foot : nullptr);
+                             controller::InTheWayOfRobots(box) ? &foot : nullptr);
     if (!drive) {
       MakeWay(i);
       a.agent.Receive(*v);  // keep it; try again soon
@@ -1021,7 +1025,7 @@ class Simulation {
   std::vector<AssemblyRobot> assembly_;
   std::vector<DeliveryRobot> delivery_;
   std::vector<char> placed_flags_;
-  std::vector<Eigen::AlignedBox3d> part_bounds_{PartBounds(bp_)};
+  std::vector<Eigen::AlignedBox3d> part_bounds_{models::PartBounds(bp_)};
   std::vector<char> lasting_empty_, lasting_loaded_;  // floor cells connected to the depot when all is built
   std::priority_queue<Event, std::vector<Event>, std::greater<>> events_;
   std::uint64_t next_seq_{0};

@@ -7,6 +7,8 @@
 #include <limits>
 #include <numeric>
 
+#include "models/geometry.h"
+
 namespace cobuild::engine {
 namespace {
 
@@ -51,20 +53,6 @@ std::string CheckResult::Describe(const models::Blueprint& blueprint) const {
   return out;
 }
 
-std::vector<Eigen::AlignedBox3d> PartBounds(const models::Blueprint& bp) {
-  std::vector<Eigen::AlignedBox3d> out;
-  out.reserve(static_cast<std::size_t>(bp.size()));
-  for (PartIndex v = 0; v < bp.size(); ++v) {
-    const Eigen::AlignedBox3d local = models::ShapeBounds(bp.type_of(v).shape);
-    Eigen::AlignedBox3d box;
-    for (int corner = 0; corner < 8; ++corner) {
-      box.extend(bp.part(v).position + bp.part(v).rotation * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
-    }
-    out.push_back(box);
-  }
-  return out;
-}
-
 Structure::Structure(const models::World& world, StabilitySettings settings)
     : world_(&world), settings_(settings), pools_(std::make_unique<ScenePools>()) {
   const models::Blueprint& bp = *world.blueprint;
@@ -73,7 +61,7 @@ Structure::Structure(const models::World& world, StabilitySettings settings)
   touching_.assign(n, {});
   bearing_.assign(n, {});
   // the contact graph of the target poses: bounding boxes within contact_gap, by sort and sweep on x
-  const auto bounds = PartBounds(bp);
+  const auto bounds = models::PartBounds(bp);
   std::vector<PartIndex> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](PartIndex a, PartIndex b) { return bounds[a].min().x() < bounds[b].min().x(); });

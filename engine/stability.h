@@ -106,7 +106,4 @@ class Structure {
   std::unique_ptr<ScenePools> pools_;  // the checks' contacts, one check after another
 };
 
-/// The world-frame bounding boxes of every part at its target pose.
-std::vector<Eigen::AlignedBox3d> PartBounds(const models::Blueprint& blueprint);
-
 }  // namespace cobuild::engine

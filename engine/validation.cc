@@ -5,7 +5,7 @@
 #include <set>
 
 #include "controller/demanding_mass.h"
-#include "engine/path_planner.h"
+#include "controller/floor_planner.h"
 #include "engine/stability.h"
 
 #include "controller/demanding_mass.h"
@@ -281,7 +281,7 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
   // before each placement, can a robot drive from the depot to within reach?
   if (report.unreachable.empty()) {
     controller::DemandingMass mass(bp, {world.controller.ordering, world.controller.gamma});
-    FloorPlanner planner(world);
+    controller::FloorPlanner planner(world);
     std::vector<char> placed(bp.size(), 0);
     std::vector<PartIndex> all(bp.size());
     for (PartIndex v = 0; v < bp.size(); ++v) all[v] = v;

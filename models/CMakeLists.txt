@@ -5,6 +5,7 @@ add_library(cobuild_models
   atomic_file.cc
   blueprint_writer.cc
   error.cc
+  geometry.cc
   json_writer.cc
   mesh_loader.cc
   world.cc

@@ -3,10 +3,11 @@ include(GoogleTest)
 add_executable(cobuild_tests
   models/blueprint_test.cc
   controller/demanding_mass_test.cc
+  controller/floor_planner_test.cc
   controller/hull_vertex_swap_test.cc
   controller/mass_function_test.cc
   engine/convex_decomposition_test.cc
-  engine/path_planner_test.cc
+  engine/drive_checker_test.cc
   engine/golden_runs_test.cc
   engine/run_test.cc
   engine/shipped_worlds_test.cc

@@ -1,4 +1,4 @@
-#include "engine/path_planner.h"
+#include "controller/floor_planner.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,30 +6,13 @@
 #include <queue>
 #include <tuple>
 
-#include "engine/bullet_scene.h"
-#include "engine/stability.h"
+#include "models/geometry.h"
 
-namespace cobuild::engine {
+namespace cobuild::controller {
 namespace {
 
-// The floor footprint of a static box, as an axis-aligned rectangle (conservative when rotated).
-Eigen::AlignedBox2d Footprint(const Eigen::AlignedBox3d& box) {
-  return {box.min().head<2>(), box.max().head<2>()};
-}
-
-Eigen::AlignedBox3d WallBounds(const models::Wall& wall) {
-  const Eigen::AlignedBox3d local(-0.5 * wall.extents, 0.5 * wall.extents);
-  Eigen::AlignedBox3d out;
-  for (int c = 0; c < 8; ++c) {
-    out.extend(wall.position + wall.rotation * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
-  }
-  return out;
-}
-
-double BoxDistance(const Eigen::AlignedBox2d& box, const Eigen::Vector2d& p) {
-  const Eigen::Vector2d d = (box.min() - p).cwiseMax(p - box.max()).cwiseMax(Eigen::Vector2d::Zero());
-  return d.norm();
-}
+using models::BoxDistance;
+using models::Footprint;
 
 // Whether the segment a-b passes through the inside of `box` (slab test).
 bool SegmentCrosses(const Eigen::AlignedBox2d& box, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -65,9 +48,9 @@ FloorPlanner::FloorPlanner(const models::World& world, PlannerSettings settings)
   if (settings_.radius <= 0.0) settings_.radius = world.robots.radius;
   Eigen::AlignedBox2d extent(world.site.min, world.site.max);
   extent.extend(world.depot);
-  for (const auto& wall : world.walls) walls_.push_back(Footprint(WallBounds(wall)));
+  for (const auto& wall : world.walls) walls_.push_back(Footprint(models::WallBounds(wall)));
   for (const auto& wall : walls_) extent.extend(wall);
-  bounds_ = PartBounds(*world.blueprint);
+  bounds_ = models::PartBounds(*world.blueprint);
   for (const auto& box : bounds_) extent.extend(Footprint(box));
   const Eigen::Vector2d margin = Eigen::Vector2d::Constant(1.0 + world.robots.radius);
   origin_ = extent.min() - margin;
@@ -115,10 +98,8 @@ void FloorPlanner::Rebuild() {
     }
   };
   for (const auto& wall : walls_) mark_box(wall);
-  // a part is in the way when its bottom is below a robot carrying a part (body + 0.3 m)
-  const double overhead = settings_.robot_height + 0.3;
   for (std::size_t v = 0; v < placed_.size(); ++v) {
-    if (placed_[v] && bounds_[v].min().z() < overhead) mark_box(Footprint(bounds_[v]));
+    if (placed_[v] && InTheWayOfRobots(bounds_[v])) mark_box(Footprint(bounds_[v]));
   }
   const double rr = world_->robots.radius;
   for (const auto& p : parked_) mark_box({p - Eigen::Vector2d(rr, rr), p + Eigen::Vector2d(rr, rr)});
@@ -295,58 +276,4 @@ std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const E
   return path;
 }
 
-DriveChecker::DriveChecker(const models::World& world, double robot_height)
-    : world_(&world),
-      robot_height_(robot_height),
-      scene_(std::make_unique<BulletScene>(world, SceneSettings{})),
-      part_body_(static_cast<std::size_t>(world.blueprint->size()), -1) {}
-
-DriveChecker::~DriveChecker() = default;
-
-int DriveChecker::FirstCollidingSegment(std::span<const char> placed, std::span<const Eigen::Vector2d> parked,
-                                        const FloorPath& path, const Eigen::Vector3d& load_extents,
-                                        Eigen::Vector3d* hit_point) {
-  const models::Blueprint& bp = *world_->blueprint;
-  for (PartIndex v = 0; v < bp.size(); ++v) {
-    const bool is_placed = v < static_cast<PartIndex>(placed.size()) && placed[v];
-    int& body = part_body_[static_cast<std::size_t>(v)];
-    if (is_placed && body < 0) {
-      body = scene_->AddPart(bp.type_of(v), bp.part(v).type, {bp.part(v).position, bp.part(v).rotation}, false);
-    } else if (body >= 0) {
-      scene_->SetPresent(body, is_placed);
-    }
-  }
-  models::PartType robot;
-  robot.name = "parked robot";
-  robot.shape = models::Cylinder{world_->robots.radius, robot_height_};
-  constexpr int kRobotType = -1;
-  for (std::size_t k = 0; k < std::max(parked.size(), robot_body_.size()); ++k) {
-    if (k >= parked.size()) {
-      scene_->SetPresent(robot_body_[k], false);
-      continue;
-    }
-    const Pose at{{parked[k].x(), parked[k].y(), 0.5 * robot_height_ + 0.001}, Eigen::Quaterniond::Identity()};
-    if (k >= robot_body_.size()) {
-      robot_body_.push_back(scene_->AddPart(robot, kRobotType, at, false));
-    } else {
-      scene_->MoveFixed(robot_body_[k], at);
-      scene_->SetPresent(robot_body_[k], true);
-    }
-  }
-  for (std::size_t k = 1; k < path.points.size(); ++k) {
-    if (scene_->SweepFootprint(path.points[k - 1], path.points[k], world_->robots.radius, robot_height_, load_extents,
-                               hit_point) < 1.0) {
-      return static_cast<int>(k - 1);
-    }
-  }
-  return -1;
-}
-
-int FirstCollidingSegment(const models::World& world, std::span<const char> placed,
-                          std::span<const Eigen::Vector2d> parked, const FloorPath& path,
-                          const Eigen::Vector3d& load_extents, double robot_height, Eigen::Vector3d* hit_point) {
-  DriveChecker checker(world, robot_height);
-  return checker.FirstCollidingSegment(placed, parked, path, load_extents, hit_point);
-}
-
-}  // namespace cobuild::engine
+}  // namespace cobuild::controller

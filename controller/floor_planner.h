@@ -1,8 +1,10 @@
 #pragma once
-// Driving on the floor (SPEC §7): a grid planner for ground robots and the
-// physical check of its paths with convex sweeps in Bullet.
+// Driving on the floor (SPEC §7): a ground robot's map of the floor (walls,
+// placed parts, other robots) and its grid planner. Robots plan with it; the
+// engine checks every path it is asked to drive with its own sweeps
+// (engine/drive_checker.h) and validate uses it for physical reachability.
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <optional>
 #include <span>
@@ -10,7 +12,7 @@
 
 #include "models/world.h"
 
-namespace cobuild::engine {
+namespace cobuild::controller {
 
 using models::PartIndex;
 
@@ -20,10 +22,16 @@ struct FloorPath {
   double length{0.0};
 };
 
+/// Parts whose bottom is below this height stand in the way of a robot
+/// carrying a part (its body, 0.3 m, and a load of up to 0.3 m); higher ones
+/// pass over it.
+constexpr double kLowPartHeight = 0.6;  // m
+/// Whether a part with this bounding box stands in the robots' way on the floor.
+inline bool InTheWayOfRobots(const Eigen::AlignedBox3d& part) { return part.min().z() < kLowPartHeight; }
+
 /// Settings of the floor planner.
 struct PlannerSettings {
   double cell{0.05};          ///< m, grid resolution
-  double robot_height{0.3};   ///< m, a robot's body; parts above body + load pass over it
   double clearance{0.04};     ///< m kept between a robot and an obstacle (> half a cell diagonal)
   double radius{0.0};         ///< m, the footprint to keep clear; 0: the world's robot radius
 };
@@ -99,40 +107,4 @@ class FloorPlanner {
   std::vector<char> blocked_;
 };
 
-class BulletScene;
-
-/// The physical check of a path: sweeps of the robot's body (a vertical
-/// cylinder of the robot radius) and its load (a box of `load_extents` on top)
-/// along every segment, with zero allowed penetration, against the walls, the
-/// placed parts and the parked robots. Keeps its Bullet scene between drives:
-/// parts join it as they are placed (and leave it if unplaced), parked robots
-/// are moved to where they are, so a drive costs its sweeps, not a new world.
-class DriveChecker {
- public:
-  /// `world` must outlive the checker.
-  DriveChecker(const models::World& world, double robot_height = 0.3);
-  ~DriveChecker();
-  DriveChecker(const DriveChecker&) = delete;
-  DriveChecker& operator=(const DriveChecker&) = delete;
-
-  /// The first segment of `path` that hits something with these parts placed
-  /// and robots parked, or -1 when the path is clear; `hit_point` receives where.
-  int FirstCollidingSegment(std::span<const char> placed, std::span<const Eigen::Vector2d> parked,
-                            const FloorPath& path, const Eigen::Vector3d& load_extents,
-                            Eigen::Vector3d* hit_point = nullptr);
-
- private:
-  const models::World* world_;
-  double robot_height_;
-  std::unique_ptr<BulletScene> scene_;
-  std::vector<int> part_body_;   // per part: its body in the scene, or -1
-  std::vector<int> robot_body_;  // bodies for parked robots, reused
-};
-
-/// DriveChecker::FirstCollidingSegment in a checker of its own (one drive).
-int FirstCollidingSegment(const models::World& world, std::span<const char> placed,
-                          std::span<const Eigen::Vector2d> parked, const FloorPath& path,
-                          const Eigen::Vector3d& load_extents, double robot_height = 0.3,
-                          Eigen::Vector3d* hit_point = nullptr);
-
-}  // namespace cobuild::engine
+}  // namespace cobuild::controller

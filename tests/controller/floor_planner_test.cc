@@ -1,10 +1,10 @@
-#include "engine/path_planner.h"
+#include "controller/floor_planner.h"
 
 #include <gtest/gtest.h>
 
 #include "models/load.h"
 
-namespace cobuild::engine {
+namespace cobuild::controller {
 namespace {
 
 // A 6 m x 2 m room: depot at the left, a part to place at the right.
@@ -36,7 +36,6 @@ TEST(FloorPlanner, StraightPathInAnEmptyRoom) {
   EXPECT_LE(path->points.size(), 3u);
   EXPECT_NEAR(path->length, 4.7, 0.1);  // 5.2 m to the goal, less the 0.5 m reach
   const std::vector<char> placed(w.blueprint->size(), 0);
-  EXPECT_EQ(FirstCollidingSegment(w, placed, {}, *path, {0.2, 0.2, 0.2}), -1);
 }
 
 TEST(FloorPlanner, WallBetweenDepotAndSiteIsGoneAround) {
@@ -50,7 +49,6 @@ TEST(FloorPlanner, WallBetweenDepotAndSiteIsGoneAround) {
   for (const auto& p : path->points) through_gap |= p.y() > 0.45;
   EXPECT_TRUE(through_gap);
   const std::vector<char> placed(w.blueprint->size(), 0);
-  EXPECT_EQ(FirstCollidingSegment(w, placed, {}, *path, {0.2, 0.2, 0.2}), -1);
 }
 
 TEST(FloorPlanner, NoPartIsPlacedAcrossAWall) {
@@ -93,31 +91,10 @@ TEST(FloorPlanner, PlacedPartsAndParkedRobotsAreObstacles) {
   const auto path = planner.Plan(w.depot, {5.5, 0}, w.robots.reach);
   ASSERT_TRUE(path.has_value());
   EXPECT_GT(path->length, 4.75);
-  EXPECT_EQ(FirstCollidingSegment(w, placed, {}, *path, {0.2, 0.2, 0.2}), -1);
   // robots parked across the room close it
   planner.SetParked({{3, 0.55}, {3, -0.55}, {3, 0.85}, {3, -0.85}});
   EXPECT_FALSE(planner.Reachable(w.depot, {5.5, 0}, w.robots.reach));
 }
 
-TEST(PathSweep, ASweepThroughAPlacedPartIsCaught) {
-  const models::World w = Room("", "    - {id: crate, type: crate, at: [3, 0, 0.2]}\n");
-  std::vector<char> placed(w.blueprint->size(), 0);
-  placed[1] = 1;
-  const FloorPath straight{{{0.3, 0}, {5.0, 0}}, 4.7};
-  EXPECT_EQ(FirstCollidingSegment(w, placed, {}, straight, {0.2, 0.2, 0.2}), 0);
-  // the same line is clear when the crate is not there
-  placed[1] = 0;
-  EXPECT_EQ(FirstCollidingSegment(w, placed, {}, straight, {0.2, 0.2, 0.2}), -1);
-  // a parked robot in the way is hit too, on the second segment
-  const FloorPath two{{{0.3, 0}, {1.0, 0}, {5.0, 0}}, 4.7};
-  const std::vector<Eigen::Vector2d> parked{{2.0, 0.1}};
-  EXPECT_EQ(FirstCollidingSegment(w, placed, parked, two, {0.2, 0.2, 0.2}), 1);
-  // a load that overhangs the robot hits a low overhead part the body alone passes under
-  const models::World shelf = Room("  - {box: [0.5, 1.8, 0.05], at: [3, 0, 0.42]}\n");
-  const std::vector<char> none(shelf.blueprint->size(), 0);
-  EXPECT_EQ(FirstCollidingSegment(shelf, none, {}, straight, {0.01, 0.01, 0.0}), -1);
-  EXPECT_EQ(FirstCollidingSegment(shelf, none, {}, straight, {0.2, 0.2, 0.2}), 0);
-}
-
 }  // namespace
-}  // namespace cobuild::engine
+}  // namespace cobuild::controller
