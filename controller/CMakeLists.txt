@@ -1,13 +1,17 @@
-# controller: the paper's algorithms (ordering, partitioning, agents).
+# controller: the robots' decisions: the controller interface and registry,
+# the paper's algorithms (ordering, partitioning, its team) and the
+# centralized baseline.
 # Depends on models and Eigen only: no Bullet, no OpenGL.
 add_library(cobuild_controller
-  agents.cc
   demanding_mass.cc
   floor_planner.cc
   hull_vertex_swap.cc
   log_mass.cc
   mass_function.cc
   partition_experiment.cc
-  partition_geometry.cc)
+  paper/agents.cc
+  paper/team.cc
+  partition_geometry.cc
+  registry.cc)
 add_library(cobuild::controller ALIAS cobuild_controller)
 target_link_libraries(cobuild_controller PUBLIC cobuild::models Eigen3::Eigen)

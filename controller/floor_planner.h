@@ -85,14 +85,14 @@ class FloorPlanner {
   double radius() const { return settings_.radius; }
   /// Whether a robot centred at p is clear of every obstacle (grid test).
   bool Free(const Eigen::Vector2d& p) const;
+  /// Whether a robot at `spot` can place a part at `target`: within `reach`,
+  /// and no wall between them (an arm does not reach across a wall).
+  bool CanReach(const Eigen::Vector2d& spot, const Eigen::Vector2d& target, double reach) const;
 
  private:
   void Rebuild();
   int Index(int x, int y) const { return y * nx_ + x; }
   Eigen::Vector2d Centre(int x, int y) const;
-  /// Whether a robot at `spot` can place a part at `target`: within `reach`,
-  /// and no wall between them (an arm does not reach across a wall).
-  bool CanReach(const Eigen::Vector2d& spot, const Eigen::Vector2d& target, double reach) const;
   /// Whether no wall stands between a and b.
   bool InSight(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
 

@@ -4,7 +4,9 @@ add_library(cobuild_engine
   bullet_scene.cc
   convex_decomposition.cc
   drive_checker.cc
-  run.cc
+  referee.cc
+  report.cc
+  simulation.cc
   stability.cc
   validation.cc)
 add_library(cobuild::engine ALIAS cobuild_engine)

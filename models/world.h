@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "models/blueprint.h"
+#include "models/error.h"
 
 namespace cobuild::models {
 
@@ -33,6 +34,9 @@ struct RobotsConfig {
   double load_time{1.0};    ///< s a delivery robot needs to pick one part up
   double reach{0.6};        ///< horizontal reach from a robot's centre, m
   double comm_radius{3.0};  ///< messages reach robots this close, m
+  double sense_radius{0.0}; ///< robots see parts and robots this close, m; 0: comm_radius
+  /// How far a robot perceives (sense_radius, or comm_radius when not given).
+  double sensing() const { return sense_radius > 0.0 ? sense_radius : comm_radius; }
 };
 
 /// Which mass function orders the placements.
@@ -42,6 +46,8 @@ enum class PartitionSpace { kFloor, kCones3d };
 
 /// Controller settings (SPEC §3-5).
 struct ControllerConfig {
+  std::string name{"paper"};           ///< the registered controller (controller/controller.h)
+  SourceLocation name_at;              ///< where the file names it, for errors
   Ordering ordering{Ordering::kMass};  ///< mass (eq. 23) or uniform (eq. 10)
   int gamma{0};                        ///< γ of eq. 21, in {-1, 0, 1}
   PartitionSpace partition_space{PartitionSpace::kFloor};

@@ -1,5 +1,6 @@
 // Blueprint and world files (SPEC §2-3): from the parsed tree to the model.
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -356,7 +357,7 @@ Blueprint ReadBlueprint(const Reader& r, const YNode& root, const fs::path& base
 
 void ReadRobots(const Reader& r, const YNode& node, RobotsConfig& robots) {
   r.ForEach(node, {"robots"},
-            {"assembly", "delivery", "radius", "speed", "place_time", "load_time", "reach", "comm_radius"},
+            {"assembly", "delivery", "radius", "speed", "place_time", "load_time", "reach", "comm_radius", "sense_radius"},
             [&](const std::string& key, const YNode& value) {
               const What what{key, "'robots'"};
               if (key == "assembly") robots.assembly = static_cast<int>(r.Integer(value, what, 1, 1000));
@@ -367,14 +368,23 @@ void ReadRobots(const Reader& r, const YNode& node, RobotsConfig& robots) {
               else if (key == "load_time") robots.load_time = r.Positive(value, what);
               else if (key == "reach") robots.reach = r.Positive(value, what);
               else if (key == "comm_radius") robots.comm_radius = r.Positive(value, what);
+              else if (key == "sense_radius") robots.sense_radius = r.Positive(value, what);
             });
 }
 
 void ReadController(const Reader& r, const YNode& node, ControllerConfig& controller) {
-  r.ForEach(node, {"controller"}, {"ordering", "gamma", "partition_space"},
+  r.ForEach(node, {"controller"}, {"name", "ordering", "gamma", "partition_space"},
             [&](const std::string& key, const YNode& value) {
               const std::string full = "controller." + key;
-              if (key == "ordering") {
+              if (key == "name") {
+                const std::string& s = r.String(value, {full});
+                const bool word = !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](char c) {
+                  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+                });
+                if (!word) r.Fail(value, "'controller.name' must be a controller's name ([A-Za-z0-9_-]+), got '" + s + "'");
+                controller.name = s;
+                controller.name_at = r.At(value);
+              } else if (key == "ordering") {
                 const std::string& s = r.String(value, {full});
                 if (s == "mass") controller.ordering = Ordering::kMass;
                 else if (s == "uniform") controller.ordering = Ordering::kUniform;

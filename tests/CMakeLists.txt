@@ -61,5 +61,5 @@ cli_test(generate_airplane_needs_output 2 "refers to mesh files: give --output F
 cli_test(partition_far_points 2 "far_points.csv:3:1: error: coordinate 1e300 is absurd \\(limit 10000 m\\)" partition --points ${bad}/far_points.csv --robots 2)
 cli_test(partition_small 0 "hulls pairwise disjoint  yes" partition --random 60 --robots 3 --sets 2)
 cli_test(sweep_list 0 "^15 assembly 2 delivery 2 seed 2 uniform$" sweep ${examples}/hallway_world.yaml --assembly 1-2 --delivery 1-2 --seeds 1-2 --orderings mass,uniform --list)
-cli_test(sweep_index 0 "^13: hallway-world: complete 5/5 parts .*\\(2 assembly, 1 delivery, seed 2, uniform ordering\\), 0 violations" sweep ${examples}/hallway_world.yaml --assembly 1-2 --delivery 1-2 --seeds 1-2 --orderings mass,uniform --index 13)
+cli_test(sweep_index 0 "^13: hallway-world: complete 5/5 parts .*\\(2 assembly, 1 delivery, seed 2, uniform ordering, paper controller\\), 0 violations" sweep ${examples}/hallway_world.yaml --assembly 1-2 --delivery 1-2 --seeds 1-2 --orderings mass,uniform --index 13)
 cli_test(sweep_bad_range 2 "--seeds must be N or A-B" sweep ${examples}/hallway_world.yaml --seeds 1..3)

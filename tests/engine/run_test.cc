@@ -6,7 +6,7 @@
 #include <map>
 #include <regex>
 
-#include "controller/agents.h"
+#include "controller/paper/agents.h"
 #include "controller/demanding_mass.h"
 #include "models/load.h"
 

@@ -1,4 +1,4 @@
-#include "controller/agents.h"
+#include "controller/paper/agents.h"
 
 #include <algorithm>
 

@@ -1,6 +1,5 @@
 #pragma once
-// The robots of the construction run (paper Algorithms 1, 3 and 4) as agents
-// with private state. Each sees the world only through what it is given: its
+// The paper's robots (Algorithms 3 and 4) as agents with private state. Each sees the world only through what it is given: its
 // own perception and the messages addressed to it. The engine's event loop
 // moves them and delivers their messages; tests drive them with fakes.
 
@@ -12,29 +11,13 @@
 #include <span>
 #include <vector>
 
+#include "controller/controller.h"
 #include "controller/log_mass.h"
 #include "models/blueprint.h"
 
 namespace cobuild::controller {
 
 using models::PartIndex;
-
-/// A message between robots (within comm_radius).
-struct Message {
-  enum class Kind {
-    kHello,        ///< an assembly robot announces itself and where it is
-    kRequestPart,  ///< delivery → assembly: which part shall I bring? (Alg. 3 line 3)
-    kOffer,        ///< assembly → delivery: bring `part` (claimed for you)
-    kNothing,      ///< assembly → delivery: nothing to bring now
-    kHandOver,     ///< delivery → assembly: here is `part`
-    kPlaced,       ///< assembly → neighbours: I placed `part` (Alg. 4 line 12)
-  };
-  Kind kind{Kind::kHello};
-  int from{-1};  ///< robot id
-  int to{-1};    ///< robot id; -1 for a broadcast
-  PartIndex part{-1};
-  Eigen::Vector2d position{Eigen::Vector2d::Zero()};  ///< the sender's, m
-};
 
 /// What an assembly robot sees of its own partition when asked for a part:
 /// its unclaimed parts and their demanding masses.
@@ -69,6 +52,7 @@ class AssemblyAgent {
     return std::nullopt;
   }
   std::size_t held() const { return held_.size(); }
+  const std::deque<PartIndex>& held_parts() const { return held_; }
 
  private:
   int id_;

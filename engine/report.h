@@ -1,0 +1,115 @@
+#pragma once
+// What a construction run reports (SPEC §8, §10): the report, its JSON, the
+// summary line, the timeline and the run log.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "models/world.h"
+
+namespace cobuild::engine {
+
+/// A violation of a rule or a physical check, recorded, never thrown.
+struct Violation {
+  std::string kind;  ///< order_gp, shut_in, unstable, final_unstable
+  std::string part;
+  double t{0.0};     ///< simulated s
+  std::string detail;
+};
+
+/// An action the engine would not carry out (SPEC §10 `refused`).
+struct Refusal {
+  double t{0.0};
+  std::string robot;   ///< "a0", "d1"
+  std::string action;  ///< "drive", "place b3", "load b3", "handover to a1", "step"
+  std::string why;
+};
+
+/// A robot that could not go on when the run stopped (SPEC §10 `stuck_detail`).
+struct StuckRobot {
+  std::string robot;
+  Eigen::Vector2d at{Eigen::Vector2d::Zero()};
+  std::string wants, blocked_by;
+};
+
+struct Placement {
+  double t{0.0};
+  std::string part;
+  int robot{0};
+};
+
+/// One row of the timeline CSV (after each placement, and at t = 0).
+struct TimelineRow {
+  double t{0.0};
+  int placed{0};
+  int availability{0};  ///< parts with positive mass (paper Fig. 5)
+  int throughput{0};    ///< assembly robots holding a placeable unclaimed part, capped at the delivery robots
+  std::vector<double> robot_mass;  ///< M_P of each assembly robot (scaled, see README)
+};
+
+/// What a run log row records.
+enum class LogKind : std::uint8_t { kDeploy, kMove, kClaim, kLoad, kHandover, kPlace };
+/// "deploy", "move", "claim", "load", "handover", "place" (the log's words).
+const char* LogKindName(LogKind kind);
+/// The kind a log word names, if any.
+std::optional<LogKind> ParseLogKind(std::string_view word);
+
+/// An event of the run log, for replays (`cobuild render`). Compact (32
+/// bytes): a run logs about six a part, and the names are written out only
+/// in the CSV.
+struct LogEvent {
+  double t{0.0};
+  models::PartIndex part{-1};  ///< or -1
+  std::int16_t robot{0};       ///< its index in its team (a team has at most 1000)
+  LogKind kind{LogKind::kMove};
+  bool delivery{false};  ///< a delivery robot ("d1"), else an assembly robot ("a0")
+  Eigen::Vector2d position{Eigen::Vector2d::Zero()};
+};
+
+/// The run report (SPEC §8) and the rest of what a run records.
+struct RunReport {
+  std::string world;
+  std::string world_source;  ///< the file it came from (for replays)
+  std::uint64_t seed{1};
+  std::string ordering;
+  int assembly{0}, delivery{0};
+  int parts{0}, placed{0};
+  bool complete{false};
+  std::string controller;
+  bool deadlock{false};
+  std::vector<std::string> deadlock_blockers;
+  bool stuck{false};  ///< no robot could go on and parts remain (SPEC §10)
+  std::vector<StuckRobot> stuck_detail;
+  std::vector<std::string> unplaced;  ///< when not complete
+  std::vector<Refusal> refused;       ///< actions the engine would not carry out
+  std::int64_t refusals{0};           ///< all of them (`refused` keeps the first 100)
+  std::vector<Violation> violations;
+  std::vector<Placement> placements;
+  double makespan_s{0.0};
+  std::vector<int> placed_by;  ///< per assembly robot
+  std::int64_t messages{0};
+  double wall_s{0.0};
+  bool physics{true};
+  double physics_s{0.0}, paths_s{0.0}, ordering_s{0.0}, partition_s{0.0};  ///< wall time shares
+  std::int64_t events{0};
+  std::vector<TimelineRow> timeline;
+  std::vector<LogEvent> log;
+
+  /// Built completely, by actions the engine carried out, breaking no rule.
+  bool ok() const { return complete && !deadlock && !stuck && violations.empty(); }
+};
+
+/// The report as JSON (SPEC §8 fields first; `wall_s` and the wall-time shares last).
+std::string RunReportJson(const RunReport& report);
+/// One line for people.
+std::string RunSummary(const RunReport& report);
+/// t,placed,availability,throughput,mass_a0,mass_a1,...
+std::string TimelineCsv(const RunReport& report);
+/// t,event,robot,part,x,y
+std::string RunLogCsv(const RunReport& report, const models::Blueprint& blueprint);
+
+}  // namespace cobuild::engine

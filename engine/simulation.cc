@@ -1,0 +1,436 @@
+// The engine of a construction run: time, the robots' bodies and loads,
+// message delivery, and the actions a controller asks for, each carried out
+// only when it is physically possible (else refused, with the reason, and
+// reported). The rules are the referee's (engine/referee.h); what the robots
+// do is the controller's (controller/controller.h).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <queue>
+#include <random>
+
+#include "controller/controller.h"
+#include "controller/floor_planner.h"
+#include "engine/referee.h"
+#include "engine/run.h"
+#include "models/error.h"
+
+namespace cobuild::engine {
+namespace {
+
+using controller::Message;
+using controller::Outcome;
+using controller::RobotId;
+using controller::RobotState;
+using controller::Team;
+using models::PartIndex;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kDepotReach = 0.5;  // m: a part is picked up this close to the depot
+constexpr std::size_t kRefusalsKept = 100;
+
+struct Event {
+  enum class Kind : std::uint8_t { kTimer, kDone, kTick };
+  double t;
+  std::uint64_t seq;  // ties in time keep the order they were scheduled in
+  Kind kind;
+  RobotId robot;
+  bool operator>(const Event& o) const { return t != o.t ? t > o.t : seq > o.seq; }
+};
+
+// A robot's body as the engine knows it.
+struct Body {
+  RobotState state;
+  enum class Doing : std::uint8_t { kNothing, kDriving, kLoading, kPlacing } doing{Doing::kNothing};
+  PartIndex loading{-1};        // the part being picked up
+  std::vector<PartIndex> held;  // an assembly robot's parts, handed over and not placed
+};
+
+class Simulation final : public controller::RobotWorld {
+ public:
+  Simulation(const models::World& world, const RunOptions& options, std::unique_ptr<controller::Controller> controller)
+      : world_(world),
+        bp_(*world.blueprint),
+        options_(options),
+        controller_(std::move(controller)),
+        referee_(world, options.physics),
+        floor_(world),
+        handover_reach_(controller::LoadedRadius(world) + world.robots.radius + 0.1 + 1e-6) {
+    report_.world = world.name;
+    report_.world_source = world.source;
+    report_.seed = world.seed;
+    report_.ordering = world.controller.ordering == models::Ordering::kMass ? "mass" : "uniform";
+    report_.controller = world.controller.name;
+    report_.assembly = world.robots.assembly;
+    report_.delivery = world.robots.delivery;
+    report_.parts = bp_.size();
+    report_.physics = options.physics;
+    report_.placed_by.assign(report_.assembly, 0);
+    COBUILD_DEMAND(report_.assembly <= 32767 && report_.delivery <= 32767);  // LogEvent::robot
+    placed_.assign(bp_.size(), 0);
+    if (options.log) report_.log.reserve(8 * static_cast<std::size_t>(bp_.size()) + 64);  // about 6 events a part: no regrowth
+    report_.placements.reserve(static_cast<std::size_t>(bp_.size()));
+    Deploy();
+  }
+
+  RunReport Run() {
+    const auto start = Clock::now();
+    controller_->Start(*this);
+    if (options_.timeline) RecordTimeline();
+    while (!events_.empty() && !finished_) {
+      const Event e = events_.top();
+      events_.pop();
+      now_ = e.t;
+      ++report_.events;
+      Handle(e);
+      if (placed_now_) {
+        placed_now_ = false;
+        if (options_.timeline) RecordTimeline();
+        if (report_.placed == bp_.size()) finished_ = true;
+      }
+      if (!finished_ && now_ - last_placement_t_ > options_.stall_limit_s) {
+        Stop("no part was placed for " + std::to_string(options_.stall_limit_s) + " s");
+      }
+    }
+    Finish();
+    const controller::TeamTimes t = controller_->times();
+    report_.ordering_s += t.ordering_s + referee_.ordering_s();
+    report_.partition_s += t.partition_s;
+    report_.paths_s += t.paths_s + referee_.paths_s();
+    report_.physics_s += referee_.physics_s();
+    report_.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+    return std::move(report_);
+  }
+
+  // ---- RobotWorld: perception
+  double now() const override { return now_; }
+  const models::World& map() const override { return world_; }
+  int team_size(Team team) const override { return team == Team::kAssembly ? report_.assembly : report_.delivery; }
+  const RobotState& robot(RobotId r) const override { return body(r).state; }
+  std::span<const char> placed() const override { return placed_; }
+  bool floor_checked() const override { return options_.physics; }
+  std::uint64_t seed() const override { return report_.seed; }
+
+  // ---- RobotWorld: actions
+  Outcome Drive(RobotId r, const controller::FloorPath& path, double linger_s) override {
+    Body& b = body(r);
+    if (const auto why = Idle(b)) return Refuse(r, "drive", *why);
+    if (path.points.empty() || (path.points.front() - b.state.position).norm() > 1e-9) {
+      return Refuse(r, "drive", "the path does not start where the robot stands");
+    }
+    const std::vector<Eigen::Vector2d> parked = AtRest(r);
+    if (const auto hit = referee_.CheckDrive(placed_, parked, path, b.state.carrying)) return Refuse(r, "drive", *hit);
+    b.doing = Body::Doing::kDriving;
+    b.state.moving = true;
+    b.state.destination = path.points.back();
+    Schedule(now_ + path.length / world_.robots.speed + linger_s, Event::Kind::kDone, r);
+    return {};
+  }
+
+  Outcome Step(RobotId r, const Eigen::Vector2d& to) override {
+    Body& b = body(r);
+    if (b.state.working) return Refuse(r, "step", "it is at work");
+    if (options_.physics && !floor_.Free(to)) return Refuse(r, "step", "the spot is not free (a wall or a placed part)");
+    (b.state.moving ? b.state.destination : b.state.position) = to;
+    Log(LogKind::kMove, r, r.team == Team::kDelivery ? b.state.carrying : -1, to);
+    return {};
+  }
+
+  Outcome Load(RobotId r, PartIndex part) override {
+    Body& b = body(r);
+    const std::string action = "load " + PartName(part);
+    if (r.team != Team::kDelivery) return Refuse(r, action, "only delivery robots fetch parts");
+    if (const auto why = Idle(b)) return Refuse(r, action, *why);
+    if (part < 0 || part >= bp_.size()) return Refuse(r, action, "no such part");
+    if (b.state.carrying >= 0) return Refuse(r, action, "it carries " + PartName(b.state.carrying) + " already");
+    if ((b.state.position - world_.depot).norm() > kDepotReach + 1e-9) return Refuse(r, action, "it is not at the depot");
+    if (placed_[part] || InUse(part)) return Refuse(r, action, "the part is placed or on its way already");
+    b.doing = Body::Doing::kLoading;
+    b.loading = part;
+    Log(LogKind::kLoad, r, part, b.state.position);
+    Schedule(now_ + world_.robots.load_time, Event::Kind::kDone, r);
+    return {};
+  }
+
+  Outcome HandOver(RobotId from, RobotId to) override {
+    Body& d = body(from);
+    const std::string action = "handover to " + controller::RobotName(to);
+    if (from.team != Team::kDelivery || to.team != Team::kAssembly) return Refuse(from, action, "delivery robots hand over to assembly robots");
+    if (const auto why = Idle(d)) return Refuse(from, action, *why);
+    if (d.state.carrying < 0) return Refuse(from, action, "it carries nothing");
+    Body& a = body(to);
+    if ((a.state.position - d.state.position).norm() > handover_reach_) return Refuse(from, action, "too far apart");
+    Log(LogKind::kHandover, from, d.state.carrying, d.state.position);
+    a.held.push_back(d.state.carrying);
+    d.state.carrying = -1;
+    return {};
+  }
+
+  Outcome Place(RobotId r, PartIndex part, const controller::FloorPath& path) override {
+    Body& b = body(r);
+    const std::string action = "place " + PartName(part);
+    if (r.team != Team::kAssembly) return Refuse(r, action, "only assembly robots place parts");
+    if (const auto why = Idle(b)) return Refuse(r, action, *why);
+    const auto held = std::find(b.held.begin(), b.held.end(), part);
+    if (held == b.held.end()) return Refuse(r, action, "it does not hold the part");
+    if (placed_[part]) return Refuse(r, action, "the part is placed already");
+    if (path.points.empty() || (path.points.front() - b.state.position).norm() > 1e-9) {
+      return Refuse(r, action, "the path does not start where the robot stands");
+    }
+    const Eigen::Vector2d spot = path.points.back(), target = bp_.part(part).position.head<2>();
+    const bool in_reach = options_.physics ? floor_.CanReach(spot, target, world_.robots.reach + 1e-9)
+                                           : (spot - target).norm() <= world_.robots.reach + 1e-9;
+    if (!in_reach) return Refuse(r, action, "the part is out of reach from where the path ends");
+    const std::vector<Eigen::Vector2d> parked = AtRest(r);
+    if (const auto hit = referee_.CheckDrive(placed_, parked, path, part)) return Refuse(r, action, *hit);
+    b.held.erase(held);
+    b.doing = Body::Doing::kPlacing;
+    b.state.working = true;
+    b.state.working_on = part;
+    b.state.position = spot;  // its working spot, reserved from now on
+    Schedule(now_ + path.length / world_.robots.speed + world_.robots.place_time, Event::Kind::kDone, r);
+    return {};
+  }
+
+  Outcome PutDown(RobotId r) override {
+    Body& b = body(r);
+    if (b.doing != Body::Doing::kPlacing || !placing_due_) return Refuse(r, "put down", "it is not placing a part now");
+    const PartIndex v = b.state.working_on;
+    placing_due_ = false;
+    b.doing = Body::Doing::kNothing;
+    b.state.working = false;
+    b.state.working_on = -1;
+    referee_.PartDown(v, placed_, now_);
+    placed_[v] = 1;
+    if (options_.physics) floor_.SetPlaced(placed_);
+    last_placement_t_ = now_;
+    placed_now_ = true;
+    Log(LogKind::kPlace, r, v, b.state.position);
+    report_.placements.push_back({now_, bp_.part(v).id, r.index});
+    ++report_.placed_by[r.index];
+    ++report_.placed;
+    return {};
+  }
+
+  bool Send(RobotId from, RobotId to, Message m) override {
+    if ((body(from).state.position - body(to).state.position).norm() > world_.robots.comm_radius) return false;
+    Deliver(from, to, m);
+    return true;
+  }
+
+  void Relay(RobotId from, RobotId to, Message m) override { Deliver(from, to, m); }
+
+  void Broadcast(RobotId from, Team team, Message m, bool radio) override {
+    ++report_.messages;
+    m.position = body(from).state.position;
+    for (int k = 0; k < team_size(team); ++k) {
+      const RobotId to{team, k};
+      if (to == from) continue;
+      if (radio && (body(to).state.position - m.position).norm() > world_.robots.comm_radius) continue;
+      controller_->Hear(to, m, *this);
+    }
+  }
+
+  void CountMessages(std::int64_t n) override { report_.messages += n; }
+  void WakeAt(RobotId r, double t) override { Schedule(std::max(t, now_), Event::Kind::kTimer, r); }
+  void TickAt(double t) override { Schedule(std::max(t, now_), Event::Kind::kTick, {}); }
+  void NoteClaim(RobotId r, PartIndex part) override { Log(LogKind::kClaim, r, part, body(r).state.position); }
+
+  void Deadlock(std::vector<std::string> reasons) override {
+    report_.deadlock = true;
+    for (auto& reason : reasons) report_.deadlock_blockers.push_back(std::move(reason));
+    finished_ = true;
+  }
+
+ private:
+  Body& body(RobotId r) { return r.team == Team::kAssembly ? assembly_[r.index] : delivery_[r.index]; }
+  const Body& body(RobotId r) const { return r.team == Team::kAssembly ? assembly_[r.index] : delivery_[r.index]; }
+  std::string PartName(PartIndex v) const { return v >= 0 && v < bp_.size() ? bp_.part(v).id : "?"; }
+
+  void Schedule(double t, Event::Kind kind, RobotId r) { events_.push({t, next_seq_++, kind, r}); }
+
+  static_assert(sizeof(LogEvent) == 32, "the run log's events stay compact");
+  void Log(LogKind kind, RobotId r, PartIndex part, const Eigen::Vector2d& p) {
+    if (!options_.log) return;
+    report_.log.push_back({now_, part, static_cast<std::int16_t>(r.index), kind, r.team == Team::kDelivery, p});
+  }
+
+  // Why a robot cannot start an action now, if it cannot.
+  static std::optional<std::string> Idle(const Body& b) {
+    switch (b.doing) {
+      case Body::Doing::kNothing: return std::nullopt;
+      case Body::Doing::kDriving: return "it is driving";
+      case Body::Doing::kLoading: return "it is loading";
+      case Body::Doing::kPlacing: return "it is placing a part";
+    }
+    return std::nullopt;
+  }
+
+  // Whether a part is on its way: being loaded, carried or held.
+  bool InUse(PartIndex part) const {
+    for (const Body& b : delivery_) {
+      if (b.state.carrying == part || b.loading == part) return true;
+    }
+    for (const Body& b : assembly_) {
+      if (b.state.working_on == part || std::find(b.held.begin(), b.held.end(), part) != b.held.end()) return true;
+    }
+    return false;
+  }
+
+  Outcome Refuse(RobotId r, const std::string& action, const std::string& why) {
+    ++report_.refusals;
+    if (report_.refused.size() < kRefusalsKept) report_.refused.push_back({now_, controller::RobotName(r), action, why});
+    return Outcome::Refused(why);
+  }
+
+  // The robots a drive of `driver` must not touch: assembly robots at work,
+  // and delivery robots at rest or where a moving one's drive ends (idle
+  // assembly robots yield: they step aside when a robot comes).
+  std::vector<Eigen::Vector2d> AtRest(RobotId driver) const {
+    std::vector<Eigen::Vector2d> out;
+    for (int i = 0; i < report_.assembly; ++i) {
+      if (!(driver == controller::Assembler(i)) && assembly_[i].state.working) out.push_back(assembly_[i].state.position);
+    }
+    for (int j = 0; j < report_.delivery; ++j) {
+      if (driver == controller::Deliverer(j)) continue;
+      const RobotState& s = delivery_[j].state;
+      out.push_back(s.moving ? s.destination : s.position);
+    }
+    return out;
+  }
+
+  void Deliver(RobotId from, RobotId to, Message m) {
+    ++report_.messages;
+    m.position = body(from).state.position;
+    controller_->Hear(to, m, *this);
+  }
+
+  // Algorithm 1 line 1: assembly robots at random free poses in Q (free for
+  // a robot carrying the widest part); delivery robots parked in a row at
+  // the depot.
+  void Deploy() {
+    const controller::FloorPlanner loaded(world_, {.radius = controller::LoadedRadius(world_)});
+    std::mt19937_64 rng(report_.seed);
+    const double r = world_.robots.radius;
+    std::uniform_real_distribution<double> ux(world_.site.min.x(), world_.site.max.x());
+    std::uniform_real_distribution<double> uy(world_.site.min.y(), world_.site.max.y());
+    for (int i = 0; i < report_.assembly; ++i) {
+      Eigen::Vector2d p(ux(rng), uy(rng));
+      for (int tries = 0; tries < 1000 && !loaded.Free(p); ++tries) p = {ux(rng), uy(rng)};
+      Body b;
+      b.state.position = p;
+      assembly_.push_back(b);
+    }
+    for (int j = 0; j < report_.delivery; ++j) {
+      Body b;
+      b.state.position = world_.depot + Eigen::Vector2d(0.0, (j - 0.5 * (report_.delivery - 1)) * 3.0 * r);
+      b.state.destination = b.state.position;
+      delivery_.push_back(b);
+      Log(LogKind::kDeploy, controller::Deliverer(j), -1, b.state.position);
+    }
+    for (int i = 0; i < report_.assembly; ++i) Log(LogKind::kDeploy, controller::Assembler(i), -1, assembly_[i].state.position);
+  }
+
+  void Handle(const Event& e) {
+    if (e.kind == Event::Kind::kTick) return controller_->Tick(*this);
+    if (e.kind == Event::Kind::kTimer) return controller_->Woken(e.robot, controller::Wake::kTimer, *this);
+    Body& b = body(e.robot);
+    switch (b.doing) {
+      case Body::Doing::kDriving:
+        b.doing = Body::Doing::kNothing;
+        b.state.moving = false;
+        b.state.position = b.state.destination;
+        Log(LogKind::kMove, e.robot, b.state.carrying, b.state.position);
+        return controller_->Woken(e.robot, controller::Wake::kDone, *this);
+      case Body::Doing::kLoading:
+        b.doing = Body::Doing::kNothing;
+        b.state.carrying = b.loading;
+        b.loading = -1;
+        return controller_->Woken(e.robot, controller::Wake::kDone, *this);
+      case Body::Doing::kPlacing:
+        // the part is in position: the controller clears its footprint and
+        // puts it down; a controller that does not, has it put down after
+        placing_due_ = true;
+        controller_->Woken(e.robot, controller::Wake::kDone, *this);
+        if (placing_due_) PutDown(e.robot);
+        return;
+      case Body::Doing::kNothing: return;
+    }
+  }
+
+  void RecordTimeline() {
+    const controller::TeamFigures f = controller_->Figures(*this);
+    report_.timeline.push_back({now_, report_.placed, f.availability, f.throughput, f.robot_mass});
+  }
+
+  // Nothing moves forward: the run stops, saying who is stuck and why.
+  void Stop(const std::string& why) {
+    report_.stuck = true;
+    finished_ = true;
+    for (const controller::RobotStatus& s : controller_->Stuck(*this)) {
+      report_.stuck_detail.push_back({controller::RobotName(s.robot), body(s.robot).state.position, s.wants,
+                                      s.blocked_by.empty() ? why : s.blocked_by});
+    }
+    if (report_.stuck_detail.empty()) report_.stuck_detail.push_back({"", Eigen::Vector2d::Zero(), "", why});
+  }
+
+  void Finish() {
+    report_.makespan_s = last_placement_t_;
+    report_.complete = report_.placed == bp_.size();
+    if (report_.placed > 0) referee_.Finish(now_);
+    report_.violations = referee_.violations();
+    if (!report_.complete && !report_.deadlock && !report_.stuck) {
+      Stop("no robot has anything left to do, with " + std::to_string(bp_.size() - report_.placed) + " parts left");
+    }
+    if (!report_.complete) {
+      for (PartIndex v = 0; v < bp_.size(); ++v) {
+        if (!placed_[v]) report_.unplaced.push_back(bp_.part(v).id);
+      }
+    }
+  }
+
+  const models::World& world_;
+  const models::Blueprint& bp_;
+  RunOptions options_;
+  std::unique_ptr<controller::Controller> controller_;
+  Referee referee_;
+  controller::FloorPlanner floor_;  // walls and placed parts, for the steps' spots and the reach of an arm
+  double handover_reach_;           // m between two robots' centres for a handover
+  std::vector<Body> assembly_, delivery_;
+  std::vector<char> placed_;
+  std::priority_queue<Event, std::vector<Event>, std::greater<>> events_;
+  std::uint64_t next_seq_{0};
+  double now_{0.0};
+  double last_placement_t_{0.0};
+  bool finished_{false};
+  bool placed_now_{false};   // a part went down in this event
+  bool placing_due_{false};  // a placement's part is in position, not yet down
+  RunReport report_;
+};
+
+}  // namespace
+
+std::string ControllerName(const models::World& world, const RunOptions& options) {
+  return options.controller.value_or(world.controller.name);
+}
+
+RunReport RunConstruction(const models::World& world, const RunOptions& options) {
+  models::World w = world;  // with the run's overrides
+  if (options.assembly) w.robots.assembly = *options.assembly;
+  if (options.delivery) w.robots.delivery = *options.delivery;
+  if (options.seed) w.seed = *options.seed;
+  if (options.ordering) w.controller.ordering = *options.ordering;
+  w.controller.name = ControllerName(world, options);
+  std::unique_ptr<controller::Controller> controller = controller::MakeController(w.controller.name, w);
+  if (!controller) {
+    std::string known;
+    for (const std::string& name : controller::ControllerNames()) known += (known.empty() ? "" : ", ") + name;
+    const models::SourceLocation at = options.controller ? models::SourceLocation{} : world.controller.name_at;
+    throw models::InputError(at, "unknown controller '" + w.controller.name + "' (known: " + known + ")");
+  }
+  Simulation simulation(w, options, std::move(controller));
+  return simulation.Run();
+}
+
+}  // namespace cobuild::engine
