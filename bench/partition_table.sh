@@ -4,7 +4,7 @@
 # curve with 32 robots. Usage: bench/partition_table.sh [SETS] (default 300).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cobuild=${COBUILD:-./build/engine/cobuild}
+cobuild=${COBUILD:-./build/cli/cobuild}
 sets=${1:-300}
 echo "| variant | dist | points/robots | steps mean/max | msgs/robot | wall median / max (ms) | σ/mean point mean / worst | Voronoi σ ratio mean | disjoint |"
 echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"

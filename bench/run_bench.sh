@@ -11,7 +11,7 @@
 # Usage: bash bench/run_bench.sh   (env: COBUILD, BENCH_DIR, BASELINE, RUNS)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cobuild=${COBUILD:-./build/engine/cobuild}
+cobuild=${COBUILD:-./build/cli/cobuild}
 bench_dir=${BENCH_DIR:-./build/bench}
 runs=${RUNS:-9}
 tmp=$(mktemp -d)

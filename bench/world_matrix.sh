@@ -4,7 +4,7 @@
 # and a count. WORLDS="a.yaml b.yaml" runs only those.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-cobuild=${COBUILD:-./build/engine/cobuild}
+cobuild=${COBUILD:-./build/cli/cobuild}
 runs=0; bad=0
 for w in ${WORLDS:-worlds/airplane.yaml worlds/solid_box.yaml worlds/empty_box.yaml worlds/board_box.yaml worlds/board_rows.yaml worlds/examples/hallway_world.yaml tests/data/worlds/two_rooms.yaml}; do
   for a in 1 2 3 4 5; do for d in 1 2 3 4 5; do for s in 1 2 3; do

@@ -3,8 +3,10 @@
 # centralized baseline.
 # Depends on models and Eigen only: no Bullet, no OpenGL.
 add_library(cobuild_controller
+  centralized/scheduler.cc
   demanding_mass.cc
   floor_planner.cc
+  ground_team.cc
   hull_vertex_swap.cc
   log_mass.cc
   mass_function.cc

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <map>
 
+#include "controller/centralized/scheduler.h"
 #include "controller/controller.h"
 #include "controller/paper/team.h"
 
@@ -11,7 +12,7 @@ namespace {
 // The registry of one process: the library's controllers and the ones a
 // program adds before it runs (RegisterController).
 std::map<std::string, ControllerFactory>& Registry() {
-  static std::map<std::string, ControllerFactory> registry{{"paper", MakePaperTeam}};
+  static std::map<std::string, ControllerFactory> registry{{"paper", MakePaperTeam}, {"centralized", MakeScheduler}};
   return registry;
 }
 

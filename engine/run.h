@@ -21,10 +21,16 @@ struct RunOptions {
   std::optional<models::Ordering> ordering;  ///< --ordering mass|uniform
   std::optional<std::string> controller;   ///< --controller NAME
   bool physics{true};                      ///< false: --no-physics (no Bullet checks, straight drives)
-  double stall_limit_s{3000.0};            ///< no placement for this long: the run stops (stuck)
+  /// No part placed for this long (simulated s): the run stops, stuck. Default
+  /// (StallLimit): five delivery round trips to the far end of the site.
+  std::optional<double> stall_limit_s;
   bool timeline{false};                    ///< record availability / throughput after each placement
   bool log{true};                          ///< record the run log (RunReport::log: replays, rendering)
 };
+
+/// The default stall limit of a world: 5 x (a drive from the depot to the
+/// site's farthest corner and back, a load and a placement), at least 120 s.
+double StallLimit(const models::World& world);
 
 /// The controller a run uses: --controller, else the world's controller.name.
 std::string ControllerName(const models::World& world, const RunOptions& options);

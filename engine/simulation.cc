@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <queue>
 #include <random>
@@ -56,7 +57,8 @@ class Simulation final : public controller::RobotWorld {
         controller_(std::move(controller)),
         referee_(world, options.physics),
         floor_(world),
-        handover_reach_(controller::LoadedRadius(world) + world.robots.radius + 0.1 + 1e-6) {
+        handover_reach_(controller::LoadedRadius(world) + world.robots.radius + 0.1 + 1e-6),
+        stall_limit_s_(options.stall_limit_s.value_or(StallLimit(world))) {
     report_.world = world.name;
     report_.world_source = world.source;
     report_.seed = world.seed;
@@ -89,8 +91,10 @@ class Simulation final : public controller::RobotWorld {
         if (options_.timeline) RecordTimeline();
         if (report_.placed == bp_.size()) finished_ = true;
       }
-      if (!finished_ && now_ - last_placement_t_ > options_.stall_limit_s) {
-        Stop("no part was placed for " + std::to_string(options_.stall_limit_s) + " s");
+      if (!finished_ && now_ - last_placement_t_ > stall_limit_s_) {
+        char why[96];
+        std::snprintf(why, sizeof why, "no part was placed for %.0f s", stall_limit_s_);
+        Stop(why);
       }
     }
     Finish();
@@ -397,6 +401,7 @@ class Simulation final : public controller::RobotWorld {
   Referee referee_;
   controller::FloorPlanner floor_;  // walls and placed parts, for the steps' spots and the reach of an arm
   double handover_reach_;           // m between two robots' centres for a handover
+  double stall_limit_s_;
   std::vector<Body> assembly_, delivery_;
   std::vector<char> placed_;
   std::priority_queue<Event, std::vector<Event>, std::greater<>> events_;
@@ -410,6 +415,16 @@ class Simulation final : public controller::RobotWorld {
 };
 
 }  // namespace
+
+double StallLimit(const models::World& world) {
+  double far = 0.0;
+  for (const Eigen::Vector2d& corner : {world.site.min, world.site.max, Eigen::Vector2d(world.site.min.x(), world.site.max.y()),
+                                        Eigen::Vector2d(world.site.max.x(), world.site.min.y())}) {
+    far = std::max(far, (corner - world.depot).norm());
+  }
+  const double round_trip = 2.0 * far / world.robots.speed + world.robots.load_time + world.robots.place_time;
+  return std::max(120.0, 5.0 * round_trip);
+}
 
 std::string ControllerName(const models::World& world, const RunOptions& options) {
   return options.controller.value_or(world.controller.name);

@@ -1,14 +1,14 @@
 #include "engine/validation.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 #include <set>
 
 #include "controller/demanding_mass.h"
 #include "controller/floor_planner.h"
 #include "engine/stability.h"
-
-#include "controller/demanding_mass.h"
+#include "models/geometry.h"
 #include "models/json_writer.h"
 
 namespace cobuild::engine {
@@ -277,26 +277,68 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
   }
   report.unstable.assign(unstable.begin(), unstable.end());
 
-  // 5. physical reachability along the build order the mass function picks:
-  // before each placement, can a robot drive from the depot to within reach?
+  // 5. physical reachability along the build order the mass function picks,
+  // with the run's model of a robot (controller/floor_planner.h): before each
+  // placement, can a robot carrying the part drive from the depot to a spot
+  // within reach of it, clear of the part's own footprint when the part is
+  // low enough to be in its way? As in the run, the part placed next is the
+  // placeable part of highest mass that can be reached and whose placement
+  // shuts no other placeable part out (else the highest that can be
+  // reached); when none can be reached, the highest is unreachable.
   if (report.unreachable.empty()) {
     controller::DemandingMass mass(bp, {world.controller.ordering, world.controller.gamma});
-    controller::FloorPlanner planner(world);
+    controller::FloorPlanner loaded(world, {.radius = controller::LoadedRadius(world)});
+    const std::vector<Eigen::AlignedBox3d> bounds = models::PartBounds(bp);
+    const Eigen::AlignedBox2d nothing(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9));
     std::vector<char> placed(bp.size(), 0);
-    std::vector<PartIndex> all(bp.size());
-    for (PartIndex v = 0; v < bp.size(); ++v) all[v] = v;
-    while (auto next = mass.HighestMassUnclaimed(all)) {
-      const PartIndex v = *next;
-      if (!planner.Reachable(world.depot, bp.part(v).position.head<2>(), world.robots.reach)) {
-        report.unreachable.push_back(bp.part(v).id);
-        report.unreachable_detail.push_back(bp.part(v).id + ": no robot can drive from the depot to within " +
+    auto keep_clear = [&](PartIndex v, Eigen::AlignedBox2d* foot) -> const Eigen::AlignedBox2d* {
+      *foot = models::Footprint(bounds[v]);
+      return controller::InTheWayOfRobots(bounds[v]) ? foot : nullptr;
+    };
+    auto reaches = [&](const std::vector<char>& cells, PartIndex v) {
+      Eigen::AlignedBox2d foot;
+      return loaded.AnyStandingSpot(cells, bp.part(v).position.head<2>(), world.robots.reach, keep_clear(v, &foot));
+    };
+    while (mass.remaining() > 0) {
+      std::vector<PartIndex> candidates;  // the placeable parts, highest mass first
+      for (PartIndex v = 0; v < bp.size(); ++v) {
+        if (mass.status(v) == controller::PartStatus::kUnplaced && mass.Mass(v).is_positive()) candidates.push_back(v);
+      }
+      if (candidates.empty()) break;  // blocked by the rules: the structural checks say so
+      std::sort(candidates.begin(), candidates.end(), [&](PartIndex x, PartIndex y) {
+        return mass.Mass(x) > mass.Mass(y) || (mass.Mass(x) == mass.Mass(y) && x < y);
+      });
+      const std::vector<char> before = loaded.ConnectedCells(world.depot, nothing);
+      std::optional<PartIndex> next, fallback;
+      for (PartIndex v : candidates) {
+        if (!reaches(before, v)) continue;
+        if (!fallback) fallback = v;
+        Eigen::AlignedBox2d foot;
+        const Eigen::AlignedBox2d* clear = keep_clear(v, &foot);
+        const std::vector<char> after = clear ? loaded.ConnectedCells(world.depot, *clear) : before;
+        const bool shuts_out = std::any_of(candidates.begin(), candidates.end(), [&](PartIndex u) {
+          return u != v && reaches(before, u) && !reaches(after, u);
+        });
+        if (!shuts_out) {
+          next = v;
+          break;
+        }
+      }
+      if (!next) next = fallback;
+      if (!next) {
+        next = candidates.front();
+        report.unreachable.push_back(bp.part(*next).id);
+        char radius[32];
+        std::snprintf(radius, sizeof radius, "%.3f", loaded.radius());
+        report.unreachable_detail.push_back(bp.part(*next).id + ": no robot carrying it (footprint radius " + radius +
+                                            " m) can drive from the depot to within " +
                                             std::to_string(world.robots.reach) + " m of it once " +
                                             std::to_string(mass.blueprint().size() - mass.remaining()) +
-                                            " parts are placed (mass order)");
+                                            " parts are placed, nor to any other part that may be placed then");
       }
-      mass.Place(v);
-      placed[v] = 1;
-      planner.SetPlaced(placed);
+      mass.Place(*next);
+      placed[*next] = 1;
+      loaded.SetPlaced(placed);
     }
   }
   report.ok = report.unreachable.empty() && report.missing.empty() && report.unstable.empty();

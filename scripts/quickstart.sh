@@ -8,7 +8,7 @@ bash scripts/setup.sh
 bash scripts/build.sh
 mkdir -p out
 world=worlds/airplane.yaml
-cobuild=./build/engine/cobuild
+cobuild=./build/cli/cobuild
 echo "== cobuild validate $world"
 $cobuild validate "$world" --report out/validate.json
 echo "== cobuild run $world"

@@ -6,10 +6,11 @@ add_executable(cobuild_tests
   controller/floor_planner_test.cc
   controller/hull_vertex_swap_test.cc
   controller/mass_function_test.cc
+  controller/paper/agents_test.cc
   engine/convex_decomposition_test.cc
   engine/drive_checker_test.cc
   engine/golden_runs_test.cc
-  engine/run_test.cc
+  engine/simulation_test.cc
   engine/shipped_worlds_test.cc
   engine/stability_test.cc
   render/renderer_test.cc

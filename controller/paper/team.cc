@@ -1,928 +1,259 @@
 #include "controller/paper/team.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <span>
 
-#include "controller/demanding_mass.h"
+#include "controller/ground_team.h"
 #include "controller/hull_vertex_swap.h"
 #include "controller/paper/agents.h"
-#include "models/geometry.h"
 
 namespace cobuild::controller {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-// For ConnectedCells: no part about to be placed (a box far off the floor).
-const Eigen::AlignedBox2d kNoPart(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9));
-
-constexpr double kRetry = 2.0;            // s a blocked robot waits before it tries again
 constexpr double kPartitionPeriod = 1.0;  // simulated s between partition rounds
 constexpr int kPartitionSteps = 8;        // hull vertex swap rounds per partition round
 
-// The direction of v, or `otherwise` when v is (nearly) zero.
-Eigen::Vector2d DirectionOr(const Eigen::Vector2d& v, const Eigen::Vector2d& otherwise) {
-  return v.norm() > 1e-6 ? v.normalized() : otherwise;
-}
-
-// Wall time spent in a block, added to `total` (the run's shares).
-class Timed {
+class PaperTeam final : public GroundTeam {
  public:
-  explicit Timed(double& total) : total_(total), start_(Clock::now()) {}
-  ~Timed() { total_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+  using GroundTeam::GroundTeam;
+
+  TeamFigures Figures(const RobotWorld& io) const override;
 
  private:
-  double& total_;
-  Clock::time_point start_;
-};
+  void SetUp() override;
+  void OnTick() override { PartitionRound(); }
+  void DeliveryDecide(int j) override;
+  void DeliveryAtAssembler(int j) override;
+  void OnMessage(RobotId to, const Message& m) override;
+  void Announce(int i) override;
+  void AfterPlacement(int i, PartIndex v) override;
 
-// What a delivery robot does when it is woken next (Algorithm 3's steps).
-enum class Step { kDecide, kAtAssembler, kToDepot, kAtDepot, kLoaded, kHandOver, kBackedOff, kBackedOffEmpty };
-
-struct AssemblyRobot {
-  AssemblyAgent agent;
-};
-
-struct DeliveryRobot {
-  DeliveryAgent agent;
-  Step next{Step::kDecide};
-  Step after_backing_off{Step::kDecide};  // kBackedOff*: what it tries again
-  int assembler{-1};   // whom it serves now (its request told it)
-  PartIndex part{-1};  // what it carries or fetches
-};
-
-class PaperTeam final : public Controller {
- public:
-  explicit PaperTeam(const models::World& map)
-      : map_(map),
-        bp_(*map.blueprint),
-        mass_(bp_, {map.controller.ordering, map.controller.gamma}),
-        planner_(map),
-        loaded_planner_(map, {.radius = LoadedRadius(map)}) {}
-
-  void Start(RobotWorld& io) override {
-    io_ = &io;
-    physics_ = io.floor_checked();
-    placed_.assign(bp_.size(), 0);
-    const int na = io.team_size(Team::kAssembly), nd = io.team_size(Team::kDelivery);
-    blocked_a_.assign(na, "");
-    blocked_d_.assign(nd, "");
-    std::vector<Eigen::Vector3d> poses;
-    for (int i = 0; i < na; ++i) {
-      assembly_.push_back({AssemblyAgent(i)});
-      const Eigen::Vector2d p = io.robot(Assembler(i)).position;
-      poses.push_back({p.x(), p.y(), 0.0});
-    }
-    for (int j = 0; j < nd; ++j) {
-      delivery_.push_back({DeliveryAgent(j, io.seed() * 7919 + static_cast<std::uint64_t>(j))});
-    }
-    // the team's roster: every assembly robot announces itself at deployment
-    for (int i = 0; i < na; ++i) {
-      io.Broadcast(Assembler(i), Team::kDelivery, {Message::Kind::kHello, i, -1, -1}, false);
-    }
-    // the partition space: parts sharing a floor location form one site
-    std::vector<Eigen::Vector3d> points;
-    for (PartIndex v = 0; v < bp_.size(); ++v) points.push_back(bp_.part(v).position);
-    const bool planar = map_.controller.partition_space == models::PartitionSpace::kFloor;
-    std::vector<Site> sites = MergeSites(points, std::vector<double>(bp_.size(), 0.0), planar);
-    site_of_.assign(bp_.size(), -1);
-    site_start_.assign(1, 0);
-    for (std::size_t s = 0; s < sites.size(); ++s) {
-      for (int v : sites[s].members) {
-        site_of_[v] = static_cast<int>(s);
-        site_parts_.push_back(v);
-      }
-      site_start_.push_back(static_cast<int>(site_parts_.size()));
-    }
-    site_count_ = sites.size();
-    for (const auto& [site, mass] : SiteMasses()) sites[site].mass = mass;  // the first call: every site
-    PartitionSettings ps;
-    ps.planar = planar;
-    ps.comm_radius = map_.robots.comm_radius;
-    partition_ = std::make_unique<HullVertexSwap>(std::move(sites), poses, ps);
-    if (physics_) {
-      // the floor that stays connected to the depot when everything is built
-      std::vector<char> all(bp_.size(), 1);
-      planner_.SetPlaced(all);
-      loaded_planner_.SetPlaced(all);
-      lasting_empty_ = planner_.ConnectedCells(map_.depot, kNoPart);
-      lasting_loaded_ = loaded_planner_.ConnectedCells(map_.depot, kNoPart);
-      planner_.SetPlaced(placed_);
-      loaded_planner_.SetPlaced(placed_);
-    }
-    io.TickAt(0.0);
-    for (int j = 0; j < nd; ++j) io.WakeAt(Deliverer(j), 0.0);
-  }
-
-  void Woken(RobotId robot, Wake why, RobotWorld& io) override {
-    io_ = &io;
-    if (robot.team == Team::kAssembly) {
-      if (why == Wake::kDone) return AssemblyPlaced(robot.index);
-      return TryPlace(robot.index);
-    }
-    const int j = robot.index;
-    switch (delivery_[j].next) {
-      case Step::kDecide: return DeliveryDecide(j);
-      case Step::kAtAssembler: return DeliveryAtAssembler(j);
-      case Step::kToDepot: return DeliveryToDepot(j);
-      case Step::kAtDepot: return DeliveryAtDepot(j);
-      case Step::kLoaded: return DeliveryLoaded(j);
-      case Step::kHandOver: return DeliveryHandOver(j);
-      case Step::kBackedOff:
-      case Step::kBackedOffEmpty:
-        delivery_[j].next = delivery_[j].after_backing_off;
-        return Woken(robot, Wake::kTimer, io);
-    }
-  }
-
-  void Hear(RobotId to, const Message& m, RobotWorld& io) override {
-    io_ = &io;
-    if (to.team == Team::kDelivery) {
-      DeliveryRobot& d = delivery_[to.index];
-      if (m.kind == Message::Kind::kOffer || m.kind == Message::Kind::kNothing) {
-        Message hello = m;  // the answer says where its sender is
-        hello.kind = Message::Kind::kHello;
-        d.agent.Hear(hello);
-        reply_ = m;
-      } else if (m.kind == Message::Kind::kHello || m.kind == Message::Kind::kPlaced) {
-        d.agent.Hear(m);
-      }
-      return;  // a "make way" is answered by the team's step (ClearTheWay, MakeWay)
-    }
-    AssemblyRobot& a = assembly_[to.index];
-    switch (m.kind) {
-      case Message::Kind::kRequestPart: {
-        // Algorithm 4: answer from its own partition; the part it offers is
-        // claimed for the asker (SPEC §6: nobody else may claim it)
-        PartitionView& view = view_;  // kept between requests: no allocations
-        view.parts.clear();
-        view.masses.clear();
-        {
-          Timed timed(times_.ordering_s);
-          for (int s : partition_->sites_of(to.index)) {
-            for (int v : SiteParts(s)) {
-              if (mass_.status(v) != PartStatus::kUnplaced) continue;
-              view.parts.push_back(v);
-              view.masses.push_back(mass_.Mass(v));
-            }
-          }
-        }
-        const Message reply = a.agent.Answer(m, view);
-        if (reply.kind == Message::Kind::kOffer) {
-          Timed timed(times_.ordering_s);
-          mass_.Claim(reply.part);
-          masses_changed_ = true;
-        }
-        io.Send(to, Deliverer(m.from), reply);
-        return;
-      }
-      case Message::Kind::kHandOver:
-        a.agent.Receive(m.part);
-        return TryPlace(to.index);
-      default: return;
-    }
-  }
-
-  void Tick(RobotWorld& io) override {
-    io_ = &io;
-    PartitionRound();
-  }
-
-  std::vector<RobotStatus> Stuck(const RobotWorld& io) const override {
-    std::vector<RobotStatus> out;
-    for (std::size_t i = 0; i < assembly_.size(); ++i) {
-      const RobotId id = Assembler(static_cast<int>(i));
-      if (io.robot(id).working || assembly_[i].agent.held() == 0) {
-        if (!blocked_a_[i].empty()) out.push_back({id, "", blocked_a_[i]});
-        continue;
-      }
-      std::string wants = "place";
-      for (PartIndex v : assembly_[i].agent.held_parts()) wants += " " + bp_.part(v).id;
-      out.push_back({id, wants, blocked_a_[i].empty() ? "waiting until a held part may be placed" : blocked_a_[i]});
-    }
-    for (std::size_t j = 0; j < delivery_.size(); ++j) {
-      const DeliveryRobot& d = delivery_[j];
-      const RobotId id = Deliverer(static_cast<int>(j));
-      std::string wants = d.part >= 0 ? "deliver " + bp_.part(d.part).id + " to a" + std::to_string(d.assembler)
-                                      : "find an assembly robot with a part to deliver";
-      out.push_back({id, wants, blocked_d_[j].empty() ? "no assembly robot offered a part" : blocked_d_[j]});
-    }
-    return out;
-  }
-
-  TeamFigures Figures(const RobotWorld& io) const override {
-    TeamFigures f;
-    f.availability = mass_.PositiveMassCount();
-    int holding = 0;
-    for (int i = 0; i < static_cast<int>(assembly_.size()); ++i) {
-      double m = 0.0;
-      bool has = false;
-      for (int s : partition_->sites_of(i)) {
-        for (int v : SiteParts(s)) {
-          const auto phi = mass_.Mass(v);
-          if (phi.is_positive()) has = true;
-          m += phi.ToDouble();
-        }
-      }
-      holding += has;
-      f.robot_mass.push_back(m);
-    }
-    f.throughput = std::min(holding, io.team_size(Team::kDelivery));
-    return f;
-  }
-
-  TeamTimes times() const override { return times_; }
-
- private:
-  // The parts of a site of the partition space.
   std::span<const int> SiteParts(int site) const {
     return {site_parts_.data() + site_start_[site], site_parts_.data() + site_start_[site + 1]};
   }
-
-  // A part's mass in the partition: φ relative to 2^ref_log2_ (a recent
-  // largest φ, so that 2^-1000 scores do not all read 0 at once), and never 0
-  // for a part with φ > 0 (its site must have an owner to be delivered). The
-  // partition's choices do not depend on the scale (SPEC §5: ΔH's sign).
   double PartitionMass(PartIndex v) const { return PartitionMass(mass_.Mass(v).log2()); }
-  double PartitionMass(double log2) const {  // of a part whose φ is 2^log2
-    if (!std::isfinite(log2)) return 0.0;
-    return std::max(std::exp2(log2 - ref_log2_), std::numeric_limits<double>::min());
-  }
+  double PartitionMass(double log2) const;
+  const std::vector<std::pair<int, double>>& SiteMasses();
+  void PartitionRound();
+  std::int64_t PartitionMessages() const;
 
-  // Σ PartitionMass over each site's parts, as (site, mass) for the sites
-  // whose parts' φ changed since the last call (DemandingMass::TakeChanges);
-  // every site, against a new reference, when every φ changed or a changed φ
-  // left 2^±900 of the reference. The list stands until the next call.
-  const std::vector<std::pair<int, double>>& SiteMasses() {
-    Timed ordering(times_.ordering_s);
-    bool all = false;
-    const std::vector<PartIndex>& changed = mass_.TakeChanges(&all);
-    for (PartIndex v : changed) {
-      const double log2 = mass_.Mass(v).log2();
-      if (std::isfinite(log2) && std::abs(log2 - ref_log2_) > 900.0) all = true;
-    }
-    std::vector<std::pair<int, double>>& out = site_masses_;
-    out.clear();
-    if (all) {
-      std::vector<double>& log2 = scratch_log2_;  // every φ, read once
-      log2.resize(static_cast<std::size_t>(bp_.size()));
-      double top = -std::numeric_limits<double>::infinity();
-      for (PartIndex v = 0; v < bp_.size(); ++v) top = std::max(top, log2[v] = mass_.Mass(v).log2());
-      ref_log2_ = std::isfinite(top) ? top : 0.0;
-      std::vector<double> sums(site_count_, 0.0);
-      for (PartIndex v = 0; v < bp_.size(); ++v) sums[site_of_[v]] += PartitionMass(log2[v]);
-      for (std::size_t site = 0; site < site_count_; ++site) out.emplace_back(static_cast<int>(site), sums[site]);
-      return out;
-    }
-    std::vector<int>& sites = scratch_sites_;
-    sites.clear();
-    for (PartIndex v : changed) sites.push_back(site_of_[v]);
-    std::sort(sites.begin(), sites.end());
-    sites.erase(std::unique(sites.begin(), sites.end()), sites.end());
-    for (int site : sites) {
-      double sum = 0.0;
-      for (int v : SiteParts(site)) sum += PartitionMass(v);
-      out.emplace_back(site, sum);
-    }
-    return out;
-  }
-
-  const RobotState& A(int i) const { return io_->robot(Assembler(i)); }
-  const RobotState& D(int j) const { return io_->robot(Deliverer(j)); }
-  int na() const { return static_cast<int>(assembly_.size()); }
-  int nd() const { return static_cast<int>(delivery_.size()); }
-  // where a robot is, or where it is going when it is on its way
-  static const Eigen::Vector2d& Spot(const RobotState& s) { return s.moving ? s.destination : s.position; }
-
-  // The robots standing in the way of a drive: delivery robots at rest (a
-  // moving one has its destination reserved), and assembly robots at work.
-  // An idle assembly robot steps aside for a robot that needs to pass.
-  std::vector<Eigen::Vector2d> Parked(int except_assembly, int except_delivery) const {
-    std::vector<Eigen::Vector2d> out = AtWork(except_assembly);
-    for (int j = 0; j < nd(); ++j) {
-      if (j != except_delivery) out.push_back(Spot(D(j)));
-    }
-    return out;
-  }
-
-  // The assembly robots at work (placing a part): they stay put. One that
-  // holds a part it may not place yet waits, and steps aside like an idle one.
-  std::vector<Eigen::Vector2d> AtWork(int except_assembly) const {
-    std::vector<Eigen::Vector2d> out;
-    for (int i = 0; i < na(); ++i) {
-      if (i != except_assembly && A(i).working) out.push_back(A(i).position);
-    }
-    return out;
-  }
-
-  // the lasting floor of a loaded robot, once known (physics on)
-  const std::vector<char>* Lasting() const { return lasting_loaded_.empty() ? nullptr : &lasting_loaded_; }
-
-  // Every other robot, idle or not (where a moving one is going): the spots a
-  // robot that steps aside must keep clear of. Delivery robots driving for
-  // assembly robot `coming_to` are left out (they meet it wherever it is).
-  std::vector<Eigen::Vector2d> Everyone(int except_assembly, int except_delivery, int coming_to = -1) const {
-    std::vector<Eigen::Vector2d> out;
-    for (int i = 0; i < na(); ++i) {
-      if (i != except_assembly) out.push_back(A(i).position);
-    }
-    for (int j = 0; j < nd(); ++j) {
-      const RobotState& d = D(j);
-      if (j == except_delivery || (coming_to >= 0 && d.moving && delivery_[j].assembler == coming_to)) continue;
-      out.push_back(Spot(d));
-    }
-    return out;
-  }
-
-  // A small move of another robot (or this one) out of the way: carried out
-  // by the world, or refused (then it stays where it is).
-  bool StepTo(RobotId robot, const Eigen::Vector2d& to) { return io_->Step(robot, to).done; }
-
-  // Plans a drive: the path, or nothing when other robots stand in the way
-  // (the robot waits and tries again: congestion is not a violation) or the
-  // floor has no way at all (the structure or the walls close it: `why`
-  // says so, and the robot waits too; the world never teleports it).
-  std::optional<FloorPath> PlanDrive(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
-                                     int except_assembly, int except_delivery, PartIndex load,
-                                     const Eigen::AlignedBox2d* keep_clear, std::string* why) {
-    std::vector<char> connected;
-    if (!physics_) {
-      const double d = (target - from).norm();
-      if (d <= within) return FloorPath{{from}, 0.0};
-      const Eigen::Vector2d end = target + (from - target) * (within / d);
-      return FloorPath{{from, end}, (end - from).norm()};
-    }
-    Timed timed(times_.paths_s);
-    FloorPlanner& planner = load >= 0 ? loaded_planner_ : planner_;
-    std::vector<Eigen::Vector2d> parked = Parked(except_assembly, except_delivery);
-    planner.SetParked(parked);
-    // where to end up: preferably where the finished structure still leaves a
-    // way to the depot (no later placement can shut a robot in there); else,
-    // for a placement, where this part once placed does
-    const std::vector<char>& lasting = load >= 0 ? lasting_loaded_ : lasting_empty_;
-    std::optional<FloorPath> path = planner.Plan(from, target, within, keep_clear, &lasting);
-    const std::vector<char>* goals = nullptr;
-    if (!path && keep_clear != nullptr) {
-      planner.SetParked({});
-      connected = planner.ConnectedCells(map_.depot, *keep_clear);
-      planner.SetParked(parked);
-      goals = &connected;
-      path = planner.Plan(from, target, within, keep_clear, goals);
-    } else if (!path) {
-      path = planner.Plan(from, target, within, keep_clear, nullptr);
-    }
-    if (!path && ClearTheWay(planner, from, target, within, keep_clear, goals, except_assembly, except_delivery)) {
-      parked = Parked(except_assembly, except_delivery);  // where they stand now
-      planner.SetParked(parked);
-      path = planner.Plan(from, target, within, keep_clear, goals);
-    }
-    if (!path) {
-      planner.SetParked({});
-      const bool structure_blocks = !planner.Plan(from, target, within, keep_clear, goals).has_value();
-      *why = structure_blocks ? "no way on the floor even with no other robot on it (walls and placed parts close it)"
-                              : "other robots stand in the way";
-      return std::nullopt;
-    }
-    StepAside(path->points.back(), planner.radius(), except_assembly);
-    return path;
-  }
-
-  // Whether placing a part with this footprint would cut an assembly robot at
-  // work off from the depot. Idle robots and delivery robots are sent out of
-  // the way instead (ClearFootprint).
-  bool WouldTrapWorkingRobot(const Eigen::AlignedBox2d& foot, int placer) {
-    Timed timed(times_.paths_s);
-    planner_.SetParked({});
-    const std::vector<char> before = planner_.ConnectedCells(map_.depot, kNoPart);
-    const std::vector<char> after = planner_.ConnectedCells(map_.depot, foot);
-    auto trapped = [&](const Eigen::Vector2d& p) { return planner_.InCells(before, p) && !planner_.InCells(after, p); };
-    for (int k = 0; k < na(); ++k) {
-      if (k != placer && A(k).working && trapped(A(k).position)) return true;
-    }
-    return false;  // delivery robots are sent out of the way instead (ClearFootprint)
-  }
-
-  // Whether putting v down now would leave a placeable part nearby that a
-  // robot with a load can drive to and place now with no way to it after.
-  // The reachability graph says where a part can be reached from, not
-  // whether a loaded robot fits there (a board's place between two laid
-  // boards is too narrow for a robot carrying one): so v waits until that
-  // part is placed.
-  bool WouldShutOut(PartIndex v) {
-    Timed timed(times_.paths_s);
-    const double near = map_.robots.reach + 2.0 * loaded_planner_.radius() + 0.5;
-    const Eigen::Vector2d at = bp_.part(v).position.head<2>();
-    const Eigen::AlignedBox3d vb = part_bounds_[v];
-    // the parts other robots are putting down now count as down (here only):
-    // two placements that each leave a spot may together leave none
-    const std::vector<PartIndex> going_down = PartsGoingDown(-1);
-    for (PartIndex u : going_down) placed_[u] = 1;
-    const std::vector<char> before = FloorReachableNow();
-    const std::vector<char> after = loaded_planner_.ConnectedCells(map_.depot, models::Footprint(vb));
-    bool shut_out = false;
-    for (PartIndex u = 0; u < bp_.size() && !shut_out; ++u) {
-      if (u == v || placed_[u] || (bp_.part(u).position.head<2>() - at).norm() > near) continue;
-      bool placeable;
-      {
-        Timed ordering(times_.ordering_s);
-        placeable = mass_.Placeable(u);
-      }
-      if (!placeable) continue;
-      const Eigen::AlignedBox3d ub = part_bounds_[u];
-      const Eigen::AlignedBox2d ufoot = models::Footprint(ub);
-      const Eigen::AlignedBox2d* keep = InTheWayOfRobots(ub) ? &ufoot : nullptr;
-      const Eigen::Vector2d target = bp_.part(u).position.head<2>();
-      shut_out = loaded_planner_.AnyStandingSpot(before, target, map_.robots.reach, keep) &&
-                 !loaded_planner_.AnyStandingSpot(after, target, map_.robots.reach, keep);
-    }
-    for (PartIndex u : going_down) placed_[u] = 0;
-    loaded_planner_.SetPlaced(placed_);  // without the parts going down
-    return shut_out;
-  }
-
-  // The parts the assembly robots other than `except` are putting down now
-  // (each robot sees what the others hold at their working spots).
-  std::vector<PartIndex> PartsGoingDown(int except) const {
-    std::vector<PartIndex> out;
-    for (int k = 0; k < na(); ++k) {
-      const RobotState& other = A(k);
-      if (k != except && other.working && other.working_on >= 0 && !placed_[other.working_on]) {
-        out.push_back(other.working_on);
-      }
-    }
-    return out;
-  }
-
-  // Whether the parts the other assembly robots are putting down now, once
-  // down, cut `spot` off from the depot (it is not cut off now). A robot must
-  // not start work there: WouldTrapWorkingRobot let those placements go
-  // ahead because it was idle, and idle robots are sent out first.
-  bool ShutInByWorkInProgress(const Eigen::Vector2d& spot, int i) {
-    std::vector<char> after = placed_;
-    bool any = false;
-    for (PartIndex u : PartsGoingDown(i)) {
-      if (!InTheWayOfRobots(part_bounds_[u])) continue;  // above the robots
-      after[u] = 1;
-      any = true;
-    }
-    if (!any) return false;
-    Timed timed(times_.paths_s);
-    planner_.SetParked({});
-    const bool now_out = planner_.Reachable(spot, map_.depot, 1.0);
-    planner_.SetPlaced(after);
-    const bool then_out = planner_.Reachable(spot, map_.depot, 1.0);
-    planner_.SetPlaced(placed_);
-    return now_out && !then_out;
-  }
-
-  // Robots standing where part v goes (delivery robots at rest, idle assembly
-  // robots) see it coming (within sense_radius) and move out of its way
-  // before it is put down.
-  void ClearFootprint(PartIndex v, int placer) {
-    Timed timed(times_.paths_s);
-    const Eigen::AlignedBox3d box = part_bounds_[v];
-    const Eigen::AlignedBox2d foot = models::Footprint(box);
-    if (!InTheWayOfRobots(box)) return;  // above the robots
-    const double sensing = map_.robots.sensing();
-    const Eigen::Vector2d at = bp_.part(v).position.head<2>();
-    const char was = placed_[v];
-    placed_[v] = 1;
-    auto in_the_way = [&](const Eigen::Vector2d& p) {
-      return models::BoxDistance(foot, p) < loaded_planner_.radius() + 0.04 && (p - at).norm() <= sensing;
-    };
-    auto move = [&](RobotId robot, int except_a, int except_d) {
-      const Eigen::Vector2d position = Spot(io_->robot(robot));
-      if (!in_the_way(position)) return;
-      loaded_planner_.SetPlaced(placed_);
-      const std::vector<Eigen::Vector2d> others = Everyone(except_a, except_d);
-      loaded_planner_.SetParked(others);
-      auto free = loaded_planner_.NearestFree(position, 1.5, Lasting(), &position);
-      if (!free) {
-        const std::vector<char> reachable = FloorReachableNow();
-        loaded_planner_.SetParked(others);
-        free = loaded_planner_.NearestFree(position, 1.5, &reachable, &position);
-      }
-      if (free && StepTo(robot, *free) && robot.team == Team::kAssembly && *free != position) {
-        Announce(robot.index);  // where to find it now
-      }
-    };
-    for (int k = 0; k < na(); ++k) {
-      if (k == placer || A(k).working) continue;
-      move(Assembler(k), k, -1);
-    }
-    // a delivery robot on its way stops short of the part instead
-    for (int j = 0; j < nd(); ++j) move(Deliverer(j), -1, j);
-    // a robot the part would shut in (a door closing behind it) leaves first,
-    // for the depot side (the drive out is not timed: README)
-    planner_.SetParked({});
-    planner_.SetPlaced(placed_);
-    auto evacuate = [&](RobotId robot, int except_a, int except_d) {
-      const Eigen::Vector2d position = Spot(io_->robot(robot));
-      if ((position - at).norm() > sensing || planner_.Reachable(position, map_.depot, 1.0)) return;
-      placed_[v] = was;
-      planner_.SetPlaced(placed_);
-      const auto out = planner_.Plan(position, map_.depot, 1.0);
-      placed_[v] = 1;
-      planner_.SetPlaced(placed_);
-      if (!out) return;
-      // a free spot there, clear of every other robot
-      loaded_planner_.SetPlaced(placed_);
-      loaded_planner_.SetParked(Everyone(except_a, except_d));
-      if (const auto spot = loaded_planner_.NearestFree(out->points.back(), 1.5, Lasting(), &out->points.back())) {
-        if (StepTo(robot, *spot) && robot.team == Team::kAssembly && *spot != position) Announce(robot.index);
-      }
-    };
-    for (int k = 0; k < na(); ++k) {
-      if (k != placer && !A(k).working) evacuate(Assembler(k), k, -1);
-    }
-    for (int j = 0; j < nd(); ++j) evacuate(Deliverer(j), -1, j);
-    placed_[v] = was;
-  }
-
-  // The floor a loaded robot can reach from the depot now (the placed parts
-  // as they are, no robots): where a robot steps aside to when the lasting
-  // floor has no room nearby, so that it never ends up behind a wall.
-  std::vector<char> FloorReachableNow() {
-    loaded_planner_.SetPlaced(placed_);
-    loaded_planner_.SetParked({});
-    return loaded_planner_.ConnectedCells(map_.depot, kNoPart);
-  }
-
-  // An idle assembly robot standing where a robot is going moves to the
-  // nearest free spot (it yields; the few centimetres take no modelled time).
-  void StepAside(const Eigen::Vector2d& spot, double footprint, int except_assembly) {
-    for (int i = 0; i < na(); ++i) {
-      const RobotState& a = A(i);
-      if (i == except_assembly || a.working) continue;
-      if ((a.position - spot).norm() >= footprint + map_.robots.radius + 0.04) continue;
-      const Eigen::Vector2d position = a.position;
-      std::vector<Eigen::Vector2d> others = Everyone(i, -1);
-      others.push_back(spot);
-      loaded_planner_.SetParked(others);
-      // clear of the arriving robot's footprint, and where it could take a load
-      const Eigen::Vector2d away =
-          spot + DirectionOr(position - spot, Eigen::Vector2d::UnitX()) * (footprint + map_.robots.radius + 0.05);
-      auto free = loaded_planner_.NearestFree(away, 1.0, Lasting(), &position);
-      if (!free) {
-        const std::vector<char> reachable = FloorReachableNow();  // only when needed: it rebuilds the grid
-        loaded_planner_.SetParked(others);
-        free = loaded_planner_.NearestFree(away, 1.0, &reachable, &position);
-      }
-      if (free && StepTo(Assembler(i), *free)) Announce(i);
-    }
-  }
-
-  // A drive blocked by robots only: when the way is free of delivery robots
-  // (assembly robots at work stay where they are), the delivery robots at
-  // rest on or beside that way are asked to step off it (one message each,
-  // relayed through the team). Whether any moved.
-  bool ClearTheWay(FloorPlanner& planner, const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
-                   const Eigen::AlignedBox2d* keep_clear, const std::vector<char>* goals, int except_assembly,
-                   int except_delivery) {
-    planner.SetParked(AtWork(except_assembly));
-    const std::optional<FloorPath> way = planner.Plan(from, target, within, keep_clear, goals);
-    if (!way) return false;
-    const double clearance = planner.radius() + loaded_planner_.radius() + 0.05;
-    auto distance_to_way = [&](const Eigen::Vector2d& p) {
-      double best = (p - way->points.front()).norm();
-      for (std::size_t k = 1; k < way->points.size(); ++k) {
-        const Eigen::Vector2d a = way->points[k - 1], ab = way->points[k] - a;
-        const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-        best = std::min(best, (p - (a + t * ab)).norm());
-      }
-      return best;
-    };
-    const RobotId asker = except_delivery >= 0 ? Deliverer(except_delivery) : Assembler(std::max(0, except_assembly));
-    bool moved = false;
-    for (int j = 0; j < nd(); ++j) {
-      const RobotState& d = D(j);
-      if (j == except_delivery || d.moving || distance_to_way(d.position) >= clearance) continue;
-      io_->Relay(asker, Deliverer(j), {Message::Kind::kMakeWay, asker.index, j, -1});
-      const Eigen::Vector2d position = d.position;
-      std::vector<Eigen::Vector2d> others = Everyone(-1, j);
-      for (const auto& q : way->points) others.push_back(q);  // keep off the way itself
-      loaded_planner_.SetParked(others);
-      const auto spot = loaded_planner_.NearestFree(position, 2.0, Lasting(), &position);
-      if (!spot || distance_to_way(*spot) < clearance) continue;
-      if (StepTo(Deliverer(j), *spot)) moved = true;
-    }
-    return moved;
-  }
-
-  // An assembly robot that cannot drive off because delivery robots wait
-  // around it, or are about to, asks them to make way: each one at rest
-  // within a meeting distance steps back, away from it, to where a loaded
-  // robot fits; each one driving there stops at such a spot instead.
-  void MakeWay(int i) {
-    const Eigen::Vector2d at = A(i).position;
-    const double near = MeetDistance(true) + 0.1;
-    for (int j = 0; j < nd(); ++j) {
-      const Eigen::Vector2d where = Spot(D(j));
-      if ((where - at).norm() >= near) continue;
-      io_->Relay(Assembler(i), Deliverer(j), {Message::Kind::kMakeWay, i, j, -1});  // and it answers by moving
-      std::vector<Eigen::Vector2d> others = Parked(-1, j);
-      loaded_planner_.SetParked(others);
-      // away from it; towards the depot from where it stands on top of it
-      const Eigen::Vector2d toward = DirectionOr(where - at, DirectionOr(map_.depot - at, Eigen::Vector2d::UnitX()));
-      const Eigen::Vector2d away = at + toward * (near + loaded_planner_.radius());
-      const auto spot = loaded_planner_.NearestFree(away, 1.0, Lasting(), &where);  // never into a closing box
-      if (spot) StepTo(Deliverer(j), *spot);
-    }
-  }
-
-  // An assembly robot's new position, relayed through the team to every
-  // delivery robot (README: messages).
-  void Announce(int i) {
-    for (int j = 0; j < nd(); ++j) io_->Relay(Assembler(i), Deliverer(j), {Message::Kind::kHello, i, j, -1});
-  }
-
-  // After a placement, an assembly robot that stands off the lasting floor
-  // (say, inside a box whose walls are still going up) drives back onto it,
-  // to the nearest such spot within 2 m by a planned path, so that a loaded
-  // delivery robot can always meet it and no later placement shuts it in
-  // (the drive is not timed, as other steps aside: README).
-  void StepBackOntoLastingFloor(int i) {
-    const Eigen::Vector2d position = A(i).position;
-    if (lasting_loaded_.empty() || loaded_planner_.InCells(lasting_loaded_, position)) return;
-    Timed timed(times_.paths_s);
-    // where it waits for its next part (lasting floor where a loaded robot
-    // fits): driving as if loaded, clear of every robot, idle ones too, so
-    // that two robots at work side by side can each leave; else, from where
-    // a loaded robot does not fit, empty; else a spot that idle robots step
-    // aside from (two robots never stand in one place). Delivery robots on
-    // their way to it are not in the way: they meet it wherever it is.
-    const std::vector<Eigen::Vector2d> everyone = Everyone(i, -1, i);
-    loaded_planner_.SetParked(everyone);
-    std::optional<FloorPath> out = loaded_planner_.Plan(position, position, 4.0, nullptr, &lasting_loaded_);
-    if (!out) {
-      planner_.SetParked(everyone);
-      out = planner_.Plan(position, position, 4.0, nullptr, &lasting_loaded_);
-    }
-    if (!out) {
-      planner_.SetParked(Parked(i, -1));
-      out = planner_.Plan(position, position, 4.0, nullptr, &lasting_loaded_);
-      if (out) StepAside(out->points.back(), planner_.radius(), i);
-    }
-    if (out && StepTo(Assembler(i), out->points.back())) Announce(i);
-  }
-
-  // A delivery robot that cannot get through backs off towards the depot, out
-  // of the way of the others, and tries again from there.
-  void Retreat(int j, Step again) {
-    DeliveryRobot& d = delivery_[j];
-    const Eigen::Vector2d position = D(j).position;
-    if ((position - map_.depot).norm() > 1.0) {
-      std::string why;
-      const auto back = PlanDrive(position, map_.depot, 1.0, -1, j, d.part, nullptr, &why);
-      if (back && io_->Drive(Deliverer(j), *back, kRetry)) {
-        d.next = again == Step::kLoaded ? Step::kBackedOff : Step::kBackedOffEmpty;
-        d.after_backing_off = again;
-        return;
-      }
-    }
-    // already by the depot: make room, moving to where a loaded robot fits
-    loaded_planner_.SetParked(Everyone(-1, j));
-    if (!loaded_planner_.Free(position)) {
-      if (const auto spot = loaded_planner_.NearestFree(position, 3.0, Lasting(), &position)) StepTo(Deliverer(j), *spot);
-    }
-    d.next = again;
-    io_->WakeAt(Deliverer(j), io_->now() + kRetry);
-  }
-
-  // how close a robot comes to another to talk and hand over: just outside its footprint
-  double MeetDistance(bool loaded) const {
-    return (loaded ? loaded_planner_ : planner_).radius() + map_.robots.radius + 0.1;
-  }
-
-  // Starts delivery robot j's drive; false when it cannot go (`blocked_d_` says why).
-  bool StartDrive(int j, const Eigen::Vector2d& target, double within, PartIndex load, Step arrival) {
-    std::string why;
-    const auto path = PlanDrive(D(j).position, target, within, -1, j, load, nullptr, &why);
-    if (!path) {
-      blocked_d_[j] = why;
-      return false;
-    }
-    const Outcome drove = io_->Drive(Deliverer(j), *path);
-    if (!drove) {
-      blocked_d_[j] = "the world refused the drive: " + drove.why;
-      return false;
-    }
-    blocked_d_[j].clear();
-    delivery_[j].next = arrival;
-    return true;
-  }
-
-  // Algorithm 3 line 2: to a random assembly robot.
-  void DeliveryDecide(int j) {
-    DeliveryRobot& d = delivery_[j];
-    const auto r = d.agent.ChooseAssembler();
-    if (!r) {
-      d.next = Step::kDecide;
-      return io_->WakeAt(Deliverer(j), io_->now() + 1.0);
-    }
-    d.assembler = *r;
-    const Eigen::Vector2d target = *d.agent.LastKnownPosition(*r);
-    if (!StartDrive(j, target, MeetDistance(false), -1, Step::kAtAssembler)) Retreat(j, Step::kDecide);
-  }
-
-  // Algorithm 3 line 3: ask for the highest-mass unclaimed part of its partition.
-  void DeliveryAtAssembler(int j) {
-    DeliveryRobot& d = delivery_[j];
-    reply_.reset();
-    if (!io_->Send(Deliverer(j), Assembler(d.assembler), {Message::Kind::kRequestPart, j, d.assembler, -1})) {
-      // it moved away since we last heard from it: try again
-      d.next = Step::kDecide;
-      return io_->WakeAt(Deliverer(j), io_->now() + 0.5);
-    }
-    if (!reply_ || reply_->kind != Message::Kind::kOffer) {
-      CheckDeadlock();
-      if (deadlocked_) return;
-      return Retreat(j, Step::kDecide);  // wait by the depot, out of the way
-    }
-    d.part = reply_->part;
-    io_->NoteClaim(Deliverer(j), d.part);
-    DeliveryToDepot(j);
-  }
-
-  void DeliveryToDepot(int j) {
-    if (!StartDrive(j, map_.depot, 0.5, -1, Step::kAtDepot)) {
-      delivery_[j].next = Step::kToDepot;
-      io_->WakeAt(Deliverer(j), io_->now() + kRetry);
-    }
-  }
-
-  void DeliveryAtDepot(int j) {
-    DeliveryRobot& d = delivery_[j];
-    const Outcome loaded = io_->Load(Deliverer(j), d.part);
-    if (!loaded) {
-      // not at the depot after all: drive there again
-      blocked_d_[j] = "the world refused the load: " + loaded.why;
-      return DeliveryToDepot(j);
-    }
-    d.next = Step::kLoaded;
-  }
-
-  void DeliveryLoaded(int j) {
-    DeliveryRobot& d = delivery_[j];
-    const Eigen::Vector2d target = A(d.assembler).position;  // it answered our request: we know where
-    if (!StartDrive(j, target, MeetDistance(true), d.part, Step::kHandOver)) Retreat(j, Step::kLoaded);
-  }
-
-  void DeliveryHandOver(int j) {
-    DeliveryRobot& d = delivery_[j];
-    if ((A(d.assembler).position - D(j).position).norm() > MeetDistance(true) + 1e-6) {
-      // the assembly robot moved while we loaded: follow it
-      d.next = Step::kLoaded;  // drive again, to where it is now
-      return io_->WakeAt(Deliverer(j), io_->now());
-    }
-    const Outcome given = io_->HandOver(Deliverer(j), Assembler(d.assembler));
-    if (!given) {
-      blocked_d_[j] = "the world refused the handover: " + given.why;
-      d.next = Step::kLoaded;
-      return io_->WakeAt(Deliverer(j), io_->now() + kRetry);
-    }
-    const PartIndex part = d.part;
-    d.part = -1;
-    io_->Send(Deliverer(j), Assembler(d.assembler), {Message::Kind::kHandOver, j, d.assembler, part});
-    d.next = Step::kDecide;
-    io_->WakeAt(Deliverer(j), io_->now());
-  }
-
-  // Algorithm 4 lines 10-12: place a held part once it may be placed.
-  void TryPlace(int i) {
-    AssemblyRobot& a = assembly_[i];
-    if (A(i).working || a.agent.held() == 0) return;
-    std::optional<PartIndex> v;
-    {
-      Timed timed(times_.ordering_s);
-      v = a.agent.NextToPlace([&](PartIndex p) { return mass_.Placeable(p); });  // re-checked on arrival
-    }
-    if (!v) return;
-    const Eigen::Vector2d target = bp_.part(*v).position.head<2>();
-    // stand where the part, once placed, will not be in the way of the robot
-    const Eigen::AlignedBox3d box = part_bounds_[*v];
-    const Eigen::AlignedBox2d foot = models::Footprint(box);
-    const bool low = InTheWayOfRobots(box);
-    auto wait = [&](std::string why) {
-      blocked_a_[i] = std::move(why);
-      a.agent.Receive(*v);  // keep it; try again soon
-      io_->WakeAt(Assembler(i), io_->now() + kRetry);
-    };
-    if (physics_ && low && WouldTrapWorkingRobot(foot, i)) return wait("placing " + bp_.part(*v).id + " would shut a robot at work in");
-    if (physics_ && low && WouldShutOut(*v)) return wait("placing " + bp_.part(*v).id + " now would shut a placeable part out");
-    std::string why;
-    const auto path = PlanDrive(A(i).position, target, map_.robots.reach, i, -1, *v, low ? &foot : nullptr, &why);
-    if (!path) {
-      MakeWay(i);
-      return wait("no way to place " + bp_.part(*v).id + ": " + why);
-    }
-    if (physics_ && ShutInByWorkInProgress(path->points.back(), i)) {
-      // a part another robot is putting down would close the way out behind
-      // it: wait (idle robots are sent out before such a part goes down)
-      return wait("a part another robot is putting down would shut it in where it would work");
-    }
-    const Outcome placing = io_->Place(Assembler(i), *v, *path);
-    if (!placing) {
-      MakeWay(i);
-      return wait("the world refused to place " + bp_.part(*v).id + ": " + placing.why);
-    }
-    blocked_a_[i].clear();
-    Announce(i);  // where it works now
-  }
-
-  void AssemblyPlaced(int i) {
-    const PartIndex v = A(i).working_on;
-    // robots in its way, or that it would shut in, move first (with v not yet
-    // down: the way out of a closing box is through v's place)
-    if (physics_) ClearFootprint(v, i);
-    io_->PutDown(Assembler(i));
-    {
-      Timed timed(times_.ordering_s);
-      mass_.Place(v);
-    }
-    masses_changed_ = true;
-    placed_[v] = 1;
-    if (physics_) {
-      planner_.SetPlaced(placed_);
-      loaded_planner_.SetPlaced(placed_);
-      StepBackOntoLastingFloor(i);
-    }
-    // "placed v" to its neighbours (Alg. 4 line 12)
-    io_->Broadcast(Assembler(i), Team::kDelivery, {Message::Kind::kPlaced, i, -1, v}, true);
-    if (mass_.remaining() == 0) return;
-    for (int k = 0; k < na(); ++k) TryPlace(k);
-  }
-
-  // the partition keeps rebalancing as the masses change (paper III)
-  void PartitionRound() {
-    if (mass_.remaining() > 0) io_->TickAt(io_->now() + kPartitionPeriod);
-    if (!masses_changed_ && partition_->converged()) return;  // nothing new to balance
-    masses_changed_ = false;
-    const std::vector<std::pair<int, double>>& changes = SiteMasses();  // ordering's share
-    Timed timed(times_.partition_s);
-    for (const auto& [site, mass] : changes) {
-      if (mass != partition_->sites()[site].mass) partition_->SetSiteMass(site, mass);
-    }
-    const auto before = PartitionMessages();
-    for (int k = 0; k < kPartitionSteps && !partition_->converged(); ++k) partition_->Step();
-    io_->CountMessages(PartitionMessages() - before);
-  }
-
-  std::int64_t PartitionMessages() const {
-    std::int64_t m = 0;
-    for (int r = 0; r < partition_->robots(); ++r) m += partition_->messages_sent(r);
-    return m;
-  }
-
-  // The blueprint itself blocks every part (nothing claimed, nothing held,
-  // nothing at work): a deadlock of the rules, not of the floor.
-  void CheckDeadlock() {
-    if (mass_.claimed_count() > 0) return;
-    for (int i = 0; i < na(); ++i) {
-      if (A(i).working || assembly_[i].agent.held() > 0) return;
-    }
-    std::vector<Blocker> blockers;
-    {
-      Timed timed(times_.ordering_s);
-      blockers = mass_.FindDeadlock();
-    }
-    if (blockers.empty()) return;
-    std::vector<std::string> reasons;
-    for (const auto& b : blockers) reasons.push_back(DescribeBlocker(bp_, b));
-    deadlocked_ = true;
-    io_->Deadlock(std::move(reasons));
-  }
-
-  const models::World& map_;
-  const models::Blueprint& bp_;
-  RobotWorld* io_{nullptr};
-  bool physics_{true};
-  DemandingMass mass_;
-  FloorPlanner planner_;         // for robots without a load
-  FloorPlanner loaded_planner_;  // for robots carrying a part (the widest load)
+  std::vector<DeliveryAgent> choosers_;  // Algorithm 3's choice of each delivery robot
   std::unique_ptr<HullVertexSwap> partition_;
   std::vector<int> site_of_;
   std::size_t site_count_{0};
-  PartitionView view_;  // a request's answer: the assembler's parts
   std::vector<int> site_start_, site_parts_;  // the parts of site s: site_parts_[site_start_[s] .. site_start_[s + 1])
   std::vector<int> scratch_sites_;           // SiteMasses: the sites whose parts changed
   std::vector<std::pair<int, double>> site_masses_;  // what SiteMasses returned last
   double ref_log2_{0.0};  // the scale of the partition's masses (PartitionMass)
   std::vector<double> scratch_log2_;  // SiteMasses: every part's log2 φ
-  std::vector<AssemblyRobot> assembly_;
-  std::vector<DeliveryRobot> delivery_;
-  std::vector<std::string> blocked_a_, blocked_d_;  // why each robot could not go on, last time it tried
-  std::vector<char> placed_;  // the parts the team knows are placed
-  std::vector<Eigen::AlignedBox3d> part_bounds_{models::PartBounds(bp_)};
-  std::vector<char> lasting_empty_, lasting_loaded_;  // floor cells connected to the depot when all is built
+  PartitionView view_;  // a request's answer: the assembler's parts
   std::optional<Message> reply_;  // the answer to a request, while it is being made
-  bool masses_changed_{true};  // since the last partition round
-  bool deadlocked_{false};
-  TeamTimes times_;
 };
+
+// Algorithm 1: the roster and the partition.
+void PaperTeam::SetUp() {
+  RobotWorld& io = *io_;
+  std::vector<Eigen::Vector3d> poses;
+  for (int i = 0; i < na(); ++i) poses.push_back({A(i).position.x(), A(i).position.y(), 0.0});
+  for (int j = 0; j < nd(); ++j) choosers_.emplace_back(j, io.seed() * 7919 + static_cast<std::uint64_t>(j));
+  // the team's roster: every assembly robot announces itself at deployment
+  for (int i = 0; i < na(); ++i) {
+    io.Broadcast(Assembler(i), Team::kDelivery, {Message::Kind::kHello, i, -1, -1}, false);
+  }
+  // the partition space: parts sharing a floor location form one site
+  std::vector<Eigen::Vector3d> points;
+  for (PartIndex v = 0; v < bp_.size(); ++v) points.push_back(bp_.part(v).position);
+  const bool planar = map_.controller.partition_space == models::PartitionSpace::kFloor;
+  std::vector<Site> sites = MergeSites(points, std::vector<double>(bp_.size(), 0.0), planar);
+  site_of_.assign(bp_.size(), -1);
+  site_start_.assign(1, 0);
+  for (std::size_t s = 0; s < sites.size(); ++s) {
+    for (int v : sites[s].members) {
+      site_of_[v] = static_cast<int>(s);
+      site_parts_.push_back(v);
+    }
+    site_start_.push_back(static_cast<int>(site_parts_.size()));
+  }
+  site_count_ = sites.size();
+  for (const auto& [site, mass] : SiteMasses()) sites[site].mass = mass;  // the first call: every site
+  PartitionSettings ps;
+  ps.planar = planar;
+  ps.comm_radius = map_.robots.comm_radius;
+  partition_ = std::make_unique<HullVertexSwap>(std::move(sites), poses, ps);
+  io.TickAt(0.0);
+}
+
+void PaperTeam::OnMessage(RobotId to, const Message& m) {
+  if (to.team == Team::kDelivery) {
+    DeliveryAgent& d = choosers_[to.index];
+    if (m.kind == Message::Kind::kOffer || m.kind == Message::Kind::kNothing) {
+      Message hello = m;  // the answer says where its sender is
+      hello.kind = Message::Kind::kHello;
+      d.Hear(hello);
+      reply_ = m;
+    } else if (m.kind == Message::Kind::kHello || m.kind == Message::Kind::kPlaced) {
+      d.Hear(m);
+    }
+    return;
+  }
+  if (m.kind != Message::Kind::kRequestPart) return;
+  // Algorithm 4: answer from its own partition; the part it offers is
+  // claimed for the asker (SPEC §6: nobody else may claim it)
+  PartitionView& view = view_;  // kept between requests: no allocations
+  view.parts.clear();
+  view.masses.clear();
+  {
+    ScopedTimer timed(times_.ordering_s);
+    for (int s : partition_->sites_of(to.index)) {
+      for (int v : SiteParts(s)) {
+        if (mass_.status(v) != PartStatus::kUnplaced) continue;
+        view.parts.push_back(v);
+        view.masses.push_back(mass_.Mass(v));
+      }
+    }
+  }
+  const Message reply = assembly_[to.index].Answer(m, view);
+  if (reply.kind == Message::Kind::kOffer) {
+    ScopedTimer timed(times_.ordering_s);
+    mass_.Claim(reply.part);
+    masses_changed_ = true;
+  }
+  io_->Send(to, Deliverer(m.from), reply);
+}
+
+// An assembly robot's new position, relayed through the team to every
+// delivery robot (README: messages).
+void PaperTeam::Announce(int i) {
+  for (int j = 0; j < nd(); ++j) io_->Relay(Assembler(i), Deliverer(j), {Message::Kind::kHello, i, j, -1});
+}
+
+// "placed v" to its neighbours (Alg. 4 line 12)
+void PaperTeam::AfterPlacement(int i, PartIndex v) {
+  io_->Broadcast(Assembler(i), Team::kDelivery, {Message::Kind::kPlaced, i, -1, v}, true);
+}
+
+// Algorithm 3 line 2: to a random assembly robot.
+void PaperTeam::DeliveryDecide(int j) {
+  DeliveryRobot& d = delivery_[j];
+  const auto r = choosers_[j].ChooseAssembler();
+  if (!r) {
+    d.next = Step::kDecide;
+    return io_->WakeAt(Deliverer(j), io_->now() + 1.0);
+  }
+  d.assembler = *r;
+  const Eigen::Vector2d target = *choosers_[j].LastKnownPosition(*r);
+  if (!StartDrive(j, target, MeetDistance(false), -1, Step::kAtAssembler)) Retreat(j, Step::kDecide);
+}
+
+// Algorithm 3 line 3: ask for the highest-mass unclaimed part of its partition.
+void PaperTeam::DeliveryAtAssembler(int j) {
+  DeliveryRobot& d = delivery_[j];
+  reply_.reset();
+  if (!io_->Send(Deliverer(j), Assembler(d.assembler), {Message::Kind::kRequestPart, j, d.assembler, -1})) {
+    // it moved away since we last heard from it: try again
+    d.next = Step::kDecide;
+    return io_->WakeAt(Deliverer(j), io_->now() + 0.5);
+  }
+  if (!reply_ || reply_->kind != Message::Kind::kOffer) {
+    CheckDeadlock();
+    if (deadlocked_) return;
+    return Retreat(j, Step::kDecide);  // wait by the depot, out of the way
+  }
+  d.part = reply_->part;
+  io_->NoteClaim(Deliverer(j), d.part);
+  DeliveryToDepot(j);
+}
+
+TeamFigures PaperTeam::Figures(const RobotWorld& io) const {
+  TeamFigures f;
+  f.availability = mass_.PositiveMassCount();
+  int holding = 0;
+  for (int i = 0; i < na(); ++i) {
+    double m = 0.0;
+    bool has = false;
+    for (int s : partition_->sites_of(i)) {
+      for (int v : SiteParts(s)) {
+        const auto phi = mass_.Mass(v);
+        if (phi.is_positive()) has = true;
+        m += phi.ToDouble();
+      }
+    }
+    holding += has;
+    f.robot_mass.push_back(m);
+  }
+  f.throughput = std::min(holding, io.team_size(Team::kDelivery));
+  return f;
+}
+
+// A part's mass in the partition: φ relative to 2^ref_log2_ (a recent
+// largest φ, so that 2^-1000 scores do not all read 0 at once), and never 0
+// for a part with φ > 0 (its site must have an owner to be delivered). The
+// partition's choices do not depend on the scale (SPEC §5: ΔH's sign).
+double PaperTeam::PartitionMass(double log2) const {  // of a part whose φ is 2^log2
+  if (!std::isfinite(log2)) return 0.0;
+  return std::max(std::exp2(log2 - ref_log2_), std::numeric_limits<double>::min());
+}
+
+// Σ PartitionMass over each site's parts, as (site, mass) for the sites
+// whose parts' φ changed since the last call (DemandingMass::TakeChanges);
+// every site, against a new reference, when every φ changed or a changed φ
+// left 2^±900 of the reference. The list stands until the next call.
+const std::vector<std::pair<int, double>>& PaperTeam::SiteMasses() {
+  ScopedTimer ordering(times_.ordering_s);
+  bool all = false;
+  const std::vector<PartIndex>& changed = mass_.TakeChanges(&all);
+  for (PartIndex v : changed) {
+    const double log2 = mass_.Mass(v).log2();
+    if (std::isfinite(log2) && std::abs(log2 - ref_log2_) > 900.0) all = true;
+  }
+  std::vector<std::pair<int, double>>& out = site_masses_;
+  out.clear();
+  if (all) {
+    std::vector<double>& log2 = scratch_log2_;  // every φ, read once
+    log2.resize(static_cast<std::size_t>(bp_.size()));
+    double top = -std::numeric_limits<double>::infinity();
+    for (PartIndex v = 0; v < bp_.size(); ++v) top = std::max(top, log2[v] = mass_.Mass(v).log2());
+    ref_log2_ = std::isfinite(top) ? top : 0.0;
+    std::vector<double> sums(site_count_, 0.0);
+    for (PartIndex v = 0; v < bp_.size(); ++v) sums[site_of_[v]] += PartitionMass(log2[v]);
+    for (std::size_t site = 0; site < site_count_; ++site) out.emplace_back(static_cast<int>(site), sums[site]);
+    return out;
+  }
+  std::vector<int>& sites = scratch_sites_;
+  sites.clear();
+  for (PartIndex v : changed) sites.push_back(site_of_[v]);
+  std::sort(sites.begin(), sites.end());
+  sites.erase(std::unique(sites.begin(), sites.end()), sites.end());
+  for (int site : sites) {
+    double sum = 0.0;
+    for (int v : SiteParts(site)) sum += PartitionMass(v);
+    out.emplace_back(site, sum);
+  }
+  return out;
+}
+
+// the partition keeps rebalancing as the masses change (paper III)
+void PaperTeam::PartitionRound() {
+  if (mass_.remaining() > 0) io_->TickAt(io_->now() + kPartitionPeriod);
+  if (!masses_changed_ && partition_->converged()) return;  // nothing new to balance
+  masses_changed_ = false;
+  const std::vector<std::pair<int, double>>& changes = SiteMasses();  // ordering's share
+  ScopedTimer timed(times_.partition_s);
+  for (const auto& [site, mass] : changes) {
+    if (mass != partition_->sites()[site].mass) partition_->SetSiteMass(site, mass);
+  }
+  const auto before = PartitionMessages();
+  for (int k = 0; k < kPartitionSteps && !partition_->converged(); ++k) partition_->Step();
+  io_->CountMessages(PartitionMessages() - before);
+}
+
+std::int64_t PaperTeam::PartitionMessages() const {
+  std::int64_t m = 0;
+  for (int r = 0; r < partition_->robots(); ++r) m += partition_->messages_sent(r);
+  return m;
+}
 
 }  // namespace
 

@@ -1,5 +1,5 @@
 // A frame of a real run mid-build shows the run's state at that time.
-#include "engine/cli/replay.h"
+#include "cli/replay.h"
 
 #include <gtest/gtest.h>
 

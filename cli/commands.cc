@@ -1,4 +1,4 @@
-#include "engine/cli/commands.h"
+#include "cli/commands.h"
 
 #include <cmath>
 #include <cstdio>
@@ -7,9 +7,10 @@
 #include <map>
 #include <set>
 
+#include "controller/controller.h"
 #include "controller/demanding_mass.h"
 #include "controller/partition_experiment.h"
-#include "engine/cli/replay.h"
+#include "cli/replay.h"
 #include "engine/run.h"
 #include "engine/validation.h"
 #include "models/atomic_file.h"
@@ -408,10 +409,23 @@ int Render(const Args& args) {
   return kOk;
 }
 
+namespace {
+
+// A --controller value: a registered controller's name.
+std::string ControllerOption(const std::string& name) {
+  const std::vector<std::string> names = controller::ControllerNames();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return name;
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  UsageError("--controller must be one of " + known + ", got '" + name + "'");
+}
+
+}  // namespace
+
 int Run(const Args& args) {
   const Parsed p = Parse("run", args,
-                         {"--assembly", "--delivery", "--seed", "--ordering", "--report", "--timeline", "--log",
-                          "--frames", "--movie", "--frame-every", "--width", "--height", "--orbit", "--camera", "--look-at",
+                         {"--assembly", "--delivery", "--seed", "--ordering", "--controller", "--report", "--timeline",
+                          "--log", "--frames", "--movie", "--frame-every", "--width", "--height", "--orbit", "--camera", "--look-at",
                           "--fov"},
                          {"--no-physics", "--no-ghosts"}, 1);
   const models::World world = models::LoadWorldOrBlueprintFile(p.positional[0]);
@@ -425,6 +439,7 @@ int Run(const Args& args) {
     else if (o == "uniform") options.ordering = models::Ordering::kUniform;
     else UsageError("--ordering must be 'mass' or 'uniform', got '" + o + "'");
   }
+  if (p.Has("--controller")) options.controller = ControllerOption(p.Get("--controller"));
   options.physics = !p.Has("--no-physics");
   options.timeline = p.Has("--timeline");
   const bool frames_wanted = p.Has("--frames") || p.Has("--movie");
@@ -450,6 +465,16 @@ int Run(const Args& args) {
     std::printf("  violation: %s %s at t = %.2f s: %s\n", v.kind.c_str(), v.part.c_str(), v.t, v.detail.c_str());
   }
   for (const auto& b : report.deadlock_blockers) std::printf("  blocked: %s\n", b.c_str());
+  for (const auto& s : report.stuck_detail) {
+    std::printf("  stuck: %s at (%.2f, %.2f)%s%s: %s\n", s.robot.c_str(), s.at.x(), s.at.y(), s.wants.empty() ? "" : " wants to ",
+                s.wants.c_str(), s.blocked_by.c_str());
+  }
+  if (!report.unplaced.empty()) {
+    std::string ids;
+    for (std::size_t k = 0; k < report.unplaced.size() && k < 20; ++k) ids += (k ? " " : "") + report.unplaced[k];
+    if (report.unplaced.size() > 20) ids += " ... (" + std::to_string(report.unplaced.size()) + " in all)";
+    std::printf("  unplaced: %s\n", ids.c_str());
+  }
   if (!written) return kBadInput;
   return report.ok() ? kOk : kFailed;
 }
@@ -475,13 +500,19 @@ std::vector<int> ParseRange(const Parsed& p, const std::string& name, int fallba
 }  // namespace
 
 int Sweep(const Args& args) {
-  const Parsed p = Parse("sweep", args, {"--assembly", "--delivery", "--seeds", "--orderings", "--index", "--csv"},
+  const Parsed p = Parse("sweep", args,
+                         {"--assembly", "--delivery", "--seeds", "--orderings", "--controller", "--index", "--csv"},
                          {"--no-physics", "--list"}, 1);
   const models::World world = models::LoadWorldOrBlueprintFile(p.positional[0]);
   struct Config {
     int assembly, delivery, seed;
     models::Ordering ordering;
+    std::string controller;
   };
+  std::vector<std::string> controllers;
+  for (const std::string& c : SplitIds(p.Get("--controller", world.controller.name))) {
+    controllers.push_back(ControllerOption(c));
+  }
   std::vector<models::Ordering> orderings;
   for (const std::string& o : SplitIds(p.Get("--orderings", "mass"))) {
     if (o == "mass") orderings.push_back(models::Ordering::kMass);
@@ -490,10 +521,14 @@ int Sweep(const Args& args) {
   }
   // the runs, in a fixed order so that an index names the same run everywhere
   std::vector<Config> runs;
-  for (models::Ordering o : orderings) {
-    for (int a : ParseRange(p, "--assembly", world.robots.assembly, 1, 1000)) {
-      for (int d : ParseRange(p, "--delivery", world.robots.delivery, 1, 1000)) {
-        for (int s : ParseRange(p, "--seeds", static_cast<int>(world.seed), 0, 2147483647)) runs.push_back({a, d, s, o});
+  for (const std::string& c : controllers) {
+    for (models::Ordering o : orderings) {
+      for (int a : ParseRange(p, "--assembly", world.robots.assembly, 1, 1000)) {
+        for (int d : ParseRange(p, "--delivery", world.robots.delivery, 1, 1000)) {
+          for (int s : ParseRange(p, "--seeds", static_cast<int>(world.seed), 0, 2147483647)) {
+            runs.push_back({a, d, s, o, c});
+          }
+        }
       }
     }
   }
@@ -504,12 +539,15 @@ int Sweep(const Args& args) {
   } else {
     for (std::size_t k = 0; k < runs.size(); ++k) chosen.push_back(k);
   }
-  std::string csv = "index,assembly,delivery,seed,ordering,complete,deadlock,violations,placed,parts,makespan_s,messages,wall_s\n";
+  std::string csv =
+      "index,assembly,delivery,seed,ordering,controller,complete,deadlock,stuck,violations,refused,placed,parts,"
+      "makespan_s,messages,wall_s\n";
   if (p.Has("--list")) {
     for (std::size_t k : chosen) {
       const Config& c = runs[k];
-      std::printf("%zu assembly %d delivery %d seed %d %s\n", k, c.assembly, c.delivery, c.seed,
-                  c.ordering == models::Ordering::kMass ? "mass" : "uniform");
+      std::printf("%zu assembly %d delivery %d seed %d %s%s%s\n", k, c.assembly, c.delivery, c.seed,
+                  c.ordering == models::Ordering::kMass ? "mass" : "uniform", controllers.size() > 1 ? " " : "",
+                  controllers.size() > 1 ? c.controller.c_str() : "");
     }
     return kOk;
   }
@@ -521,13 +559,15 @@ int Sweep(const Args& args) {
     options.delivery = c.delivery;
     options.seed = static_cast<std::uint64_t>(c.seed);
     options.ordering = c.ordering;
+    options.controller = c.controller;
     options.physics = !p.Has("--no-physics");
     options.log = false;  // a sweep keeps only the summary rows
     const engine::RunReport r = engine::RunConstruction(world, options);
     all_ok = all_ok && r.ok();
-    char row[256];
-    std::snprintf(row, sizeof row, "%zu,%d,%d,%d,%s,%d,%d,%zu,%d,%d,%.3f,%lld,%.3f\n", k, c.assembly, c.delivery, c.seed,
-                  r.ordering.c_str(), r.complete ? 1 : 0, r.deadlock ? 1 : 0, r.violations.size(), r.placed, r.parts,
+    char row[320];
+    std::snprintf(row, sizeof row, "%zu,%d,%d,%d,%s,%s,%d,%d,%d,%zu,%lld,%d,%d,%.3f,%lld,%.3f\n", k, c.assembly,
+                  c.delivery, c.seed, r.ordering.c_str(), r.controller.c_str(), r.complete ? 1 : 0, r.deadlock ? 1 : 0,
+                  r.stuck ? 1 : 0, r.violations.size(), static_cast<long long>(r.refusals), r.placed, r.parts,
                   r.makespan_s, static_cast<long long>(r.messages), r.wall_s);
     csv += row;
     std::printf("%zu: %s\n", k, engine::RunSummary(r).c_str());
@@ -664,20 +704,23 @@ std::string HelpText(const std::string& command) {
   }
   if (command == "run") {
     return "usage: cobuild run WORLD [--assembly N] [--delivery M] [--seed S]\n"
-           "                  [--ordering mass|uniform] [--report FILE.json] [--timeline FILE.csv]\n"
-           "                  [--log FILE.csv] [--no-physics] [--frames DIR] [--movie FILE.mp4]\n"
-           "                  [frame options below]\n"
+           "                  [--ordering mass|uniform] [--controller NAME] [--report FILE.json]\n"
+           "                  [--timeline FILE.csv] [--log FILE.csv] [--no-physics] [--frames DIR]\n"
+           "                  [--movie FILE.mp4] [frame options below]\n"
            "\n"
-           "Simulates a build: assembly robots partition the parts (hull vertex swap), delivery\n"
-           "robots fetch the highest-mass part of a random assembly robot from the depot, every\n"
-           "placement is checked with Bullet and every drive with convex sweeps.\n"
+           "Simulates a build. The engine carries out what the robots ask only when it is\n"
+           "physically possible (every placement checked with Bullet, every drive with convex\n"
+           "sweeps) and refuses the rest; a run where nothing moves forward stops as stuck.\n"
+           "  --controller NAME     paper (default: hull vertex swap partitions, delivery robots\n"
+           "                        fetch the highest-mass part of a random assembly robot) or\n"
+           "                        centralized (one scheduler assigns every part)\n"
            "  --report FILE.json    the run report (SPEC 8)\n"
            "  --timeline FILE.csv   t, placed, availability, throughput, mass per assembly robot\n"
            "  --log FILE.csv        every event (t, event, robot, part, x, y) for replays\n"
            "  --no-physics          no Bullet checks and straight-line drives (fast sweeps);\n"
            "                        the ordering and reachability rules still apply\n" +
            std::string(kFrameOptionsHelp) +
-           "Exit: 0 complete without violations, 1 a violation or a deadlock, 2 bad input.\n";
+           "Exit: 0 complete without violations, 1 a violation, a deadlock or stuck, 2 bad input.\n";
   }
   if (command == "partition") {
     return "usage: cobuild partition [--points FILE.csv | --random N --dist uniform|gauss --sets K]\n"
@@ -697,13 +740,15 @@ std::string HelpText(const std::string& command) {
   }
   if (command == "sweep") {
     return "usage: cobuild sweep WORLD [--assembly A-B] [--delivery A-B] [--seeds A-B]\n"
-           "                    [--orderings mass,uniform] [--index K] [--list] [--csv FILE] [--no-physics]\n"
+           "                    [--orderings mass,uniform] [--controller NAME,...] [--index K] [--list]\n"
+           "                    [--csv FILE] [--no-physics]\n"
            "\n"
-           "Many runs over robot counts x seeds x orderings (defaults: the world's), one summary\n"
-           "line each and a CSV row each (index, robots, seed, ordering, complete, deadlock,\n"
-           "violations, placed, parts, makespan_s, messages, wall_s). Runs are numbered in a fixed\n"
-           "order (ordering, assembly, delivery, seed): --list shows the numbers, --index K runs\n"
-           "only run K, so that a cluster scheduler can farm the runs out. No plots yet.\n"
+           "Many runs over controllers x orderings x robot counts x seeds (defaults: the world's),\n"
+           "one summary line each and a CSV row each (index, robots, seed, ordering, controller,\n"
+           "complete, deadlock, stuck, violations, refused, placed, parts, makespan_s, messages,\n"
+           "wall_s). Runs are numbered in a fixed order (controller, ordering, assembly, delivery,\n"
+           "seed): --list shows the numbers, --index K runs only run K, so that a cluster\n"
+           "scheduler can farm the runs out. No plots yet.\n"
            "Exit: 0 when every run completed without violations, 1 otherwise, 2 bad input.\n";
   }
   if (command == "render") {
@@ -730,7 +775,7 @@ std::string HelpText(const std::string& command) {
          "  inspect    show the demanding mass of every part\n"
          "  run        simulate a construction run\n"
          "  partition  run hull vertex swap standalone\n"
-         "  sweep      many runs over robots x seeds x orderings (CSV; runs by index)\n"
+         "  sweep      many runs over controllers x orderings x robots x seeds (CSV; runs by index)\n"
          "  render     replay a run log into frames or a movie\n"
          "  generate   write the shipped worlds (other sizes too)\n"
          "\n"

@@ -1,4 +1,5 @@
-// The construction run end to end, with the real Bullet world.
+// The construction run end to end, with the real Bullet world: the engine,
+// its referee, and the controllers on it.
 #include "engine/run.h"
 
 #include <gtest/gtest.h>
@@ -6,8 +7,9 @@
 #include <map>
 #include <regex>
 
-#include "controller/paper/agents.h"
+#include "controller/controller.h"
 #include "controller/demanding_mass.h"
+#include "engine/validation.h"
 #include "models/load.h"
 
 namespace cobuild::engine {
@@ -160,46 +162,120 @@ TEST(Run, NoPhysicsStillObeysTheRules) {
   EXPECT_NE(RunReportJson(r).find("\"physics\":false"), std::string::npos);
 }
 
-// ---- the agents, driven with fakes of their perception ----
+// ---- the engine refuses what is impossible, and says who is stuck ----
 
-TEST(Agents, DeliveryRobotChoosesOnlyAmongRobotsItHeardOf) {
-  controller::DeliveryAgent agent(0, 42);
-  EXPECT_FALSE(agent.ChooseAssembler().has_value());  // heard of nobody: no global roster to peek at
-  controller::Message hello;
-  hello.kind = controller::Message::Kind::kHello;
-  hello.from = 7;
-  hello.position = {1, 2};
-  agent.Hear(hello);
-  for (int k = 0; k < 20; ++k) EXPECT_EQ(agent.ChooseAssembler(), 7);
-  hello.from = 3;
-  agent.Hear(hello);
-  std::map<int, int> picks;
-  for (int k = 0; k < 200; ++k) ++picks[*agent.ChooseAssembler()];
-  EXPECT_EQ(picks.size(), 2u);
-  EXPECT_GT(picks[3], 50);
-  EXPECT_GT(picks[7], 50);
-  EXPECT_EQ(*agent.LastKnownPosition(7), Eigen::Vector2d(1, 2));
+TEST(Run, AWalledInPartIsNeverPlaced) {
+  const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/walled_in.yaml");
+  for (const char* controller : {"paper", "centralized"}) {
+    RunOptions options;
+    options.controller = controller;
+    const RunReport r = RunConstruction(world, options);
+    EXPECT_FALSE(r.complete) << controller;
+    EXPECT_TRUE(r.stuck) << controller;
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.placed, 2) << RunSummary(r);
+    EXPECT_EQ(r.unplaced, std::vector<std::string>{"boxed"});
+    for (const auto& p : r.placements) EXPECT_NE(p.part, "boxed");
+    EXPECT_TRUE(r.violations.empty());
+    // the report says who is stuck, where, wanting what, blocked by what
+    bool named = false;
+    for (const auto& s : r.stuck_detail) named = named || (s.wants.find("boxed") != std::string::npos && !s.blocked_by.empty());
+    EXPECT_TRUE(named) << RunReportJson(r);
+  }
 }
 
-TEST(Agents, AssemblyRobotOffersItsHighestMassPartAndWaitsForPlaceable) {
-  controller::AssemblyAgent agent(2);
-  controller::Message request;
-  request.kind = controller::Message::Kind::kRequestPart;
-  request.from = 5;
-  controller::PartitionView view{{10, 11, 12},
-                                 {controller::LogMass::FromValue(0.25), controller::LogMass::FromValue(0.75),
-                                  controller::LogMass()}};
-  const controller::Message offer = agent.Answer(request, view);
-  EXPECT_EQ(offer.kind, controller::Message::Kind::kOffer);
-  EXPECT_EQ(offer.part, 11);
-  EXPECT_EQ(offer.to, 5);
-  const controller::Message none = agent.Answer(request, {{12}, {controller::LogMass()}});
-  EXPECT_EQ(none.kind, controller::Message::Kind::kNothing);
-  agent.Receive(11);
-  agent.Receive(10);
-  EXPECT_EQ(agent.NextToPlace([](models::PartIndex v) { return v == 10; }), 10);  // 11 waits
-  EXPECT_EQ(agent.held(), 1u);
-  EXPECT_FALSE(agent.NextToPlace([](models::PartIndex) { return false; }).has_value());
+TEST(Run, ValidateAndRunAgreeOnAHallwayTooNarrowForALoadedRobot) {
+  const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/narrow_hallway.yaml");
+  const ValidationReport v = ValidateWorld(world, {});
+  EXPECT_FALSE(v.ok);
+  EXPECT_FALSE(v.unreachable.empty());
+  RunOptions options;
+  options.assembly = 1;
+  options.delivery = 1;
+  const RunReport r = RunConstruction(world, options);
+  EXPECT_FALSE(r.complete);
+  EXPECT_TRUE(r.stuck);
+  EXPECT_TRUE(r.violations.empty()) << RunReportJson(r);  // nothing impossible was done
+}
+
+// A controller that asks for the impossible: a drive straight through the
+// walls, a placement of a part it does not hold.
+class Teleporter final : public controller::Controller {
+ public:
+  void Start(controller::RobotWorld& io) override { io.WakeAt(controller::Assembler(0), 0.0); }
+  void Woken(controller::RobotId robot, controller::Wake, controller::RobotWorld& io) override {
+    const Eigen::Vector2d from = io.robot(robot).position;
+    const Eigen::Vector2d boxed = io.map().blueprint->part(2).position.head<2>();
+    const controller::FloorPath straight{{from, boxed}, (boxed - from).norm()};
+    drive = io.Drive(robot, straight);
+    place = io.Place(robot, 2, straight);
+    position_after = io.robot(robot).position;
+    start = from;
+  }
+  void Hear(controller::RobotId, const controller::Message&, controller::RobotWorld&) override {}
+  void Tick(controller::RobotWorld&) override {}
+  std::vector<controller::RobotStatus> Stuck(const controller::RobotWorld&) const override {
+    return {{controller::Assembler(0), "place boxed", "its drives are refused"}};
+  }
+  controller::TeamFigures Figures(const controller::RobotWorld&) const override { return {}; }
+  controller::TeamTimes times() const override { return {}; }
+
+  static inline controller::Outcome drive, place;
+  static inline Eigen::Vector2d start, position_after;
+};
+
+TEST(Run, TheEngineRefusesAnImpossibleDrive) {
+  controller::RegisterController("test-teleporter", [](const models::World&) { return std::make_unique<Teleporter>(); });
+  const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/walled_in.yaml");
+  RunOptions options;
+  options.controller = "test-teleporter";
+  const RunReport r = RunConstruction(world, options);
+  EXPECT_FALSE(Teleporter::drive.done);
+  EXPECT_NE(Teleporter::drive.why.find("path_collision"), std::string::npos) << Teleporter::drive.why;
+  EXPECT_FALSE(Teleporter::place.done);
+  EXPECT_EQ(Teleporter::place.why, "it does not hold the part");
+  EXPECT_EQ(Teleporter::position_after, Teleporter::start);  // refused: never moved
+  EXPECT_EQ(r.refusals, 2);
+  ASSERT_EQ(r.refused.size(), 2u);
+  EXPECT_EQ(r.refused[0].robot, "a0");
+  EXPECT_EQ(r.refused[0].action, "drive");
+  EXPECT_EQ(r.refused[1].action, "place boxed");
+  EXPECT_EQ(r.placed, 0);
+  EXPECT_TRUE(r.stuck);
+  ASSERT_EQ(r.stuck_detail.size(), 1u);
+  EXPECT_EQ(r.stuck_detail[0].robot, "a0");
+  EXPECT_EQ(r.stuck_detail[0].at, Teleporter::start);
+  for (const auto& e : r.log) EXPECT_NE(e.kind, LogKind::kMove);  // a refusal is never a move
+}
+
+TEST(Run, AnUnknownControllerIsABadInput) {
+  const models::World world = models::LoadWorldFile(kSource + "/worlds/examples/tower3.yaml");
+  RunOptions options;
+  options.controller = "nobody";
+  try {
+    RunConstruction(world, options);
+    FAIL() << "no error";
+  } catch (const models::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown controller 'nobody' (known: centralized, paper"), std::string::npos) << e.what();
+  }
+}
+
+// The robots never see the referee's verdicts: with a tolerance so tight that
+// every placement is flagged, they make the same decisions.
+TEST(Run, RobotsDoNotPerceiveTheReferee) {
+  models::World world = models::LoadWorldFile(kSource + "/worlds/examples/hallway_world.yaml");
+  const RunReport strict_before = RunConstruction(world, {});
+  world.physics.tol_position = 1e-9;
+  const RunReport strict = RunConstruction(world, {});
+  EXPECT_TRUE(strict_before.violations.empty());
+  EXPECT_FALSE(strict.violations.empty());
+  ASSERT_EQ(strict.placements.size(), strict_before.placements.size());
+  for (std::size_t k = 0; k < strict.placements.size(); ++k) {
+    EXPECT_EQ(strict.placements[k].part, strict_before.placements[k].part);
+    EXPECT_EQ(strict.placements[k].t, strict_before.placements[k].t);
+    EXPECT_EQ(strict.placements[k].robot, strict_before.placements[k].robot);
+  }
+  EXPECT_EQ(strict.messages, strict_before.messages);
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 #include <exception>
 #include <string>
 
-#include "engine/cli/commands.h"
+#include "cli/commands.h"
 #include "models/error.h"
 
 namespace {
@@ -13,26 +13,20 @@ using cobuild::cli::Args;
 struct Command {
   const char* name;
   int (*run)(const Args&);
-  const char* missing_issue;  // for commands not built yet
 };
-
-int NotBuilt(const char* name, const char* issue) {
-  std::fprintf(stderr, "cobuild: error: '%s' is not built yet (%s); see README.md\n", name, issue);
-  return cobuild::cli::kBadInput;
-}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Args args(argv + 1, argv + argc);
   const Command commands[] = {
-      {"run", cobuild::cli::Run, nullptr},
-      {"validate", cobuild::cli::Validate, nullptr},
-      {"inspect", cobuild::cli::Inspect, nullptr},
-      {"partition", cobuild::cli::Partition, nullptr},
-      {"sweep", cobuild::cli::Sweep, nullptr},
-      {"render", cobuild::cli::Render, nullptr},
-      {"generate", cobuild::cli::Generate, nullptr},
+      {"run", cobuild::cli::Run},
+      {"validate", cobuild::cli::Validate},
+      {"inspect", cobuild::cli::Inspect},
+      {"partition", cobuild::cli::Partition},
+      {"sweep", cobuild::cli::Sweep},
+      {"render", cobuild::cli::Render},
+      {"generate", cobuild::cli::Generate},
   };
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::fputs(cobuild::cli::HelpText("").c_str(), stdout);
@@ -51,7 +45,6 @@ int main(int argc, char** argv) {
         return cobuild::cli::kOk;
       }
     }
-    if (command.run == nullptr) return NotBuilt(command.name, command.missing_issue);
     try {
       return command.run(rest);
     } catch (const cobuild::models::InputError& e) {

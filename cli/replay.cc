@@ -1,4 +1,4 @@
-#include "engine/cli/replay.h"
+#include "cli/replay.h"
 
 #include <algorithm>
 #include <cstdlib>

@@ -1,0 +1,140 @@
+#pragma once
+// A team of ground robots on the floor, as the controllers of this library
+// run it: delivery robots fetch a part from the depot and hand it to an
+// assembly robot, which places it once it may (Algorithm 4's queue, the
+// demanding mass's placeability), and the floor rules keep the team moving
+// (step aside, make way, back off, never shut a robot in or a part out).
+// What a controller adds is how work is handed out: the paper's team
+// (controller/paper/team.h: hull vertex swap partitions and requests) or
+// the centralized scheduler (controller/centralized/scheduler.h).
+//
+// Every robot decides from what RobotWorld lets it perceive: its own pose
+// and load, the placed parts, and where the other robots stand and are
+// driving to (README "What robots perceive").
+
+#include <Eigen/Geometry>
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controller/controller.h"
+#include "controller/demanding_mass.h"
+#include "controller/floor_planner.h"
+#include "controller/paper/agents.h"
+
+namespace cobuild::controller {
+
+/// Adds the wall time spent in a block to `total` (a run's shares).
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+class GroundTeam : public Controller {
+ public:
+  explicit GroundTeam(const models::World& map);
+
+  void Start(RobotWorld& io) override;
+  void Woken(RobotId robot, Wake why, RobotWorld& io) override;
+  void Hear(RobotId to, const Message& m, RobotWorld& io) override;
+  void Tick(RobotWorld& io) override;
+  std::vector<RobotStatus> Stuck(const RobotWorld& io) const override;
+  TeamTimes times() const override { return times_; }
+
+ protected:
+  // What a delivery robot does when it is woken next (Algorithm 3's steps).
+  enum class Step { kDecide, kAtAssembler, kToDepot, kAtDepot, kLoaded, kHandOver, kBackedOff, kBackedOffEmpty };
+
+  struct DeliveryRobot {
+    Step next{Step::kDecide};
+    Step after_backing_off{Step::kDecide};  // kBackedOff*: what it tries again
+    int assembler{-1};   // whom it serves now
+    PartIndex part{-1};  // what it carries or fetches
+  };
+
+  // ---- what a controller adds
+  /// At the start, after the robots are set up (before the first wakes).
+  virtual void SetUp() {}
+  /// A TickAt the controller asked for.
+  virtual void OnTick() {}
+  /// A free delivery robot j chooses its next job.
+  virtual void DeliveryDecide(int j) = 0;
+  /// Delivery robot j arrived at the assembly robot it drove to (kAtAssembler).
+  virtual void DeliveryAtAssembler(int j) { DeliveryDecide(j); }
+  /// A message the team does not handle itself.
+  virtual void OnMessage(RobotId /*to*/, const Message& /*m*/) {}
+  /// Assembly robot i stands somewhere new: tell whoever needs to know.
+  virtual void Announce(int /*i*/) {}
+  /// Part v is down, placed by assembly robot i.
+  virtual void AfterPlacement(int /*i*/, PartIndex /*v*/) {}
+
+  // ---- the team's moves, for the controllers
+  const RobotState& A(int i) const { return io_->robot(Assembler(i)); }
+  const RobotState& D(int j) const { return io_->robot(Deliverer(j)); }
+  int na() const { return static_cast<int>(assembly_.size()); }
+  int nd() const { return static_cast<int>(delivery_.size()); }
+  // where a robot is, or where it is going when it is on its way
+  static const Eigen::Vector2d& Spot(const RobotState& s) { return s.moving ? s.destination : s.position; }
+  // how close a robot comes to another to talk and hand over: just outside its footprint
+  double MeetDistance(bool loaded) const;
+  // Starts delivery robot j's drive; false when it cannot go (`blocked_d_` says why).
+  bool StartDrive(int j, const Eigen::Vector2d& target, double within, PartIndex load, Step arrival);
+  void Retreat(int j, Step again);
+  void DeliveryToDepot(int j);
+  void CheckDeadlock();
+
+  const models::World& map_;
+  const models::Blueprint& bp_;
+  RobotWorld* io_{nullptr};
+  bool physics_{true};
+  DemandingMass mass_;
+  std::vector<AssemblyAgent> assembly_;
+  std::vector<DeliveryRobot> delivery_;
+  std::vector<std::string> blocked_a_, blocked_d_;  // why each robot could not go on, last time it tried
+  bool masses_changed_{true};  // since the last tick
+  bool deadlocked_{false};
+  TeamTimes times_;
+
+ private:
+  std::vector<Eigen::Vector2d> Parked(int except_assembly, int except_delivery) const;
+  std::vector<Eigen::Vector2d> AtWork(int except_assembly) const;
+  const std::vector<char>* Lasting() const { return lasting_loaded_.empty() ? nullptr : &lasting_loaded_; }
+  std::vector<Eigen::Vector2d> Everyone(int except_assembly, int except_delivery, int coming_to = -1) const;
+  bool StepTo(RobotId robot, const Eigen::Vector2d& to) { return io_->Step(robot, to).done; }
+  std::optional<FloorPath> PlanDrive(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
+                                     int except_assembly, int except_delivery, PartIndex load,
+                                     const Eigen::AlignedBox2d* keep_clear, std::string* why);
+  bool WouldTrapWorkingRobot(const Eigen::AlignedBox2d& foot, int placer);
+  bool WouldShutOut(PartIndex v);
+  std::vector<PartIndex> PartsGoingDown(int except) const;
+  bool ShutInByWorkInProgress(const Eigen::Vector2d& spot, int i);
+  void ClearFootprint(PartIndex v, int placer);
+  std::vector<char> FloorReachableNow();
+  void StepAside(const Eigen::Vector2d& spot, double footprint, int except_assembly);
+  bool ClearTheWay(FloorPlanner& planner, const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
+                   const Eigen::AlignedBox2d* keep_clear, const std::vector<char>* goals, int except_assembly,
+                   int except_delivery);
+  void MakeWay(int i);
+  void StepBackOntoLastingFloor(int i);
+  void DeliveryAtDepot(int j);
+  void DeliveryLoaded(int j);
+  void DeliveryHandOver(int j);
+  void TryPlace(int i);
+  void AssemblyPlaced(int i);
+
+  FloorPlanner planner_;         // for robots without a load
+  FloorPlanner loaded_planner_;  // for robots carrying a part (the widest load)
+  std::vector<char> placed_;     // the parts the team knows are placed
+  std::vector<Eigen::AlignedBox3d> part_bounds_;
+  std::vector<char> lasting_empty_, lasting_loaded_;  // floor cells connected to the depot when all is built
+};
+
+}  // namespace cobuild::controller
