@@ -50,7 +50,6 @@ struct Message {
     kHandOver,     ///< delivery → assembly: here is `part`
     kPlaced,       ///< assembly → neighbours: I placed `part` (Alg. 4 line 12)
     kMakeWay,      ///< any → any: step out of my way
-    kAssign,       ///< a scheduler → a robot: your next task is `part`
   };
   Kind kind{Kind::kHello};
   int from{-1};  ///< robot index in its team

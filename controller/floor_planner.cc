@@ -106,9 +106,9 @@ void FloorPlanner::Rebuild() {
 }
 
 std::optional<Eigen::Vector2d> FloorPlanner::NearestFree(const Eigen::Vector2d& p, double search,
-                                                        const std::vector<char>* cells,
-                                                        const Eigen::Vector2d* from) const {
-  auto seen = [&](const Eigen::Vector2d& q) { return from == nullptr || InSight(*from, q); };
+                                                        const std::vector<char>* cells, const Eigen::Vector2d* from,
+                                                        const std::function<bool(const Eigen::Vector2d&)>& accept) const {
+  auto seen = [&](const Eigen::Vector2d& q) { return (from == nullptr || InSight(*from, q)) && (!accept || accept(q)); };
   if (Free(p) && (cells == nullptr || InCells(*cells, p)) && seen(p)) return p;
   const int cx = static_cast<int>(std::floor((p.x() - origin_.x()) / settings_.cell));
   const int cy = static_cast<int>(std::floor((p.y() - origin_.y()) / settings_.cell));

@@ -5,6 +5,7 @@
 // (engine/drive_checker.h) and validate uses it for physical reachability.
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -76,11 +77,13 @@ class FloorPlanner {
     return Plan(from, target, reach).has_value();
   }
   /// The free grid point nearest p within `search` metres (p itself when
-  /// free), among `cells` when given, and with no wall between it and
-  /// `from` when given (a robot at `from` steps there: never through a wall).
+  /// free), among `cells` when given, with no wall between it and `from`
+  /// when given (a robot at `from` steps there: never through a wall), and
+  /// that `accept` accepts when given.
   std::optional<Eigen::Vector2d> NearestFree(const Eigen::Vector2d& p, double search,
                                              const std::vector<char>* cells = nullptr,
-                                             const Eigen::Vector2d* from = nullptr) const;
+                                             const Eigen::Vector2d* from = nullptr,
+                                             const std::function<bool(const Eigen::Vector2d&)>& accept = {}) const;
   /// The footprint radius it keeps clear, m.
   double radius() const { return settings_.radius; }
   /// Whether a robot centred at p is clear of every obstacle (grid test).

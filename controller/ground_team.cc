@@ -103,7 +103,9 @@ std::vector<RobotStatus> GroundTeam::Stuck(const RobotWorld& io) const {
     const RobotId id = Deliverer(static_cast<int>(j));
     std::string wants = d.part >= 0 ? "deliver " + bp_.part(d.part).id + " to a" + std::to_string(d.assembler)
                                     : "find an assembly robot with a part to deliver";
-    out.push_back({id, wants, blocked_d_[j].empty() ? "no assembly robot offered a part" : blocked_d_[j]});
+    // nothing recorded: the world's reason (no placement for so long) stands
+    const std::string why = blocked_d_[j].empty() && d.part < 0 ? "no assembly robot offered a part" : blocked_d_[j];
+    out.push_back({id, wants, why});
   }
   return out;
 }
@@ -400,18 +402,33 @@ bool GroundTeam::ClearTheWay(FloorPlanner& planner, const Eigen::Vector2d& from,
     return best;
   };
   const RobotId asker = except_delivery >= 0 ? Deliverer(except_delivery) : Assembler(std::max(0, except_assembly));
-  bool moved = false;
+  // those at rest on or beside the way, and those driving empty to a spot
+  // there (a loaded one keeps its drive: loaded robots redirecting each other
+  // would keep each other from ever arriving)
+  std::vector<int> asked;
   for (int j = 0; j < nd(); ++j) {
     const RobotState& d = D(j);
-    if (j == except_delivery || d.moving || distance_to_way(d.position) >= clearance) continue;
+    if (j == except_delivery || (d.moving && d.carrying >= 0) || distance_to_way(Spot(d)) >= clearance) continue;
     io_->Relay(asker, Deliverer(j), {Message::Kind::kMakeWay, asker.index, j, -1});
-    const Eigen::Vector2d position = d.position;
-    std::vector<Eigen::Vector2d> others = Everyone(-1, j);
-    for (const auto& q : way->points) others.push_back(q);  // keep off the way itself
-    loaded_planner_.SetParked(others);
-    const auto spot = loaded_planner_.NearestFree(position, 2.0, Lasting(), &position);
-    if (!spot || distance_to_way(*spot) < clearance) continue;
-    if (StepTo(Deliverer(j), *spot)) moved = true;
+    asked.push_back(j);
+  }
+  // each steps (or ends its drive) at the nearest free spot, if that is off
+  // the way; when none is, each at the nearest spot off the way within 2 m
+  const auto off_the_way = [&](const Eigen::Vector2d& q) { return distance_to_way(q) >= clearance; };
+  bool moved = false;
+  for (const bool anywhere_off : {false, true}) {
+    for (int j : asked) {
+      const Eigen::Vector2d position = Spot(D(j));
+      if (anywhere_off && off_the_way(position)) continue;
+      std::vector<Eigen::Vector2d> others = Everyone(-1, j);
+      for (const auto& q : way->points) others.push_back(q);  // keep off the way itself
+      loaded_planner_.SetParked(others);
+      const auto spot = anywhere_off ? loaded_planner_.NearestFree(position, 2.0, Lasting(), &position, off_the_way)
+                                     : loaded_planner_.NearestFree(position, 2.0, Lasting(), &position);
+      if (!spot || !off_the_way(*spot)) continue;
+      if (StepTo(Deliverer(j), *spot)) moved = true;
+    }
+    if (moved) break;
   }
   return moved;
 }

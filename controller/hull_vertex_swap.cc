@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "models/error.h"
+#include "models/geometry.h"
 
 namespace cobuild::controller {
 namespace {
@@ -113,7 +114,7 @@ struct Box {
   bool Meets(const Box& o) const { return !box.isEmpty() && !o.box.isEmpty() && box.intersects(o.box); }
   double Distance(const Box& o) const {
     if (box.isEmpty() || o.box.isEmpty()) return kInf;
-    return (box.min() - o.box.max()).cwiseMax(o.box.min() - box.max()).cwiseMax(Eigen::Vector3d::Zero()).norm();
+    return models::BoxGap(box, o.box).norm();
   }
 };
 
@@ -883,9 +884,7 @@ StepReport HullVertexSwap::Step() {
       }
       cached = {true,        a.shape_version(), b.shape_version(), a.losses(), b.losses(), a.gains(), b.gains(),
                 !a.hull().empty() && !b.hull().empty(), false};
-      const Eigen::Vector3d gap =
-          (boxes[i].min() - boxes[j].max()).cwiseMax(boxes[j].min() - boxes[i].max()).cwiseMax(Eigen::Vector3d::Zero());
-      if (gap.norm() > settings_.comm_radius) continue;
+      if (models::BoxGap(boxes[i], boxes[j]).norm() > settings_.comm_radius) continue;
       const Eigen::Vector3d span = boxes[i].max().cwiseMax(boxes[j].max()) - boxes[i].min().cwiseMin(boxes[j].min());
       bool near;
       if (span.norm() <= settings_.comm_radius) {  // every point of one is within range of every point of the other

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "models/geometry.h"
+
 namespace cobuild::controller {
 namespace {
 
@@ -525,8 +527,7 @@ bool PartitionGeometry::WithinDistance(std::span<const int> a, std::span<const i
   Eigen::AlignedBox2d ba, bb;
   for (int s : a) ba.extend(points_[s].head<2>());
   for (int s : b) bb.extend(points_[s].head<2>());
-  const Eigen::Vector2d gap = (ba.min() - bb.max()).cwiseMax(bb.min() - ba.max()).cwiseMax(Eigen::Vector2d::Zero());
-  if (gap.norm() > range) return false;
+  if (models::BoxGap(ba, bb).norm() > range) return false;
   // the distance of two convex polygons is that of a vertex of one to the
   // other: only vertices within range of the other's box can attain it
   auto near_box = [&](std::span<const int> from, const Eigen::AlignedBox2d& box) {

@@ -22,14 +22,16 @@ struct RunOptions {
   std::optional<std::string> controller;   ///< --controller NAME
   bool physics{true};                      ///< false: --no-physics (no Bullet checks, straight drives)
   /// No part placed for this long (simulated s): the run stops, stuck. Default
-  /// (StallLimit): five delivery round trips to the far end of the site.
+  /// (StallLimit): ten delivery round trips to the far end of the site.
   std::optional<double> stall_limit_s;
   bool timeline{false};                    ///< record availability / throughput after each placement
   bool log{true};                          ///< record the run log (RunReport::log: replays, rendering)
 };
 
-/// The default stall limit of a world: 5 x (a drive from the depot to the
-/// site's farthest corner and back, a load and a placement), at least 120 s.
+/// The default stall limit of a world: 10 x (a drive from the depot to the
+/// site's farthest corner and back, a load and a placement), at least 600 s
+/// (the longest pause between two placements in the world matrix's 525
+/// complete runs was 148 s).
 double StallLimit(const models::World& world);
 
 /// The controller a run uses: --controller, else the world's controller.name.

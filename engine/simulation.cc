@@ -423,7 +423,7 @@ double StallLimit(const models::World& world) {
     far = std::max(far, (corner - world.depot).norm());
   }
   const double round_trip = 2.0 * far / world.robots.speed + world.robots.load_time + world.robots.place_time;
-  return std::max(120.0, 5.0 * round_trip);
+  return std::max(600.0, 10.0 * round_trip);
 }
 
 std::string ControllerName(const models::World& world, const RunOptions& options) {

@@ -96,14 +96,12 @@ Structure::Structure(const models::World& world, StabilitySettings settings)
 
 void Structure::Clear() {
   std::fill(placed_.begin(), placed_.end(), false);
-  placed_count_ = 0;
   joints_.clear();
 }
 
 void Structure::Add(PartIndex v) {
   if (placed_[v]) return;
   placed_[v] = true;
-  ++placed_count_;
   if (world_->blueprint->part(v).fasten) {
     for (PartIndex u : touching_[v]) {
       if (placed_[u]) joints_.push_back({v, u});

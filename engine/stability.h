@@ -85,7 +85,6 @@ class Structure {
   CheckResult CheckParts(std::span<const PartIndex> dynamic, bool full);
 
   bool placed(PartIndex v) const { return placed_[v]; }
-  int placed_count() const { return placed_count_; }
   /// Parts whose bounding boxes touch v's (all parts, placed or not).
   std::span<const PartIndex> Touching(PartIndex v) const { return touching_[v]; }
   const models::World& world() const { return *world_; }
@@ -98,7 +97,6 @@ class Structure {
   const models::World* world_;
   StabilitySettings settings_;
   std::vector<bool> placed_;
-  int placed_count_{0};
   std::vector<std::vector<PartIndex>> touching_;
   std::vector<std::vector<PartIndex>> bearing_;  // the face contacts among touching_: the hops of a local check
   std::vector<int> id_rank_;  // canonical insertion order: by id

@@ -15,9 +15,15 @@ std::vector<Eigen::AlignedBox3d> PartBounds(const Blueprint& blueprint);
 Eigen::AlignedBox3d WallBounds(const Wall& wall);
 /// The floor footprint of a box (its x-y extent).
 inline Eigen::AlignedBox2d Footprint(const Eigen::AlignedBox3d& box) { return {box.min().head<2>(), box.max().head<2>()}; }
+/// The gap between two boxes along each axis (0 where they overlap); its
+/// norm is their distance.
+template <int N>
+Eigen::Matrix<double, N, 1> BoxGap(const Eigen::AlignedBox<double, N>& a, const Eigen::AlignedBox<double, N>& b) {
+  return (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(Eigen::Matrix<double, N, 1>::Zero());
+}
 /// The distance from p to the box (0 inside).
 inline double BoxDistance(const Eigen::AlignedBox2d& box, const Eigen::Vector2d& p) {
-  return (box.min() - p).cwiseMax(p - box.max()).cwiseMax(Eigen::Vector2d::Zero()).norm();
+  return BoxGap(box, Eigen::AlignedBox2d(p, p)).norm();
 }
 
 }  // namespace cobuild::models

@@ -1,18 +1,27 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(cobuild_tests
+  models/atomic_file_test.cc
   models/blueprint_test.cc
+  models/blueprint_writer_test.cc
+  models/json_writer_test.cc
+  models/yaml_loader_test.cc
+  controller/controller_test.cc
   controller/demanding_mass_test.cc
   controller/floor_planner_test.cc
   controller/hull_vertex_swap_test.cc
   controller/mass_function_test.cc
+  controller/partition_geometry_test.cc
   controller/paper/agents_test.cc
+  controller/paper/team_test.cc
   engine/convex_decomposition_test.cc
   engine/drive_checker_test.cc
   engine/golden_runs_test.cc
   engine/simulation_test.cc
+  engine/referee_test.cc
   engine/shipped_worlds_test.cc
   engine/stability_test.cc
+  engine/validation_test.cc
   render/renderer_test.cc
   render/replay_test.cc)
 target_link_libraries(cobuild_tests PRIVATE cobuild::replay cobuild::engine cobuild::controller cobuild::models cobuild::render
@@ -64,3 +73,9 @@ cli_test(partition_small 0 "hulls pairwise disjoint  yes" partition --random 60 
 cli_test(sweep_list 0 "^15 assembly 2 delivery 2 seed 2 uniform$" sweep ${examples}/hallway_world.yaml --assembly 1-2 --delivery 1-2 --seeds 1-2 --orderings mass,uniform --list)
 cli_test(sweep_index 0 "^13: hallway-world: complete 5/5 parts .*\\(2 assembly, 1 delivery, seed 2, uniform ordering, paper controller\\), 0 violations" sweep ${examples}/hallway_world.yaml --assembly 1-2 --delivery 1-2 --seeds 1-2 --orderings mass,uniform --index 13)
 cli_test(sweep_bad_range 2 "--seeds must be N or A-B" sweep ${examples}/hallway_world.yaml --seeds 1..3)
+
+# A controller written outside the library (docs/CONTROLLERS.md), built and run.
+add_executable(controller_example ${PROJECT_SOURCE_DIR}/docs/controller_example.cc)
+target_link_libraries(controller_example PRIVATE cobuild::engine cobuild::controller cobuild::models)
+add_test(NAME docs.controller_example COMMAND ${expect} 0 "hallway-world: complete 5/5 parts .*nearest-first controller.*, 0 violations"
+  $<TARGET_FILE:controller_example> ${examples}/hallway_world.yaml)

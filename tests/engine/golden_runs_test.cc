@@ -39,7 +39,7 @@ void PrintTo(const GoldenRun& g, std::ostream* os) { *os << Key(g); }
 
 std::vector<GoldenRun> Runs() {
   std::vector<GoldenRun> out;
-  for (const char* controller : {"paper"}) {
+  for (const char* controller : {"paper", "centralized"}) {
     const std::string c = controller;
     for (std::uint64_t seed : {1u, 2u}) {
       out.push_back({"worlds/examples/tower3.yaml", c, 1, 1, seed, true});
@@ -91,6 +91,7 @@ TEST_P(GoldenRuns, ReportHashIsUnchanged) {
   options.delivery = g.delivery;
   options.seed = g.seed;
   options.physics = g.physics;
+  options.controller = g.controller;
   RunReport r = RunConstruction(world, options);
   EXPECT_TRUE(r.ok()) << RunSummary(r);
   r.wall_s = r.physics_s = r.paths_s = r.ordering_s = r.partition_s = 0.0;

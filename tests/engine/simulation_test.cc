@@ -249,7 +249,7 @@ TEST(Run, TheEngineRefusesAnImpossibleDrive) {
 }
 
 TEST(Run, AnUnknownControllerIsABadInput) {
-  const models::World world = models::LoadWorldFile(kSource + "/worlds/examples/tower3.yaml");
+  const models::World world = models::LoadWorldOrBlueprintFile(kSource + "/worlds/examples/tower3.yaml");
   RunOptions options;
   options.controller = "nobody";
   try {

@@ -1,0 +1,326 @@
+// The YAML loaders (SPEC §2-3): blueprints and worlds, every error with
+// its FILE:LINE:COL, and the fast path for one-line parts against yaml-cpp.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "models/blueprint_writer.h"
+#include "models/load.h"
+
+namespace cobuild::models {
+namespace {
+
+const std::string kData = COBUILD_TEST_DATA;
+
+Blueprint Load(const std::string& text) { return LoadBlueprintText(text, "bp.yaml", kData); }
+
+// Loads `text` and expects an InputError at `line:col` whose message contains `needle`.
+void ExpectError(const std::string& text, int line, int col, const std::string& needle) {
+  try {
+    Load(text);
+    FAIL() << "no error; expected: " << needle;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, "bp.yaml");
+    EXPECT_EQ(e.where().line, line) << e.what();
+    EXPECT_EQ(e.where().column, col) << e.what();
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    const std::string prefix = "bp.yaml:" + std::to_string(line) + ":" + std::to_string(col) + ": error: ";
+    EXPECT_EQ(std::string(e.what()).rfind(prefix, 0), 0u) << e.what();
+  }
+}
+
+const char* kTower = R"(format_version: 1
+name: tower-3
+types:
+  block:
+    box: [0.2, 0.2, 0.1]
+    mass: 1.0
+    color: [0.8, 0.5, 0.2]
+  peg:
+    cylinder: {radius: 0.02, length: 0.3}
+    mass: 0.1
+    friction: 0.5
+parts:
+  - id: b0
+    type: block
+    at: [0, 0, 0.05]
+    rot: [0, 0, 90]
+  - {id: b1, type: block, at: [0, 0, 0.15], needs: [b0]}
+  - {id: b2, type: peg, at: [0, 0, 0.35], needs: [b1], fasten: true}
+)";
+
+TEST(BlueprintLoad, TowerWithDefaults) {
+  const Blueprint bp = Load(kTower);
+  EXPECT_EQ(bp.name(), "tower-3");
+  ASSERT_EQ(bp.size(), 3);
+  ASSERT_EQ(bp.types().size(), 2u);
+  EXPECT_DOUBLE_EQ(bp.types()[0].friction, 0.8);  // default
+  EXPECT_DOUBLE_EQ(bp.types()[1].friction, 0.5);
+  EXPECT_FLOAT_EQ(bp.types()[0].color.x(), 0.8f);
+  const auto& peg = std::get<Cylinder>(bp.types()[1].shape);
+  EXPECT_DOUBLE_EQ(peg.radius, 0.02);
+  EXPECT_DOUBLE_EQ(peg.length, 0.3);
+  // no access_from anywhere: every part is an entry (SPEC §2)
+  for (const Part& p : bp.parts()) EXPECT_TRUE(p.entry);
+  // rot: yaw 90 degrees turns x into y
+  const Eigen::Vector3d x = bp.part(0).rotation * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(x.y(), 1.0, 1e-12);
+  EXPECT_EQ(bp.part(2).fasten, true);
+  ASSERT_EQ(bp.GpParents(1).size(), 1u);
+  EXPECT_EQ(bp.GpParents(1)[0], 0);
+  ASSERT_EQ(bp.GpChildren(0).size(), 1u);
+  EXPECT_EQ(bp.GpChildren(0)[0], 1);
+  EXPECT_EQ(bp.GpEdgeCount(), 2u);
+  EXPECT_EQ(bp.candidate_bound(), 1);
+  EXPECT_EQ(bp.part(1).where.line, 17);
+  EXPECT_EQ(bp.Find("b2"), std::optional<PartIndex>(2));
+  EXPECT_EQ(bp.Find("nope"), std::nullopt);
+}
+
+TEST(BlueprintErrors, MalformedYaml) {
+  ExpectError("types: {t: {box: [1, 1, 1], mass: 1}\nparts: [\n", 2, 1, "malformed YAML");
+}
+
+TEST(BlueprintErrors, DeepNesting) {
+  const std::string deep = "types: " + std::string(3000, '[') + std::string(3000, ']') + "\n";
+  try {
+    Load(deep);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nesting is too deep"), std::string::npos) << e.what();
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_GT(e.where().column, 1);
+  }
+}
+
+TEST(BlueprintErrors, UnknownKey) {
+  ExpectError("types: {t: {box: [1, 1, 1], mass: 1}}\nparts:\n  - {id: a, type: t, at: [0, 0, 0], colour: 1}\n",
+              3, 37, "unknown key 'colour' in part 'a'");
+}
+
+TEST(BlueprintErrors, WrongType) {
+  ExpectError("types:\n  t: {box: [1, 1, 1], mass: heavy}\nparts:\n  - {id: a, type: t, at: [0, 0, 0]}\n", 2,
+              29, "expected a number for 'mass' of part type 't', got 'heavy'");
+  // a quoted number is a string
+  ExpectError("types:\n  t: {box: [1, 1, 1], mass: \"2\"}\nparts:\n  - {id: a, type: t, at: [0, 0, 0]}\n",
+              2, 29, "expected a number");
+}
+
+TEST(BlueprintErrors, MissingRequiredKeyPointsAtParent) {
+  ExpectError("types:\n  t:\n    box: [1, 1, 1]\nparts:\n  - {id: a, type: t, at: [0, 0, 0]}\n", 3, 5,
+              "missing required key 'mass' in part type 't'");
+  ExpectError("types: {t: {box: [1, 1, 1], mass: 1}}\nparts:\n  - id: a\n    type: t\n", 3, 5,
+              "missing required key 'at' in part 'a'");
+}
+
+TEST(BlueprintErrors, DuplicateId) {
+  ExpectError("types: {t: {box: [1, 1, 1], mass: 1}}\nparts:\n  - {id: a, type: t, at: [0, 0, 0]}\n"
+              "  - {id: a, type: t, at: [1, 0, 0]}\n",
+              4, 10, "duplicate part id 'a' (first defined at line 3)");
+}
+
+TEST(BlueprintErrors, UnknownPartType) {
+  ExpectError("types: {block: {box: [1, 1, 1], mass: 1}}\nparts:\n  - {id: a, type: bolck, at: [0, 0, 0]}\n",
+              3, 19, "unknown part type 'bolck' of part 'a'");
+}
+
+TEST(BlueprintErrors, UnknownIdInNeeds) {
+  ExpectError("types: {t: {box: [1, 1, 1], mass: 1}}\nparts:\n"
+              "  - {id: a, type: t, at: [0, 0, 0], needs: [a0]}\n",
+              3, 45, "unknown part id 'a0' in 'needs' of part 'a'");
+}
+
+TEST(BlueprintErrors, UnknownIdInAccessFrom) {
+  ExpectError("types: {t: {box: [1, 1, 1], mass: 1}}\nparts:\n"
+              "  - {id: a, type: t, at: [0, 0, 0], entry: true}\n"
+              "  - {id: b, type: t, at: [1, 0, 0], access_from: [a, zz]}\n",
+              4, 54, "unknown part id 'zz' in 'access_from' of part 'b'");
+}
+
+TEST(BlueprintErrors, CycleNamesIds) {
+  try {
+    Load("types: {t: {box: [1, 1, 1], mass: 1}}\nparts:\n"
+         "  - {id: a, type: t, at: [0, 0, 0], needs: [c]}\n"
+         "  - {id: b, type: t, at: [0, 0, 1], needs: [a]}\n"
+         "  - {id: c, type: t, at: [0, 0, 2], needs: [b]}\n"
+         "  - {id: d, type: t, at: [0, 0, 3], needs: [c]}\n");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_EQ(e.where().column, 45);
+    EXPECT_NE(std::string(e.what()).find("dependency cycle in Gp: a -> b -> c -> a"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(e.cycle, (std::vector<std::string>{"a", "b", "c"}));
+  }
+}
+
+TEST(BlueprintErrors, NonPositiveMassAndExtent) {
+  ExpectError("types:\n  t: {box: [1, 1, 1], mass: 0}\nparts:\n  - {id: a, type: t, at: [0, 0, 0]}\n", 2, 29,
+              "mass of part type 't' must be positive");
+  ExpectError("types:\n  t: {box: [1, -1, 1], mass: 1}\nparts:\n  - {id: a, type: t, at: [0, 0, 0]}\n", 2, 3,
+              "box extent of type 't' must be positive");
+  ExpectError("types:\n  t: {box: [1, 1, 5000], mass: 1}\nparts:\n  - {id: a, type: t, at: [0, 0, 0]}\n", 2, 3,
+              "outside the allowed range");
+}
+
+TEST(BlueprintErrors, MissingMeshFile) {
+  ExpectError("types:\n  p: {mesh: nothere.stl, mass: 1}\nparts:\n  - {id: a, type: p, at: [0, 0, 0]}\n", 2, 13,
+              "cannot read mesh '" + kData + "/nothere.stl'");
+}
+
+TEST(BlueprintErrors, UnreadableMesh) {
+  ExpectError("types:\n  p: {mesh: garbage.stl, mass: 1}\nparts:\n  - {id: a, type: p, at: [0, 0, 0]}\n", 2, 13,
+              "cannot load mesh '" + kData + "/garbage.stl'");
+}
+
+TEST(BlueprintErrors, DegenerateMesh) {
+  ExpectError("types:\n  p: {mesh: needle.obj, mass: 1}\nparts:\n  - {id: a, type: p, at: [0, 0, 0]}\n", 2, 13,
+              "needle.obj' is degenerate");
+}
+
+TEST(BlueprintErrors, UnsupportedMeshFormat) {
+  ExpectError("types:\n  p: {mesh: model.blend, mass: 1}\nparts:\n  - {id: a, type: p, at: [0, 0, 0]}\n", 2, 13,
+              "unsupported format '.blend'");
+}
+
+TEST(BlueprintErrors, AbsurdMeshScale) {
+  ExpectError("types:\n  p: {mesh: cube.obj, scale: 1000, mass: 1}\nparts:\n  - {id: a, type: p, at: [0, 0, 0]}\n",
+              2, 13, "m across (limit 100");
+}
+
+TEST(BlueprintErrors, FileOverSizeCap) {
+  const std::string path = testing::TempDir() + "/huge.yaml";
+  {
+    std::ofstream out(path);
+    out << "types: {}\n";
+  }
+  std::filesystem::resize_file(path, kMaxInputFileBytes + 1);  // sparse: costs no disk
+  try {
+    LoadBlueprintFile(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": error: file is"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("over the limit"), std::string::npos);
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(WorldErrors, MissingBlueprintPath) {
+  try {
+    LoadWorldText("name: w\nseed: 3\nblueprint: nowhere/bp.yaml\n", "w.yaml", kData);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_EQ(e.where().column, 12);
+    EXPECT_NE(std::string(e.what()).find("blueprint file '" + kData + "/nowhere/bp.yaml' does not exist"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(WorldLoad, DefaultsAndOverrides) {
+  const World w = LoadWorldText(R"(name: w
+blueprint:
+  types: {t: {box: [1, 1, 1], mass: 1}}
+  parts: [{id: a, type: t, at: [0, 0, 0.5]}]
+robots: {assembly: 5, speed: 0.25}
+controller: {ordering: uniform, gamma: -1}
+walls:
+  - {box: [6, 0.1, 1.0], at: [3, -0.05, 0.5]}
+)",
+                                "w.yaml", kData);
+  EXPECT_EQ(w.robots.assembly, 5);
+  EXPECT_EQ(w.robots.delivery, 2);  // default
+  EXPECT_DOUBLE_EQ(w.robots.speed, 0.25);
+  EXPECT_EQ(w.controller.ordering, Ordering::kUniform);
+  EXPECT_EQ(w.controller.gamma, -1);
+  EXPECT_DOUBLE_EQ(w.physics.settle, 0.5);
+  ASSERT_EQ(w.walls.size(), 1u);
+  EXPECT_EQ(w.blueprint->size(), 1);
+  // default site: the floor bounds of the parts grown by 0.5 m
+  EXPECT_LT(w.site.min.x(), -0.5);
+  EXPECT_GT(w.site.max.x(), 0.5);
+  EXPECT_GT(w.depot.x(), w.site.max.x());
+}
+
+TEST(WorldErrors, BadControllerValue) {
+  try {
+    LoadWorldText("blueprint: {types: {t: {box: [1, 1, 1], mass: 1}}, parts: [{id: a, type: t, at: [0, 0, 0]}]}\n"
+                  "controller: {gamma: 2}\n",
+                  "w.yaml", kData);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().column, 21);
+    EXPECT_NE(std::string(e.what()).find("'controller.gamma' must be in [-1, 1]"), std::string::npos) << e.what();
+  }
+}
+
+// The fast path (one flow-style line per part) and yaml-cpp give equal blueprints.
+TEST(BlueprintLoad, FastPathEqualsYamlCpp) {
+  const std::string fast = R"(format_version: 1
+name: paths
+types:
+  t: {box: [1, 1, 1], mass: 1}
+parts:
+  # a comment line
+  - {id: a, type: t, at: [0, -1.5e-1, +2], entry: true, access_from: []}
+
+  - {id: b, type: t, at: [1, 0, 0.5], rot: [0, 0, 45], needs: [a], access_from: [a]}   # trailing
+  - {id: c.1, type: t, at: [2, 0, 0.5], quat: [1, 0, 0, 1], needs: [a, b], access_from: [b, a], fasten: true}
+)";
+  std::string slow = fast;
+  slow.replace(slow.find("\nparts:\n"), 8, "\nparts:  \n");  // not the fast path's line
+  const Blueprint x = Load(fast), y = Load(slow);
+  ASSERT_EQ(x.size(), 3);
+  ASSERT_EQ(y.size(), 3);
+  for (PartIndex v = 0; v < 3; ++v) {
+    EXPECT_EQ(x.part(v).id, y.part(v).id);
+    EXPECT_EQ(x.part(v).position, y.part(v).position);
+    EXPECT_TRUE(x.part(v).rotation.isApprox(y.part(v).rotation, 0.0));
+    EXPECT_EQ(x.part(v).needs, y.part(v).needs);
+    EXPECT_EQ(x.part(v).access_from, y.part(v).access_from);
+    EXPECT_EQ(x.part(v).entry, y.part(v).entry);
+    EXPECT_EQ(x.part(v).fasten, y.part(v).fasten);
+    EXPECT_EQ(x.part(v).where.line, y.part(v).where.line);
+    EXPECT_EQ(x.part(v).where.column, y.part(v).where.column);
+  }
+  EXPECT_DOUBLE_EQ(x.part(0).position.y(), -0.15);
+}
+
+// Error positions agree between the two paths.
+TEST(BlueprintLoad, FastPathErrorsMatchYamlCpp) {
+  const std::string fast = "types: {t: {box: [1, 1, 1], mass: 1}}\nparts:\n"
+                           "  - {id: a, type: t, at: [0, 0, 0]}\n"
+                           "  - {id: b, type: t, at: [0, 0, x1], needs: [a]}\n";
+  std::string slow = fast;
+  slow.replace(slow.find("\nparts:\n"), 8, "\nparts: \n");
+  for (const std::string& text : {fast, slow}) {
+    try {
+      Load(text);
+      FAIL();
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().line, 4);
+      EXPECT_EQ(e.where().column, 33) << e.what();
+      EXPECT_NE(std::string(e.what()).find("expected a number for 'at' of part 'b', got 'x1'"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+// A line the fast path does not understand (a quoted string) sends the whole
+// file to yaml-cpp, which reads it right.
+TEST(BlueprintLoad, FastPathFallsBack) {
+  const Blueprint bp = Load("types: {t: {box: [1, 1, 1], mass: 1}}\nparts:\n"
+                            "  - {id: a, type: t, at: [0, 0, 0]}\n"
+                            "  - {id: \"b\", type: t, at: [0, 0, 1], needs: [a]}\n"
+                            "  - id: c\n    type: t\n    at: [0, 0, 2]\n");
+  EXPECT_EQ(bp.size(), 3);
+  EXPECT_EQ(bp.part(1).id, "b");
+  EXPECT_EQ(bp.part(2).where.line, 5);
+}
+
+}  // namespace
+}  // namespace cobuild::models
