@@ -10,6 +10,7 @@
 #include <deque>
 #include <queue>
 #include <random>
+#include <type_traits>
 
 #include "controller/controller.h"
 #include "controller/floor_planner.h"
@@ -56,7 +57,6 @@ class Simulation final : public controller::RobotWorld {
         options_(options),
         controller_(std::move(controller)),
         referee_(world, options.physics),
-        floor_(world),
         handover_reach_(controller::LoadedRadius(world) + world.robots.radius + 0.1 + 1e-6),
         stall_limit_s_(options.stall_limit_s.value_or(StallLimit(world))) {
     report_.world = world.name;
@@ -73,11 +73,11 @@ class Simulation final : public controller::RobotWorld {
     placed_.assign(bp_.size(), 0);
     if (options.log) report_.log.reserve(8 * static_cast<std::size_t>(bp_.size()) + 64);  // about 6 events a part: no regrowth
     report_.placements.reserve(static_cast<std::size_t>(bp_.size()));
+    if (options.physics) floor_.emplace(world);
     Deploy();
   }
 
   RunReport Run() {
-    const auto start = Clock::now();
     controller_->Start(*this);
     if (options_.timeline) RecordTimeline();
     while (!events_.empty() && !finished_) {
@@ -103,7 +103,6 @@ class Simulation final : public controller::RobotWorld {
     report_.partition_s += t.partition_s;
     report_.paths_s += t.paths_s + referee_.paths_s();
     report_.physics_s += referee_.physics_s();
-    report_.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
     return std::move(report_);
   }
 
@@ -123,8 +122,9 @@ class Simulation final : public controller::RobotWorld {
     if (path.points.empty() || (path.points.front() - b.state.position).norm() > 1e-9) {
       return Refuse(r, "drive", "the path does not start where the robot stands");
     }
-    const std::vector<Eigen::Vector2d> parked = AtRest(r);
-    if (const auto hit = referee_.CheckDrive(placed_, parked, path, b.state.carrying)) return Refuse(r, "drive", *hit);
+    if (options_.physics) {
+      if (const auto hit = referee_.CheckDrive(placed_, AtRest(r), path, b.state.carrying)) return Refuse(r, "drive", *hit);
+    }
     b.doing = Body::Doing::kDriving;
     b.state.moving = true;
     b.state.destination = path.points.back();
@@ -135,7 +135,7 @@ class Simulation final : public controller::RobotWorld {
   Outcome Step(RobotId r, const Eigen::Vector2d& to) override {
     Body& b = body(r);
     if (b.state.working) return Refuse(r, "step", "it is at work");
-    if (options_.physics && !floor_.Free(to)) return Refuse(r, "step", "the spot is not free (a wall or a placed part)");
+    if (floor_ && !floor_->Free(to)) return Refuse(r, "step", "the spot is not free (a wall or a placed part)");
     (b.state.moving ? b.state.destination : b.state.position) = to;
     Log(LogKind::kMove, r, r.team == Team::kDelivery ? b.state.carrying : -1, to);
     return {};
@@ -143,7 +143,7 @@ class Simulation final : public controller::RobotWorld {
 
   Outcome Load(RobotId r, PartIndex part) override {
     Body& b = body(r);
-    const std::string action = "load " + PartName(part);
+    const auto action = [&] { return "load " + PartName(part); };
     if (r.team != Team::kDelivery) return Refuse(r, action, "only delivery robots fetch parts");
     if (const auto why = Idle(b)) return Refuse(r, action, *why);
     if (part < 0 || part >= bp_.size()) return Refuse(r, action, "no such part");
@@ -159,7 +159,7 @@ class Simulation final : public controller::RobotWorld {
 
   Outcome HandOver(RobotId from, RobotId to) override {
     Body& d = body(from);
-    const std::string action = "handover to " + controller::RobotName(to);
+    const auto action = [&] { return "handover to " + controller::RobotName(to); };
     if (from.team != Team::kDelivery || to.team != Team::kAssembly) return Refuse(from, action, "delivery robots hand over to assembly robots");
     if (const auto why = Idle(d)) return Refuse(from, action, *why);
     if (d.state.carrying < 0) return Refuse(from, action, "it carries nothing");
@@ -173,7 +173,7 @@ class Simulation final : public controller::RobotWorld {
 
   Outcome Place(RobotId r, PartIndex part, const controller::FloorPath& path) override {
     Body& b = body(r);
-    const std::string action = "place " + PartName(part);
+    const auto action = [&] { return "place " + PartName(part); };
     if (r.team != Team::kAssembly) return Refuse(r, action, "only assembly robots place parts");
     if (const auto why = Idle(b)) return Refuse(r, action, *why);
     const auto held = std::find(b.held.begin(), b.held.end(), part);
@@ -183,11 +183,12 @@ class Simulation final : public controller::RobotWorld {
       return Refuse(r, action, "the path does not start where the robot stands");
     }
     const Eigen::Vector2d spot = path.points.back(), target = bp_.part(part).position.head<2>();
-    const bool in_reach = options_.physics ? floor_.CanReach(spot, target, world_.robots.reach + 1e-9)
-                                           : (spot - target).norm() <= world_.robots.reach + 1e-9;
+    const bool in_reach = floor_ ? floor_->CanReach(spot, target, world_.robots.reach + 1e-9)
+                                 : (spot - target).norm() <= world_.robots.reach + 1e-9;
     if (!in_reach) return Refuse(r, action, "the part is out of reach from where the path ends");
-    const std::vector<Eigen::Vector2d> parked = AtRest(r);
-    if (const auto hit = referee_.CheckDrive(placed_, parked, path, part)) return Refuse(r, action, *hit);
+    if (options_.physics) {
+      if (const auto hit = referee_.CheckDrive(placed_, AtRest(r), path, part)) return Refuse(r, action, *hit);
+    }
     b.held.erase(held);
     b.doing = Body::Doing::kPlacing;
     b.state.working = true;
@@ -207,7 +208,7 @@ class Simulation final : public controller::RobotWorld {
     b.state.working_on = -1;
     referee_.PartDown(v, placed_, now_);
     placed_[v] = 1;
-    if (options_.physics) floor_.SetPlaced(placed_);
+    if (floor_) floor_->SetPlaced(placed_);
     last_placement_t_ = now_;
     placed_now_ = true;
     Log(LogKind::kPlace, r, v, b.state.position);
@@ -282,9 +283,18 @@ class Simulation final : public controller::RobotWorld {
     return false;
   }
 
-  Outcome Refuse(RobotId r, const std::string& action, const std::string& why) {
+  // A refusal, recorded; `action` names it (a string, or something that
+  // makes one: it is spelt out only here).
+  template <class Action>
+  Outcome Refuse(RobotId r, const Action& action, const std::string& why) {
     ++report_.refusals;
-    if (report_.refused.size() < kRefusalsKept) report_.refused.push_back({now_, controller::RobotName(r), action, why});
+    if (report_.refused.size() < kRefusalsKept) {
+      if constexpr (std::is_invocable_v<Action>) {
+        report_.refused.push_back({now_, controller::RobotName(r), action(), why});
+      } else {
+        report_.refused.push_back({now_, controller::RobotName(r), std::string(action), why});
+      }
+    }
     return Outcome::Refused(why);
   }
 
@@ -399,7 +409,7 @@ class Simulation final : public controller::RobotWorld {
   RunOptions options_;
   std::unique_ptr<controller::Controller> controller_;
   Referee referee_;
-  controller::FloorPlanner floor_;  // walls and placed parts, for the steps' spots and the reach of an arm
+  std::optional<controller::FloorPlanner> floor_;  // physics on: walls and placed parts, for steps and reach
   double handover_reach_;           // m between two robots' centres for a handover
   double stall_limit_s_;
   std::vector<Body> assembly_, delivery_;
@@ -431,6 +441,7 @@ std::string ControllerName(const models::World& world, const RunOptions& options
 }
 
 RunReport RunConstruction(const models::World& world, const RunOptions& options) {
+  const auto start = Clock::now();  // wall_s: the whole run, its setup included
   models::World w = world;  // with the run's overrides
   if (options.assembly) w.robots.assembly = *options.assembly;
   if (options.delivery) w.robots.delivery = *options.delivery;
@@ -445,7 +456,9 @@ RunReport RunConstruction(const models::World& world, const RunOptions& options)
     throw models::InputError(at, "unknown controller '" + w.controller.name + "' (known: " + known + ")");
   }
   Simulation simulation(w, options, std::move(controller));
-  return simulation.Run();
+  RunReport report = simulation.Run();
+  report.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return report;
 }
 
 }  // namespace cobuild::engine
