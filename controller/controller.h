@@ -130,12 +130,14 @@ class RobotWorld {
 
   // ---- actions: each is carried out only when physically possible
   /// Drives `robot` along `path` (which starts where it stands). Done after
-  /// path.length / speed + `linger_s` (it lingers at the end, still on its
-  /// way: the spot stays reserved), when it is woken with Wake::kDone.
+  /// the path's length (as the engine measures it) / speed + `linger_s` (it
+  /// lingers at the end, still on its way: the spot stays reserved), when it
+  /// is woken with Wake::kDone.
   /// Refused when the path hits a wall, a placed part or a robot at rest.
   virtual Outcome Drive(RobotId robot, const FloorPath& path, double linger_s = 0.0) = 0;
-  /// A small move out of the way, to a free spot nearby (not timed; README).
-  /// For a robot on its way, the drive ends there instead.
+  /// A small move out of the way, to a free spot (not timed, not swept, not
+  /// limited in length: README "Known gaps"). For a robot on its way, the
+  /// drive ends there instead.
   virtual Outcome Step(RobotId robot, const Eigen::Vector2d& to) = 0;
   /// A delivery robot at the depot picks `part` up; done after load_time.
   virtual Outcome Load(RobotId robot, PartIndex part) = 0;

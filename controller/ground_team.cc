@@ -152,8 +152,8 @@ std::vector<Eigen::Vector2d> GroundTeam::Everyone(int except_assembly, int excep
 // floor has no way at all (the structure or the walls close it: `why`
 // says so, and the robot waits too; the world never teleports it).
 std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
-                                   int except_assembly, int except_delivery, PartIndex load,
-                                   const Eigen::AlignedBox2d* keep_clear, std::string* why) {
+                                               int except_assembly, int except_delivery, PartIndex load,
+                                               const Eigen::AlignedBox2d* keep_clear, std::string* why) {
   std::vector<char> connected;
   if (!physics_) {
     const double d = (target - from).norm();
@@ -386,8 +386,8 @@ void GroundTeam::StepAside(const Eigen::Vector2d& spot, double footprint, int ex
 // rest on or beside that way are asked to step off it (one message each,
 // relayed through the team). Whether any moved.
 bool GroundTeam::ClearTheWay(FloorPlanner& planner, const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
-                 const Eigen::AlignedBox2d* keep_clear, const std::vector<char>* goals, int except_assembly,
-                 int except_delivery) {
+                             const Eigen::AlignedBox2d* keep_clear, const std::vector<char>* goals, int except_assembly,
+                             int except_delivery) {
   planner.SetParked(AtWork(except_assembly));
   const std::optional<FloorPath> way = planner.Plan(from, target, within, keep_clear, goals);
   if (!way) return false;
@@ -594,8 +594,9 @@ void GroundTeam::TryPlace(int i) {
     a.Receive(*v);  // keep it; try again soon
     io_->WakeAt(Assembler(i), io_->now() + kRetry);
   };
-  if (physics_ && low && WouldTrapWorkingRobot(foot, i)) return wait("placing " + bp_.part(*v).id + " would shut a robot at work in");
-  if (physics_ && low && WouldShutOut(*v)) return wait("placing " + bp_.part(*v).id + " now would shut a placeable part out");
+  const std::string& id = bp_.part(*v).id;
+  if (physics_ && low && WouldTrapWorkingRobot(foot, i)) return wait("placing " + id + " would shut a robot at work in");
+  if (physics_ && low && WouldShutOut(*v)) return wait("placing " + id + " now would shut a placeable part out");
   std::string why;
   const auto path = PlanDrive(A(i).position, target, map_.robots.reach, i, -1, *v, low ? &foot : nullptr, &why);
   if (!path) {

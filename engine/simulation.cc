@@ -128,7 +128,7 @@ class Simulation final : public controller::RobotWorld {
     b.doing = Body::Doing::kDriving;
     b.state.moving = true;
     b.state.destination = path.points.back();
-    Schedule(now_ + path.length / world_.robots.speed + linger_s, Event::Kind::kDone, r);
+    Schedule(now_ + Length(path) / world_.robots.speed + linger_s, Event::Kind::kDone, r);
     return {};
   }
 
@@ -194,7 +194,7 @@ class Simulation final : public controller::RobotWorld {
     b.state.working = true;
     b.state.working_on = part;
     b.state.position = spot;  // its working spot, reserved from now on
-    Schedule(now_ + path.length / world_.robots.speed + world_.robots.place_time, Event::Kind::kDone, r);
+    Schedule(now_ + Length(path) / world_.robots.speed + world_.robots.place_time, Event::Kind::kDone, r);
     return {};
   }
 
@@ -254,6 +254,13 @@ class Simulation final : public controller::RobotWorld {
   std::string PartName(PartIndex v) const { return v >= 0 && v < bp_.size() ? bp_.part(v).id : "?"; }
 
   void Schedule(double t, Event::Kind kind, RobotId r) { events_.push({t, next_seq_++, kind, r}); }
+
+  // A path's length as the engine measures it (not as the controller says).
+  static double Length(const controller::FloorPath& path) {
+    double length = 0.0;
+    for (std::size_t k = 1; k < path.points.size(); ++k) length += (path.points[k] - path.points[k - 1]).norm();
+    return length;
+  }
 
   static_assert(sizeof(LogEvent) == 32, "the run log's events stay compact");
   void Log(LogKind kind, RobotId r, PartIndex part, const Eigen::Vector2d& p) {
