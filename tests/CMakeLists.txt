@@ -79,3 +79,11 @@ add_executable(controller_example ${PROJECT_SOURCE_DIR}/docs/controller_example.
 target_link_libraries(controller_example PRIVATE cobuild::engine cobuild::controller cobuild::models)
 add_test(NAME docs.controller_example COMMAND ${expect} 0 "hallway-world: complete 5/5 parts .*nearest-first controller.*, 0 violations"
   $<TARGET_FILE:controller_example> ${examples}/hallway_world.yaml)
+
+# The engine never executes the impossible: a part behind four walls is left
+# unplaced, and the run says who is stuck (exit 1).
+cli_test(run_walled_in 1 "walled-in: STUCK 2/3 parts .*paper controller" run ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/walled_in.yaml)
+cli_test(run_walled_in_stuck_detail 1 "stuck: a[0-9] at .* wants to place boxed: no way to place boxed" run ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/walled_in.yaml)
+cli_test(run_centralized 0 "tower-3: complete 3/3 parts .*centralized controller.*, 0 violations" run ${examples}/tower3.yaml --controller centralized)
+cli_test(run_unknown_controller 2 "--controller must be one of centralized, paper, got 'swarm'" run ${examples}/tower3.yaml --controller swarm)
+cli_test(run_world_unknown_controller 2 "unknown_controller.yaml:3:20: error: unknown controller 'swarm' \\(known: centralized, paper\\)" run ${bad}/unknown_controller.yaml)

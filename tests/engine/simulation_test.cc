@@ -106,14 +106,17 @@ std::string WithoutWallTimes(std::string json) {
 
 TEST(Run, SameWorldAndSeedSameReport) {
   const models::World world = models::LoadWorldFile(kSource + "/worlds/examples/hallway_world.yaml");
-  RunOptions options;
-  options.assembly = 3;
-  options.delivery = 3;
-  const std::string a = WithoutWallTimes(RunReportJson(RunConstruction(world, options)));
-  const std::string b = WithoutWallTimes(RunReportJson(RunConstruction(world, options)));
-  EXPECT_EQ(a, b);
-  options.seed = 5;
-  EXPECT_NE(WithoutWallTimes(RunReportJson(RunConstruction(world, options))), a);  // the seed matters
+  for (const char* controller : {"paper", "centralized"}) {
+    RunOptions options;
+    options.assembly = 3;
+    options.delivery = 3;
+    options.controller = controller;
+    const std::string a = WithoutWallTimes(RunReportJson(RunConstruction(world, options)));
+    const std::string b = WithoutWallTimes(RunReportJson(RunConstruction(world, options)));
+    EXPECT_EQ(a, b) << controller;
+    options.seed = 5;
+    EXPECT_NE(WithoutWallTimes(RunReportJson(RunConstruction(world, options))), a) << controller;  // the seed matters
+  }
 }
 
 TEST(Run, UnbuildableWorldIsADeadlock) {
