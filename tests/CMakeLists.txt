@@ -26,6 +26,7 @@ add_executable(cobuild_tests
   render/replay_test.cc)
 target_link_libraries(cobuild_tests PRIVATE cobuild::replay cobuild::engine cobuild::controller cobuild::models cobuild::render
   cobuild::worlds GTest::gtest GTest::gtest_main)
+target_include_directories(cobuild_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cobuild_tests PRIVATE
   COBUILD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   COBUILD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
