@@ -403,12 +403,14 @@ bool GroundTeam::ClearTheWay(FloorPlanner& planner, const Eigen::Vector2d& from,
   };
   const RobotId asker = except_delivery >= 0 ? Deliverer(except_delivery) : Assembler(std::max(0, except_assembly));
   // those at rest on or beside the way, and those driving empty to a spot
-  // there (a loaded one keeps its drive: loaded robots redirecting each other
-  // would keep each other from ever arriving)
+  // there; a loaded one keeps its drive (loaded robots redirecting each other
+  // would keep each other from ever arriving), and so does one driving to
+  // the depot to load (it would only have to drive there again)
   std::vector<int> asked;
   for (int j = 0; j < nd(); ++j) {
     const RobotState& d = D(j);
-    if (j == except_delivery || (d.moving && d.carrying >= 0) || distance_to_way(Spot(d)) >= clearance) continue;
+    const bool keeps_its_drive = d.moving && (d.carrying >= 0 || delivery_[j].next == Step::kAtDepot);
+    if (j == except_delivery || keeps_its_drive || distance_to_way(Spot(d)) >= clearance) continue;
     io_->Relay(asker, Deliverer(j), {Message::Kind::kMakeWay, asker.index, j, -1});
     asked.push_back(j);
   }
