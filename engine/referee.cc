@@ -13,12 +13,13 @@ double Since(Clock::time_point start) { return std::chrono::duration<double>(Clo
 }  // namespace
 
 Referee::Referee(const models::World& world, bool physics)
-    : world_(world),
-      bp_(*world.blueprint),
+    : bp_(*world.blueprint),
       physics_(physics),
-      structure_(world, StabilitySettings::FromWorld(world.physics)),
-      drive_checker_(world),
-      access_(bp_, {models::Ordering::kUniform, 0}) {}
+      access_(bp_, {models::Ordering::kUniform, 0}) {
+  if (!physics) return;
+  structure_ = std::make_unique<Structure>(world, StabilitySettings::FromWorld(world.physics));
+  drive_checker_ = std::make_unique<DriveChecker>(world);
+}
 
 std::optional<std::string> Referee::CheckDrive(std::span<const char> placed, std::span<const Eigen::Vector2d> parked,
                                                const controller::FloorPath& path, models::PartIndex load) {
@@ -27,7 +28,7 @@ std::optional<std::string> Referee::CheckDrive(std::span<const char> placed, std
   Eigen::Vector3d load_extents = Eigen::Vector3d::Zero();
   if (load >= 0) load_extents = models::ShapeBounds(bp_.type_of(load).shape).sizes();
   Eigen::Vector3d at = Eigen::Vector3d::Zero();
-  const int hit = drive_checker_.FirstCollidingSegment(placed, parked, path, load_extents, &at);
+  const int hit = drive_checker_->FirstCollidingSegment(placed, parked, path, load_extents, &at);
   paths_s_ += Since(start);
   if (hit < 0) return std::nullopt;
   char where[160];
@@ -50,7 +51,7 @@ void Referee::PartDown(models::PartIndex v, std::span<const char> placed, double
   ordering_s_ += Since(start);
   if (!physics_) return;
   start = Clock::now();
-  const CheckResult r = structure_.Place(v);
+  const CheckResult r = structure_->Place(v);
   physics_s_ += Since(start);
   if (!r.stable) Violate("unstable", v, t, r.Describe(bp_));
 }
@@ -58,7 +59,7 @@ void Referee::PartDown(models::PartIndex v, std::span<const char> placed, double
 void Referee::Finish(double t) {
   if (!physics_) return;
   const auto start = Clock::now();
-  const CheckResult r = structure_.CheckAll();  // one full dynamic check of the whole structure
+  const CheckResult r = structure_->CheckAll();  // one full dynamic check of the whole structure
   physics_s_ += Since(start);
   if (!r.stable) Violate("final_unstable", -1, t, r.Describe(bp_));
 }

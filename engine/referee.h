@@ -6,6 +6,7 @@
 // finished structure gets one full dynamic check (final_unstable).
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -44,11 +45,10 @@ class Referee {
  private:
   void Violate(const std::string& kind, models::PartIndex part, double t, const std::string& detail);
 
-  const models::World& world_;
   const models::Blueprint& bp_;
   bool physics_;
-  Structure structure_;
-  DriveChecker drive_checker_;
+  std::unique_ptr<Structure> structure_;         // physics on only
+  std::unique_ptr<DriveChecker> drive_checker_;  // physics on only
   controller::DemandingMass access_;  // the referee's own Gr state: dist through the parts not placed
   std::vector<Violation> violations_;
   double physics_s_{0.0}, paths_s_{0.0}, ordering_s_{0.0};
