@@ -90,10 +90,9 @@ std::vector<RobotStatus> GroundTeam::Stuck(const RobotWorld& io) const {
   std::vector<RobotStatus> out;
   for (std::size_t i = 0; i < assembly_.size(); ++i) {
     const RobotId id = Assembler(static_cast<int>(i));
-    if (io.robot(id).working || assembly_[i].held() == 0) {
-      if (!blocked_a_[i].empty()) out.push_back({id, "", blocked_a_[i]});
-      continue;
-    }
+    // a robot at work or with nothing held is not stuck (a blocked robot
+    // keeps the part it could not place: TryPlace)
+    if (io.robot(id).working || assembly_[i].held() == 0) continue;
     std::string wants = "place";
     for (PartIndex v : assembly_[i].held_parts()) wants += " " + bp_.part(v).id;
     out.push_back({id, wants, blocked_a_[i].empty() ? "waiting until a held part may be placed" : blocked_a_[i]});

@@ -309,16 +309,25 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
         return mass.Mass(x) > mass.Mass(y) || (mass.Mass(x) == mass.Mass(y) && x < y);
       });
       const std::vector<char> before = loaded.ConnectedCells(world.depot, nothing);
+      std::vector<char> reached(candidates.size());  // which candidates a robot can reach now
+      for (std::size_t k = 0; k < candidates.size(); ++k) reached[k] = reaches(before, candidates[k]);
       std::optional<PartIndex> next, fallback;
-      for (PartIndex v : candidates) {
-        if (!reaches(before, v)) continue;
+      for (std::size_t k = 0; k < candidates.size(); ++k) {
+        if (!reached[k]) continue;
+        const PartIndex v = candidates[k];
         if (!fallback) fallback = v;
         Eigen::AlignedBox2d foot;
         const Eigen::AlignedBox2d* clear = keep_clear(v, &foot);
-        const std::vector<char> after = clear ? loaded.ConnectedCells(world.depot, *clear) : before;
-        const bool shuts_out = std::any_of(candidates.begin(), candidates.end(), [&](PartIndex u) {
-          return u != v && reaches(before, u) && !reaches(after, u);
-        });
+        // without a footprint in the way, v's placement leaves the floor as it is
+        if (clear == nullptr) {
+          next = v;
+          break;
+        }
+        const std::vector<char> after = loaded.ConnectedCells(world.depot, *clear);
+        bool shuts_out = false;
+        for (std::size_t m = 0; m < candidates.size() && !shuts_out; ++m) {
+          shuts_out = m != k && reached[m] && !reaches(after, candidates[m]);
+        }
         if (!shuts_out) {
           next = v;
           break;

@@ -123,13 +123,12 @@ void ExpectBuilds(const models::World& world, int assembly, int delivery, int se
 }
 
 TEST(ShippedWorlds, NoRobotOrPartIsShutInByAPlacement) {
-  // runs of the session 3 matrix that recorded `unreachable`: in the empty
-  // box a robot was left inside as the last gap of a ring closed (the
-  // robots a part would shut in were to leave first, but the check ran
-  // with the part already down, so the way out was shut and nobody left;
-  // and a robot could start work inside while another was putting down the
-  // part that closed it); in the board rows (2 + 2, seed 2) a row was laid
-  // beside a board's place too narrow for a loaded robot to stand in
+  // runs that shut a robot or a part in when the floor rules were weaker: in
+  // the empty box a robot can be left inside as the last gap of a ring
+  // closes (the robots a part would shut in must leave before it goes down,
+  // and no robot may start work inside while another puts down the part that
+  // closes it); in the board rows (2 + 2, seed 2) a row can be laid beside a
+  // board's place too narrow for a loaded robot to stand in
   const std::vector<std::tuple<std::string, int, int, int>> runs{{"worlds/empty_box.yaml", 3, 5, 1},
                                                                  {"worlds/empty_box.yaml", 4, 4, 3},
                                                                  {"worlds/empty_box.yaml", 4, 5, 3},
@@ -158,14 +157,13 @@ TEST(ShippedWorlds, AirplaneStrutWithoutOneOfItsPostsIsAMissingDependency) {
 }
 
 TEST(ShippedWorlds, BoardRowsBuildWithMoreRobotsThanThePapers) {
-  // runs of the board rows that stalled or recorded `unreachable` before
-  // session 5's fixes to the controller (19 of 75 did, on this world): two
-  // robots stepped back onto one spot and neither could leave loaded; two
-  // placements under way at once left a board's place too narrow for a
-  // loaded robot (each alone left room); a robot stepping back was blocked
-  // by the spot reserved for the delivery robot on its way to it; a robot
-  // holding a part it could not place yet stood where the part it waited
-  // for had to be placed from (it now steps aside like an idle robot)
+  // runs of the board rows that stall without the floor rules they need:
+  // two robots stepping back onto one spot so that neither can leave loaded;
+  // two placements under way at once leaving a board's place too narrow for
+  // a loaded robot (each alone leaves room); a robot stepping back blocked by
+  // the spot reserved for the delivery robot on its way to it; a robot
+  // holding a part it cannot place yet standing where the part it waits for
+  // must be placed from (it steps aside like an idle robot)
   const std::vector<std::tuple<int, int, int>> runs{{2, 1, 2}, {2, 2, 3}, {2, 5, 1}, {3, 2, 1}, {3, 5, 2},
                                                     {4, 1, 2}, {4, 3, 1}, {5, 1, 1}, {5, 3, 3}};
   const models::World world = models::LoadWorldFile(kSource + "/worlds/board_rows.yaml");
