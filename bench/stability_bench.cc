@@ -94,13 +94,13 @@ int main(int argc, char** argv) {
     const double y = 0.05 + 0.1 * (k % 100);
     const Eigen::Vector2d from(-1.0, y), to(-0.2 + 0.001 * (k % 7), y);
     const auto t0 = Clock::now();
-    const double f = scene.SweepFootprint(from, to, 0.04, 0.3, {0.05, 0.05, 0.05});
+    const double f = scene.SweepFootprint(from, to, 0.0, 0.0, 0.04, 0.3, {0.05, 0.05, 0.05});
     open_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
     sweep_us.push_back(open_us.back());
     hits += f < 1.0;
     const Eigen::Vector2d into(5.0, y);
     const auto t1 = Clock::now();
-    hits += scene.SweepFootprint(from, into, 0.04, 0.3, {0.05, 0.05, 0.05}) < 1.0;
+    hits += scene.SweepFootprint(from, into, 0.0, 0.0, 0.04, 0.3, {0.05, 0.05, 0.05}) < 1.0;
     into_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t1).count());
     sweep_us.push_back(into_us.back());
   }

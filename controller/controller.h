@@ -66,7 +66,8 @@ struct RobotState {
   Eigen::Vector2d position{Eigen::Vector2d::Zero()};     ///< m; for a robot at work, its working spot
   bool moving{false};                                    ///< on a drive (its destination reserved)
   Eigen::Vector2d destination{Eigen::Vector2d::Zero()};  ///< where the drive ends, when moving
-  bool working{false};                                   ///< an assembly robot driving to place and placing
+  double heading{0.0};                                   ///< rad, where it faces at Spot (its load turns with it)
+  bool working{false};                                   ///< an assembly robot driving to place and placing, a delivery robot loading
   PartIndex working_on{-1};                              ///< the part it is putting down
   PartIndex carrying{-1};                                ///< a delivery robot's load
   int serving{-1};                                       ///< the assembly robot a delivery robot works for
@@ -129,16 +130,19 @@ class RobotWorld {
   virtual std::uint64_t seed() const = 0;
 
   // ---- actions: each is carried out only when physically possible
-  /// Drives `robot` along `path` (which starts where it stands). Done after
-  /// the path's length (as the engine measures it) / speed + `linger_s` (it
-  /// lingers at the end, still on its way: the spot stays reserved), when it
-  /// is woken with Wake::kDone.
+  /// Drives `robot` along `path` (which starts where it stands, at the
+  /// heading it has). Done after the path's length (as the engine measures
+  /// it) / speed, plus its turns / turn_rate, + `linger_s` (it lingers at the
+  /// end, still on its way: the spot stays reserved), when it is woken with
+  /// Wake::kDone.
   /// Refused when the path hits a wall, a placed part or a robot at rest.
   virtual Outcome Drive(RobotId robot, const FloorPath& path, double linger_s = 0.0) = 0;
-  /// A small move out of the way, to a free spot (not timed, not swept, not
-  /// limited in length: README "Known gaps"). For a robot on its way, the
-  /// drive ends there instead.
-  virtual Outcome Step(RobotId robot, const Eigen::Vector2d& to) = 0;
+  /// A small move out of the way along `path`, which starts at the robot's
+  /// Spot (where it stands, or where its drive ends): swept like a drive and
+  /// timed like one. Others see the robot at the end of it at once; its next
+  /// action starts when the step is done (a robot on its way arrives that
+  /// much later). No wake: the robot goes on with what it was doing.
+  virtual Outcome Step(RobotId robot, const FloorPath& path) = 0;
   /// A delivery robot at the depot picks `part` up; done after load_time.
   virtual Outcome Load(RobotId robot, PartIndex part) = 0;
   /// A delivery robot gives its load to an assembly robot within reach.

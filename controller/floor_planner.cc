@@ -32,13 +32,49 @@ bool SegmentCrosses(const Eigen::AlignedBox2d& box, const Eigen::Vector2d& a, co
   return true;
 }
 
+// Discs that together cover a load's footprint: centres in the load's
+// frame and one radius (each covers a cell of at most kPiece a side).
+struct CoveringDiscs {
+  std::vector<Eigen::Vector2d> centres;
+  double radius{0.0};
+};
+
+CoveringDiscs Cover(const Eigen::Vector2d& load) {
+  constexpr double kPiece = 0.2;  // m
+  const double q = std::min({load.x(), load.y(), kPiece});
+  const int nx = std::max(1, static_cast<int>(std::ceil(load.x() / q - 1e-9)));
+  const int ny = std::max(1, static_cast<int>(std::ceil(load.y() / q - 1e-9)));
+  const Eigen::Vector2d piece(load.x() / nx, load.y() / ny);
+  CoveringDiscs out;
+  out.radius = 0.5 * piece.norm();
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) out.centres.push_back(-0.5 * load + Eigen::Vector2d((i + 0.5) * piece.x(), (j + 0.5) * piece.y()));
+  }
+  return out;
+}
+
+Eigen::Vector2d Turned(const Eigen::Vector2d& v, double heading) {
+  const double c = std::cos(heading), s = std::sin(heading);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
 }  // namespace
+
+Eigen::Vector2d LoadExtent(const models::PartType& type) {
+  return models::ShapeBounds(type.shape).sizes().head<2>().cwiseMax(Eigen::Vector2d::Constant(1e-3));
+}
+
+double LoadTurn(double a, double b) {
+  double d = std::remainder(b - a, M_PI);  // in [-pi/2, pi/2]
+  if (d <= -0.5 * M_PI) d += M_PI;
+  return d;
+}
 
 double LoadedRadius(const models::World& world) {
   double r = world.robots.radius;
   for (const auto& type : world.blueprint->types()) {
     const Eigen::Vector3d size = models::ShapeBounds(type.shape).sizes();
-    r = std::max(r, 0.5 * size.head<2>().norm());
+    r = std::max(r, EnclosingRadius(world.robots.radius, size.head<2>()));
   }
   return r;
 }
@@ -62,7 +98,9 @@ FloorPlanner::FloorPlanner(const models::World& world, PlannerSettings settings)
 }
 
 void FloorPlanner::SetPlaced(std::span<const char> placed) {
+  if (placed_.size() == placed.size() && std::equal(placed.begin(), placed.end(), placed_.begin())) return;
   placed_.assign(placed.begin(), placed.end());
+  static_grids_.clear();
   Rebuild();
 }
 
@@ -83,9 +121,12 @@ Eigen::Vector2d FloorPlanner::Centre(int x, int y) const {
   return origin_ + settings_.cell * Eigen::Vector2d(x + 0.5, y + 0.5);
 }
 
-void FloorPlanner::Rebuild() {
-  blocked_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
-  const double r = settings_.radius + settings_.clearance;
+const std::vector<char>& FloorPlanner::StaticGrid(double radius) const {
+  for (const auto& [r, grid] : static_grids_) {
+    if (std::abs(r - radius) < 1e-9) return grid;
+  }
+  std::vector<char> grid(static_cast<std::size_t>(nx_) * ny_, 0);
+  const double r = radius + settings_.clearance;
   auto mark_box = [&](const Eigen::AlignedBox2d& box) {
     const int x0 = std::max(0, static_cast<int>(std::floor((box.min().x() - r - origin_.x()) / settings_.cell)));
     const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((box.max().x() + r - origin_.x()) / settings_.cell)));
@@ -93,7 +134,7 @@ void FloorPlanner::Rebuild() {
     const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((box.max().y() + r - origin_.y()) / settings_.cell)));
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
-        if (BoxDistance(box, Centre(x, y)) <= r) blocked_[Index(x, y)] = 1;
+        if (BoxDistance(box, Centre(x, y)) <= r) grid[Index(x, y)] = 1;
       }
     }
   };
@@ -101,8 +142,32 @@ void FloorPlanner::Rebuild() {
   for (std::size_t v = 0; v < placed_.size(); ++v) {
     if (placed_[v] && InTheWayOfRobots(bounds_[v])) mark_box(Footprint(bounds_[v]));
   }
-  const double rr = world_->robots.radius;
-  for (const auto& p : parked_) mark_box({p - Eigen::Vector2d(rr, rr), p + Eigen::Vector2d(rr, rr)});
+  static_grids_.emplace_back(radius, std::move(grid));
+  return static_grids_.back().second;
+}
+
+bool FloorPlanner::ParkedClear(const Eigen::Vector2d& p, double radius) const {
+  const double d = radius + world_->robots.radius + settings_.clearance;
+  return std::all_of(parked_.begin(), parked_.end(), [&](const Eigen::Vector2d& q) { return (p - q).squaredNorm() > d * d; });
+}
+
+int FloorPlanner::CellOf(double v, int axis) const {
+  return static_cast<int>(std::floor((v - origin_[axis]) / settings_.cell));
+}
+
+void FloorPlanner::Rebuild() {
+  blocked_ = StaticGrid(settings_.radius);
+  // parked robots: discs of the robot radius, grown by this radius
+  const double r = settings_.radius + world_->robots.radius + settings_.clearance;
+  for (const auto& p : parked_) {
+    const int x0 = std::max(0, CellOf(p.x() - r, 0)), x1 = std::min(nx_ - 1, CellOf(p.x() + r, 0));
+    const int y0 = std::max(0, CellOf(p.y() - r, 1)), y1 = std::min(ny_ - 1, CellOf(p.y() + r, 1));
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        if ((Centre(x, y) - p).squaredNorm() <= r * r) blocked_[Index(x, y)] = 1;
+      }
+    }
+  }
 }
 
 std::optional<Eigen::Vector2d> FloorPlanner::NearestFree(const Eigen::Vector2d& p, double search,
@@ -190,86 +255,284 @@ bool FloorPlanner::Free(const Eigen::Vector2d& p) const {
   return !blocked_[Index(x, y)];
 }
 
-std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const Eigen::Vector2d& target,
-                                            double reach, const Eigen::AlignedBox2d* keep_clear,
-                                            const std::vector<char>* goal_cells) const {
-  auto cell_of = [&](const Eigen::Vector2d& p) {
-    return std::pair{std::clamp(static_cast<int>(std::floor((p.x() - origin_.x()) / settings_.cell)), 0, nx_ - 1),
-                     std::clamp(static_cast<int>(std::floor((p.y() - origin_.y()) / settings_.cell)), 0, ny_ - 1)};
-  };
-  auto [sx, sy] = cell_of(from);
-  if (blocked_[Index(sx, sy)]) {
-    // the robot stands where its footprint (with a load, say) does not quite
-    // fit: it may shuffle a few centimetres to the nearest free cell, no more
-    constexpr double kShuffle = 0.1;  // m
-    const auto start = NearestFree(from, kShuffle);
-    if (!start) return std::nullopt;
-    std::tie(sx, sy) = cell_of(*start);
-  }
-  auto is_goal = [&](int x, int y) {
-    const Eigen::Vector2d c = Centre(x, y);
-    if (!CanReach(c, target, reach)) return false;
-    if (goal_cells != nullptr && !(*goal_cells)[Index(x, y)]) return false;
-    return keep_clear == nullptr || BoxDistance(*keep_clear, c) > settings_.radius + settings_.clearance;
-  };
-  auto heuristic = [&](int x, int y) { return std::max(0.0, (Centre(x, y) - target).norm() - reach); };
+bool FloorPlanner::IsGoal(int at, const Eigen::Vector2d& target, double reach, const Eigen::AlignedBox2d* keep_clear,
+                          const std::vector<char>* goal_cells) const {
+  const Eigen::Vector2d c = Centre(at % nx_, at / nx_);
+  if (!CanReach(c, target, reach)) return false;
+  if (goal_cells != nullptr && !(*goal_cells)[at]) return false;
+  return keep_clear == nullptr || BoxDistance(*keep_clear, c) > settings_.radius + settings_.clearance;
+}
+
+std::vector<int> FloorPlanner::Search(int start, const std::function<bool(int)>& blocked,
+                                      const std::function<bool(int)>& is_goal, const Eigen::Vector2d& target,
+                                      double reach) const {
+  auto heuristic = [&](int at) { return std::max(0.0, (Centre(at % nx_, at / nx_) - target).norm() - reach); };
   const std::size_t n = static_cast<std::size_t>(nx_) * ny_;
   std::vector<double> cost(n, std::numeric_limits<double>::infinity());
   std::vector<int> parent(n, -1);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  const int start = Index(sx, sy);
   cost[start] = 0.0;
-  open.push({heuristic(sx, sy), start});
+  open.push({heuristic(start), start});
   int goal = -1;
   const double diagonal = std::sqrt(2.0) * settings_.cell;
   while (!open.empty()) {
     const auto [f, at] = open.top();
     open.pop();
-    const int x = at % nx_, y = at / nx_;
-    if (f > cost[at] + heuristic(x, y) + 1e-12) continue;  // stale
-    if (is_goal(x, y)) {
+    if (f > cost[at] + heuristic(at) + 1e-12) continue;  // stale
+    if (is_goal(at)) {
       goal = at;
       break;
     }
+    const int x = at % nx_, y = at / nx_;
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         if (dx == 0 && dy == 0) continue;
         const int qx = x + dx, qy = y + dy;
         if (qx < 0 || qy < 0 || qx >= nx_ || qy >= ny_) continue;
         const int q = Index(qx, qy);
-        if (blocked_[q]) continue;
+        if (blocked(q)) continue;
         // no corner cutting between two blocked cells
-        if (dx != 0 && dy != 0 && (blocked_[Index(x + dx, y)] || blocked_[Index(x, y + dy)])) continue;
+        if (dx != 0 && dy != 0 && (blocked(Index(x + dx, y)) || blocked(Index(x, y + dy)))) continue;
         const double c = cost[at] + (dx != 0 && dy != 0 ? diagonal : settings_.cell);
         if (c < cost[q]) {
           cost[q] = c;
           parent[q] = at;
-          open.push({c + heuristic(qx, qy), q});
+          open.push({c + heuristic(q), q});
         }
       }
     }
   }
-  if (goal < 0) return std::nullopt;
-  std::vector<Eigen::Vector2d> cells;
-  for (int at = goal; at >= 0; at = parent[at]) cells.push_back(Centre(at % nx_, at / nx_));
+  std::vector<int> cells;
+  for (int at = goal; at >= 0; at = parent[at]) cells.push_back(at);
   std::reverse(cells.begin(), cells.end());
-  cells.insert(cells.begin(), from);
-  // shortcut: keep a waypoint only where the straight line to the next would leave free cells
+  return cells;
+}
+
+FloorPath FloorPlanner::Shortcut(const Eigen::Vector2d& from, const std::vector<int>& cells,
+                                 const std::function<bool(const Eigen::Vector2d&)>& free) const {
+  std::vector<Eigen::Vector2d> points{from};
+  for (int at : cells) points.push_back(Centre(at % nx_, at / nx_));
+  // keep a waypoint only where the straight line to the next would leave free cells
   auto line_free = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     const int samples = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.25 * settings_.cell))));
     for (int k = 0; k <= samples; ++k) {
-      if (!Free(a + (b - a) * (static_cast<double>(k) / samples))) return false;
+      if (!free(a + (b - a) * (static_cast<double>(k) / samples))) return false;
     }
     return true;
   };
   FloorPath path;
-  path.points.push_back(cells.front());
+  path.points.push_back(points.front());
   std::size_t i = 0;
-  while (i + 1 < cells.size()) {
-    std::size_t j = cells.size() - 1;
-    while (j > i + 1 && !line_free(cells[i], cells[j])) --j;
-    path.points.push_back(cells[j]);
+  while (i + 1 < points.size()) {
+    std::size_t j = points.size() - 1;
+    while (j > i + 1 && !line_free(points[i], points[j])) --j;
+    path.points.push_back(points[j]);
+    i = j;
+  }
+  for (std::size_t k = 1; k < path.points.size(); ++k) path.length += (path.points[k] - path.points[k - 1]).norm();
+  return path;
+}
+
+std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const Eigen::Vector2d& target,
+                                            double reach, const Eigen::AlignedBox2d* keep_clear,
+                                            const std::vector<char>* goal_cells) const {
+  int sx = std::clamp(CellOf(from.x(), 0), 0, nx_ - 1), sy = std::clamp(CellOf(from.y(), 1), 0, ny_ - 1);
+  if (blocked_[Index(sx, sy)]) {
+    // the robot stands where its footprint (with a load, say) does not quite
+    // fit: it may shuffle a few centimetres to the nearest free cell, no more
+    constexpr double kShuffle = 0.1;  // m
+    const auto start = NearestFree(from, kShuffle);
+    if (!start) return std::nullopt;
+    sx = std::clamp(CellOf(start->x(), 0), 0, nx_ - 1);
+    sy = std::clamp(CellOf(start->y(), 1), 0, ny_ - 1);
+  }
+  const std::vector<int> cells = Search(
+      Index(sx, sy), [&](int q) { return blocked_[q] != 0; },
+      [&](int at) { return IsGoal(at, target, reach, keep_clear, goal_cells); }, target, reach);
+  if (cells.empty()) return std::nullopt;
+  return Shortcut(from, cells, [&](const Eigen::Vector2d& p) { return Free(p); });
+}
+
+bool FloorPlanner::FreeCarrying(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const {
+  if (!Free(p)) return false;
+  if (EnclosingRadius(settings_.radius, load) <= settings_.radius) return true;
+  const CoveringDiscs discs = Cover(load);
+  const std::vector<char>& grid = StaticGrid(discs.radius);
+  for (const Eigen::Vector2d& c : discs.centres) {
+    const Eigen::Vector2d q = p + Turned(c, heading);
+    const int x = CellOf(q.x(), 0), y = CellOf(q.y(), 1);
+    if (x < 0 || y < 0 || x >= nx_ || y >= ny_ || grid[Index(x, y)] || !ParkedClear(q, discs.radius)) return false;
+  }
+  return true;
+}
+
+std::optional<FloorPath> FloorPlanner::PlanCarrying(const Eigen::Vector2d& from, double heading,
+                                                    const Eigen::Vector2d& load, const Eigen::Vector2d& target,
+                                                    double reach, const Eigen::AlignedBox2d* keep_clear,
+                                                    const std::vector<char>* goal_cells) const {
+  const double enclosing = EnclosingRadius(settings_.radius, load);
+  if (enclosing <= settings_.radius) return Plan(from, target, reach, keep_clear, goal_cells);
+  // as a disc that holds the load at any heading
+  const std::vector<char>& grid = StaticGrid(enclosing);
+  auto blocked = [&](int q) { return grid[q] || blocked_[q] || !ParkedClear(Centre(q % nx_, q / nx_), enclosing); };
+  auto free = [&](const Eigen::Vector2d& p) {
+    const int x = CellOf(p.x(), 0), y = CellOf(p.y(), 1);
+    return x >= 0 && y >= 0 && x < nx_ && y < ny_ && !blocked(Index(x, y));
+  };
+  if (free(from)) {
+    const std::vector<int> cells = Search(
+        Index(CellOf(from.x(), 0), CellOf(from.y(), 1)), blocked,
+        [&](int at) { return IsGoal(at, target, reach, keep_clear, goal_cells); }, target, reach);
+    if (!cells.empty()) {
+      FloorPath path = Shortcut(from, cells, free);
+      path.headings.assign(path.points.size(), heading);
+      return path;
+    }
+  }
+  // no way for its body alone: none with the load either
+  if (!Plan(from, target, reach, keep_clear, goal_cells)) return std::nullopt;
+  return PlanLattice(from, heading, load, target, reach, keep_clear, goal_cells);
+}
+
+std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, double heading,
+                                                   const Eigen::Vector2d& load, const Eigen::Vector2d& target,
+                                                   double reach, const Eigen::AlignedBox2d* keep_clear,
+                                                   const std::vector<char>* goal_cells) const {
+  constexpr int K = kHeadings;
+  const double step = M_PI / K;
+  // fine headings: S between two lattice headings, so that the load's far
+  // corner moves at most half a cell from one to the next
+  const int S = std::max(1, static_cast<int>(std::ceil(step * 0.5 * load.norm() / (0.5 * settings_.cell))));
+  const CoveringDiscs discs = Cover(load);
+  const std::vector<char>& grid = StaticGrid(discs.radius);
+  std::vector<std::vector<Eigen::Vector2d>> offsets(static_cast<std::size_t>(K * S));
+  for (int j = 0; j < K * S; ++j) {
+    for (const Eigen::Vector2d& c : discs.centres) offsets[j].push_back(Turned(c, j * step / S));
+  }
+  // whether the robot at cell `at` is clear at fine heading j
+  auto clear = [&](int at, int j) {
+    if (blocked_[at]) return false;
+    const Eigen::Vector2d p = Centre(at % nx_, at / nx_);
+    for (const Eigen::Vector2d& o : offsets[((j % (K * S)) + K * S) % (K * S)]) {
+      const Eigen::Vector2d q = p + o;
+      const int x = CellOf(q.x(), 0), y = CellOf(q.y(), 1);
+      if (x < 0 || y < 0 || x >= nx_ || y >= ny_ || grid[Index(x, y)] || !ParkedClear(q, discs.radius)) return false;
+    }
+    return true;
+  };
+  const std::size_t states = static_cast<std::size_t>(nx_) * ny_ * K;
+  if (lattice_.size() != states) lattice_.assign(states, {});
+  if (++lattice_stamp_ == 0) {
+    std::fill(lattice_.begin(), lattice_.end(), LatticeState{});
+    lattice_stamp_ = 1;
+  }
+  auto state = [&](std::int64_t s) -> LatticeState& {
+    LatticeState& st = lattice_[static_cast<std::size_t>(s)];
+    if (st.stamp != lattice_stamp_) st = {lattice_stamp_, 0, std::numeric_limits<float>::infinity(), -1};
+    return st;
+  };
+  auto free_state = [&](int at, int k) {
+    LatticeState& st = state(static_cast<std::int64_t>(at) * K + k);
+    if (st.free == 0) st.free = clear(at, k * S) ? 1 : 2;
+    return st.free == 1;
+  };
+  // a turn of one lattice step at cell `at`, from k towards k + dk
+  auto turn_free = [&](int at, int k, int dk) {
+    for (int m = 1; m < S; ++m) {
+      if (!clear(at, k * S + dk * m)) return false;
+    }
+    return free_state(at, (k + dk + K) % K);
+  };
+  const double turn_cost = step * world_->robots.speed / (world_->robots.turn_rate * M_PI / 180.0);  // m of driving
+  const int sx = CellOf(from.x(), 0), sy = CellOf(from.y(), 1);
+  if (sx < 0 || sy < 0 || sx >= nx_ || sy >= ny_) return std::nullopt;
+  const int start_cell = Index(sx, sy);
+  using Item = std::pair<double, std::int64_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  auto heuristic = [&](std::int64_t s) {
+    const int at = static_cast<int>(s / K);
+    return std::max(0.0, (Centre(at % nx_, at / nx_) - target).norm() - reach);
+  };
+  // the start: the lattice heading nearest its own, and, turning in place
+  // from there, the others
+  const int k0 = ((static_cast<int>(std::lround(std::remainder(heading, M_PI) / step)) % K) + K) % K;
+  if (!free_state(start_cell, k0)) {
+    bool any = false;
+    for (int k = 0; k < K && !any; ++k) any = free_state(start_cell, k);
+    if (!any) return std::nullopt;  // its load fits there at no heading
+  }
+  for (int k = 0; k < K; ++k) {
+    if (!free_state(start_cell, k)) continue;
+    const std::int64_t s = static_cast<std::int64_t>(start_cell) * K + k;
+    const double c = std::abs(LoadTurn(heading, k * step)) / step * turn_cost;
+    state(s).cost = static_cast<float>(c);
+    open.push({c + heuristic(s), s});
+  }
+  std::int64_t goal = -1;
+  const double diagonal = std::sqrt(2.0) * settings_.cell;
+  while (!open.empty()) {
+    const auto [f, s] = open.top();
+    open.pop();
+    const double g = state(s).cost;
+    if (f > g + heuristic(s) + 1e-6) continue;  // stale
+    const int at = static_cast<int>(s / K), k = static_cast<int>(s % K);
+    if (IsGoal(at, target, reach, keep_clear, goal_cells)) {
+      goal = s;
+      break;
+    }
+    auto relax = [&](std::int64_t q, double c) {
+      LatticeState& st = state(q);
+      const float cf = static_cast<float>(c);  // compared as stored: a rounding never looks like a gain
+      if (st.cost <= cf) return;
+      st.cost = cf;
+      st.parent = static_cast<std::int32_t>(s);
+      open.push({c + heuristic(q), q});
+    };
+    for (int dk : {-1, 1}) {
+      if (turn_free(at, k, dk)) relax(static_cast<std::int64_t>(at) * K + (k + dk + K) % K, g + turn_cost);
+    }
+    const int x = at % nx_, y = at / nx_;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const int qx = x + dx, qy = y + dy;
+        if (qx < 0 || qy < 0 || qx >= nx_ || qy >= ny_) continue;
+        if (!free_state(Index(qx, qy), k)) continue;
+        if (dx != 0 && dy != 0 && (!free_state(Index(x + dx, y), k) || !free_state(Index(x, y + dy), k))) continue;
+        relax(static_cast<std::int64_t>(Index(qx, qy)) * K + k, g + (dx != 0 && dy != 0 ? diagonal : settings_.cell));
+      }
+    }
+  }
+  if (goal < 0) return std::nullopt;
+  std::vector<std::pair<Eigen::Vector2d, double>> poses;
+  for (std::int64_t s = goal; s >= 0; s = state(s).parent) {
+    const int at = static_cast<int>(s / K);
+    poses.push_back({Centre(at % nx_, at / nx_), static_cast<double>(s % K) * step});
+  }
+  poses.push_back({from, heading});
+  std::reverse(poses.begin(), poses.end());
+  // shortcuts: from each kept pose, as far along as the straight move (turning
+  // evenly on the way) stays free at every sample
+  auto move_free = [&](const std::pair<Eigen::Vector2d, double>& a, const std::pair<Eigen::Vector2d, double>& b) {
+    const double turn = LoadTurn(a.second, b.second);
+    const double sweep = (b.first - a.first).norm() + std::abs(turn) * 0.5 * load.norm();
+    const int n = std::max(1, static_cast<int>(std::ceil(sweep / (0.25 * settings_.cell))));
+    for (int m = 1; m <= n; ++m) {
+      const double t = static_cast<double>(m) / n;
+      if (!FreeCarrying(a.first + t * (b.first - a.first), a.second + t * turn, load)) return false;
+    }
+    return true;
+  };
+  FloorPath path;
+  path.points.push_back(poses.front().first);
+  path.headings.push_back(poses.front().second);
+  std::size_t i = 0;
+  while (i + 1 < poses.size()) {
+    std::size_t j = i + 1;
+    while (j + 1 < poses.size() && move_free(poses[i], poses[j + 1])) ++j;
+    path.points.push_back(poses[j].first);
+    path.headings.push_back(poses[j].second);
     i = j;
   }
   for (std::size_t k = 1; k < path.points.size(); ++k) path.length += (path.points[k] - path.points[k - 1]).norm();

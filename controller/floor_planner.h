@@ -5,6 +5,8 @@
 // (engine/drive_checker.h) and validate uses it for physical reachability.
 
 #include <Eigen/Geometry>
+#include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -17,11 +19,26 @@ namespace cobuild::controller {
 
 using models::PartIndex;
 
-/// A path on the floor: waypoints (x, y) in m, and its length.
+/// A path on the floor: waypoints (x, y) in m, its length, and the robot's
+/// heading at each waypoint (rad; empty: it keeps the heading it has). Between two
+/// waypoints the robot moves straight and turns evenly; a waypoint repeated
+/// with another heading is a turn in place.
 struct FloorPath {
   std::vector<Eigen::Vector2d> points;
   double length{0.0};
+  std::vector<double> headings;
 };
+
+/// The floor extent of a part as a robot carries it: its type's bounding box
+/// (x, y) in the part's own frame, the part's x axis along the robot's
+/// heading, centred on the robot.
+Eigen::Vector2d LoadExtent(const models::PartType& type);
+/// The radius of the disc around a robot of radius `body` that holds a load
+/// of this extent at any heading.
+inline double EnclosingRadius(double body, const Eigen::Vector2d& load) { return std::max(body, 0.5 * load.norm()); }
+/// The smallest turn from heading a to heading b for a load (whose footprint
+/// is the same turned by pi), rad in (-pi/2, pi/2].
+double LoadTurn(double a, double b);
 
 /// Parts whose bottom is below this height stand in the way of a robot
 /// carrying a part (its body, 0.3 m, and a load of up to 0.3 m); higher ones
@@ -38,7 +55,8 @@ struct PlannerSettings {
 };
 
 /// The radius of the floor footprint of a robot carrying the largest part
-/// type of the blueprint (at least the robot's own radius).
+/// type of the blueprint at any heading (at least the robot's own radius):
+/// where a robot with any load fits.
 double LoadedRadius(const models::World& world);
 
 /// An occupancy grid of the floor for robots of the world's radius: walls,
@@ -76,6 +94,23 @@ class FloorPlanner {
   bool Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach) const {
     return Plan(from, target, reach).has_value();
   }
+  /// Plan for a robot of this planner's radius carrying a load of `load`
+  /// extent (LoadExtent), starting at `heading`: a path in SE(2) that keeps
+  /// the robot and its load clear of every obstacle. First as a disc that
+  /// holds the load at any heading (the heading is kept); when no such way
+  /// exists, on a lattice of positions and headings (kHeadings over pi),
+  /// turning in place where there is room, so that a long part goes through
+  /// a corridor lengthwise. The goal test is Plan's (`keep_clear` with the
+  /// robot's own radius: the load is the part it puts down there).
+  std::optional<FloorPath> PlanCarrying(const Eigen::Vector2d& from, double heading, const Eigen::Vector2d& load,
+                                        const Eigen::Vector2d& target, double reach,
+                                        const Eigen::AlignedBox2d* keep_clear = nullptr,
+                                        const std::vector<char>* goal_cells = nullptr) const;
+  /// Whether a robot at p with this heading and load is clear of every
+  /// obstacle (the lattice's test).
+  bool FreeCarrying(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const;
+  /// Headings of the lattice over pi (a load's footprint repeats after pi).
+  static constexpr int kHeadings = 8;
   /// The free grid point nearest p within `search` metres (p itself when
   /// free), among `cells` when given, with no wall between it and `from`
   /// when given (a robot at `from` steps there: never through a wall), and
@@ -99,6 +134,25 @@ class FloorPlanner {
   /// Whether no wall stands between a and b.
   bool InSight(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
 
+  // The obstacles grown by `radius` (walls and placed parts, no robots),
+  // built when first asked for after a change of the placed parts.
+  const std::vector<char>& StaticGrid(double radius) const;
+  bool ParkedClear(const Eigen::Vector2d& p, double radius) const;
+  int CellOf(double v, int axis) const;
+  // The shortest 8-connected way over free cells (no corner cutting) from
+  // `start` to a goal cell, as cell indices, start first; empty when none.
+  std::vector<int> Search(int start, const std::function<bool(int)>& blocked, const std::function<bool(int)>& is_goal,
+                          const Eigen::Vector2d& target, double reach) const;
+  // The waypoints of `cells` (from `from`) after shortcuts along which
+  // `free` holds at every sample.
+  FloorPath Shortcut(const Eigen::Vector2d& from, const std::vector<int>& cells,
+                     const std::function<bool(const Eigen::Vector2d&)>& free) const;
+  bool IsGoal(int at, const Eigen::Vector2d& target, double reach, const Eigen::AlignedBox2d* keep_clear,
+              const std::vector<char>* goal_cells) const;
+  std::optional<FloorPath> PlanLattice(const Eigen::Vector2d& from, double heading, const Eigen::Vector2d& load,
+                                       const Eigen::Vector2d& target, double reach,
+                                       const Eigen::AlignedBox2d* keep_clear, const std::vector<char>* goal_cells) const;
+
   const models::World* world_;
   PlannerSettings settings_;
   Eigen::Vector2d origin_;
@@ -108,6 +162,17 @@ class FloorPlanner {
   std::vector<char> placed_;
   std::vector<Eigen::Vector2d> parked_;
   std::vector<char> blocked_;
+  mutable std::deque<std::pair<double, std::vector<char>>> static_grids_;  // by radius (references stay valid)
+  // The lattice's states (cell * kHeadings + heading), reused between plans:
+  // a state belongs to the current plan when its stamp is the plan's.
+  struct LatticeState {
+    std::uint32_t stamp{0};
+    std::uint8_t free{0};  // 0 not tested, 1 free, 2 blocked
+    float cost{0.0f};
+    std::int32_t parent{-1};
+  };
+  mutable std::vector<LatticeState> lattice_;
+  mutable std::uint32_t lattice_stamp_{0};
 };
 
 }  // namespace cobuild::controller

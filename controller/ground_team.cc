@@ -161,38 +161,75 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
     return FloorPath{{from, end}, (end - from).norm()};
   }
   ScopedTimer timed(times_.paths_s);
-  FloorPlanner& planner = load >= 0 ? loaded_planner_ : planner_;
+  const RobotId driver = except_delivery >= 0 ? Deliverer(except_delivery) : Assembler(std::max(0, except_assembly));
+  const double heading = io_->robot(driver).heading;
+  const Eigen::Vector2d extent = load >= 0 ? LoadExtent(bp_.type_of(load)) : Eigen::Vector2d::Zero();
+  // the robot as it is: its body, and its load at the headings it takes
+  auto plan = [&](const std::vector<char>* goals) {
+    return load >= 0 ? planner_.PlanCarrying(from, heading, extent, target, within, keep_clear, goals)
+                     : planner_.Plan(from, target, within, keep_clear, goals);
+  };
   std::vector<Eigen::Vector2d> parked = Parked(except_assembly, except_delivery);
-  planner.SetParked(parked);
+  planner_.SetParked(parked);
   // where to end up: preferably where the finished structure still leaves a
   // way to the depot (no later placement can shut a robot in there); else,
   // for a placement, where this part once placed does
   const std::vector<char>& lasting = load >= 0 ? lasting_loaded_ : lasting_empty_;
-  std::optional<FloorPath> path = planner.Plan(from, target, within, keep_clear, &lasting);
+  std::optional<FloorPath> path = plan(&lasting);
   const std::vector<char>* goals = nullptr;
   if (!path && keep_clear != nullptr) {
-    planner.SetParked({});
-    connected = planner.ConnectedCells(map_.depot, *keep_clear);
-    planner.SetParked(parked);
+    planner_.SetParked({});
+    connected = planner_.ConnectedCells(map_.depot, *keep_clear);
+    planner_.SetParked(parked);
     goals = &connected;
-    path = planner.Plan(from, target, within, keep_clear, goals);
+    path = plan(goals);
   } else if (!path) {
-    path = planner.Plan(from, target, within, keep_clear, nullptr);
+    path = plan(nullptr);
   }
-  if (!path && ClearTheWay(planner, from, target, within, keep_clear, goals, except_assembly, except_delivery)) {
+  const double footprint = load >= 0 ? EnclosingRadius(map_.robots.radius, extent) : map_.robots.radius;
+  if (!path && ClearTheWay([&] { return plan(goals); }, footprint, except_assembly, except_delivery)) {
     parked = Parked(except_assembly, except_delivery);  // where they stand now
-    planner.SetParked(parked);
-    path = planner.Plan(from, target, within, keep_clear, goals);
+    planner_.SetParked(parked);
+    path = plan(goals);
   }
   if (!path) {
-    planner.SetParked({});
-    const bool structure_blocks = !planner.Plan(from, target, within, keep_clear, goals).has_value();
+    planner_.SetParked({});
+    const bool structure_blocks = !plan(goals).has_value();
     *why = structure_blocks ? "no way on the floor even with no other robot on it (walls and placed parts close it)"
                             : "other robots stand in the way";
     return std::nullopt;
   }
-  StepAside(path->points.back(), planner.radius(), except_assembly);
+  StepAside(path->points.back(), footprint, except_assembly);
   return path;
+}
+
+// A robot steps to `to` (near where it is): a drive like any other, planned
+// with its own footprint (and load), clear of every other robot. Whether it
+// went.
+bool GroundTeam::StepTo(RobotId robot, const Eigen::Vector2d& to) {
+  const RobotState& s = io_->robot(robot);
+  const Eigen::Vector2d from = Spot(s);
+  if ((to - from).norm() < 1e-9) return true;
+  if (s.working) return false;  // at work (placing, loading): it stays
+  const PartIndex load = robot.team == Team::kDelivery ? s.carrying : -1;
+  const double within = 0.75 * PlannerSettings{}.cell;
+  auto plan = [&] {
+    return load >= 0 ? planner_.PlanCarrying(from, s.heading, LoadExtent(bp_.type_of(load)), to, within)
+                     : planner_.Plan(from, to, within);
+  };
+  // clear of every other robot; when they stand too close round it for
+  // that, clear of those further off (it moves away from the near ones: the
+  // engine's sweep judges whether it touches one)
+  std::vector<Eigen::Vector2d> others = robot.team == Team::kDelivery ? Everyone(-1, robot.index) : Everyone(robot.index, -1);
+  planner_.SetParked(others);
+  std::optional<FloorPath> path = plan();
+  if (!path) {
+    const double near = 2.0 * map_.robots.radius + 2.0 * PlannerSettings{}.clearance + PlannerSettings{}.cell;
+    std::erase_if(others, [&](const Eigen::Vector2d& q) { return (q - from).norm() < near; });
+    planner_.SetParked(others);
+    path = plan();
+  }
+  return path && io_->Step(robot, *path).done;
 }
 
 // Whether placing a part with this footprint would cut an assembly robot at
@@ -321,7 +358,7 @@ void GroundTeam::ClearFootprint(PartIndex v, int placer) {
   // a delivery robot on its way stops short of the part instead
   for (int j = 0; j < nd(); ++j) move(Deliverer(j), -1, j);
   // a robot the part would shut in (a door closing behind it) leaves first,
-  // for the depot side (the drive out is not timed: README)
+  // for the depot side
   planner_.SetParked({});
   planner_.SetPlaced(placed_);
   auto evacuate = [&](RobotId robot, int except_a, int except_d) {
@@ -337,7 +374,12 @@ void GroundTeam::ClearFootprint(PartIndex v, int placer) {
     loaded_planner_.SetPlaced(placed_);
     loaded_planner_.SetParked(Everyone(except_a, except_d));
     if (const auto spot = loaded_planner_.NearestFree(out->points.back(), 1.5, Lasting(), &out->points.back())) {
+      // the drive out, before v is down
+      placed_[v] = was;
+      planner_.SetPlaced(placed_);
       if (StepTo(robot, *spot) && robot.team == Team::kAssembly && *spot != position) Announce(robot.index);
+      placed_[v] = 1;
+      planner_.SetPlaced(placed_);
     }
   };
   for (int k = 0; k < na(); ++k) {
@@ -357,7 +399,7 @@ std::vector<char> GroundTeam::FloorReachableNow() {
 }
 
 // An idle assembly robot standing where a robot is going moves to the
-// nearest free spot (it yields; the few centimetres take no modelled time).
+// nearest free spot (it yields: a step, planned, swept and timed).
 void GroundTeam::StepAside(const Eigen::Vector2d& spot, double footprint, int except_assembly) {
   for (int i = 0; i < na(); ++i) {
     const RobotState& a = A(i);
@@ -384,13 +426,12 @@ void GroundTeam::StepAside(const Eigen::Vector2d& spot, double footprint, int ex
 // (assembly robots at work stay where they are), the delivery robots at
 // rest on or beside that way are asked to step off it (one message each,
 // relayed through the team). Whether any moved.
-bool GroundTeam::ClearTheWay(FloorPlanner& planner, const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
-                             const Eigen::AlignedBox2d* keep_clear, const std::vector<char>* goals, int except_assembly,
-                             int except_delivery) {
-  planner.SetParked(AtWork(except_assembly));
-  const std::optional<FloorPath> way = planner.Plan(from, target, within, keep_clear, goals);
+bool GroundTeam::ClearTheWay(const std::function<std::optional<FloorPath>()>& plan, double footprint,
+                             int except_assembly, int except_delivery) {
+  planner_.SetParked(AtWork(except_assembly));
+  const std::optional<FloorPath> way = plan();
   if (!way) return false;
-  const double clearance = planner.radius() + loaded_planner_.radius() + 0.05;
+  const double clearance = footprint + loaded_planner_.radius() + 0.05;
   auto distance_to_way = [&](const Eigen::Vector2d& p) {
     double best = (p - way->points.front()).norm();
     for (std::size_t k = 1; k < way->points.size(); ++k) {
@@ -459,7 +500,7 @@ void GroundTeam::MakeWay(int i) {
 // (say, inside a box whose walls are still going up) drives back onto it,
 // to the nearest such spot within 2 m by a planned path, so that a loaded
 // delivery robot can always meet it and no later placement shuts it in
-// (the drive is not timed, as other steps aside: README).
+// (a step: planned, swept and timed like any drive).
 void GroundTeam::StepBackOntoLastingFloor(int i) {
   const Eigen::Vector2d position = A(i).position;
   if (lasting_loaded_.empty() || loaded_planner_.InCells(lasting_loaded_, position)) return;

@@ -14,6 +14,7 @@
 
 #include <Eigen/Geometry>
 #include <chrono>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -108,7 +109,7 @@ class GroundTeam : public Controller {
   std::vector<Eigen::Vector2d> AtWork(int except_assembly) const;
   const std::vector<char>* Lasting() const { return lasting_loaded_.empty() ? nullptr : &lasting_loaded_; }
   std::vector<Eigen::Vector2d> Everyone(int except_assembly, int except_delivery, int coming_to = -1) const;
-  bool StepTo(RobotId robot, const Eigen::Vector2d& to) { return io_->Step(robot, to).done; }
+  bool StepTo(RobotId robot, const Eigen::Vector2d& to);
   std::optional<FloorPath> PlanDrive(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
                                      int except_assembly, int except_delivery, PartIndex load,
                                      const Eigen::AlignedBox2d* keep_clear, std::string* why);
@@ -119,8 +120,7 @@ class GroundTeam : public Controller {
   void ClearFootprint(PartIndex v, int placer);
   std::vector<char> FloorReachableNow();
   void StepAside(const Eigen::Vector2d& spot, double footprint, int except_assembly);
-  bool ClearTheWay(FloorPlanner& planner, const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
-                   const Eigen::AlignedBox2d* keep_clear, const std::vector<char>* goals, int except_assembly,
+  bool ClearTheWay(const std::function<std::optional<FloorPath>()>& plan, double footprint, int except_assembly,
                    int except_delivery);
   void MakeWay(int i);
   void StepBackOntoLastingFloor(int i);
@@ -130,8 +130,8 @@ class GroundTeam : public Controller {
   void TryPlace(int i);
   void AssemblyPlaced(int i);
 
-  FloorPlanner planner_;         // for robots without a load
-  FloorPlanner loaded_planner_;  // for robots carrying a part (the widest load)
+  FloorPlanner planner_;         // for robots as they are: their body, and their load (PlanCarrying)
+  FloorPlanner loaded_planner_;  // where any robot fits, whatever it carries (a disc round the widest load)
   std::vector<char> placed_;     // the parts the team knows are placed
   std::vector<Eigen::AlignedBox3d> part_bounds_;
   std::vector<char> lasting_empty_, lasting_loaded_;  // floor cells connected to the depot when all is built

@@ -253,10 +253,10 @@ Pose BulletScene::PoseOf(int body) const {
 Eigen::Vector3d BulletScene::LinearVelocity(int body) const { return Eg(impl_->bodies[body]->getLinearVelocity()); }
 Eigen::Vector3d BulletScene::AngularVelocity(int body) const { return Eg(impl_->bodies[body]->getAngularVelocity()); }
 
-double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double radius, double height,
-                                   const Eigen::Vector3d& load_extents, Eigen::Vector3d* hit_point) const {
-  const double length = (to - from).norm();
-  if (length < 1e-9) return 1.0;
+double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double from_heading,
+                                   double to_heading, double radius, double height, const Eigen::Vector3d& load_extents,
+                                   Eigen::Vector3d* hit_point) const {
+  const double length = (to - from).norm(), turn = to_heading - from_heading;
   constexpr double kClearance = 0.005;  // m above the floor, so the ground is not hit
   const btCollisionObject* ground = impl_->statics.front().get();
   btCylinderShapeZ body(btVector3(radius, radius, 0.5 * height));
@@ -266,21 +266,60 @@ double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vec
     load.emplace(Bt(0.5 * load_extents));
     load->setMargin(impl_->settings.margin);
   }
+  const double body_z = kClearance + 0.5 * height, load_z = kClearance + height + 0.5 * load_extents.z() + 0.001;
+  auto pose = [](const Eigen::Vector2d& p, double z, double heading) {
+    btTransform t;
+    t.setIdentity();
+    t.setOrigin(btVector3(p.x(), p.y(), z));
+    t.setRotation(btQuaternion(btVector3(0, 0, 1), heading));
+    return t;
+  };
+  if (length < 1e-9) {
+    // a turn in place: the body does not move; the load is tested where it
+    // stands at each sample
+    if (!load || std::abs(turn) < 1e-12) return 1.0;
+    const double corner = 0.5 * load_extents.head<2>().norm();
+    const int samples = std::max(1, static_cast<int>(std::ceil(std::abs(turn) * corner / 0.005)));
+    btCollisionObject probe;
+    probe.setCollisionShape(&*load);
+    struct Touch : btCollisionWorld::ContactResultCallback {
+      const btCollisionObject* ground;
+      bool hit{false};
+      btVector3 at;
+      btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
+                               const btCollisionObjectWrapper* b, int, int) override {
+        if (a->getCollisionObject() == ground || b->getCollisionObject() == ground) return 0;
+        if (cp.getDistance() < 0.0 && !hit) {
+          hit = true;
+          at = cp.getPositionWorldOnB();
+        }
+        return 0;
+      }
+    };
+    for (int k = 0; k <= samples; ++k) {
+      probe.setWorldTransform(pose(from, load_z, from_heading + turn * k / samples));
+      Touch touch;
+      touch.ground = ground;
+      impl_->world.contactTest(&probe, touch);
+      if (touch.hit) {
+        if (hit_point != nullptr) *hit_point = Eg(touch.at);
+        return 0.0;  // a turn in place that hits gets nowhere
+      }
+    }
+    return 1.0;
+  }
   // in pieces of at most kPiece, nearest first, up to the first piece that
   // hits: the same closest hit as one sweep, but a long drive into a dense
   // structure does not test every part along all of it
   constexpr double kPiece = 0.5;  // m
   const int pieces = std::max(1, static_cast<int>(std::ceil(length / kPiece)));
   for (int k = 0; k < pieces; ++k) {
-    const Eigen::Vector2d a2 = from + (to - from) * (static_cast<double>(k) / pieces);
-    const Eigen::Vector2d b2 = from + (to - from) * (static_cast<double>(k + 1) / pieces);
+    const double s0 = static_cast<double>(k) / pieces, s1 = static_cast<double>(k + 1) / pieces;
+    const Eigen::Vector2d a2 = from + (to - from) * s0, b2 = from + (to - from) * s1;
+    const double h0 = from_heading + turn * s0, h1 = from_heading + turn * s1;
     double fraction = 1.0;
     auto sweep = [&](const btConvexShape& shape, double z) {
-      btTransform a, b;
-      a.setIdentity();
-      b.setIdentity();
-      a.setOrigin(btVector3(a2.x(), a2.y(), z));
-      b.setOrigin(btVector3(b2.x(), b2.y(), z));
+      const btTransform a = pose(a2, z, h0), b = pose(b2, z, h1);
       SweepCallback callback(a.getOrigin(), b.getOrigin(), ground);
       impl_->world.convexSweepTest(&shape, a, b, callback, 0.0);  // pass 0 allowed penetration
       if (callback.hasHit() && callback.m_closestHitFraction < fraction) {
@@ -288,8 +327,8 @@ double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vec
         if (hit_point != nullptr) *hit_point = Eg(callback.m_hitPointWorld);
       }
     };
-    sweep(body, kClearance + 0.5 * height);
-    if (load) sweep(*load, kClearance + height + 0.5 * load_extents.z() + 0.001);
+    sweep(body, body_z);
+    if (load) sweep(*load, load_z);
     if (fraction < 1.0) return (k + fraction) / pieces;
   }
   return 1.0;

@@ -90,12 +90,16 @@ class BulletScene {
   Eigen::Vector3d AngularVelocity(int body) const;
 
   /// Sweeps a vertical cylinder (radius, height) carrying an optional box load
-  /// (full extents, on top of it) along the floor from `from` to `to` (x, y)
-  /// against every body and wall of the scene with zero allowed penetration.
-  /// Returns the fraction of the way it gets before the first hit (1 = clear)
-  /// and, when `hit_point` is given and something is hit, where.
-  double SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double radius, double height,
-                        const Eigen::Vector3d& load_extents, Eigen::Vector3d* hit_point = nullptr) const;
+  /// (full extents, on top of it, its x axis along the heading) along the
+  /// floor from `from` to `to` (x, y), turning evenly from `from_heading` to
+  /// `to_heading` (rad), against every body and wall of the scene with zero
+  /// allowed penetration; a turn in place is checked at samples no more than
+  /// 5 mm of the load's corner apart. Returns the fraction of the way it
+  /// gets before the first hit (1 = clear) and, when `hit_point` is given and
+  /// something is hit, where.
+  double SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double from_heading, double to_heading,
+                        double radius, double height, const Eigen::Vector3d& load_extents,
+                        Eigen::Vector3d* hit_point = nullptr) const;
 
  private:
   struct Impl;

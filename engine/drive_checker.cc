@@ -16,7 +16,7 @@ DriveChecker::~DriveChecker() = default;
 
 int DriveChecker::FirstCollidingSegment(std::span<const char> placed, std::span<const Eigen::Vector2d> parked,
                                         const FloorPath& path, const Eigen::Vector3d& load_extents,
-                                        Eigen::Vector3d* hit_point) {
+                                        double heading, Eigen::Vector3d* hit_point) {
   const models::Blueprint& bp = *world_->blueprint;
   for (PartIndex v = 0; v < bp.size(); ++v) {
     const bool is_placed = v < static_cast<PartIndex>(placed.size()) && placed[v];
@@ -45,8 +45,11 @@ int DriveChecker::FirstCollidingSegment(std::span<const char> placed, std::span<
     }
   }
   for (std::size_t k = 1; k < path.points.size(); ++k) {
-    if (scene_->SweepFootprint(path.points[k - 1], path.points[k], world_->robots.radius, robot_height_, load_extents,
-                               hit_point) < 1.0) {
+    const double from = path.headings.empty() ? heading : path.headings[k - 1];
+    const double to = path.headings.empty() ? heading : path.headings[k];
+    const double turn = controller::LoadTurn(from, to);
+    if (scene_->SweepFootprint(path.points[k - 1], path.points[k], from, from + turn, world_->robots.radius, robot_height_,
+                               load_extents, hit_point) < 1.0) {
       return static_cast<int>(k - 1);
     }
   }
@@ -55,9 +58,10 @@ int DriveChecker::FirstCollidingSegment(std::span<const char> placed, std::span<
 
 int FirstCollidingSegment(const models::World& world, std::span<const char> placed,
                           std::span<const Eigen::Vector2d> parked, const FloorPath& path,
-                          const Eigen::Vector3d& load_extents, double robot_height, Eigen::Vector3d* hit_point) {
+                          const Eigen::Vector3d& load_extents, double heading, double robot_height,
+                          Eigen::Vector3d* hit_point) {
   DriveChecker checker(world, robot_height);
-  return checker.FirstCollidingSegment(placed, parked, path, load_extents, hit_point);
+  return checker.FirstCollidingSegment(placed, parked, path, load_extents, heading, hit_point);
 }
 
 }  // namespace cobuild::engine

@@ -18,8 +18,9 @@ using controller::FloorPath;
 class BulletScene;
 
 /// The physical check of a path: sweeps of the robot's body (a vertical
-/// cylinder of the robot radius) and its load (a box of `load_extents` on top)
-/// along every segment, with zero allowed penetration, against the walls, the
+/// cylinder of the robot radius) and its load (a box of `load_extents` on top,
+/// turned with the robot: the path's headings, from `heading`) along every
+/// segment, turns in place included, with zero allowed penetration, against the walls, the
 /// placed parts and the parked robots. Keeps its Bullet scene between drives:
 /// parts join it as they are placed (and leave it if unplaced), parked robots
 /// are moved to where they are, so a drive costs its sweeps, not a new world.
@@ -34,7 +35,7 @@ class DriveChecker {
   /// The first segment of `path` that hits something with these parts placed
   /// and robots parked, or -1 when the path is clear; `hit_point` receives where.
   int FirstCollidingSegment(std::span<const char> placed, std::span<const Eigen::Vector2d> parked,
-                            const FloorPath& path, const Eigen::Vector3d& load_extents,
+                            const FloorPath& path, const Eigen::Vector3d& load_extents, double heading = 0.0,
                             Eigen::Vector3d* hit_point = nullptr);
 
  private:
@@ -48,7 +49,7 @@ class DriveChecker {
 /// DriveChecker::FirstCollidingSegment in a checker of its own (one drive).
 int FirstCollidingSegment(const models::World& world, std::span<const char> placed,
                           std::span<const Eigen::Vector2d> parked, const FloorPath& path,
-                          const Eigen::Vector3d& load_extents, double robot_height = 0.3,
+                          const Eigen::Vector3d& load_extents, double heading = 0.0, double robot_height = 0.3,
                           Eigen::Vector3d* hit_point = nullptr);
 
 }  // namespace cobuild::engine

@@ -22,13 +22,14 @@ Referee::Referee(const models::World& world, bool physics)
 }
 
 std::optional<std::string> Referee::CheckDrive(std::span<const char> placed, std::span<const Eigen::Vector2d> parked,
-                                               const controller::FloorPath& path, models::PartIndex load) {
+                                               const controller::FloorPath& path, models::PartIndex load,
+                                               double heading) {
   if (!physics_ || path.points.size() < 2) return std::nullopt;
   const auto start = Clock::now();
   Eigen::Vector3d load_extents = Eigen::Vector3d::Zero();
   if (load >= 0) load_extents = models::ShapeBounds(bp_.type_of(load).shape).sizes();
   Eigen::Vector3d at = Eigen::Vector3d::Zero();
-  const int hit = drive_checker_->FirstCollidingSegment(placed, parked, path, load_extents, &at);
+  const int hit = drive_checker_->FirstCollidingSegment(placed, parked, path, load_extents, heading, &at);
   paths_s_ += Since(start);
   if (hit < 0) return std::nullopt;
   char where[160];

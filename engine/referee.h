@@ -29,9 +29,10 @@ class Referee {
 
   /// Why a drive along `path` cannot be carried out (it hits a wall, a placed
   /// part or a robot at rest: path_collision), or nothing when it is clear.
-  /// `load` is the part carried, or -1.
+  /// `load` is the part carried, or -1; `heading` the robot's where the path
+  /// starts (its load turns with it).
   std::optional<std::string> CheckDrive(std::span<const char> placed, std::span<const Eigen::Vector2d> parked,
-                                        const controller::FloorPath& path, models::PartIndex load);
+                                        const controller::FloorPath& path, models::PartIndex load, double heading = 0.0);
   /// Part v goes down at t (`placed` without v): order_gp, shut_in, unstable.
   void PartDown(models::PartIndex v, std::span<const char> placed, double t);
   /// The end of a run that placed something: final_unstable.

@@ -99,7 +99,7 @@ std::string TimelineCsv(const RunReport& r) {
 }
 
 namespace {
-constexpr const char* kLogWords[] = {"deploy", "move", "claim", "load", "handover", "place"};
+constexpr const char* kLogWords[] = {"deploy", "move", "claim", "load", "handover", "place", "step"};
 }  // namespace
 
 const char* LogKindName(LogKind kind) { return kLogWords[static_cast<int>(kind)]; }

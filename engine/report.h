@@ -52,8 +52,10 @@ struct TimelineRow {
 };
 
 /// What a run log row records.
-enum class LogKind : std::uint8_t { kDeploy, kMove, kClaim, kLoad, kHandover, kPlace };
-/// "deploy", "move", "claim", "load", "handover", "place" (the log's words).
+/// kStep: a small move out of the way starts (where it starts; its end is
+/// the "move" that follows).
+enum class LogKind : std::uint8_t { kDeploy, kMove, kClaim, kLoad, kHandover, kPlace, kStep };
+/// "deploy", "move", "claim", "load", "handover", "place", "step" (the log's words).
 const char* LogKindName(LogKind kind);
 /// The kind a log word names, if any.
 std::optional<LogKind> ParseLogKind(std::string_view word);

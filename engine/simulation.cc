@@ -33,7 +33,7 @@ constexpr double kDepotReach = 0.5;  // m: a part is picked up this close to the
 constexpr std::size_t kRefusalsKept = 100;
 
 struct Event {
-  enum class Kind : std::uint8_t { kTimer, kDone, kTick };
+  enum class Kind : std::uint8_t { kTimer, kDone, kTick, kStepDone };
   double t;
   std::uint64_t seq;  // ties in time keep the order they were scheduled in
   Kind kind;
@@ -47,6 +47,9 @@ struct Body {
   enum class Doing : std::uint8_t { kNothing, kDriving, kLoading, kPlacing } doing{Doing::kNothing};
   PartIndex loading{-1};        // the part being picked up
   std::vector<PartIndex> held;  // an assembly robot's parts, handed over and not placed
+  double busy_until{0.0};       // its steps end then; its next action starts no earlier
+  double done_at{0.0};          // when its action (doing) is done
+  std::uint64_t done_seq{0};    // the event that says so (a step on the way moves it later)
 };
 
 class Simulation final : public controller::RobotWorld {
@@ -119,25 +122,43 @@ class Simulation final : public controller::RobotWorld {
   Outcome Drive(RobotId r, const controller::FloorPath& path, double linger_s) override {
     Body& b = body(r);
     if (const auto why = Idle(b)) return Refuse(r, "drive", *why);
-    if (path.points.empty() || (path.points.front() - b.state.position).norm() > 1e-9) {
-      return Refuse(r, "drive", "the path does not start where the robot stands");
-    }
+    if (const auto why = BadPath(b, path, b.state.position)) return Refuse(r, "drive", *why);
     if (options_.physics) {
-      if (const auto hit = referee_.CheckDrive(placed_, AtRest(r), path, b.state.carrying)) return Refuse(r, "drive", *hit);
+      if (const auto hit = referee_.CheckDrive(placed_, AtRest(r), path, b.state.carrying, b.state.heading)) {
+        return Refuse(r, "drive", *hit);
+      }
     }
     b.doing = Body::Doing::kDriving;
     b.state.moving = true;
     b.state.destination = path.points.back();
-    Schedule(now_ + Length(path) / world_.robots.speed + linger_s, Event::Kind::kDone, r);
+    const double t = DriveTime(path, b.state.heading);
+    if (!path.headings.empty()) b.state.heading = path.headings.back();
+    ScheduleDone(b, Start(b) + t + linger_s, r);
     return {};
   }
 
-  Outcome Step(RobotId r, const Eigen::Vector2d& to) override {
+  Outcome Step(RobotId r, const controller::FloorPath& path) override {
     Body& b = body(r);
     if (b.state.working) return Refuse(r, "step", "it is at work");
-    if (floor_ && !floor_->Free(to)) return Refuse(r, "step", "the spot is not free (a wall or a placed part)");
-    (b.state.moving ? b.state.destination : b.state.position) = to;
-    Log(LogKind::kMove, r, r.team == Team::kDelivery ? b.state.carrying : -1, to);
+    const Eigen::Vector2d from = b.state.moving ? b.state.destination : b.state.position;
+    if (const auto why = BadPath(b, path, from)) return Refuse(r, "step", *why);
+    if (options_.physics) {
+      if (const auto hit = referee_.CheckDrive(placed_, AtRest(r), path, b.state.carrying, b.state.heading)) {
+        return Refuse(r, "step", *hit);
+      }
+    }
+    const double t = DriveTime(path, b.state.heading);
+    if (!path.headings.empty()) b.state.heading = path.headings.back();
+    if (b.doing == Body::Doing::kDriving) {
+      // on its way: the drive ends there instead, that much later
+      b.state.destination = path.points.back();
+      ScheduleDone(b, b.done_at + t, r);
+      return {};
+    }
+    Log(LogKind::kStep, r, r.team == Team::kDelivery ? b.state.carrying : -1, b.state.position);
+    b.state.position = path.points.back();
+    b.busy_until = Start(b) + t;
+    Schedule(b.busy_until, Event::Kind::kStepDone, r);
     return {};
   }
 
@@ -151,9 +172,10 @@ class Simulation final : public controller::RobotWorld {
     if ((b.state.position - world_.depot).norm() > kDepotReach + 1e-9) return Refuse(r, action, "it is not at the depot");
     if (placed_[part] || InUse(part)) return Refuse(r, action, "the part is placed or on its way already");
     b.doing = Body::Doing::kLoading;
+    b.state.working = true;
     b.loading = part;
     Log(LogKind::kLoad, r, part, b.state.position);
-    Schedule(now_ + world_.robots.load_time, Event::Kind::kDone, r);
+    ScheduleDone(b, Start(b) + world_.robots.load_time, r);
     return {};
   }
 
@@ -164,6 +186,7 @@ class Simulation final : public controller::RobotWorld {
     if (const auto why = Idle(d)) return Refuse(from, action, *why);
     if (d.state.carrying < 0) return Refuse(from, action, "it carries nothing");
     Body& a = body(to);
+    if (d.busy_until > now_ || a.busy_until > now_) return Refuse(from, action, "a robot is still stepping aside");
     if ((a.state.position - d.state.position).norm() > handover_reach_) return Refuse(from, action, "too far apart");
     Log(LogKind::kHandover, from, d.state.carrying, d.state.position);
     a.held.push_back(d.state.carrying);
@@ -179,22 +202,22 @@ class Simulation final : public controller::RobotWorld {
     const auto held = std::find(b.held.begin(), b.held.end(), part);
     if (held == b.held.end()) return Refuse(r, action, "it does not hold the part");
     if (placed_[part]) return Refuse(r, action, "the part is placed already");
-    if (path.points.empty() || (path.points.front() - b.state.position).norm() > 1e-9) {
-      return Refuse(r, action, "the path does not start where the robot stands");
-    }
+    if (const auto why = BadPath(b, path, b.state.position)) return Refuse(r, action, *why);
     const Eigen::Vector2d spot = path.points.back(), target = bp_.part(part).position.head<2>();
     const bool in_reach = floor_ ? floor_->CanReach(spot, target, world_.robots.reach + 1e-9)
                                  : (spot - target).norm() <= world_.robots.reach + 1e-9;
     if (!in_reach) return Refuse(r, action, "the part is out of reach from where the path ends");
     if (options_.physics) {
-      if (const auto hit = referee_.CheckDrive(placed_, AtRest(r), path, part)) return Refuse(r, action, *hit);
+      if (const auto hit = referee_.CheckDrive(placed_, AtRest(r), path, part, b.state.heading)) return Refuse(r, action, *hit);
     }
     b.held.erase(held);
     b.doing = Body::Doing::kPlacing;
     b.state.working = true;
     b.state.working_on = part;
     b.state.position = spot;  // its working spot, reserved from now on
-    Schedule(now_ + Length(path) / world_.robots.speed + world_.robots.place_time, Event::Kind::kDone, r);
+    const double t = DriveTime(path, b.state.heading);
+    if (!path.headings.empty()) b.state.heading = path.headings.back();
+    ScheduleDone(b, Start(b) + t + world_.robots.place_time, r);
     return {};
   }
 
@@ -254,12 +277,33 @@ class Simulation final : public controller::RobotWorld {
   std::string PartName(PartIndex v) const { return v >= 0 && v < bp_.size() ? bp_.part(v).id : "?"; }
 
   void Schedule(double t, Event::Kind kind, RobotId r) { events_.push({t, next_seq_++, kind, r}); }
+  // The robot's action is done at t (an earlier event saying otherwise is stale).
+  void ScheduleDone(Body& b, double t, RobotId r) {
+    b.done_at = t;
+    b.done_seq = next_seq_;
+    Schedule(t, Event::Kind::kDone, r);
+  }
+  // When an action asked for now starts: after the robot's steps.
+  double Start(const Body& b) const { return std::max(now_, b.busy_until); }
 
-  // A path's length as the engine measures it (not as the controller says).
-  static double Length(const controller::FloorPath& path) {
-    double length = 0.0;
+  // What is wrong with a path for a robot at `from`, if anything.
+  static std::optional<std::string> BadPath(const Body&, const controller::FloorPath& path, const Eigen::Vector2d& from) {
+    if (path.points.empty() || (path.points.front() - from).norm() > 1e-9) return "the path does not start where the robot stands";
+    if (!path.headings.empty() && path.headings.size() != path.points.size()) return "the path has a heading for some waypoints only";
+    return std::nullopt;
+  }
+
+  // A path's time as the engine measures it (not as the controller says):
+  // its length at the robots' speed and its turns (of the robot's load,
+  // from `heading`) at their turn rate.
+  double DriveTime(const controller::FloorPath& path, double heading) const {
+    double length = 0.0, turn = 0.0;
     for (std::size_t k = 1; k < path.points.size(); ++k) length += (path.points[k] - path.points[k - 1]).norm();
-    return length;
+    for (double h : path.headings) {
+      turn += std::abs(controller::LoadTurn(heading, h));
+      heading = h;
+    }
+    return length / world_.robots.speed + turn / (world_.robots.turn_rate * M_PI / 180.0);
   }
 
   static_assert(sizeof(LogEvent) == 32, "the run log's events stay compact");
@@ -357,6 +401,10 @@ class Simulation final : public controller::RobotWorld {
     if (e.kind == Event::Kind::kTick) return controller_->Tick(*this);
     if (e.kind == Event::Kind::kTimer) return controller_->Woken(e.robot, controller::Wake::kTimer, *this);
     Body& b = body(e.robot);
+    if (e.kind == Event::Kind::kStepDone) {
+      return Log(LogKind::kMove, e.robot, e.robot.team == Team::kDelivery ? b.state.carrying : -1, b.state.position);
+    }
+    if (e.seq != b.done_seq) return;  // a step on the way moved the end later
     switch (b.doing) {
       case Body::Doing::kDriving:
         b.doing = Body::Doing::kNothing;
@@ -366,6 +414,7 @@ class Simulation final : public controller::RobotWorld {
         return controller_->Woken(e.robot, controller::Wake::kDone, *this);
       case Body::Doing::kLoading:
         b.doing = Body::Doing::kNothing;
+        b.state.working = false;
         b.state.carrying = b.loading;
         b.loading = -1;
         return controller_->Woken(e.robot, controller::Wake::kDone, *this);

@@ -35,6 +35,7 @@ struct RobotsConfig {
   double reach{0.6};        ///< horizontal reach from a robot's centre, m
   double comm_radius{3.0};  ///< messages reach robots this close, m
   double sense_radius{0.0}; ///< robots see parts and robots this close, m; 0: comm_radius
+  double turn_rate{90.0};   ///< how fast a robot turns in place, degrees/s
   /// How far a robot perceives (sense_radius, or comm_radius when not given).
   double sensing() const { return sense_radius > 0.0 ? sense_radius : comm_radius; }
 };

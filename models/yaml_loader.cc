@@ -357,7 +357,7 @@ Blueprint ReadBlueprint(const Reader& r, const YNode& root, const fs::path& base
 
 void ReadRobots(const Reader& r, const YNode& node, RobotsConfig& robots) {
   r.ForEach(node, {"robots"},
-            {"assembly", "delivery", "radius", "speed", "place_time", "load_time", "reach", "comm_radius", "sense_radius"},
+            {"assembly", "delivery", "radius", "speed", "place_time", "load_time", "reach", "comm_radius", "sense_radius", "turn_rate"},
             [&](const std::string& key, const YNode& value) {
               const What what{key, "'robots'"};
               if (key == "assembly") robots.assembly = static_cast<int>(r.Integer(value, what, 1, 1000));
@@ -369,6 +369,7 @@ void ReadRobots(const Reader& r, const YNode& node, RobotsConfig& robots) {
               else if (key == "reach") robots.reach = r.Positive(value, what);
               else if (key == "comm_radius") robots.comm_radius = r.Positive(value, what);
               else if (key == "sense_radius") robots.sense_radius = r.Positive(value, what);
+              else if (key == "turn_rate") robots.turn_rate = r.Positive(value, what);
             });
 }
 

@@ -36,8 +36,8 @@ class FakeWorld final : public RobotWorld {
     s.destination = path.points.back();
     return {};
   }
-  Outcome Step(RobotId r, const Eigen::Vector2d& to) override {
-    Note(RobotName(r) + " steps to " + Point(to));
+  Outcome Step(RobotId r, const FloorPath& path) override {
+    Note(RobotName(r) + " steps to " + Point(path.points.back()));
     return {};
   }
   Outcome Load(RobotId r, PartIndex p) override {
