@@ -32,27 +32,6 @@ bool SegmentCrosses(const Eigen::AlignedBox2d& box, const Eigen::Vector2d& a, co
   return true;
 }
 
-// Discs that together cover a load's footprint: centres in the load's
-// frame and one radius (each covers a cell of at most kPiece a side).
-struct CoveringDiscs {
-  std::vector<Eigen::Vector2d> centres;
-  double radius{0.0};
-};
-
-CoveringDiscs Cover(const Eigen::Vector2d& load) {
-  constexpr double kPiece = 0.2;  // m
-  const double q = std::min({load.x(), load.y(), kPiece});
-  const int nx = std::max(1, static_cast<int>(std::ceil(load.x() / q - 1e-9)));
-  const int ny = std::max(1, static_cast<int>(std::ceil(load.y() / q - 1e-9)));
-  const Eigen::Vector2d piece(load.x() / nx, load.y() / ny);
-  CoveringDiscs out;
-  out.radius = 0.5 * piece.norm();
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) out.centres.push_back(-0.5 * load + Eigen::Vector2d((i + 0.5) * piece.x(), (j + 0.5) * piece.y()));
-  }
-  return out;
-}
-
 Eigen::Vector2d Turned(const Eigen::Vector2d& v, double heading) {
   const double c = std::cos(heading), s = std::sin(heading);
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
@@ -354,17 +333,37 @@ std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const E
   return Shortcut(from, cells, [&](const Eigen::Vector2d& p) { return Free(p); });
 }
 
+bool FloorPlanner::LoadCellTouched(const Eigen::Vector2d& offset, double heading, const Eigen::Vector2d& load) const {
+  // the cell (its centre at `offset` from the robot) meets the load when its
+  // centre is within half a cell diagonal of the load's rectangle; an
+  // obstacle in that cell is then within the grid's clearance of the centre
+  const Eigen::Vector2d u = Turned(offset, -heading);
+  const Eigen::AlignedBox2d rect(-0.5 * load, 0.5 * load);
+  return BoxDistance(rect, u) <= std::sqrt(0.5) * settings_.cell;
+}
+
+bool FloorPlanner::LoadParkedClear(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const {
+  const Eigen::AlignedBox2d rect(-0.5 * load, 0.5 * load);
+  const double d = world_->robots.radius + settings_.clearance;
+  return std::all_of(parked_.begin(), parked_.end(),
+                     [&](const Eigen::Vector2d& q) { return BoxDistance(rect, Turned(q - p, -heading)) > d; });
+}
+
 bool FloorPlanner::FreeCarrying(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const {
   if (!Free(p)) return false;
   if (EnclosingRadius(settings_.radius, load) <= settings_.radius) return true;
-  const CoveringDiscs discs = Cover(load);
-  const std::vector<char>& grid = StaticGrid(discs.radius);
-  for (const Eigen::Vector2d& c : discs.centres) {
-    const Eigen::Vector2d q = p + Turned(c, heading);
-    const int x = CellOf(q.x(), 0), y = CellOf(q.y(), 1);
-    if (x < 0 || y < 0 || x >= nx_ || y >= ny_ || grid[Index(x, y)] || !ParkedClear(q, discs.radius)) return false;
+  const std::vector<char>& raw = StaticGrid(0.0);
+  const double reach = 0.5 * load.norm() + settings_.cell;
+  const int x0 = CellOf(p.x() - reach, 0), x1 = CellOf(p.x() + reach, 0);
+  const int y0 = CellOf(p.y() - reach, 1), y1 = CellOf(p.y() + reach, 1);
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const bool outside = x < 0 || y < 0 || x >= nx_ || y >= ny_;
+      const Eigen::Vector2d c = origin_ + settings_.cell * Eigen::Vector2d(x + 0.5, y + 0.5);
+      if ((outside || raw[Index(x, y)]) && LoadCellTouched(c - p, heading, load)) return false;
+    }
   }
-  return true;
+  return LoadParkedClear(p, heading, load);
 }
 
 std::optional<FloorPath> FloorPlanner::PlanCarrying(const Eigen::Vector2d& from, double heading,
@@ -404,24 +403,61 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   // fine headings: S between two lattice headings, so that the load's far
   // corner moves at most half a cell from one to the next
   const int S = std::max(1, static_cast<int>(std::ceil(step * 0.5 * load.norm() / (0.5 * settings_.cell))));
-  const CoveringDiscs discs = Cover(load);
-  const std::vector<char>& grid = StaticGrid(discs.radius);
-  std::vector<std::vector<Eigen::Vector2d>> offsets(static_cast<std::size_t>(K * S));
+  // per fine heading, the cells (offsets from the robot's) its load meets
+  const std::vector<char>& raw = StaticGrid(0.0);  // obstacles grown by the clearance only
+  const int span = static_cast<int>(std::ceil((0.5 * load.norm() + settings_.cell) / settings_.cell));
+  std::vector<std::vector<std::pair<int, int>>> stamps(static_cast<std::size_t>(K * S));
   for (int j = 0; j < K * S; ++j) {
-    for (const Eigen::Vector2d& c : discs.centres) offsets[j].push_back(Turned(c, j * step / S));
+    for (int dy = -span; dy <= span; ++dy) {
+      for (int dx = -span; dx <= span; ++dx) {
+        if (LoadCellTouched(settings_.cell * Eigen::Vector2d(dx, dy), j * step / S, load)) stamps[j].push_back({dx, dy});
+      }
+    }
   }
-  // whether the robot at cell `at` is clear at fine heading j
+  // whether the load at cell `at` is clear of walls and placed parts at fine heading j
+  const std::vector<char>& body = StaticGrid(settings_.radius);
   auto clear = [&](int at, int j) {
-    if (blocked_[at]) return false;
-    const Eigen::Vector2d p = Centre(at % nx_, at / nx_);
-    for (const Eigen::Vector2d& o : offsets[((j % (K * S)) + K * S) % (K * S)]) {
-      const Eigen::Vector2d q = p + o;
-      const int x = CellOf(q.x(), 0), y = CellOf(q.y(), 1);
-      if (x < 0 || y < 0 || x >= nx_ || y >= ny_ || grid[Index(x, y)] || !ParkedClear(q, discs.radius)) return false;
+    if (body[at]) return false;
+    j = ((j % (K * S)) + K * S) % (K * S);
+    const int x = at % nx_, y = at / nx_;
+    for (const auto& [dx, dy] : stamps[j]) {
+      const int qx = x + dx, qy = y + dy;
+      if (qx < 0 || qy < 0 || qx >= nx_ || qy >= ny_ || raw[Index(qx, qy)]) return false;
     }
     return true;
   };
   const std::size_t states = static_cast<std::size_t>(nx_) * ny_ * K;
+  if (lattice_static_.size() != states || lattice_load_ != load) {
+    lattice_static_.assign(states, 0);
+    lattice_load_ = load;
+  }
+  enum : std::uint8_t { kTested = 1, kFree = 2, kTurnTested = 4, kTurnFree = 8 };
+  auto static_free = [&](int at, int k) {
+    std::uint8_t& f = lattice_static_[static_cast<std::size_t>(at) * K + k];
+    if (!(f & kTested)) f |= kTested | (clear(at, k * S) ? kFree : 0);
+    return (f & kFree) != 0;
+  };
+  // the robots: parked ones stand in the way of the body and the load
+  auto free_state = [&](int at, int k) {
+    return static_free(at, k) && !blocked_[at] && LoadParkedClear(Centre(at % nx_, at / nx_), k * step, load);
+  };
+  // a turn of one lattice step at cell `at`, from k towards k + dk
+  auto turn_free = [&](int at, int k, int dk) {
+    const int from = dk > 0 ? k : (k + K - 1) % K;  // the turn from `from` to from + 1
+    std::uint8_t& f = lattice_static_[static_cast<std::size_t>(at) * K + from];
+    if (!(f & kTurnTested)) {
+      bool ok = true;
+      for (int m = 1; m < S && ok; ++m) ok = clear(at, from * S + m);
+      f |= kTurnTested | (ok ? kTurnFree : 0);
+    }
+    if (!(f & kTurnFree) || !free_state(at, (k + dk + K) % K)) return false;
+    if (parked_.empty()) return true;
+    const Eigen::Vector2d c = Centre(at % nx_, at / nx_);
+    for (int m = 1; m < S; ++m) {
+      if (!LoadParkedClear(c, (from * S + m) * step / S, load)) return false;
+    }
+    return true;
+  };
   if (lattice_.size() != states) lattice_.assign(states, {});
   if (++lattice_stamp_ == 0) {
     std::fill(lattice_.begin(), lattice_.end(), LatticeState{});
@@ -429,20 +465,8 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   }
   auto state = [&](std::int64_t s) -> LatticeState& {
     LatticeState& st = lattice_[static_cast<std::size_t>(s)];
-    if (st.stamp != lattice_stamp_) st = {lattice_stamp_, 0, std::numeric_limits<float>::infinity(), -1};
+    if (st.stamp != lattice_stamp_) st = {lattice_stamp_, std::numeric_limits<float>::infinity(), -1};
     return st;
-  };
-  auto free_state = [&](int at, int k) {
-    LatticeState& st = state(static_cast<std::int64_t>(at) * K + k);
-    if (st.free == 0) st.free = clear(at, k * S) ? 1 : 2;
-    return st.free == 1;
-  };
-  // a turn of one lattice step at cell `at`, from k towards k + dk
-  auto turn_free = [&](int at, int k, int dk) {
-    for (int m = 1; m < S; ++m) {
-      if (!clear(at, k * S + dk * m)) return false;
-    }
-    return free_state(at, (k + dk + K) % K);
   };
   const double turn_cost = step * world_->robots.speed / (world_->robots.turn_rate * M_PI / 180.0);  // m of driving
   const int sx = CellOf(from.x(), 0), sy = CellOf(from.y(), 1);

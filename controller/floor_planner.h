@@ -138,6 +138,10 @@ class FloorPlanner {
   // built when first asked for after a change of the placed parts.
   const std::vector<char>& StaticGrid(double radius) const;
   bool ParkedClear(const Eigen::Vector2d& p, double radius) const;
+  // Whether the grid cell whose centre is `offset` from a robot meets its
+  // load at this heading; whether the load is clear of the parked robots.
+  bool LoadCellTouched(const Eigen::Vector2d& offset, double heading, const Eigen::Vector2d& load) const;
+  bool LoadParkedClear(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const;
   int CellOf(double v, int axis) const;
   // The shortest 8-connected way over free cells (no corner cutting) from
   // `start` to a goal cell, as cell indices, start first; empty when none.
@@ -167,12 +171,16 @@ class FloorPlanner {
   // a state belongs to the current plan when its stamp is the plan's.
   struct LatticeState {
     std::uint32_t stamp{0};
-    std::uint8_t free{0};  // 0 not tested, 1 free, 2 blocked
     float cost{0.0f};
     std::int32_t parent{-1};
   };
   mutable std::vector<LatticeState> lattice_;
   mutable std::uint32_t lattice_stamp_{0};
+  // Per state, whether the load fits there and turns on to the next heading
+  // among the walls and placed parts (kTested/kFree/kTurnTested/kTurnFree
+  // bits), for the load `lattice_load_`: kept while the placed parts stay.
+  mutable std::vector<std::uint8_t> lattice_static_;
+  mutable Eigen::Vector2d lattice_load_{Eigen::Vector2d::Zero()};
 };
 
 }  // namespace cobuild::controller

@@ -295,9 +295,22 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
       *foot = models::Footprint(bounds[v]);
       return controller::InTheWayOfRobots(bounds[v]) ? foot : nullptr;
     };
-    auto reaches = [&](const std::vector<char>& cells, PartIndex v) {
+    // the run's robot model: where a robot with any load fits (a disc round
+    // the widest), else the robot as it is, its load at the headings it
+    // takes (controller::FloorPlanner::PlanCarrying), from the depot, with
+    // `extra` (a part about to go down) placed too
+    controller::FloorPlanner body(world);
+    auto reaches = [&](const std::vector<char>& cells, PartIndex v, PartIndex extra) {
       Eigen::AlignedBox2d foot;
-      return loaded.AnyStandingSpot(cells, bp.part(v).position.head<2>(), world.robots.reach, keep_clear(v, &foot));
+      const Eigen::Vector2d target = bp.part(v).position.head<2>();
+      if (loaded.AnyStandingSpot(cells, target, world.robots.reach, keep_clear(v, &foot))) return true;
+      if (extra >= 0) placed[extra] = 1;
+      body.SetPlaced(placed);
+      const bool planned = body.PlanCarrying(world.depot, 0.0, controller::LoadExtent(bp.type_of(v)), target,
+                                             world.robots.reach, keep_clear(v, &foot))
+                               .has_value();
+      if (extra >= 0) placed[extra] = 0;
+      return planned;
     };
     while (mass.remaining() > 0) {
       std::vector<PartIndex> candidates;  // the placeable parts, highest mass first
@@ -310,7 +323,7 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
       });
       const std::vector<char> before = loaded.ConnectedCells(world.depot, nothing);
       std::vector<char> reached(candidates.size());  // which candidates a robot can reach now
-      for (std::size_t k = 0; k < candidates.size(); ++k) reached[k] = reaches(before, candidates[k]);
+      for (std::size_t k = 0; k < candidates.size(); ++k) reached[k] = reaches(before, candidates[k], -1);
       std::optional<PartIndex> next, fallback;
       for (std::size_t k = 0; k < candidates.size(); ++k) {
         if (!reached[k]) continue;
@@ -326,7 +339,7 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
         const std::vector<char> after = loaded.ConnectedCells(world.depot, *clear);
         bool shuts_out = false;
         for (std::size_t m = 0; m < candidates.size() && !shuts_out; ++m) {
-          shuts_out = m != k && reached[m] && !reaches(after, candidates[m]);
+          shuts_out = m != k && reached[m] && !reaches(after, candidates[m], v);
         }
         if (!shuts_out) {
           next = v;
@@ -338,9 +351,9 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
         next = candidates.front();
         report.unreachable.push_back(bp.part(*next).id);
         char radius[32];
-        std::snprintf(radius, sizeof radius, "%.3f", loaded.radius());
-        report.unreachable_detail.push_back(bp.part(*next).id + ": no robot carrying it (footprint radius " + radius +
-                                            " m) can drive from the depot to within " +
+        std::snprintf(radius, sizeof radius, "%.3f", body.radius());
+        report.unreachable_detail.push_back(bp.part(*next).id + ": no robot carrying it (radius " + radius +
+                                            " m, its load at any heading) can drive from the depot to within " +
                                             std::to_string(world.robots.reach) + " m of it once " +
                                             std::to_string(mass.blueprint().size() - mass.remaining()) +
                                             " parts are placed, nor to any other part that may be placed then");

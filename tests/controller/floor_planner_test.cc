@@ -78,5 +78,34 @@ TEST(FloorPlanner, PlacedPartsAndParkedRobotsAreObstacles) {
   EXPECT_FALSE(planner.Reachable(w.depot, {5.5, 0}, w.robots.reach));
 }
 
+
+// A long load goes through a corridor narrower than its length lengthwise;
+// a disc round it (the old model of a loaded robot) does not fit at all.
+TEST(FloorPlanner, ALongLoadGoesThroughACorridorLengthwise) {
+  const models::World w = testing_worlds::Corridor(0.6);
+  const Eigen::Vector2d plank = LoadExtent(w.blueprint->type_of(0));
+  FloorPlanner planner(w);
+  const auto path = planner.PlanCarrying(w.depot, M_PI / 2, plank, {2.5, 0.0}, w.robots.reach);
+  ASSERT_TRUE(path.has_value());
+  ASSERT_EQ(path->headings.size(), path->points.size());
+  // in the corridor (|x| < 0.9) it carries the plank along it
+  for (std::size_t k = 0; k < path->points.size(); ++k) {
+    if (std::abs(path->points[k].x()) < 0.9) EXPECT_NEAR(std::abs(LoadTurn(0.0, path->headings[k])), 0.0, 1e-9) << k;
+    EXPECT_TRUE(planner.FreeCarrying(path->points[k], path->headings[k], plank) || k == 0) << k;
+  }
+  EXPECT_GT(path->points.back().x(), 1.1);  // in the room
+  const FloorPlanner disc(w, {.radius = LoadedRadius(w)});
+  EXPECT_FALSE(disc.Plan(w.depot, {2.5, 0.0}, w.robots.reach).has_value());
+}
+
+// Narrower than the plank's width: an empty robot passes, a loaded one
+// cannot at any heading.
+TEST(FloorPlanner, ACorridorNarrowerThanTheLoadIsClosedToIt) {
+  const models::World w = testing_worlds::Corridor(0.34);
+  FloorPlanner planner(w);
+  EXPECT_TRUE(planner.Plan(w.depot, {2.5, 0.0}, w.robots.reach).has_value());
+  EXPECT_FALSE(planner.PlanCarrying(w.depot, 0.0, LoadExtent(w.blueprint->type_of(0)), {2.5, 0.0}, w.robots.reach));
+}
+
 }  // namespace
 }  // namespace cobuild::controller

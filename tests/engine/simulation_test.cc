@@ -11,6 +11,7 @@
 #include "controller/demanding_mass.h"
 #include "engine/validation.h"
 #include "models/load.h"
+#include "test_worlds.h"
 
 namespace cobuild::engine {
 namespace {
@@ -279,6 +280,31 @@ TEST(Run, RobotsDoNotPerceiveTheReferee) {
     EXPECT_EQ(strict.placements[k].robot, strict_before.placements[k].robot);
   }
   EXPECT_EQ(strict.messages, strict_before.messages);
+}
+
+
+// The corridor of tests/test_worlds.h: wide enough for the plank lengthwise,
+// it is built, with no violation and no refusal; narrower than the plank,
+// validate and run both say it cannot be reached (and the run places nothing).
+TEST(Run, ALongPartGoesThroughACorridorLengthwiseOrHonestlyNot) {
+  const models::World wide = testing_worlds::Corridor(0.6);
+  const RunReport built = RunConstruction(wide, {});
+  EXPECT_TRUE(built.ok()) << RunSummary(built);
+  EXPECT_EQ(built.refusals, 0) << RunSummary(built);
+  PhysicalValidationOptions quick;
+  quick.random_orders = 1;
+  EXPECT_TRUE(ValidateWorld(wide, quick).unreachable.empty());
+
+  const models::World narrow = testing_worlds::Corridor(0.34);
+  RunOptions options;
+  options.stall_limit_s = 120.0;
+  const RunReport stuck = RunConstruction(narrow, options);
+  EXPECT_FALSE(stuck.complete);
+  EXPECT_TRUE(stuck.violations.empty()) << RunSummary(stuck);
+  EXPECT_EQ(stuck.placed, 0);
+  const ValidationReport v = ValidateWorld(narrow, quick);
+  ASSERT_EQ(v.unreachable.size(), 1u);
+  EXPECT_EQ(v.unreachable[0], "plank");
 }
 
 }  // namespace
