@@ -11,6 +11,7 @@
 #include "controller/demanding_mass.h"
 #include "controller/partition_experiment.h"
 #include "cli/replay.h"
+#include "engine/derivation.h"
 #include "engine/run.h"
 #include "engine/validation.h"
 #include "models/atomic_file.h"
@@ -576,6 +577,22 @@ int Sweep(const Args& args) {
   return all_ok ? kOk : kFailed;
 }
 
+int Derive(const Args& args) {
+  const Parsed p = Parse("derive", args, {"--output"}, {"--diff"}, 1);
+  const models::World world = models::LoadWorldOrBlueprintFile(p.positional[0]);
+  const engine::Derivation derived = engine::DeriveGraphs(world);
+  const std::string yaml = engine::DerivedBlueprintYaml(*world.blueprint, derived);
+  if (p.Has("--output") && !WriteOutput(p.Get("--output"), yaml)) return kBadInput;
+  if (!p.Has("--diff")) {
+    if (!p.Has("--output")) std::fputs(yaml.c_str(), stdout);
+    return kOk;
+  }
+  const std::string diff = engine::DerivationDiff(world, derived);
+  std::fputs(diff.c_str(), stdout);
+  // like diff(1): 1 when the hand-written graphs differ from the derived ones
+  return diff.find('\n') + 1 == diff.size() ? kOk : kFailed;
+}
+
 int Generate(const Args& args) {
   const Parsed p = Parse("generate", args, {"--size", "--layers", "--output"}, {}, 1);
   worlds::GenerateOptions options;
@@ -760,6 +777,19 @@ std::string HelpText(const std::string& command) {
            "simulating again. The world is the one the log names, or --world.\n" +
            std::string(kFrameOptionsHelp) + "Exit: 0 ok, 2 bad input (or ffmpeg missing for --movie).\n";
   }
+  if (command == "derive") {
+    return "usage: cobuild derive WORLD|BLUEPRINT [--output FILE] [--diff]\n"
+           "\n"
+           "Reads Gp and Gr from the blueprint's geometry and the world's robots and writes\n"
+           "the blueprint with them (to standard output without --output):\n"
+           "  Gp  the parts each part rests on (contact from below within 5 mm), reduced\n"
+           "      with validate's physics check: no missing and no superfluous edge\n"
+           "  Gr  a part is accessible from where another part on the floor goes when a\n"
+           "      robot carrying it fits there and reaches it; an entry when it is within\n"
+           "      reach of floor that stays open to the depot\n"
+           "  --diff  compare with the hand-written graphs: each edge added or removed, why\n"
+           "Exit: 0 ok (with --diff: the graphs agree), 1 they differ, 2 bad input.\n";
+  }
   if (command == "generate") {
     std::string out = "usage: cobuild generate NAME [--size N] [--layers L] [--output FILE]\n\n"
                       "Writes a world file (to standard output without --output). Worlds:\n";
@@ -778,6 +808,7 @@ std::string HelpText(const std::string& command) {
          "  sweep      many runs over controllers x orderings x robots x seeds (CSV; runs by index)\n"
          "  render     replay a run log into frames or a movie\n"
          "  generate   write the shipped worlds (other sizes too)\n"
+         "  derive     read Gp and Gr from the geometry; --diff against the blueprint's\n"
          "\n"
          "  --version  print the version\n"
          "\n"

@@ -18,6 +18,7 @@ int Run(const Args& args);
 int Render(const Args& args);
 /// `cobuild generate NAME [--size N] [--layers L] [-o FILE]`.
 int Generate(const Args& args);
+int Derive(const Args& args);
 /// `cobuild sweep WORLD [--assembly A-B] [--delivery A-B] [--seeds A-B] [--orderings ...] [--index K] ...`.
 int Sweep(const Args& args);
 /// `cobuild inspect BLUEPRINT [--placed ID,ID,...] [--json]`.

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
       {"sweep", cobuild::cli::Sweep},
       {"render", cobuild::cli::Render},
       {"generate", cobuild::cli::Generate},
+      {"derive", cobuild::cli::Derive},
   };
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::fputs(cobuild::cli::HelpText("").c_str(), stdout);

@@ -3,6 +3,7 @@
 # centralized baseline.
 # Depends on models and Eigen only: no Bullet, no OpenGL.
 add_library(cobuild_controller
+  access_graph.cc
   centralized/scheduler.cc
   demanding_mass.cc
   floor_planner.cc

@@ -3,6 +3,7 @@
 add_library(cobuild_engine
   bullet_scene.cc
   convex_decomposition.cc
+  derivation.cc
   drive_checker.cc
   referee.cc
   report.cc
