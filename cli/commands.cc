@@ -594,12 +594,14 @@ int Derive(const Args& args) {
 }
 
 int Generate(const Args& args) {
-  const Parsed p = Parse("generate", args, {"--size", "--layers", "--output"}, {}, 1);
+  const Parsed p = Parse("generate", args, {"--size", "--layers", "--hallway-width", "--output"}, {}, 1);
   worlds::GenerateOptions options;
   options.size = ParseInt(p, "--size", 0, 2, 200);
   options.layers = ParseInt(p, "--layers", 0, 1, 200);
+  if (p.Has("--hallway-width")) options.hallway_width = ParseBounded(p, "--hallway-width", 0.0, 0.1, 100.0);
   const std::optional<worlds::GeneratedWorld> world = worlds::GenerateWorld(p.positional[0], options);
   if (!world) UsageError("unknown world '" + p.positional[0] + "' (see 'cobuild generate --help')");
+  if (!world->refused.empty()) UsageError(p.positional[0] + ": " + world->refused);
   if (!p.Has("--output")) {
     if (!world->files.empty()) UsageError("'" + p.positional[0] + "' refers to mesh files: give --output FILE");
     std::fputs(world->yaml.c_str(), stdout);
@@ -791,8 +793,10 @@ std::string HelpText(const std::string& command) {
            "Exit: 0 ok (with --diff: the graphs agree), 1 they differ, 2 bad input.\n";
   }
   if (command == "generate") {
-    std::string out = "usage: cobuild generate NAME [--size N] [--layers L] [--output FILE]\n\n"
-                      "Writes a world file (to standard output without --output). Worlds:\n";
+    std::string out = "usage: cobuild generate NAME [--size N] [--layers L] [--hallway-width W] [--output FILE]\n\n"
+                      "Writes a world file (to standard output without --output). The boxes' Gr is\n"
+                      "read from their geometry and robots ('cobuild derive'); a size no robot can\n"
+                      "build is refused (exit 2) with the reason. Worlds:\n";
     for (const auto& [name, what] : worlds::GeneratorNames()) out += "  " + name + "  " + what + "\n";
     return out;
   }

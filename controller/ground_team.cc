@@ -637,6 +637,14 @@ void GroundTeam::TryPlace(int i) {
     io_->WakeAt(Assembler(i), io_->now() + kRetry);
   };
   const std::string& id = bp_.part(*v).id;
+  const double body = map_.robots.radius + PlannerSettings{}.clearance;
+  auto on_a_robot_at_work = [&] {
+    for (int k = 0; k < na(); ++k) {
+      if (k != i && A(k).working && models::BoxDistance(foot, A(k).position) < body) return true;
+    }
+    return false;
+  };
+  if (physics_ && low && on_a_robot_at_work()) return wait("placing " + id + " would put it where a robot at work stands");
   if (physics_ && low && WouldTrapWorkingRobot(foot, i)) return wait("placing " + id + " would shut a robot at work in");
   if (physics_ && low && WouldShutOut(*v)) return wait("placing " + id + " now would shut a placeable part out");
   std::string why;
@@ -644,6 +652,14 @@ void GroundTeam::TryPlace(int i) {
   if (!path) {
     MakeWay(i);
     return wait("no way to place " + bp_.part(*v).id + ": " + why);
+  }
+  if (physics_) {
+    // nor work where a part another robot is putting down goes
+    for (PartIndex u : PartsGoingDown(i)) {
+      if (InTheWayOfRobots(part_bounds_[u]) && models::BoxDistance(models::Footprint(part_bounds_[u]), path->points.back()) < body) {
+        return wait("a part another robot is putting down goes where it would work");
+      }
+    }
   }
   if (physics_ && ShutInByWorkInProgress(path->points.back(), i)) {
     // a part another robot is putting down would close the way out behind

@@ -15,6 +15,7 @@ add_executable(cobuild_tests
   controller/paper/agents_test.cc
   controller/paper/team_test.cc
   engine/convex_decomposition_test.cc
+  engine/derivation_test.cc
   engine/drive_checker_test.cc
   engine/golden_runs_test.cc
   engine/simulation_test.cc

@@ -3,4 +3,4 @@
 add_library(cobuild_worlds generators/airplane.cc generators/scenes.cc generators/shipped.cc
             generators/world_text.cc)
 add_library(cobuild::worlds ALIAS cobuild_worlds)
-target_link_libraries(cobuild_worlds PUBLIC cobuild::models)
+target_link_libraries(cobuild_worlds PUBLIC cobuild::models PRIVATE cobuild::controller)

@@ -18,83 +18,83 @@ blueprint:
   types:
     block: {box: [0.2, 0.2, 0.2], mass: 0.8, friction: 0.8, color: [0.8, 0.55, 0.3]}
   parts:
-    - {id: b0_0_0, type: block, at: [0.1, 0.1, 0.1], entry: true, access_from: [b1_0_0, b0_1_0]}
-    - {id: b1_0_0, type: block, at: [0.30000000000000004, 0.1, 0.1], access_from: [b0_0_0, b2_0_0]}
-    - {id: b2_0_0, type: block, at: [0.5, 0.1, 0.1], access_from: [b1_0_0, b3_0_0]}
-    - {id: b3_0_0, type: block, at: [0.7000000000000001, 0.1, 0.1], access_from: [b2_0_0, b4_0_0]}
-    - {id: b4_0_0, type: block, at: [0.9, 0.1, 0.1], access_from: [b3_0_0, b5_0_0]}
-    - {id: b5_0_0, type: block, at: [1.1, 0.1, 0.1], access_from: [b4_0_0, b5_1_0]}
-    - {id: b0_1_0, type: block, at: [0.1, 0.30000000000000004, 0.1], entry: true, access_from: [b0_0_0, b0_2_0]}
-    - {id: b5_1_0, type: block, at: [1.1, 0.30000000000000004, 0.1], access_from: [b5_0_0, b5_2_0]}
-    - {id: b0_2_0, type: block, at: [0.1, 0.5, 0.1], entry: true, access_from: [b0_1_0, b0_3_0]}
-    - {id: b5_2_0, type: block, at: [1.1, 0.5, 0.1], access_from: [b5_1_0, b5_3_0]}
-    - {id: b0_3_0, type: block, at: [0.1, 0.7000000000000001, 0.1], entry: true, access_from: [b0_2_0, b0_4_0]}
-    - {id: b5_3_0, type: block, at: [1.1, 0.7000000000000001, 0.1], access_from: [b5_2_0, b5_4_0]}
-    - {id: b0_4_0, type: block, at: [0.1, 0.9, 0.1], entry: true, access_from: [b0_3_0, b0_5_0]}
-    - {id: b5_4_0, type: block, at: [1.1, 0.9, 0.1], access_from: [b5_3_0, b5_5_0]}
-    - {id: b0_5_0, type: block, at: [0.1, 1.1, 0.1], entry: true, access_from: [b1_5_0, b0_4_0]}
-    - {id: b1_5_0, type: block, at: [0.30000000000000004, 1.1, 0.1], access_from: [b0_5_0, b2_5_0]}
-    - {id: b2_5_0, type: block, at: [0.5, 1.1, 0.1], access_from: [b1_5_0, b3_5_0]}
-    - {id: b3_5_0, type: block, at: [0.7000000000000001, 1.1, 0.1], access_from: [b2_5_0, b4_5_0]}
-    - {id: b4_5_0, type: block, at: [0.9, 1.1, 0.1], access_from: [b3_5_0, b5_5_0]}
-    - {id: b5_5_0, type: block, at: [1.1, 1.1, 0.1], access_from: [b4_5_0, b5_4_0]}
-    - {id: b0_0_1, type: block, at: [0.1, 0.1, 0.30000000000000004], needs: [b0_0_0], entry: true, access_from: [b1_0_1, b0_1_1]}
-    - {id: b1_0_1, type: block, at: [0.30000000000000004, 0.1, 0.30000000000000004], needs: [b1_0_0], access_from: [b0_0_1, b2_0_1]}
-    - {id: b2_0_1, type: block, at: [0.5, 0.1, 0.30000000000000004], needs: [b2_0_0], access_from: [b1_0_1, b3_0_1]}
-    - {id: b3_0_1, type: block, at: [0.7000000000000001, 0.1, 0.30000000000000004], needs: [b3_0_0], access_from: [b2_0_1, b4_0_1]}
-    - {id: b4_0_1, type: block, at: [0.9, 0.1, 0.30000000000000004], needs: [b4_0_0], access_from: [b3_0_1, b5_0_1]}
-    - {id: b5_0_1, type: block, at: [1.1, 0.1, 0.30000000000000004], needs: [b5_0_0], access_from: [b4_0_1, b5_1_1]}
-    - {id: b0_1_1, type: block, at: [0.1, 0.30000000000000004, 0.30000000000000004], needs: [b0_1_0], entry: true, access_from: [b0_0_1, b0_2_1]}
-    - {id: b5_1_1, type: block, at: [1.1, 0.30000000000000004, 0.30000000000000004], needs: [b5_1_0], access_from: [b5_0_1, b5_2_1]}
-    - {id: b0_2_1, type: block, at: [0.1, 0.5, 0.30000000000000004], needs: [b0_2_0], entry: true, access_from: [b0_1_1, b0_3_1]}
-    - {id: b5_2_1, type: block, at: [1.1, 0.5, 0.30000000000000004], needs: [b5_2_0], access_from: [b5_1_1, b5_3_1]}
-    - {id: b0_3_1, type: block, at: [0.1, 0.7000000000000001, 0.30000000000000004], needs: [b0_3_0], entry: true, access_from: [b0_2_1, b0_4_1]}
-    - {id: b5_3_1, type: block, at: [1.1, 0.7000000000000001, 0.30000000000000004], needs: [b5_3_0], access_from: [b5_2_1, b5_4_1]}
-    - {id: b0_4_1, type: block, at: [0.1, 0.9, 0.30000000000000004], needs: [b0_4_0], entry: true, access_from: [b0_3_1, b0_5_1]}
-    - {id: b5_4_1, type: block, at: [1.1, 0.9, 0.30000000000000004], needs: [b5_4_0], access_from: [b5_3_1, b5_5_1]}
-    - {id: b0_5_1, type: block, at: [0.1, 1.1, 0.30000000000000004], needs: [b0_5_0], entry: true, access_from: [b1_5_1, b0_4_1]}
-    - {id: b1_5_1, type: block, at: [0.30000000000000004, 1.1, 0.30000000000000004], needs: [b1_5_0], access_from: [b0_5_1, b2_5_1]}
-    - {id: b2_5_1, type: block, at: [0.5, 1.1, 0.30000000000000004], needs: [b2_5_0], access_from: [b1_5_1, b3_5_1]}
-    - {id: b3_5_1, type: block, at: [0.7000000000000001, 1.1, 0.30000000000000004], needs: [b3_5_0], access_from: [b2_5_1, b4_5_1]}
-    - {id: b4_5_1, type: block, at: [0.9, 1.1, 0.30000000000000004], needs: [b4_5_0], access_from: [b3_5_1, b5_5_1]}
-    - {id: b5_5_1, type: block, at: [1.1, 1.1, 0.30000000000000004], needs: [b5_5_0], access_from: [b4_5_1, b5_4_1]}
-    - {id: b0_0_2, type: block, at: [0.1, 0.1, 0.5], needs: [b0_0_1], entry: true, access_from: [b1_0_2, b0_1_2]}
-    - {id: b1_0_2, type: block, at: [0.30000000000000004, 0.1, 0.5], needs: [b1_0_1], access_from: [b0_0_2, b2_0_2]}
-    - {id: b2_0_2, type: block, at: [0.5, 0.1, 0.5], needs: [b2_0_1], access_from: [b1_0_2, b3_0_2]}
-    - {id: b3_0_2, type: block, at: [0.7000000000000001, 0.1, 0.5], needs: [b3_0_1], access_from: [b2_0_2, b4_0_2]}
-    - {id: b4_0_2, type: block, at: [0.9, 0.1, 0.5], needs: [b4_0_1], access_from: [b3_0_2, b5_0_2]}
-    - {id: b5_0_2, type: block, at: [1.1, 0.1, 0.5], needs: [b5_0_1], access_from: [b4_0_2, b5_1_2]}
-    - {id: b0_1_2, type: block, at: [0.1, 0.30000000000000004, 0.5], needs: [b0_1_1], entry: true, access_from: [b0_0_2, b0_2_2]}
-    - {id: b5_1_2, type: block, at: [1.1, 0.30000000000000004, 0.5], needs: [b5_1_1], access_from: [b5_0_2, b5_2_2]}
-    - {id: b0_2_2, type: block, at: [0.1, 0.5, 0.5], needs: [b0_2_1], entry: true, access_from: [b0_1_2, b0_3_2]}
-    - {id: b5_2_2, type: block, at: [1.1, 0.5, 0.5], needs: [b5_2_1], access_from: [b5_1_2, b5_3_2]}
-    - {id: b0_3_2, type: block, at: [0.1, 0.7000000000000001, 0.5], needs: [b0_3_1], entry: true, access_from: [b0_2_2, b0_4_2]}
-    - {id: b5_3_2, type: block, at: [1.1, 0.7000000000000001, 0.5], needs: [b5_3_1], access_from: [b5_2_2, b5_4_2]}
-    - {id: b0_4_2, type: block, at: [0.1, 0.9, 0.5], needs: [b0_4_1], entry: true, access_from: [b0_3_2, b0_5_2]}
-    - {id: b5_4_2, type: block, at: [1.1, 0.9, 0.5], needs: [b5_4_1], access_from: [b5_3_2, b5_5_2]}
-    - {id: b0_5_2, type: block, at: [0.1, 1.1, 0.5], needs: [b0_5_1], entry: true, access_from: [b1_5_2, b0_4_2]}
-    - {id: b1_5_2, type: block, at: [0.30000000000000004, 1.1, 0.5], needs: [b1_5_1], access_from: [b0_5_2, b2_5_2]}
-    - {id: b2_5_2, type: block, at: [0.5, 1.1, 0.5], needs: [b2_5_1], access_from: [b1_5_2, b3_5_2]}
-    - {id: b3_5_2, type: block, at: [0.7000000000000001, 1.1, 0.5], needs: [b3_5_1], access_from: [b2_5_2, b4_5_2]}
-    - {id: b4_5_2, type: block, at: [0.9, 1.1, 0.5], needs: [b4_5_1], access_from: [b3_5_2, b5_5_2]}
-    - {id: b5_5_2, type: block, at: [1.1, 1.1, 0.5], needs: [b5_5_1], access_from: [b4_5_2, b5_4_2]}
-    - {id: b0_0_3, type: block, at: [0.1, 0.1, 0.7000000000000001], needs: [b0_0_2], entry: true, access_from: [b1_0_3, b0_1_3]}
-    - {id: b1_0_3, type: block, at: [0.30000000000000004, 0.1, 0.7000000000000001], needs: [b1_0_2], access_from: [b0_0_3, b2_0_3]}
-    - {id: b2_0_3, type: block, at: [0.5, 0.1, 0.7000000000000001], needs: [b2_0_2], access_from: [b1_0_3, b3_0_3]}
-    - {id: b3_0_3, type: block, at: [0.7000000000000001, 0.1, 0.7000000000000001], needs: [b3_0_2], access_from: [b2_0_3, b4_0_3]}
-    - {id: b4_0_3, type: block, at: [0.9, 0.1, 0.7000000000000001], needs: [b4_0_2], access_from: [b3_0_3, b5_0_3]}
-    - {id: b5_0_3, type: block, at: [1.1, 0.1, 0.7000000000000001], needs: [b5_0_2], access_from: [b4_0_3, b5_1_3]}
-    - {id: b0_1_3, type: block, at: [0.1, 0.30000000000000004, 0.7000000000000001], needs: [b0_1_2], entry: true, access_from: [b0_0_3, b0_2_3]}
-    - {id: b5_1_3, type: block, at: [1.1, 0.30000000000000004, 0.7000000000000001], needs: [b5_1_2], access_from: [b5_0_3, b5_2_3]}
-    - {id: b0_2_3, type: block, at: [0.1, 0.5, 0.7000000000000001], needs: [b0_2_2], entry: true, access_from: [b0_1_3, b0_3_3]}
-    - {id: b5_2_3, type: block, at: [1.1, 0.5, 0.7000000000000001], needs: [b5_2_2], access_from: [b5_1_3, b5_3_3]}
-    - {id: b0_3_3, type: block, at: [0.1, 0.7000000000000001, 0.7000000000000001], needs: [b0_3_2], entry: true, access_from: [b0_2_3, b0_4_3]}
-    - {id: b5_3_3, type: block, at: [1.1, 0.7000000000000001, 0.7000000000000001], needs: [b5_3_2], access_from: [b5_2_3, b5_4_3]}
-    - {id: b0_4_3, type: block, at: [0.1, 0.9, 0.7000000000000001], needs: [b0_4_2], entry: true, access_from: [b0_3_3, b0_5_3]}
-    - {id: b5_4_3, type: block, at: [1.1, 0.9, 0.7000000000000001], needs: [b5_4_2], access_from: [b5_3_3, b5_5_3]}
-    - {id: b0_5_3, type: block, at: [0.1, 1.1, 0.7000000000000001], needs: [b0_5_2], entry: true, access_from: [b1_5_3, b0_4_3]}
-    - {id: b1_5_3, type: block, at: [0.30000000000000004, 1.1, 0.7000000000000001], needs: [b1_5_2], access_from: [b0_5_3, b2_5_3]}
-    - {id: b2_5_3, type: block, at: [0.5, 1.1, 0.7000000000000001], needs: [b2_5_2], access_from: [b1_5_3, b3_5_3]}
-    - {id: b3_5_3, type: block, at: [0.7000000000000001, 1.1, 0.7000000000000001], needs: [b3_5_2], access_from: [b2_5_3, b4_5_3]}
-    - {id: b4_5_3, type: block, at: [0.9, 1.1, 0.7000000000000001], needs: [b4_5_2], access_from: [b3_5_3, b5_5_3]}
-    - {id: b5_5_3, type: block, at: [1.1, 1.1, 0.7000000000000001], needs: [b5_5_2], access_from: [b4_5_3, b5_4_3]}
+    - {id: b0_0_0, type: block, at: [0.1, 0.1, 0.1], entry: true, access_from: [b1_0_0, b2_0_0, b3_0_0, b4_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0]}
+    - {id: b1_0_0, type: block, at: [0.30000000000000004, 0.1, 0.1], entry: true, access_from: [b0_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b0_2_0, b0_3_0, b0_4_0]}
+    - {id: b2_0_0, type: block, at: [0.5, 0.1, 0.1], entry: true, access_from: [b0_0_0, b1_0_0, b3_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b0_2_0, b5_2_0, b0_3_0, b5_3_0]}
+    - {id: b3_0_0, type: block, at: [0.7000000000000001, 0.1, 0.1], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b0_2_0, b5_2_0, b0_3_0, b5_3_0]}
+    - {id: b4_0_0, type: block, at: [0.9, 0.1, 0.1], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b5_0_0, b0_1_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0]}
+    - {id: b5_0_0, type: block, at: [1.1, 0.1, 0.1], entry: true, access_from: [b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0]}
+    - {id: b0_1_0, type: block, at: [0.1, 0.30000000000000004, 0.1], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0]}
+    - {id: b5_1_0, type: block, at: [1.1, 0.30000000000000004, 0.1], entry: true, access_from: [b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_2_0, b5_3_0, b5_4_0, b4_5_0, b5_5_0]}
+    - {id: b0_2_0, type: block, at: [0.1, 0.5, 0.1], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b0_1_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0]}
+    - {id: b5_2_0, type: block, at: [1.1, 0.5, 0.1], entry: true, access_from: [b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_1_0, b5_3_0, b5_4_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b0_3_0, type: block, at: [0.1, 0.7000000000000001, 0.1], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b0_1_0, b0_2_0, b0_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0]}
+    - {id: b5_3_0, type: block, at: [1.1, 0.7000000000000001, 0.1], entry: true, access_from: [b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_4_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b0_4_0, type: block, at: [0.1, 0.9, 0.1], entry: true, access_from: [b0_0_0, b1_0_0, b0_1_0, b0_2_0, b0_3_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0]}
+    - {id: b5_4_0, type: block, at: [1.1, 0.9, 0.1], entry: true, access_from: [b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b0_5_0, type: block, at: [0.1, 1.1, 0.1], entry: true, access_from: [b0_1_0, b0_2_0, b0_3_0, b0_4_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0]}
+    - {id: b1_5_0, type: block, at: [0.30000000000000004, 1.1, 0.1], entry: true, access_from: [b0_1_0, b0_2_0, b0_3_0, b0_4_0, b5_4_0, b0_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b2_5_0, type: block, at: [0.5, 1.1, 0.1], entry: true, access_from: [b0_2_0, b5_2_0, b0_3_0, b5_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b3_5_0, type: block, at: [0.7000000000000001, 1.1, 0.1], entry: true, access_from: [b0_2_0, b5_2_0, b0_3_0, b5_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b2_5_0, b4_5_0, b5_5_0]}
+    - {id: b4_5_0, type: block, at: [0.9, 1.1, 0.1], entry: true, access_from: [b5_1_0, b5_2_0, b5_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b5_5_0]}
+    - {id: b5_5_0, type: block, at: [1.1, 1.1, 0.1], entry: true, access_from: [b5_1_0, b5_2_0, b5_3_0, b5_4_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0]}
+    - {id: b0_0_1, type: block, at: [0.1, 0.1, 0.30000000000000004], needs: [b0_0_0], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0]}
+    - {id: b1_0_1, type: block, at: [0.30000000000000004, 0.1, 0.30000000000000004], needs: [b1_0_0], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b0_2_0, b0_3_0, b0_4_0]}
+    - {id: b2_0_1, type: block, at: [0.5, 0.1, 0.30000000000000004], needs: [b2_0_0], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b0_2_0, b5_2_0, b0_3_0, b5_3_0]}
+    - {id: b3_0_1, type: block, at: [0.7000000000000001, 0.1, 0.30000000000000004], needs: [b3_0_0], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b0_2_0, b5_2_0, b0_3_0, b5_3_0]}
+    - {id: b4_0_1, type: block, at: [0.9, 0.1, 0.30000000000000004], needs: [b4_0_0], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0]}
+    - {id: b5_0_1, type: block, at: [1.1, 0.1, 0.30000000000000004], needs: [b5_0_0], entry: true, access_from: [b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0]}
+    - {id: b0_1_1, type: block, at: [0.1, 0.30000000000000004, 0.30000000000000004], needs: [b0_1_0], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0]}
+    - {id: b5_1_1, type: block, at: [1.1, 0.30000000000000004, 0.30000000000000004], needs: [b5_1_0], entry: true, access_from: [b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0, b4_5_0, b5_5_0]}
+    - {id: b0_2_1, type: block, at: [0.1, 0.5, 0.30000000000000004], needs: [b0_2_0], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0]}
+    - {id: b5_2_1, type: block, at: [1.1, 0.5, 0.30000000000000004], needs: [b5_2_0], entry: true, access_from: [b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b0_3_1, type: block, at: [0.1, 0.7000000000000001, 0.30000000000000004], needs: [b0_3_0], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0]}
+    - {id: b5_3_1, type: block, at: [1.1, 0.7000000000000001, 0.30000000000000004], needs: [b5_3_0], entry: true, access_from: [b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b0_4_1, type: block, at: [0.1, 0.9, 0.30000000000000004], needs: [b0_4_0], entry: true, access_from: [b0_0_0, b1_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0]}
+    - {id: b5_4_1, type: block, at: [1.1, 0.9, 0.30000000000000004], needs: [b5_4_0], entry: true, access_from: [b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b0_5_1, type: block, at: [0.1, 1.1, 0.30000000000000004], needs: [b0_5_0], entry: true, access_from: [b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0]}
+    - {id: b1_5_1, type: block, at: [0.30000000000000004, 1.1, 0.30000000000000004], needs: [b1_5_0], entry: true, access_from: [b0_1_0, b0_2_0, b0_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b2_5_1, type: block, at: [0.5, 1.1, 0.30000000000000004], needs: [b2_5_0], entry: true, access_from: [b0_2_0, b5_2_0, b0_3_0, b5_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b3_5_1, type: block, at: [0.7000000000000001, 1.1, 0.30000000000000004], needs: [b3_5_0], entry: true, access_from: [b0_2_0, b5_2_0, b0_3_0, b5_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b4_5_1, type: block, at: [0.9, 1.1, 0.30000000000000004], needs: [b4_5_0], entry: true, access_from: [b5_1_0, b5_2_0, b5_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b5_5_1, type: block, at: [1.1, 1.1, 0.30000000000000004], needs: [b5_5_0], entry: true, access_from: [b5_1_0, b5_2_0, b5_3_0, b5_4_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b0_0_2, type: block, at: [0.1, 0.1, 0.5], needs: [b0_0_1], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0]}
+    - {id: b1_0_2, type: block, at: [0.30000000000000004, 0.1, 0.5], needs: [b1_0_1], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b0_2_0, b0_3_0, b0_4_0]}
+    - {id: b2_0_2, type: block, at: [0.5, 0.1, 0.5], needs: [b2_0_1], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b0_2_0, b5_2_0, b0_3_0, b5_3_0]}
+    - {id: b3_0_2, type: block, at: [0.7000000000000001, 0.1, 0.5], needs: [b3_0_1], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b0_2_0, b5_2_0, b0_3_0, b5_3_0]}
+    - {id: b4_0_2, type: block, at: [0.9, 0.1, 0.5], needs: [b4_0_1], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0]}
+    - {id: b5_0_2, type: block, at: [1.1, 0.1, 0.5], needs: [b5_0_1], entry: true, access_from: [b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0]}
+    - {id: b0_1_2, type: block, at: [0.1, 0.30000000000000004, 0.5], needs: [b0_1_1], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0]}
+    - {id: b5_1_2, type: block, at: [1.1, 0.30000000000000004, 0.5], needs: [b5_1_1], entry: true, access_from: [b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0, b4_5_0, b5_5_0]}
+    - {id: b0_2_2, type: block, at: [0.1, 0.5, 0.5], needs: [b0_2_1], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0]}
+    - {id: b5_2_2, type: block, at: [1.1, 0.5, 0.5], needs: [b5_2_1], entry: true, access_from: [b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b0_3_2, type: block, at: [0.1, 0.7000000000000001, 0.5], needs: [b0_3_1], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0]}
+    - {id: b5_3_2, type: block, at: [1.1, 0.7000000000000001, 0.5], needs: [b5_3_1], entry: true, access_from: [b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b0_4_2, type: block, at: [0.1, 0.9, 0.5], needs: [b0_4_1], entry: true, access_from: [b0_0_0, b1_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0]}
+    - {id: b5_4_2, type: block, at: [1.1, 0.9, 0.5], needs: [b5_4_1], entry: true, access_from: [b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b0_5_2, type: block, at: [0.1, 1.1, 0.5], needs: [b0_5_1], entry: true, access_from: [b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0]}
+    - {id: b1_5_2, type: block, at: [0.30000000000000004, 1.1, 0.5], needs: [b1_5_1], entry: true, access_from: [b0_1_0, b0_2_0, b0_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b2_5_2, type: block, at: [0.5, 1.1, 0.5], needs: [b2_5_1], entry: true, access_from: [b0_2_0, b5_2_0, b0_3_0, b5_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b3_5_2, type: block, at: [0.7000000000000001, 1.1, 0.5], needs: [b3_5_1], entry: true, access_from: [b0_2_0, b5_2_0, b0_3_0, b5_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b4_5_2, type: block, at: [0.9, 1.1, 0.5], needs: [b4_5_1], entry: true, access_from: [b5_1_0, b5_2_0, b5_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b5_5_2, type: block, at: [1.1, 1.1, 0.5], needs: [b5_5_1], entry: true, access_from: [b5_1_0, b5_2_0, b5_3_0, b5_4_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b0_0_3, type: block, at: [0.1, 0.1, 0.7000000000000001], needs: [b0_0_2], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0]}
+    - {id: b1_0_3, type: block, at: [0.30000000000000004, 0.1, 0.7000000000000001], needs: [b1_0_2], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b0_2_0, b0_3_0, b0_4_0]}
+    - {id: b2_0_3, type: block, at: [0.5, 0.1, 0.7000000000000001], needs: [b2_0_2], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b0_2_0, b5_2_0, b0_3_0, b5_3_0]}
+    - {id: b3_0_3, type: block, at: [0.7000000000000001, 0.1, 0.7000000000000001], needs: [b3_0_2], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b0_2_0, b5_2_0, b0_3_0, b5_3_0]}
+    - {id: b4_0_3, type: block, at: [0.9, 0.1, 0.7000000000000001], needs: [b4_0_2], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b0_1_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0]}
+    - {id: b5_0_3, type: block, at: [1.1, 0.1, 0.7000000000000001], needs: [b5_0_2], entry: true, access_from: [b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0]}
+    - {id: b0_1_3, type: block, at: [0.1, 0.30000000000000004, 0.7000000000000001], needs: [b0_1_2], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b4_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0]}
+    - {id: b5_1_3, type: block, at: [1.1, 0.30000000000000004, 0.7000000000000001], needs: [b5_1_2], entry: true, access_from: [b1_0_0, b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0, b4_5_0, b5_5_0]}
+    - {id: b0_2_3, type: block, at: [0.1, 0.5, 0.7000000000000001], needs: [b0_2_2], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0]}
+    - {id: b5_2_3, type: block, at: [1.1, 0.5, 0.7000000000000001], needs: [b5_2_2], entry: true, access_from: [b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b0_3_3, type: block, at: [0.1, 0.7000000000000001, 0.7000000000000001], needs: [b0_3_2], entry: true, access_from: [b0_0_0, b1_0_0, b2_0_0, b3_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0]}
+    - {id: b5_3_3, type: block, at: [1.1, 0.7000000000000001, 0.7000000000000001], needs: [b5_3_2], entry: true, access_from: [b2_0_0, b3_0_0, b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b0_4_3, type: block, at: [0.1, 0.9, 0.7000000000000001], needs: [b0_4_2], entry: true, access_from: [b0_0_0, b1_0_0, b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0]}
+    - {id: b5_4_3, type: block, at: [1.1, 0.9, 0.7000000000000001], needs: [b5_4_2], entry: true, access_from: [b4_0_0, b5_0_0, b5_1_0, b5_2_0, b5_3_0, b5_4_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b0_5_3, type: block, at: [0.1, 1.1, 0.7000000000000001], needs: [b0_5_2], entry: true, access_from: [b0_1_0, b0_2_0, b0_3_0, b0_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0]}
+    - {id: b1_5_3, type: block, at: [0.30000000000000004, 1.1, 0.7000000000000001], needs: [b1_5_2], entry: true, access_from: [b0_1_0, b0_2_0, b0_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b2_5_3, type: block, at: [0.5, 1.1, 0.7000000000000001], needs: [b2_5_2], entry: true, access_from: [b0_2_0, b5_2_0, b0_3_0, b5_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b3_5_3, type: block, at: [0.7000000000000001, 1.1, 0.7000000000000001], needs: [b3_5_2], entry: true, access_from: [b0_2_0, b5_2_0, b0_3_0, b5_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b4_5_3, type: block, at: [0.9, 1.1, 0.7000000000000001], needs: [b4_5_2], entry: true, access_from: [b5_1_0, b5_2_0, b5_3_0, b0_4_0, b5_4_0, b0_5_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}
+    - {id: b5_5_3, type: block, at: [1.1, 1.1, 0.7000000000000001], needs: [b5_5_2], entry: true, access_from: [b5_1_0, b5_2_0, b5_3_0, b5_4_0, b1_5_0, b2_5_0, b3_5_0, b4_5_0, b5_5_0]}

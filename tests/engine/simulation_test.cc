@@ -252,6 +252,61 @@ TEST(Run, TheEngineRefusesAnImpossibleDrive) {
   for (const auto& e : r.log) EXPECT_NE(e.kind, LogKind::kMove);  // a refusal is never a move
 }
 
+// A controller whose one robot steps aside twice: half a metre towards the
+// room's middle, then through the wall.
+class Stepper final : public controller::Controller {
+ public:
+  void Start(controller::RobotWorld& io) override { io.WakeAt(controller::Assembler(0), 0.0); }
+  void Woken(controller::RobotId robot, controller::Wake, controller::RobotWorld& io) override {
+    if (woken++ > 0) return;
+    from = io.robot(robot).position;
+    to = from + 0.5 * (Eigen::Vector2d(3.0, 0.0) - from).normalized();
+    first = io.Step(robot, {{from, to}, 0.5});
+    const Eigen::Vector2d beyond(to.x(), 1.5);  // the wall is at y = 1.05
+    second = io.Step(robot, {{to, beyond}, (beyond - to).norm()});
+  }
+  void Hear(controller::RobotId, const controller::Message&, controller::RobotWorld&) override {}
+  void Tick(controller::RobotWorld&) override {}
+  std::vector<controller::RobotStatus> Stuck(const controller::RobotWorld&) const override { return {}; }
+  controller::TeamFigures Figures(const controller::RobotWorld&) const override { return {}; }
+  controller::TeamTimes times() const override { return {}; }
+
+  static inline int woken = 0;
+  static inline controller::Outcome first, second;
+  static inline Eigen::Vector2d from, to;
+};
+
+// Every move is a drive: a step aside is in the run log with the time it
+// starts and the time it ends (its length at the robots' speed), and a step
+// into a wall is swept and refused like any drive.
+TEST(Run, StepsAsideAreTimedAndSwept) {
+  controller::RegisterController("test-stepper", [](const models::World&) { return std::make_unique<Stepper>(); });
+  const models::World world = testing_worlds::Room("");
+  RunOptions options;
+  options.controller = "test-stepper";
+  options.log = true;
+  options.stall_limit_s = 10.0;
+  const RunReport r = RunConstruction(world, options);
+  EXPECT_TRUE(Stepper::first.done) << Stepper::first.why;
+  EXPECT_FALSE(Stepper::second.done);
+  EXPECT_NE(Stepper::second.why.find("path_collision"), std::string::npos) << Stepper::second.why;
+  ASSERT_EQ(r.refused.size(), 1u);
+  EXPECT_EQ(r.refused[0].action, "step");
+  const LogEvent* step = nullptr;
+  const LogEvent* arrived = nullptr;
+  for (const auto& e : r.log) {
+    if (e.delivery || e.robot != 0) continue;
+    if (e.kind == LogKind::kStep) step = &e;
+    if (e.kind == LogKind::kMove && step != nullptr && arrived == nullptr) arrived = &e;
+  }
+  ASSERT_NE(step, nullptr);
+  ASSERT_NE(arrived, nullptr);
+  EXPECT_EQ(step->t, 0.0);
+  EXPECT_EQ(step->position, Stepper::from);
+  EXPECT_NEAR(arrived->t, 0.5 / world.robots.speed, 1e-9);  // 0.5 m at 0.5 m/s
+  EXPECT_EQ(arrived->position, Stepper::to);
+}
+
 TEST(Run, AnUnknownControllerIsABadInput) {
   const models::World world = models::LoadWorldOrBlueprintFile(kSource + "/worlds/examples/tower3.yaml");
   RunOptions options;

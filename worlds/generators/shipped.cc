@@ -4,7 +4,10 @@
 #include <cmath>
 
 #include "models/blueprint.h"
+#include "controller/access_graph.h"
+#include "controller/demanding_mass.h"
 #include "models/blueprint_writer.h"
+#include "models/load.h"
 #include "worlds/generators/airplane.h"
 #include "worlds/generators/world_text.h"
 
@@ -17,13 +20,15 @@ std::string Id(const char* prefix, int x, int y, int z) {
   return std::string(prefix) + std::to_string(x) + "_" + std::to_string(y) + "_" + std::to_string(z);
 }
 
-// The world around a box of n x n blocks (side s) at the end of a hallway:
-// lanes of `lane` metres on three sides for the robots, walls around, the
-// depot at the hallway's mouth.
-std::string HallwayWorld(const std::string& name, const std::string& blueprint_yaml, int n, double s,
+// The world around a box of n x n blocks (side s) at the end of a hallway
+// `width` metres wide: the box in the middle of it, as far from the closed
+// end as from the sides (a 0.7 m lane for the default width; none when the
+// box fills the hallway, the paper's Fig. 4), walls around, the depot at
+// the hallway's mouth.
+std::string HallwayWorld(const std::string& name, const std::string& blueprint_yaml, int n, double s, double width,
                          const std::string& note) {
   const double box = n * s;
-  const double lane = 0.7;
+  const double lane = 0.5 * (width - box);
   const double hall = 2.5;  // m of corridor before the box
   const double x0 = -hall, x1 = box + lane, y0 = -lane, y1 = box + lane;
   std::string walls;
@@ -43,12 +48,45 @@ std::string HallwayWorld(const std::string& name, const std::string& blueprint_y
          Nested(blueprint_yaml);
 }
 
+// Gr for the world `text` (its blueprint's parts with any graph) read from
+// its geometry and robots (controller/access_graph.h), written into `spec`;
+// why the world cannot be built, when a part is then out of reach.
+std::string DeriveAccess(const std::string& text, models::BlueprintSpec& spec) {
+  const models::World world = models::LoadWorldText(text, spec.name + ".yaml", ".");
+  const controller::DerivedAccess access = controller::DeriveAccess(world);
+  const models::Blueprint& bp = *world.blueprint;
+  for (models::PartIndex v = 0; v < bp.size(); ++v) {
+    models::PartSpec& p = spec.parts[static_cast<std::size_t>(v)];
+    p.entry = access.entry[v] != 0;
+    p.has_access_from = true;
+    p.access_from.clear();
+    for (models::PartIndex w : access.access_from[v]) p.access_from.push_back(bp.part(w).id);
+  }
+  const models::Blueprint derived = models::Blueprint::Build(models::BlueprintSpec(spec));
+  const std::vector<int> dist = controller::AccessDistance(derived);
+  for (models::PartIndex v = 0; v < derived.size(); ++v) {
+    if (dist[v] == controller::kUnreachable) {
+      return "part " + derived.part(v).id + " is out of every robot's reach: no floor within " +
+             FormatNumber(world.robots.reach) + " m of it that a robot carrying it can stand on (give a wider hallway)";
+    }
+  }
+  return "";
+}
+
 // A box of stacked blocks; `hollow` leaves the inside empty (walls one block thick).
-// Gp: each block needs the one under it. Gr: a block is accessed from the
-// blocks beside it in its layer; the hallway side (x = 0) is the entry, so
-// the box is built from the back.
-std::string BoxWorld(const std::string& name, int n, int layers, bool hollow) {
+// Gp: each block needs the one under it. Gr: read from the geometry and the
+// robots (DeriveAccess): a block is reached from floor that stays open, or
+// from where a block of the bottom layer goes, within reach.
+GeneratedWorld BoxWorld(const std::string& name, int n, int layers, bool hollow, double hallway_width) {
+  constexpr int kMaxSize = 16, kMaxLayers = 8;
+  if (n > kMaxSize || layers > kMaxLayers) {
+    return {"a box is at most " + std::to_string(kMaxSize) + " blocks wide and " + std::to_string(kMaxLayers) + " layers high", "", {}};
+  }
   const double s = 0.2;
+  const double width = hallway_width > 0.0 ? hallway_width : n * s + 1.4;
+  if (width < n * s - 1e-9) {
+    return {"the hallway (" + FormatNumber(width) + " m) is narrower than the box (" + FormatNumber(n * s) + " m)", "", {}};
+  }
   models::BlueprintSpec spec;
   spec.name = name;
   models::PartType block;
@@ -67,22 +105,16 @@ std::string BoxWorld(const std::string& name, int n, int layers, bool hollow) {
         p.type = "block";
         p.position = {s * (x + 0.5), s * (y + 0.5), s * (z + 0.5)};
         if (z > 0) p.needs.push_back(Id("b", x, y, z - 1));
-        p.entry = x == 0;
-        p.has_access_from = true;
-        const int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
-        for (int k = 0; k < 4; ++k) {
-          const int qx = x + dx[k], qy = y + dy[k];
-          if (qx >= 0 && qy >= 0 && qx < n && qy < n && !inside(qx, qy)) p.access_from.push_back(Id("b", qx, qy, z));
-        }
         spec.parts.push_back(std::move(p));
       }
     }
   }
-  const models::Blueprint bp = models::Blueprint::Build(std::move(spec));
-  return HallwayWorld(name, models::BlueprintToYaml(bp), n, s,
-                      std::string(hollow ? "An empty" : "A solid") + " box of " + std::to_string(n) + " x " +
-                          std::to_string(n) + " x " + std::to_string(layers) +
-                          " blocks at the end of a hallway: complex reachability, simple physical dependencies.");
+  const std::string note = std::string(hollow ? "An empty" : "A solid") + " box of " + std::to_string(n) + " x " +
+                           std::to_string(n) + " x " + std::to_string(layers) +
+                           " blocks at the end of a hallway: complex reachability, simple physical dependencies.";
+  auto text = [&] { return HallwayWorld(name, models::BlueprintToYaml(models::Blueprint::Build(models::BlueprintSpec(spec))), n, s, width, note); };
+  if (std::string refused = DeriveAccess(text(), spec); !refused.empty()) return {refused, "", {}};
+  return {"", text(), {}};
 }
 
 models::PartType Board(const std::string& name, double length, double width, double thickness) {
@@ -171,8 +203,10 @@ std::string BoardRowsWorld(int rows) {
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> GeneratorNames() {
-  return {{"solid-box", "a solid box of stacked blocks at the end of a hallway (--size N: 5, --layers L: 4)"},
-          {"empty-box", "a hollow box of stacked blocks at the end of a hallway (--size N: 6, --layers L: 4)"},
+  return {{"solid-box", "a solid box of stacked blocks at the end of a hallway (--size N: 5, 2..16; --layers L: 4, 1..8;\n"
+                        "             --hallway-width W: the box + 1.4 m, down to the box's width)"},
+          {"empty-box", "a hollow box of stacked blocks at the end of a hallway (--size N: 6, 3..16; --layers L: 4, 1..8;\n"
+                        "             --hallway-width W)"},
           {"board-box", "a log-cabin box of boards, 2 assembly + 2 delivery robots (--layers L: 6)"},
           {"board-rows", "rows of boards on the floor between walls, laid from the far end (--layers ROWS: 5)"},
           {"airplane", "the model airplane: scaffolding, mesh skin and wings (--size STATIONS: 18, --layers STOREYS: 4)"}};
@@ -180,10 +214,10 @@ std::vector<std::pair<std::string, std::string>> GeneratorNames() {
 
 std::optional<GeneratedWorld> GenerateWorld(const std::string& name, const GenerateOptions& o) {
   auto or_default = [](int value, int fallback) { return value > 0 ? value : fallback; };
-  if (name == "solid-box") return GeneratedWorld{BoxWorld(name, or_default(o.size, 5), or_default(o.layers, 4), false), {}};
-  if (name == "empty-box") return GeneratedWorld{BoxWorld(name, or_default(o.size, 6), or_default(o.layers, 4), true), {}};
-  if (name == "board-box") return GeneratedWorld{BoardBoxWorld(or_default(o.layers, 6)), {}};
-  if (name == "board-rows") return GeneratedWorld{BoardRowsWorld(or_default(o.layers, 5)), {}};
+  if (name == "solid-box") return BoxWorld(name, or_default(o.size, 5), or_default(o.layers, 4), false, o.hallway_width);
+  if (name == "empty-box") return BoxWorld(name, or_default(o.size, 6), or_default(o.layers, 4), true, o.hallway_width);
+  if (name == "board-box") return GeneratedWorld{"", BoardBoxWorld(or_default(o.layers, 6)), {}};
+  if (name == "board-rows") return GeneratedWorld{"", BoardRowsWorld(or_default(o.layers, 5)), {}};
   if (name == "airplane") return AirplaneWorld(std::max(6, or_default(o.size, 18)), or_default(o.layers, 4));
   return std::nullopt;
 }

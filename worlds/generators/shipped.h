@@ -14,11 +14,13 @@ namespace cobuild::worlds {
 struct GenerateOptions {
   int size{0};    ///< blocks per side of a box, or stations of the airplane
   int layers{0};  ///< block layers, rows, or storeys of the airplane
+  double hallway_width{0.0};  ///< m, the boxes' hallway; 0: the box and a 0.7 m lane each side
 };
 
 /// A generated world file and the files it refers to (meshes), each as a
 /// path relative to the world file and its contents.
 struct GeneratedWorld {
+  std::string refused;  ///< why these options make no buildable world (then nothing else is set)
   std::string yaml;
   std::vector<std::pair<std::string, std::string>> files;
 };

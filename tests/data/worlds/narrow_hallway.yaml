@@ -1,5 +1,7 @@
-# A hallway 0.5 m wide built of 0.4 m blocks: an empty robot fits, a robot
-# carrying a block (footprint radius 0.28 m) does not. validate and run agree.
+# A hallway 0.5 m wide built of 0.4 m blocks: an empty robot (0.3 m) fits, a
+# robot carrying a block does not at any heading (0.4 m and the planner's
+# clearances: 4 cm, and half a cell's diagonal for the grid). validate and
+# run agree.
 format_version: 1
 name: narrow-hallway
 blueprint:
