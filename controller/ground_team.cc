@@ -225,9 +225,25 @@ bool GroundTeam::StepTo(RobotId robot, const Eigen::Vector2d& to) {
   std::optional<FloorPath> path = plan();
   if (!path) {
     const double near = 2.0 * map_.robots.radius + 2.0 * PlannerSettings{}.clearance + PlannerSettings{}.cell;
+    std::vector<Eigen::Vector2d> close;
+    for (const Eigen::Vector2d& q : others) {
+      if ((q - from).norm() < near) close.push_back(q);
+    }
     std::erase_if(others, [&](const Eigen::Vector2d& q) { return (q - from).norm() < near; });
     planner_.SetParked(others);
     path = plan();
+    // it must not touch the near ones on the way: no closer to one than it
+    // starts, and never within two bodies
+    const double touch = 2.0 * map_.robots.radius + 0.01;
+    for (std::size_t k = 1; path && k < path->points.size(); ++k) {
+      const Eigen::Vector2d a = path->points[k - 1], ab = path->points[k] - a;
+      for (const Eigen::Vector2d& q : close) {
+        const double t = ab.squaredNorm() > 0 ? std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+        const double d = (q - (a + t * ab)).norm();
+        if (d < touch && d < (q - from).norm() - 1e-9) path.reset();
+        if (!path) break;
+      }
+    }
   }
   return path && io_->Step(robot, *path).done;
 }
@@ -680,7 +696,13 @@ void GroundTeam::AssemblyPlaced(int i) {
   // robots in its way, or that it would shut in, move first (with v not yet
   // down: the way out of a closing box is through v's place)
   if (physics_) ClearFootprint(v, i);
-  io_->PutDown(Assembler(i));
+  if (const Outcome down = io_->PutDown(Assembler(i)); !down) {
+    // a robot did not get out of its way: it holds the part and tries again
+    assembly_[i].Receive(v);
+    blocked_a_[i] = "the world refused to put " + bp_.part(v).id + " down: " + down.why;
+    io_->WakeAt(Assembler(i), io_->now() + kRetry);
+    return;
+  }
   {
     ScopedTimer timed(times_.ordering_s);
     mass_.Place(v);

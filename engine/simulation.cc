@@ -17,6 +17,7 @@
 #include "engine/referee.h"
 #include "engine/run.h"
 #include "models/error.h"
+#include "models/geometry.h"
 
 namespace cobuild::engine {
 namespace {
@@ -77,6 +78,7 @@ class Simulation final : public controller::RobotWorld {
     if (options.log) report_.log.reserve(8 * static_cast<std::size_t>(bp_.size()) + 64);  // about 6 events a part: no regrowth
     report_.placements.reserve(static_cast<std::size_t>(bp_.size()));
     if (options.physics) floor_.emplace(world);
+    part_bounds_ = models::PartBounds(bp_);
     Deploy();
   }
 
@@ -229,6 +231,10 @@ class Simulation final : public controller::RobotWorld {
     b.doing = Body::Doing::kNothing;
     b.state.working = false;
     b.state.working_on = -1;
+    if (const auto on = RobotUnder(v)) {
+      b.held.push_back(v);  // it still holds the part, at its working spot
+      return Refuse(r, "put down " + PartName(v), "a robot stands where it goes: " + controller::RobotName(*on));
+    }
     referee_.PartDown(v, placed_, now_);
     placed_[v] = 1;
     if (floor_) floor_->SetPlaced(placed_);
@@ -319,6 +325,26 @@ class Simulation final : public controller::RobotWorld {
       case Body::Doing::kDriving: return "it is driving";
       case Body::Doing::kLoading: return "it is loading";
       case Body::Doing::kPlacing: return "it is placing a part";
+    }
+    return std::nullopt;
+  }
+
+  // A robot whose body stands where part v goes (v low enough to be in the
+  // robots' way), if any.
+  std::optional<RobotId> RobotUnder(PartIndex v) const {
+    const Eigen::AlignedBox3d box = part_bounds_[v];
+    if (!controller::InTheWayOfRobots(box)) return std::nullopt;
+    const Eigen::AlignedBox2d foot = models::Footprint(box);
+    for (int t = 0; t < 2; ++t) {
+      const std::vector<Body>& team = t == 0 ? assembly_ : delivery_;
+      for (std::size_t k = 0; k < team.size(); ++k) {
+        const RobotState& s = team[k].state;
+        for (const Eigen::Vector2d& p : {s.position, s.moving ? s.destination : s.position}) {
+          if (models::BoxDistance(foot, p) < world_.robots.radius) {
+            return RobotId{t == 0 ? Team::kAssembly : Team::kDelivery, static_cast<int>(k)};
+          }
+        }
+      }
     }
     return std::nullopt;
   }
@@ -465,7 +491,8 @@ class Simulation final : public controller::RobotWorld {
   RunOptions options_;
   std::unique_ptr<controller::Controller> controller_;
   Referee referee_;
-  std::optional<controller::FloorPlanner> floor_;  // physics on: walls and placed parts, for steps and reach
+  std::optional<controller::FloorPlanner> floor_;  // physics on: walls and placed parts, for reach
+  std::vector<Eigen::AlignedBox3d> part_bounds_;
   double handover_reach_;           // m between two robots' centres for a handover
   double stall_limit_s_;
   std::vector<Body> assembly_, delivery_;
