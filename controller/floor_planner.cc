@@ -213,6 +213,14 @@ std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, cons
   return seen;
 }
 
+std::vector<char> FloorPlanner::CellsWhere(const std::function<bool(const Eigen::Vector2d&)>& keep) const {
+  std::vector<char> out(static_cast<std::size_t>(nx_) * ny_, 0);
+  for (int y = 0; y < ny_; ++y) {
+    for (int x = 0; x < nx_; ++x) out[Index(x, y)] = keep(Centre(x, y)) ? 1 : 0;
+  }
+  return out;
+}
+
 bool FloorPlanner::InCells(const std::vector<char>& cells, const Eigen::Vector2d& p) const {
   const int x = static_cast<int>(std::floor((p.x() - origin_.x()) / settings_.cell));
   const int y = static_cast<int>(std::floor((p.y() - origin_.y()) / settings_.cell));

@@ -88,6 +88,8 @@ class FloorPlanner {
   /// `target` (Plan's goal test, without the path).
   bool AnyStandingSpot(const std::vector<char>& cells, const Eigen::Vector2d& target, double reach,
                        const Eigen::AlignedBox2d* keep_clear) const;
+  /// The cells whose centre `keep` accepts (for Plan's `goal_cells`).
+  std::vector<char> CellsWhere(const std::function<bool(const Eigen::Vector2d&)>& keep) const;
   /// Whether p lies in one of `cells` (from ConnectedCells).
   bool InCells(const std::vector<char>& cells, const Eigen::Vector2d& p) const;
   /// Whether any robot at `from` can drive to within `reach` of `target`.

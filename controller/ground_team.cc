@@ -207,19 +207,25 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
 // with its own footprint (and load), clear of every other robot. Whether it
 // went.
 bool GroundTeam::StepTo(RobotId robot, const Eigen::Vector2d& to) {
+  if ((to - Spot(io_->robot(robot))).norm() < 1e-9) return true;
+  return StepWithin(robot, to, 0.75 * PlannerSettings{}.cell, nullptr);
+}
+
+// A robot steps to a spot within `within` of `to` (among `goals` when
+// given): a drive like any other, planned with its own footprint (and
+// load), clear of every other robot. Whether it went.
+bool GroundTeam::StepWithin(RobotId robot, const Eigen::Vector2d& to, double within, const std::vector<char>* goals) {
   const RobotState& s = io_->robot(robot);
   const Eigen::Vector2d from = Spot(s);
-  if ((to - from).norm() < 1e-9) return true;
   if (s.working) return false;  // at work (placing, loading): it stays
   const PartIndex load = robot.team == Team::kDelivery ? s.carrying : -1;
-  const double within = 0.75 * PlannerSettings{}.cell;
   auto plan = [&] {
-    return load >= 0 ? planner_.PlanCarrying(from, s.heading, LoadExtent(bp_.type_of(load)), to, within)
-                     : planner_.Plan(from, to, within);
+    return load >= 0 ? planner_.PlanCarrying(from, s.heading, LoadExtent(bp_.type_of(load)), to, within, nullptr, goals)
+                     : planner_.Plan(from, to, within, nullptr, goals);
   };
   // clear of every other robot; when they stand too close round it for
-  // that, clear of those further off (it moves away from the near ones: the
-  // engine's sweep judges whether it touches one)
+  // that, clear of those further off, and never closer to a near one than
+  // it starts nor within two bodies of it
   std::vector<Eigen::Vector2d> others = robot.team == Team::kDelivery ? Everyone(-1, robot.index) : Everyone(robot.index, -1);
   planner_.SetParked(others);
   std::optional<FloorPath> path = plan();
@@ -232,8 +238,6 @@ bool GroundTeam::StepTo(RobotId robot, const Eigen::Vector2d& to) {
     std::erase_if(others, [&](const Eigen::Vector2d& q) { return (q - from).norm() < near; });
     planner_.SetParked(others);
     path = plan();
-    // it must not touch the near ones on the way: no closer to one than it
-    // starts, and never within two bodies
     const double touch = 2.0 * map_.robots.radius + 0.01;
     for (std::size_t k = 1; path && k < path->points.size(); ++k) {
       const Eigen::Vector2d a = path->points[k - 1], ab = path->points[k] - a;
@@ -245,7 +249,7 @@ bool GroundTeam::StepTo(RobotId robot, const Eigen::Vector2d& to) {
       }
     }
   }
-  return path && io_->Step(robot, *path).done;
+  return path && path->points.size() > 1 && io_->Step(robot, *path).done;
 }
 
 // Whether placing a part with this footprint would cut an assembly robot at
@@ -363,7 +367,13 @@ void GroundTeam::ClearFootprint(PartIndex v, int placer) {
       loaded_planner_.SetParked(others);
       free = loaded_planner_.NearestFree(position, 1.5, &reachable, &position);
     }
-    if (free && StepTo(robot, *free) && robot.team == Team::kAssembly && *free != position) {
+    bool moved = free && StepTo(robot, *free);
+    if (!moved) {
+      // any spot out of its way it can drive to, within 1.5 m
+      const std::vector<char> out = planner_.CellsWhere([&](const Eigen::Vector2d& c) { return !in_the_way(c); });
+      moved = StepWithin(robot, position, 1.5, &out);
+    }
+    if (moved && robot.team == Team::kAssembly && Spot(io_->robot(robot)) != position) {
       Announce(robot.index);  // where to find it now
     }
   };

@@ -110,6 +110,7 @@ class GroundTeam : public Controller {
   const std::vector<char>* Lasting() const { return lasting_loaded_.empty() ? nullptr : &lasting_loaded_; }
   std::vector<Eigen::Vector2d> Everyone(int except_assembly, int except_delivery, int coming_to = -1) const;
   bool StepTo(RobotId robot, const Eigen::Vector2d& to);
+  bool StepWithin(RobotId robot, const Eigen::Vector2d& to, double within, const std::vector<char>* goals);
   std::optional<FloorPath> PlanDrive(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
                                      int except_assembly, int except_delivery, PartIndex load,
                                      const Eigen::AlignedBox2d* keep_clear, std::string* why);
