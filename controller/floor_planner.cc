@@ -477,8 +477,16 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     return st;
   };
   const double turn_cost = step * world_->robots.speed / (world_->robots.turn_rate * M_PI / 180.0);  // m of driving
-  const int sx = CellOf(from.x(), 0), sy = CellOf(from.y(), 1);
+  int sx = CellOf(from.x(), 0), sy = CellOf(from.y(), 1);
   if (sx < 0 || sy < 0 || sx >= nx_ || sy >= ny_) return std::nullopt;
+  if (blocked_[Index(sx, sy)]) {
+    // as in Plan: it may shuffle a few centimetres to the nearest free cell
+    constexpr double kShuffle = 0.1;  // m
+    const auto start = NearestFree(from, kShuffle);
+    if (!start) return std::nullopt;
+    sx = CellOf(start->x(), 0);
+    sy = CellOf(start->y(), 1);
+  }
   const int start_cell = Index(sx, sy);
   using Item = std::pair<double, std::int64_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;

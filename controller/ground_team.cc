@@ -413,6 +413,8 @@ void GroundTeam::ClearFootprint(PartIndex v, int placer) {
   }
   for (int j = 0; j < nd(); ++j) evacuate(Deliverer(j), -1, j);
   placed_[v] = was;
+  planner_.SetPlaced(placed_);  // v is not down until PutDown says so
+  loaded_planner_.SetPlaced(placed_);
 }
 
 // The floor a loaded robot can reach from the depot now (the placed parts

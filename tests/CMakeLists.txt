@@ -69,6 +69,13 @@ add_test(NAME cli.movie_without_ffmpeg COMMAND ${expect} 2 "--movie needs ffmpeg
 cli_test(render_unknown_part 2 "unknown_part_log.csv:4:1: error: part 'h9' is not in the world's blueprint" render ${bad}/unknown_part_log.csv --world ${examples}/hallway_world.yaml --frames frames_bad)
 cli_test(render_needs_output 2 "needs --frames DIR and/or --movie" render ${examples}/hallway_world.yaml)
 cli_test(generate_unknown 2 "unknown world 'glider'" generate glider)
+cli_test(generate_hallway_narrower_than_the_box 2 "the hallway \\(0.5 m\\) is narrower than the box \\(1 m\\)"
+         generate solid-box --size 5 --hallway-width 0.5)
+cli_test(generate_box_too_large 2 "a box is at most 16 blocks wide" generate solid-box --size 40)
+cli_test(derive_diff_names_the_edges_it_adds 1 "\\+ needs plank <- left: it rests on it"
+         derive ${CMAKE_SOURCE_DIR}/tests/data/worlds/posts_and_plank.yaml --diff)
+cli_test(derive_writes_a_blueprint 0 "needs: \\[left, right\\]" derive ${CMAKE_SOURCE_DIR}/tests/data/worlds/posts_and_plank.yaml)
+cli_test(derive_missing_file 2 "error" derive ${CMAKE_SOURCE_DIR}/tests/data/worlds/no_such_world.yaml)
 cli_test(generate_airplane_needs_output 2 "refers to mesh files: give --output FILE" generate airplane)
 cli_test(partition_far_points 2 "far_points.csv:3:1: error: coordinate 1e300 is absurd \\(limit 10000 m\\)" partition --points ${bad}/far_points.csv --robots 2)
 cli_test(partition_small 0 "hulls pairwise disjoint  yes" partition --random 60 --robots 3 --sets 2)
