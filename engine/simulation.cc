@@ -231,7 +231,7 @@ class Simulation final : public controller::RobotWorld {
     b.doing = Body::Doing::kNothing;
     b.state.working = false;
     b.state.working_on = -1;
-    if (const auto on = RobotUnder(v)) {
+    if (const auto on = options_.physics ? RobotUnder(v) : std::nullopt) {  // off: no floor is modelled
       b.held.push_back(v);  // it still holds the part, at its working spot
       return Refuse(r, "put down " + PartName(v), "a robot stands where it goes: " + controller::RobotName(*on));
     }
