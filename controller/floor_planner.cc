@@ -32,6 +32,26 @@ bool SegmentCrosses(const Eigen::AlignedBox2d& box, const Eigen::Vector2d& a, co
   return true;
 }
 
+// The 8 grid neighbours of cell `at` (nx cells a row) that `open` accepts,
+// with no corner cut between two it does not, each with the length of the
+// step to it: visit(q, length).
+template <class Open, class Visit>
+void ForEachStep(int at, int nx, int ny, double cell, const Open& open, const Visit& visit) {
+  const int x = at % nx, y = at / nx;
+  const double diagonal = std::sqrt(2.0) * cell;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      const int qx = x + dx, qy = y + dy;
+      if (qx < 0 || qy < 0 || qx >= nx || qy >= ny) continue;
+      const int q = qy * nx + qx;
+      if (!open(q)) continue;
+      if (dx != 0 && dy != 0 && (!open(y * nx + qx) || !open(qy * nx + x))) continue;
+      visit(q, dx != 0 && dy != 0 ? diagonal : cell);
+    }
+  }
+}
+
 Eigen::Vector2d Turned(const Eigen::Vector2d& v, double heading) {
   const double c = std::cos(heading), s = std::sin(heading);
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
@@ -262,7 +282,6 @@ std::vector<int> FloorPlanner::Search(int start, const std::function<bool(int)>&
   cost[start] = 0.0;
   open.push({heuristic(start), start});
   int goal = -1;
-  const double diagonal = std::sqrt(2.0) * settings_.cell;
   while (!open.empty()) {
     const auto [f, at] = open.top();
     open.pop();
@@ -271,24 +290,14 @@ std::vector<int> FloorPlanner::Search(int start, const std::function<bool(int)>&
       goal = at;
       break;
     }
-    const int x = at % nx_, y = at / nx_;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        const int qx = x + dx, qy = y + dy;
-        if (qx < 0 || qy < 0 || qx >= nx_ || qy >= ny_) continue;
-        const int q = Index(qx, qy);
-        if (blocked(q)) continue;
-        // no corner cutting between two blocked cells
-        if (dx != 0 && dy != 0 && (blocked(Index(x + dx, y)) || blocked(Index(x, y + dy)))) continue;
-        const double c = cost[at] + (dx != 0 && dy != 0 ? diagonal : settings_.cell);
-        if (c < cost[q]) {
-          cost[q] = c;
-          parent[q] = at;
-          open.push({c + heuristic(q), q});
-        }
+    ForEachStep(at, nx_, ny_, settings_.cell, [&](int q) { return !blocked(q); }, [&](int q, double step) {
+      const double c = cost[at] + step;
+      if (c < cost[q]) {
+        cost[q] = c;
+        parent[q] = at;
+        open.push({c + heuristic(q), q});
       }
-    }
+    });
   }
   std::vector<int> cells;
   for (int at = goal; at >= 0; at = parent[at]) cells.push_back(at);
@@ -442,7 +451,7 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   enum : std::uint8_t { kTested = 1, kFree = 2, kTurnTested = 4, kTurnFree = 8 };
   auto static_free = [&](int at, int k) {
     std::uint8_t& f = lattice_static_[static_cast<std::size_t>(at) * K + k];
-    if (!(f & kTested)) f |= kTested | (clear(at, k * S) ? kFree : 0);
+    if (!(f & kTested)) f = static_cast<std::uint8_t>(f | kTested | (clear(at, k * S) ? kFree : 0));
     return (f & kFree) != 0;
   };
   // the robots: parked ones stand in the way of the body and the load
@@ -451,18 +460,18 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   };
   // a turn of one lattice step at cell `at`, from k towards k + dk
   auto turn_free = [&](int at, int k, int dk) {
-    const int from = dk > 0 ? k : (k + K - 1) % K;  // the turn from `from` to from + 1
-    std::uint8_t& f = lattice_static_[static_cast<std::size_t>(at) * K + from];
+    const int lower = dk > 0 ? k : (k + K - 1) % K;  // the turn from `lower` to lower + 1
+    std::uint8_t& f = lattice_static_[static_cast<std::size_t>(at) * K + lower];
     if (!(f & kTurnTested)) {
       bool ok = true;
-      for (int m = 1; m < S && ok; ++m) ok = clear(at, from * S + m);
-      f |= kTurnTested | (ok ? kTurnFree : 0);
+      for (int m = 1; m < S && ok; ++m) ok = clear(at, lower * S + m);
+      f = static_cast<std::uint8_t>(f | kTurnTested | (ok ? kTurnFree : 0));
     }
     if (!(f & kTurnFree) || !free_state(at, (k + dk + K) % K)) return false;
     if (parked_.empty()) return true;
     const Eigen::Vector2d c = Centre(at % nx_, at / nx_);
     for (int m = 1; m < S; ++m) {
-      if (!LoadParkedClear(c, (from * S + m) * step / S, load)) return false;
+      if (!LoadParkedClear(c, (lower * S + m) * step / S, load)) return false;
     }
     return true;
   };
@@ -510,7 +519,6 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     open.push({c + heuristic(s), s});
   }
   std::int64_t goal = -1;
-  const double diagonal = std::sqrt(2.0) * settings_.cell;
   while (!open.empty()) {
     const auto [f, s] = open.top();
     open.pop();
@@ -532,17 +540,8 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     for (int dk : {-1, 1}) {
       if (turn_free(at, k, dk)) relax(static_cast<std::int64_t>(at) * K + (k + dk + K) % K, g + turn_cost);
     }
-    const int x = at % nx_, y = at / nx_;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        const int qx = x + dx, qy = y + dy;
-        if (qx < 0 || qy < 0 || qx >= nx_ || qy >= ny_) continue;
-        if (!free_state(Index(qx, qy), k)) continue;
-        if (dx != 0 && dy != 0 && (!free_state(Index(x + dx, y), k) || !free_state(Index(x, y + dy), k))) continue;
-        relax(static_cast<std::int64_t>(Index(qx, qy)) * K + k, g + (dx != 0 && dy != 0 ? diagonal : settings_.cell));
-      }
-    }
+    ForEachStep(at, nx_, ny_, settings_.cell, [&](int q) { return free_state(q, k); },
+                [&](int q, double length) { relax(static_cast<std::int64_t>(q) * K + k, g + length); });
   }
   if (goal < 0) return std::nullopt;
   std::vector<std::pair<Eigen::Vector2d, double>> poses;

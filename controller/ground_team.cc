@@ -156,9 +156,9 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
   std::vector<char> connected;
   if (!physics_) {
     const double d = (target - from).norm();
-    if (d <= within) return FloorPath{{from}, 0.0};
+    if (d <= within) return FloorPath{{from}, 0.0, {}};
     const Eigen::Vector2d end = target + (from - target) * (within / d);
-    return FloorPath{{from, end}, (end - from).norm()};
+    return FloorPath{{from, end}, (end - from).norm(), {}};
   }
   ScopedTimer timed(times_.paths_s);
   const RobotId driver = except_delivery >= 0 ? Deliverer(except_delivery) : Assembler(std::max(0, except_assembly));

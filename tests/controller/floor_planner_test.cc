@@ -90,7 +90,9 @@ TEST(FloorPlanner, ALongLoadGoesThroughACorridorLengthwise) {
   ASSERT_EQ(path->headings.size(), path->points.size());
   // in the corridor (|x| < 0.9) it carries the plank along it
   for (std::size_t k = 0; k < path->points.size(); ++k) {
-    if (std::abs(path->points[k].x()) < 0.9) EXPECT_NEAR(std::abs(LoadTurn(0.0, path->headings[k])), 0.0, 1e-9) << k;
+    if (std::abs(path->points[k].x()) < 0.9) {
+      EXPECT_NEAR(std::abs(LoadTurn(0.0, path->headings[k])), 0.0, 1e-9) << k;
+    }
     EXPECT_TRUE(planner.FreeCarrying(path->points[k], path->headings[k], plank) || k == 0) << k;
   }
   EXPECT_GT(path->points.back().x(), 1.1);  // in the room

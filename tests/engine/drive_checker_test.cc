@@ -19,7 +19,7 @@ TEST(DriveChecker, PlannedPathsAreClear) {
   const std::vector<char> placed(w.blueprint->size(), 0);
   EXPECT_EQ(FirstCollidingSegment(w, placed, {}, *path, {0.2, 0.2, 0.2}), -1);
   // the straight line goes through the wall
-  const FloorPath straight{{w.depot, {5.2, 0}}, 4.9};
+  const FloorPath straight{{w.depot, {5.2, 0}}, 4.9, {}};
   EXPECT_EQ(FirstCollidingSegment(w, placed, {}, straight, {0.2, 0.2, 0.2}), 0);
 }
 
@@ -27,13 +27,13 @@ TEST(PathSweep, ASweepThroughAPlacedPartIsCaught) {
   const models::World w = Room("", "    - {id: crate, type: crate, at: [3, 0, 0.2]}\n");
   std::vector<char> placed(w.blueprint->size(), 0);
   placed[1] = 1;
-  const FloorPath straight{{{0.3, 0}, {5.0, 0}}, 4.7};
+  const FloorPath straight{{{0.3, 0}, {5.0, 0}}, 4.7, {}};
   EXPECT_EQ(FirstCollidingSegment(w, placed, {}, straight, {0.2, 0.2, 0.2}), 0);
   // the same line is clear when the crate is not there
   placed[1] = 0;
   EXPECT_EQ(FirstCollidingSegment(w, placed, {}, straight, {0.2, 0.2, 0.2}), -1);
   // a parked robot in the way is hit too, on the second segment
-  const FloorPath two{{{0.3, 0}, {1.0, 0}, {5.0, 0}}, 4.7};
+  const FloorPath two{{{0.3, 0}, {1.0, 0}, {5.0, 0}}, 4.7, {}};
   const std::vector<Eigen::Vector2d> parked{{2.0, 0.1}};
   EXPECT_EQ(FirstCollidingSegment(w, placed, parked, two, {0.2, 0.2, 0.2}), 1);
   // a load that overhangs the robot hits a low overhead part the body alone passes under

@@ -70,17 +70,17 @@ TEST(Referee, ADriveThroughAWallOrARobotIsRefused) {
   const models::World w = Chain();
   Referee referee(w, true);
   const std::vector<char> none(3, 0);
-  const controller::FloorPath through_wall{{{0, 2.0}, {1, 2.0}}, 1.0};
+  const controller::FloorPath through_wall{{{0, 2.0}, {1, 2.0}}, 1.0, {}};
   const auto hit = referee.CheckDrive(none, {}, through_wall, -1);
   ASSERT_TRUE(hit.has_value());
   EXPECT_NE(hit->find("path_collision: segment 0 of 1"), std::string::npos) << *hit;
-  const controller::FloorPath clear{{{0, -0.5}, {2, -0.5}}, 2.0};
+  const controller::FloorPath clear{{{0, -0.5}, {2, -0.5}}, 2.0, {}};
   EXPECT_FALSE(referee.CheckDrive(none, {}, clear, -1).has_value());
   // a robot at rest on the way
   const std::vector<Eigen::Vector2d> parked{{1.0, -0.5}};
   EXPECT_TRUE(referee.CheckDrive(none, parked, clear, -1).has_value());
   // a placed part on the way
-  const controller::FloorPath over_b{{{0.5, 0}, {1.5, 0}}, 1.0};
+  const controller::FloorPath over_b{{{0.5, 0}, {1.5, 0}}, 1.0, {}};
   std::vector<char> b_placed(3, 0);
   b_placed[1] = 1;
   EXPECT_TRUE(referee.CheckDrive(b_placed, {}, over_b, -1).has_value());

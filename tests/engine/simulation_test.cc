@@ -210,7 +210,7 @@ class Teleporter final : public controller::Controller {
   void Woken(controller::RobotId robot, controller::Wake, controller::RobotWorld& io) override {
     const Eigen::Vector2d from = io.robot(robot).position;
     const Eigen::Vector2d boxed = io.map().blueprint->part(2).position.head<2>();
-    const controller::FloorPath straight{{from, boxed}, (boxed - from).norm()};
+    const controller::FloorPath straight{{from, boxed}, (boxed - from).norm(), {}};
     drive = io.Drive(robot, straight);
     place = io.Place(robot, 2, straight);
     position_after = io.robot(robot).position;
@@ -261,9 +261,9 @@ class Stepper final : public controller::Controller {
     if (woken++ > 0) return;
     from = io.robot(robot).position;
     to = from + 0.5 * (Eigen::Vector2d(3.0, 0.0) - from).normalized();
-    first = io.Step(robot, {{from, to}, 0.5});
+    first = io.Step(robot, {{from, to}, 0.5, {}});
     const Eigen::Vector2d beyond(to.x(), 1.5);  // the wall is at y = 1.05
-    second = io.Step(robot, {{to, beyond}, (beyond - to).norm()});
+    second = io.Step(robot, {{to, beyond}, (beyond - to).norm(), {}});
   }
   void Hear(controller::RobotId, const controller::Message&, controller::RobotWorld&) override {}
   void Tick(controller::RobotWorld&) override {}
