@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <numeric>
 
 #include "controller/access_graph.h"
@@ -48,27 +49,22 @@ Derivation DeriveGraphs(const models::World& world) {
   for (std::size_t k = 0; k < order.size(); ++k) rank[order[k]] = static_cast<int>(k);
   auto ancestors = [&](const std::vector<PartIndex>& parents, PartIndex skip_below) {
     // the derived ancestors through `parents`, leaving out skip_below and what rests on it
+    std::vector<signed char> on_skip(static_cast<std::size_t>(bp.size()), -1);  // -1 unknown, 0 no, 1 yes
+    std::function<bool(PartIndex)> rests_on_skip = [&](PartIndex x) {
+      if (on_skip[x] < 0) {
+        on_skip[x] = x == skip_below ? 1 : 0;
+        for (PartIndex y : d.needs[x]) on_skip[x] = static_cast<signed char>(on_skip[x] || rests_on_skip(y));
+      }
+      return on_skip[x] == 1;
+    };
     std::vector<char> seen(static_cast<std::size_t>(bp.size()), 0);
     std::vector<PartIndex> stack(parents.begin(), parents.end()), out;
     while (!stack.empty()) {
       const PartIndex u = stack.back();
       stack.pop_back();
-      if (seen[u] || u == skip_below) continue;
+      if (seen[u]) continue;
       seen[u] = 1;
-      bool above_skip = false;  // u depends on skip_below: it goes too
-      if (skip_below >= 0) {
-        std::vector<PartIndex> up(d.needs[u].begin(), d.needs[u].end());
-        std::vector<char> visited(static_cast<std::size_t>(bp.size()), 0);
-        while (!up.empty() && !above_skip) {
-          const PartIndex x = up.back();
-          up.pop_back();
-          if (visited[x]) continue;
-          visited[x] = 1;
-          above_skip = x == skip_below;
-          for (PartIndex y : d.needs[x]) up.push_back(y);
-        }
-      }
-      if (above_skip) continue;
+      if (skip_below >= 0 && rests_on_skip(u)) continue;
       out.push_back(u);
       for (PartIndex w : d.needs[u]) stack.push_back(w);
     }

@@ -124,7 +124,7 @@ class Simulation final : public controller::RobotWorld {
   Outcome Drive(RobotId r, const controller::FloorPath& path, double linger_s) override {
     Body& b = body(r);
     if (const auto why = Idle(b)) return Refuse(r, "drive", *why);
-    if (const auto why = BadPath(b, path, b.state.position)) return Refuse(r, "drive", *why);
+    if (const auto why = BadPath(path, b.state.position)) return Refuse(r, "drive", *why);
     if (options_.physics) {
       if (const auto hit = referee_.CheckDrive(placed_, AtRest(r), path, b.state.carrying, b.state.heading)) {
         return Refuse(r, "drive", *hit);
@@ -143,7 +143,7 @@ class Simulation final : public controller::RobotWorld {
     Body& b = body(r);
     if (b.state.working) return Refuse(r, "step", "it is at work");
     const Eigen::Vector2d from = b.state.moving ? b.state.destination : b.state.position;
-    if (const auto why = BadPath(b, path, from)) return Refuse(r, "step", *why);
+    if (const auto why = BadPath(path, from)) return Refuse(r, "step", *why);
     if (options_.physics) {
       if (const auto hit = referee_.CheckDrive(placed_, AtRest(r), path, b.state.carrying, b.state.heading)) {
         return Refuse(r, "step", *hit);
@@ -204,7 +204,7 @@ class Simulation final : public controller::RobotWorld {
     const auto held = std::find(b.held.begin(), b.held.end(), part);
     if (held == b.held.end()) return Refuse(r, action, "it does not hold the part");
     if (placed_[part]) return Refuse(r, action, "the part is placed already");
-    if (const auto why = BadPath(b, path, b.state.position)) return Refuse(r, action, *why);
+    if (const auto why = BadPath(path, b.state.position)) return Refuse(r, action, *why);
     const Eigen::Vector2d spot = path.points.back(), target = bp_.part(part).position.head<2>();
     const bool in_reach = floor_ ? floor_->CanReach(spot, target, world_.robots.reach + 1e-9)
                                  : (spot - target).norm() <= world_.robots.reach + 1e-9;
@@ -237,7 +237,6 @@ class Simulation final : public controller::RobotWorld {
     }
     referee_.PartDown(v, placed_, now_);
     placed_[v] = 1;
-    if (floor_) floor_->SetPlaced(placed_);
     last_placement_t_ = now_;
     placed_now_ = true;
     Log(LogKind::kPlace, r, v, b.state.position);
@@ -293,7 +292,7 @@ class Simulation final : public controller::RobotWorld {
   double Start(const Body& b) const { return std::max(now_, b.busy_until); }
 
   // What is wrong with a path for a robot at `from`, if anything.
-  static std::optional<std::string> BadPath(const Body&, const controller::FloorPath& path, const Eigen::Vector2d& from) {
+  static std::optional<std::string> BadPath(const controller::FloorPath& path, const Eigen::Vector2d& from) {
     if (path.points.empty() || (path.points.front() - from).norm() > 1e-9) return "the path does not start where the robot stands";
     if (!path.headings.empty() && path.headings.size() != path.points.size()) return "the path has a heading for some waypoints only";
     return std::nullopt;
@@ -491,7 +490,7 @@ class Simulation final : public controller::RobotWorld {
   RunOptions options_;
   std::unique_ptr<controller::Controller> controller_;
   Referee referee_;
-  std::optional<controller::FloorPlanner> floor_;  // physics on: walls and placed parts, for reach
+  std::optional<controller::FloorPlanner> floor_;  // physics on: the walls an arm does not reach across
   std::vector<Eigen::AlignedBox3d> part_bounds_;
   double handover_reach_;           // m between two robots' centres for a handover
   double stall_limit_s_;
