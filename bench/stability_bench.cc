@@ -1,9 +1,11 @@
 // Per-placement check cost while building a 10 x 10 x 10 block cube one part
-// at a time (issue #5): the locality scheme (new part and 2 contact hops
-// dynamic, their neighbours fixed, early stop) against the naive way (every
-// placed part dynamic for the whole settle time) in the same run; and a
-// convex sweep in a world of 10^4 placed parts. Prints medians and a hash of
-// the verdicts next to the times.
+// at a time (issue #5, #18): the placement check (the static screen over the
+// whole structure, then the new part and 2 contact hops dynamic, their
+// neighbours fixed, early stop) against the same local check without the
+// screen, placement by placement in the same run, and against the naive way
+// (every placed part dynamic for the whole settle time); and a convex sweep
+// in a world of 10^4 placed parts. Prints medians and a hash of the verdicts
+// next to the times.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -43,15 +45,38 @@ int main(int argc, char** argv) {
   engine::StabilitySettings local_settings = engine::StabilitySettings::FromWorld(world.physics);
   engine::StabilitySettings naive_settings = local_settings;
   naive_settings.early_stop = false;
+  engine::StabilitySettings unscreened_settings = local_settings;
+  unscreened_settings.screen = false;
   engine::Structure local(world, local_settings);
+  engine::Structure unscreened(world, unscreened_settings);
   engine::Structure naive(world, naive_settings);
-  std::vector<double> local_ms, naive_ms, local_at_sample, local_steps, local_dynamic, local_fixed;
-  int unstable_local = 0, unstable_naive = 0, disagree = 0;
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  std::vector<double> local_ms, unscreened_ms, naive_ms, local_at_sample, local_steps, local_dynamic, local_fixed;
+  int unstable_local = 0, unstable_unscreened = 0, unstable_naive = 0, disagree = 0, whole = 0;
+  std::uint64_t hash = 0xcbf29ce484222325ULL, unscreened_hash = hash;
   for (models::PartIndex v = 0; v < parts; ++v) {
-    const auto t0 = Clock::now();
-    const engine::CheckResult r = local.Place(v);
-    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    // the two placement checks in turn, each first every other placement
+    engine::CheckResult r, u;
+    double ms = 0.0;
+    auto screened = [&] {
+      const auto t0 = Clock::now();
+      r = local.Place(v);
+      ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    };
+    auto plain = [&] {
+      const auto t0 = Clock::now();
+      u = unscreened.Place(v);
+      unscreened_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    };
+    if (v % 2 == 0) {
+      screened();
+      plain();
+    } else {
+      plain();
+      screened();
+    }
+    unstable_unscreened += !u.stable;
+    unscreened_hash = (unscreened_hash ^ (u.stable ? 1u : 2u)) * 0x100000001b3ULL;
+    whole += r.screen == engine::ScreenVerdict::kNoEquilibrium;
     local_ms.push_back(ms);
     local_steps.push_back(std::round(r.simulated_s / local_settings.scene.dt));
     local_dynamic.push_back(r.dynamic_parts);
@@ -68,15 +93,18 @@ int main(int argc, char** argv) {
       disagree += full.stable != r.stable;
     }
   }
-  const double lm = Median(local_ms), nm = Median(naive_ms), ls = Median(local_at_sample);
+  const double lm = Median(local_ms), nm = Median(naive_ms), ls = Median(local_at_sample), um = Median(unscreened_ms);
   std::printf("cube %dx%dx%d = %d parts, settle %.2f s, dt %.6f s\n", n, n, n, parts, local_settings.settle,
               local_settings.scene.dt);
   std::printf("| scheme | checks | median ms/placement | unstable verdicts |\n| --- | ---: | ---: | ---: |\n");
-  std::printf("| local (2 hops, early stop) | %zu | %.3f | %d |\n", local_ms.size(), lm, unstable_local);
+  std::printf("| screen, then local (2 hops, early stop) | %zu | %.3f | %d |\n", local_ms.size(), lm, unstable_local);
+  std::printf("| local without the screen | %zu | %.3f | %d |\n", unscreened_ms.size(), um, unstable_unscreened);
   std::printf("| local, at the naive samples | %zu | %.3f | |\n", local_at_sample.size(), ls);
   std::printf("| naive (all placed parts dynamic, full settle) | %zu | %.3f | %d |\n", naive_ms.size(), nm, unstable_naive);
   std::printf("ratio naive/local at the same placements: %.1fx; verdicts that disagree: %d; verdict hash %016llx\n",
               nm / ls, disagree, static_cast<unsigned long long>(hash));
+  std::printf("screen/no screen: %.2fx; full checks the screen asked for: %d; verdict hash without the screen %016llx\n",
+              lm / um, whole, static_cast<unsigned long long>(unscreened_hash));
   std::printf("local checks, medians: %.0f steps, %.0f dynamic and %.0f fixed parts\n", Median(local_steps),
               Median(local_dynamic), Median(local_fixed));
 

@@ -37,3 +37,12 @@ find_library(COBUILD_HACD_LIBRARY NAMES HACD-float64
 target_link_libraries(cobuild_bullet INTERFACE ${COBUILD_HACD_LIBRARY})
 add_library(cobuild::bullet ALIAS cobuild_bullet)
 message(STATUS "Bullet ${BULLET_VERSION_STRING} (${BULLET_DEFINITIONS})")
+
+# GLPK (libglpk-dev): the linear programme of the stability checks' static
+# screen (engine/equilibrium.cc). Debian ships no CMake config for it.
+find_path(COBUILD_GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(COBUILD_GLPK_LIBRARY glpk REQUIRED)
+add_library(cobuild_glpk INTERFACE)
+target_include_directories(cobuild_glpk SYSTEM INTERFACE "${COBUILD_GLPK_INCLUDE_DIR}")
+target_link_libraries(cobuild_glpk INTERFACE "${COBUILD_GLPK_LIBRARY}")
+add_library(cobuild::glpk ALIAS cobuild_glpk)

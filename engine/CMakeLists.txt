@@ -1,10 +1,11 @@
 # engine: the Bullet world, the checks, the reports and the event loop.
-# Depends on controller and models; Bullet is linked PRIVATE.
+# Depends on controller and models; Bullet and GLPK are linked PRIVATE.
 add_library(cobuild_engine
   bullet_scene.cc
   convex_decomposition.cc
   derivation.cc
   drive_checker.cc
+  equilibrium.cc
   referee.cc
   report.cc
   simulation.cc
@@ -13,4 +14,4 @@ add_library(cobuild_engine
 add_library(cobuild::engine ALIAS cobuild_engine)
 target_link_libraries(cobuild_engine
   PUBLIC cobuild::controller cobuild::models
-  PRIVATE cobuild::bullet)
+  PRIVATE cobuild::bullet cobuild::glpk)

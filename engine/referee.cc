@@ -54,6 +54,9 @@ void Referee::PartDown(models::PartIndex v, std::span<const char> placed, double
   start = Clock::now();
   const CheckResult r = structure_->Place(v);
   physics_s_ += Since(start);
+  ++(r.screen == ScreenVerdict::kNoEquilibrium ? checks_.whole
+     : r.screen == ScreenVerdict::kSuspended  ? checks_.suspended
+                                              : checks_.local);
   if (!r.stable) Violate("unstable", v, t, r.Describe(bp_));
 }
 
@@ -63,6 +66,11 @@ void Referee::Finish(double t) {
   const CheckResult r = structure_->CheckAll();  // one full dynamic check of the whole structure
   physics_s_ += Since(start);
   if (!r.stable) Violate("final_unstable", -1, t, r.Describe(bp_));
+  if (r.stable && !r.drifted.empty()) {
+    CheckResult crept;
+    crept.moved = r.drifted;
+    checks_.drift = crept.Describe(bp_) + " (came to rest; statics finds equilibrium)";
+  }
 }
 
 void Referee::Violate(const std::string& kind, models::PartIndex part, double t, const std::string& detail) {

@@ -42,6 +42,7 @@ class Referee {
   double physics_s() const { return physics_s_; }
   double paths_s() const { return paths_s_; }
   double ordering_s() const { return ordering_s_; }
+  const RunReport::Checks& checks() const { return checks_; }
 
  private:
   void Violate(const std::string& kind, models::PartIndex part, double t, const std::string& detail);
@@ -53,6 +54,7 @@ class Referee {
   controller::DemandingMass access_;  // the referee's own Gr state: dist through the parts not placed
   std::vector<Violation> violations_;
   double physics_s_{0.0}, paths_s_{0.0}, ordering_s_{0.0};
+  RunReport::Checks checks_;
 };
 
 }  // namespace cobuild::engine

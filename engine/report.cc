@@ -58,6 +58,8 @@ std::string RunReportJson(const RunReport& r) {
   json.Key("messages").Integer(r.messages);
   json.Key("physics").Bool(r.physics);
   json.Key("events").Integer(r.events);
+  json.Key("checks").BeginObject().Key("local").Integer(r.checks.local).Key("whole").Integer(r.checks.whole);
+  json.Key("suspended").Integer(r.checks.suspended).Key("drift").String(r.checks.drift).EndObject();
   json.Key("wall_s").Number(r.wall_s);
   json.Key("wall_shares_s").BeginObject();
   json.Key("physics").Number(r.physics_s).Key("paths").Number(r.paths_s);

@@ -98,6 +98,14 @@ struct RunReport {
   bool physics{true};
   double physics_s{0.0}, paths_s{0.0}, ordering_s{0.0}, partition_s{0.0};  ///< wall time shares
   std::int64_t events{0};
+  /// how the placements were judged (physics on): locally with the static
+  /// screen finding equilibrium, by the full check when it found none, locally
+  /// while a full check had judged that structure already; and what the final
+  /// check saw creep (solver drift, not a fall)
+  struct Checks {
+    std::int64_t local{0}, whole{0}, suspended{0};
+    std::string drift;
+  } checks;
   std::vector<TimelineRow> timeline;
   std::vector<LogEvent> log;
 

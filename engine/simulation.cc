@@ -108,6 +108,7 @@ class Simulation final : public controller::RobotWorld {
     report_.partition_s += t.partition_s;
     report_.paths_s += t.paths_s + referee_.paths_s();
     report_.physics_s += referee_.physics_s();
+    report_.checks = referee_.checks();
     return std::move(report_);
   }
 

@@ -31,6 +31,7 @@ StabilitySettings StabilitySettings::FromWorld(const models::PhysicsConfig& phys
   s.settle = physics.settle;
   s.tol_position = physics.tol_position;
   s.tol_angle_deg = physics.tol_angle_deg;
+  s.screen = physics.screen;
   s.scene.dt = physics.dt;
   s.local_scene = s.scene;
   s.local_scene.solver_iterations = 60;
@@ -47,6 +48,13 @@ std::string CheckResult::Describe(const models::Blueprint& blueprint) const {
     out += buf;
   }
   if (still_moving) out += std::string(out.empty() ? "" : "; ") + "motion had not died out";
+  if (gave_way >= 0) {
+    out += "; first to give way: " + blueprint.part(gave_way).id + " (it rested on ";
+    if (gave_way_on.empty()) out += "the ground";
+    for (std::size_t k = 0; k < gave_way_on.size(); ++k) out += (k ? ", " : "") + blueprint.part(gave_way_on[k]).id;
+    out += ")";
+  }
+  if (screen == ScreenVerdict::kNoEquilibrium) out += "; statics finds no equilibrium: the whole structure was checked";
   for (const auto& [a, b] : broken_joints) {
     out += (out.empty() ? "" : "; ") + std::string("joint ") + blueprint.part(a).id + "-" + blueprint.part(b).id + " broke";
   }
@@ -61,7 +69,11 @@ Structure::Structure(const models::World& world, StabilitySettings settings)
   touching_.assign(n, {});
   bearing_.assign(n, {});
   // the contact graph of the target poses: bounding boxes within contact_gap, by sort and sweep on x
-  const auto bounds = models::PartBounds(bp);
+  bounds_ = models::PartBounds(bp);
+  const auto& bounds = bounds_;
+  screen_ = std::make_unique<EquilibriumScreen>(
+      bp, bounds_,
+      EquilibriumScreen::Settings{settings_.contact_gap, settings_.scene.ground_friction, settings_.fasten_strength});
   std::vector<PartIndex> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](PartIndex a, PartIndex b) { return bounds[a].min().x() < bounds[b].min().x(); });
@@ -97,21 +109,49 @@ Structure::Structure(const models::World& world, StabilitySettings settings)
 void Structure::Clear() {
   std::fill(placed_.begin(), placed_.end(), false);
   joints_.clear();
+  screen_->Clear();
+  screen_suspended_ = false;
 }
 
 void Structure::Add(PartIndex v) {
   if (placed_[v]) return;
   placed_[v] = true;
-  if (world_->blueprint->part(v).fasten) {
+  const bool fasten = world_->blueprint->part(v).fasten;
+  if (fasten) {
     for (PartIndex u : touching_[v]) {
       if (placed_[u]) joints_.push_back({v, u});
     }
   }
+  std::vector<PartIndex> below;
+  std::vector<char> joined;
+  for (PartIndex u : bearing_[v]) {
+    if (!placed_[u]) continue;
+    below.push_back(u);
+    joined.push_back(fasten ? 1 : 0);
+  }
+  screen_->Add(v, below, joined);
 }
 
 CheckResult Structure::Place(PartIndex v) {
   Add(v);
-  return CheckLocal(v);
+  if (!settings_.screen) return CheckLocal(v);
+  if (screen_->Feasible()) {
+    screen_suspended_ = false;
+    CheckResult r = CheckLocal(v);
+    r.screen = ScreenVerdict::kEquilibrium;
+    return r;
+  }
+  if (screen_suspended_) {
+    CheckResult r = CheckLocal(v);
+    r.screen = ScreenVerdict::kSuspended;
+    return r;
+  }
+  // no contact forces balance the structure: where it gives way may be far
+  // from v, so everything placed moves
+  CheckResult r = CheckAll();
+  r.screen = ScreenVerdict::kNoEquilibrium;
+  screen_suspended_ = true;
+  return r;
 }
 
 CheckResult Structure::CheckLocal(PartIndex v) {
@@ -230,11 +270,33 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
     if (!scene.JointIntact(static_cast<int>(s))) {
       Joint& j = joints_[joint_of_scene[s]];
       j.broken = true;
+      screen_->Unfasten(j.a, j.b);
       result.broken_joints.push_back({j.a, j.b});
     }
   }
   for (PartIndex v = 0; v < static_cast<PartIndex>(placed_.size()); ++v) {
     if (out_of_tolerance[v]) result.moved.push_back(worst[v]);
+  }
+  // a full check of the whole structure: motion of a few tolerances that
+  // died out, where statics finds equilibrium, is the solver creeping
+  const bool whole = full && static_cast<int>(dynamic_parts.size()) == static_cast<int>(std::count(placed_.begin(), placed_.end(), true));
+  if (whole && settings_.screen && !result.moved.empty() && !result.still_moving && result.broken_joints.empty()) {
+    const bool small = std::all_of(result.moved.begin(), result.moved.end(), [&](const PartMotion& m) {
+      return m.moved_m <= settings_.drift_factor * settings_.tol_position &&
+             m.turned_deg <= settings_.drift_factor * settings_.tol_angle_deg;
+    });
+    if (small && screen_->Feasible()) result.drifted = std::move(result.moved), result.moved.clear();
+  }
+  // the first support to give way: under the lowest part that moved
+  for (const PartMotion& m : result.moved) {
+    if (result.gave_way < 0 || bounds_[m.part].min().z() < bounds_[result.gave_way].min().z() - 1e-9) result.gave_way = m.part;
+  }
+  if (result.gave_way >= 0) {
+    for (PartIndex u : bearing_[result.gave_way]) {
+      if (placed_[u] && !out_of_tolerance[u] && bounds_[u].center().z() < bounds_[result.gave_way].center().z()) {
+        result.gave_way_on.push_back(u);
+      }
+    }
   }
   result.stable = result.moved.empty() && !result.still_moving;
   return result;

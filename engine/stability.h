@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/bullet_scene.h"
+#include "engine/equilibrium.h"
 #include "models/world.h"
 
 namespace cobuild::engine {
@@ -28,6 +29,8 @@ struct StabilitySettings {
   double fasten_strength{2000.0};  ///< N a fastened joint carries before it breaks
   double contact_gap{0.002};   ///< m: parts whose bounding boxes are this close touch
   bool early_stop{true};       ///< local checks only: a full check always runs `settle`
+  bool screen{true};           ///< the static screen decides when a placement needs the full check
+  double drift_factor{3.0};    ///< a full check's motion under this many tolerances, at rest, in equilibrium: drift
   SceneSettings scene;         ///< the full check's solver
   SceneSettings local_scene;   ///< the local checks' solver (small sets: fewer iterations)
 
@@ -42,11 +45,28 @@ struct PartMotion {
   double t_s{0.0};         ///< simulated time when it first left the tolerance, s
 };
 
+/// What the static screen said before a placement's check.
+enum class ScreenVerdict {
+  kOff,            ///< no screen (settings.screen false, or not a placement)
+  kEquilibrium,    ///< contact forces balance every block: the local check decides
+  kNoEquilibrium,  ///< no balance found: the full check decided
+  kSuspended,      ///< no balance since a full check already judged this structure: the local check decides
+};
+
 /// The verdict of one check.
 struct CheckResult {
   bool stable{true};
   bool still_moving{false};          ///< motion had not died out at the end
   std::vector<PartMotion> moved;     ///< parts out of tolerance, by part index
+  /// full checks: parts that crept out of tolerance by less than
+  /// drift_factor tolerances while the structure came to rest and the screen
+  /// found equilibrium (solver drift, not a fall; they do not make it unstable)
+  std::vector<PartMotion> drifted;
+  ScreenVerdict screen{ScreenVerdict::kOff};
+  /// the lowest part that moved (its support gave way first) and the placed
+  /// parts it rests on that held (none: the ground); -1 when none moved
+  PartIndex gave_way{-1};
+  std::vector<PartIndex> gave_way_on;
   std::vector<std::pair<PartIndex, PartIndex>> broken_joints;
   double simulated_s{0.0};
   int dynamic_parts{0};
@@ -67,10 +87,15 @@ class Structure {
   Structure(const models::World& world, StabilitySettings settings);
 
   /// Places v (joining it to the placed parts it touches when fasten: true)
-  /// and checks it locally: v and the placed parts within local_hops contact
-  /// hops move (a hop: boxes in face contact, overlapping over an area; an
-  /// edge or a corner carries next to nothing), the parts touching those are
-  /// held fixed, the rest are left out.
+  /// and checks it. First the static screen (engine/equilibrium.h) looks at
+  /// the whole placed structure: when it finds equilibrium, a collapse can
+  /// only start near v, and v is checked locally: v and the placed parts
+  /// within local_hops contact hops move (a hop: boxes in face contact,
+  /// overlapping over an area; an edge or a corner carries next to nothing),
+  /// the parts touching those are held fixed, the rest are left out. When it
+  /// finds none, the full check decides (every placed part moves); until the
+  /// screen finds equilibrium again, later placements are checked locally
+  /// (the full check has judged that structure already).
   CheckResult Place(PartIndex v);
   /// Marks v placed without a check (to set up a state).
   void Add(PartIndex v);
@@ -101,6 +126,9 @@ class Structure {
   std::vector<std::vector<PartIndex>> bearing_;  // the face contacts among touching_: the hops of a local check
   std::vector<int> id_rank_;  // canonical insertion order: by id
   std::vector<Joint> joints_;
+  std::vector<Eigen::AlignedBox3d> bounds_;  // the parts' bounding boxes at their targets
+  std::unique_ptr<EquilibriumScreen> screen_;
+  bool screen_suspended_{false};
   std::unique_ptr<ScenePools> pools_;  // the checks' contacts, one check after another
 };
 

@@ -60,6 +60,9 @@ struct PhysicsConfig {
   double settle{0.5};            ///< s simulated after each placement
   double tol_position{0.002};    ///< m a placed part may move
   double tol_angle_deg{1.0};     ///< degrees a placed part may turn
+  /// the static screen (rigid-block equilibrium) decides when a placement
+  /// needs the full check; false: local checks only (for comparison)
+  bool screen{true};
 };
 
 /// A blueprint plus its environment (SPEC §3). Every field has a default;

@@ -402,9 +402,13 @@ void ReadController(const Reader& r, const YNode& node, ControllerConfig& contro
 }
 
 void ReadPhysics(const Reader& r, const YNode& node, PhysicsConfig& physics) {
-  r.ForEach(node, {"physics"}, {"dt", "settle", "tol_position", "tol_angle_deg"},
+  r.ForEach(node, {"physics"}, {"dt", "settle", "tol_position", "tol_angle_deg", "screen"},
             [&](const std::string& key, const YNode& value) {
               const std::string full = "physics." + key;
+              if (key == "screen") {
+                physics.screen = r.Bool(value, {full});
+                return;
+              }
               const double x = r.Positive(value, {full});
               if (key == "dt") {
                 if (x > 0.1) r.Fail(value, "'" + full + "' of " + value.text + " s is too coarse (limit 0.1 s)");

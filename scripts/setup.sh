@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev libosmesa6-dev
-  libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg
+  libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg libglpk-dev
 )
 missing=()
 for p in "${packages[@]}"; do

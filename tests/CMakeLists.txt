@@ -17,10 +17,12 @@ add_executable(cobuild_tests
   engine/convex_decomposition_test.cc
   engine/derivation_test.cc
   engine/drive_checker_test.cc
+  engine/equilibrium_test.cc
   engine/golden_runs_test.cc
   engine/simulation_test.cc
   engine/referee_test.cc
   engine/shipped_worlds_test.cc
+  engine/stability_property_test.cc
   engine/stability_test.cc
   engine/validation_test.cc
   render/renderer_test.cc
@@ -51,6 +53,11 @@ cli_test(run_tower 0 "tower-3: complete 3/3 parts .* 0 violations" run ${example
 cli_test(run_bad_option 2 "--assembly must be an integer" run ${examples}/tower3.yaml --assembly zero)
 cli_test(validate_tower 0 "^ok$" validate ${examples}/tower3.yaml)
 cli_test(validate_hallway_world 0 "^ok$" validate ${examples}/hallway_world.yaml)
+# the leaning tower (issue #18): the 7th block tips it, far below the block
+cli_test(validate_leaning_tower 1 "missing dependency: b06: not stable with its Gp ancestors placed: .*first to give way: b01 \\(it rested on b00\\).*no single nearby part makes it stable"
+  validate ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/leaning_tower.yaml)
+cli_test(run_leaning_tower 1 "violation: unstable b06 at t = "
+  run ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/leaning_tower.yaml)
 # a concave mesh, simulated as its convex pieces (engine/convex_decomposition.h)
 cli_test(validate_cradle 0 "^ok$" validate ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/cradle.yaml)
 cli_test(validate_missing_file 2 "nothere.yaml: error: no such file" validate ${bad}/nothere.yaml)

@@ -191,6 +191,69 @@ TEST(Stability, SlowTipIsNotTakenForRest) {
   EXPECT_LT(ok.simulated_s, 0.25);
 }
 
+// Issue #18's tower: 0.2 m blocks, 0.1 m high, each 3 cm further along. By
+// statics the 7th block tips it (engine/equilibrium_test.cc): the first
+// block's top face gives way, six blocks above the placed one, out of the
+// local check's reach. The screen finds no equilibrium, so the full check
+// decides: unstable at the 7th placement, b01 first to give way, off b00.
+// Without the screen the local check holds b03 fixed and approves it. A
+// straight tower of 20 is stable at every placement.
+std::string OffsetTower(int n, double offset) {
+  std::string text = "types:\n  b: {box: [0.2, 0.2, 0.1], mass: 1.0}\nparts:\n";
+  for (int i = 0; i < n; ++i) {
+    text += "  - {id: b" + std::to_string(10 + i) + ", type: b, at: [" + std::to_string(offset * i) + ", 0, " +
+            std::to_string(0.05 + 0.1 * i) + "]}\n";
+  }
+  return text;
+}
+
+TEST(Stability, TheScreenSeesTheTowerTipFarBelowTheNewBlock) {
+  const models::World world = Blueprint(OffsetTower(20, 0.03));
+  for (const bool screen : {true, false}) {
+    StabilitySettings settings = StabilitySettings::FromWorld(world.physics);
+    settings.screen = screen;
+    Structure s(world, settings);
+    for (PartIndex v = 0; v < 6; ++v) ASSERT_TRUE(s.Place(v).stable) << "block " << v + 1;
+    const CheckResult seventh = s.Place(6);
+    EXPECT_EQ(seventh.stable, !screen) << seventh.Describe(*world.blueprint);
+    if (!screen) continue;
+    EXPECT_EQ(seventh.screen, ScreenVerdict::kNoEquilibrium);
+    EXPECT_EQ(seventh.gave_way, 1);
+    EXPECT_EQ(seventh.gave_way_on, std::vector<PartIndex>{0});
+    EXPECT_NE(seventh.Describe(*world.blueprint).find("first to give way: b11 (it rested on b10)"), std::string::npos);
+  }
+  const models::World straight = Blueprint(OffsetTower(20, 0.0));
+  Structure s(straight, StabilitySettings::FromWorld(straight.physics));
+  for (PartIndex v = 0; v < 20; ++v) {
+    const CheckResult r = s.Place(v);
+    EXPECT_TRUE(r.stable) << "block " << v + 1 << ": " << r.Describe(*straight.blueprint);
+    EXPECT_EQ(r.screen, ScreenVerdict::kEquilibrium);
+  }
+  EXPECT_TRUE(s.CheckAll().stable);
+}
+
+// A full check tells creep from a fall: with a tolerance far under what
+// contacts settle by, the straight tower "moves" in the full check, by a
+// few tolerances, comes to rest, and statics finds equilibrium: drift, not
+// unstable. The leaning tower with the same tolerance falls.
+TEST(Stability, AFullCheckTellsDriftFromAFall) {
+  for (const double offset : {0.0, 0.03}) {
+    const models::World world = Blueprint(OffsetTower(10, offset));
+    StabilitySettings settings = StabilitySettings::FromWorld(world.physics);
+    settings.tol_position = 2e-6;
+    settings.drift_factor = 1e6;  // any small motion that dies out in equilibrium
+    Structure s(world, settings);
+    for (PartIndex v = 0; v < 10; ++v) s.Add(v);
+    const CheckResult r = s.CheckAll();
+    if (offset == 0.0) {
+      EXPECT_TRUE(r.stable) << r.Describe(*world.blueprint);
+      EXPECT_FALSE(r.drifted.empty());
+    } else {
+      EXPECT_FALSE(r.stable);
+      EXPECT_TRUE(r.drifted.empty());
+    }
+  }
+}
 
 }  // namespace
 }  // namespace cobuild::engine
