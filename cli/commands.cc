@@ -324,17 +324,39 @@ double ParseBounded(const Parsed& p, const std::string& name, double fallback, d
 
 }  // namespace
 
+namespace {
+
+// --failure-movies DIR: the clips of the unstable checks; false when they
+// could not be written (the error is printed).
+bool WroteFailureMovies(const models::World& world, const std::vector<engine::UnstableCheck>& checks,
+                        const std::string& dir) {
+  constexpr int kMaxClips = 20;
+  std::string error;
+  const int clips = WriteFailureMovies(world, checks, dir, kMaxClips, &error);
+  if (clips < 0) {
+    std::fprintf(stderr, "cobuild: error: %s\n", error.c_str());
+    return false;
+  }
+  std::printf("failure movies: %d clip%s in %s%s\n", clips, clips == 1 ? "" : "s", dir.c_str(),
+              static_cast<int>(checks.size()) > clips ? (" (the first " + std::to_string(clips) + ")").c_str() : "");
+  return true;
+}
+
+}  // namespace
+
 int Validate(const Args& args) {
-  const Parsed p = Parse("validate", args, {"--report", "--orders", "--seed"}, {"--no-physics"}, 1);
+  const Parsed p = Parse("validate", args, {"--report", "--orders", "--seed", "--failure-movies"}, {"--no-physics"}, 1);
   const std::string& file = p.positional[0];
   engine::PhysicalValidationOptions options;
   options.random_orders = ParseInt(p, "--orders", 3, 0, 1000);
   options.seed = static_cast<std::uint64_t>(ParseInt(p, "--seed", 1, 0, 2147483647));
+  if (p.Has("--failure-movies") && p.Has("--no-physics")) UsageError("--failure-movies needs the physics checks");
   engine::ValidationReport report;
   bool load_failed = false;
+  std::optional<models::World> world;
   try {
-    const models::World world = models::LoadWorldOrBlueprintFile(file);
-    report = p.Has("--no-physics") ? engine::ValidateStructure(world) : engine::ValidateWorld(world, options);
+    world = models::LoadWorldOrBlueprintFile(file);
+    report = p.Has("--no-physics") ? engine::ValidateStructure(*world) : engine::ValidateWorld(*world, options);
   } catch (const InputError& e) {
     report = engine::FailedLoadReport(file, e);
     load_failed = true;
@@ -347,6 +369,9 @@ int Validate(const Args& args) {
     return kBadInput;
   }
   std::fputs(engine::ValidationSummary(report).c_str(), stdout);
+  if (p.Has("--failure-movies") && !WroteFailureMovies(*world, report.unstable_checks, p.Get("--failure-movies"))) {
+    return kBadInput;
+  }
   return report.ok ? kOk : kFailed;
 }
 
@@ -427,7 +452,7 @@ int Run(const Args& args) {
   const Parsed p = Parse("run", args,
                          {"--assembly", "--delivery", "--seed", "--ordering", "--controller", "--report", "--timeline",
                           "--log", "--frames", "--movie", "--frame-every", "--width", "--height", "--orbit", "--camera", "--look-at",
-                          "--fov"},
+                          "--fov", "--failure-movies"},
                          {"--no-physics", "--no-ghosts"}, 1);
   const models::World world = models::LoadWorldOrBlueprintFile(p.positional[0]);
   engine::RunOptions options;
@@ -475,6 +500,9 @@ int Run(const Args& args) {
     for (std::size_t k = 0; k < report.unplaced.size() && k < 20; ++k) ids += (k ? " " : "") + report.unplaced[k];
     if (report.unplaced.size() > 20) ids += " ... (" + std::to_string(report.unplaced.size()) + " in all)";
     std::printf("  unplaced: %s\n", ids.c_str());
+  }
+  if (p.Has("--failure-movies") && !WroteFailureMovies(world, report.unstable_checks, p.Get("--failure-movies"))) {
+    return kBadInput;
   }
   if (!written) return kBadInput;
   return report.ok() ? kOk : kFailed;
@@ -698,7 +726,7 @@ constexpr const char* kFrameOptionsHelp =
 std::string HelpText(const std::string& command) {
   if (command == "validate") {
     return "usage: cobuild validate BLUEPRINT|WORLD [--report FILE.json] [--orders N] [--seed S]\n"
-           "                       [--no-physics]\n"
+           "                       [--no-physics] [--failure-movies DIR]\n"
            "\n"
            "Checks a blueprint (or a world's blueprint): ids, types and references, Gp acyclic,\n"
            "every part reachable through Gr from an entry part; then physically, with Bullet:\n"
@@ -710,6 +738,9 @@ std::string HelpText(const std::string& command) {
            "  --orders N          random build orders to simulate (default 3)\n"
            "  --no-physics        structural checks only\n"
            "  --report FILE.json  write the JSON report (SPEC 8), also when loading fails\n"
+           "  --failure-movies DIR  a clip of each check that found a collapse (at most 20):\n"
+           "                      frames in DIR/NN_PART/, DIR/NN_PART.mp4 with ffmpeg; 8x slower,\n"
+           "                      the parts that moved red, the part placed amber\n"
            "Exit: 0 ok, 1 the blueprint fails a check, 2 bad input.\n";
   }
   if (command == "inspect") {
@@ -725,7 +756,7 @@ std::string HelpText(const std::string& command) {
     return "usage: cobuild run WORLD [--assembly N] [--delivery M] [--seed S]\n"
            "                  [--ordering mass|uniform] [--controller NAME] [--report FILE.json]\n"
            "                  [--timeline FILE.csv] [--log FILE.csv] [--no-physics] [--frames DIR]\n"
-           "                  [--movie FILE.mp4] [frame options below]\n"
+           "                  [--movie FILE.mp4] [--failure-movies DIR] [frame options below]\n"
            "\n"
            "Simulates a build. The engine carries out what the robots ask only when it is\n"
            "physically possible (every placement checked with Bullet, every drive with convex\n"
@@ -737,7 +768,9 @@ std::string HelpText(const std::string& command) {
            "  --timeline FILE.csv   t, placed, availability, throughput, mass per assembly robot\n"
            "  --log FILE.csv        every event (t, event, robot, part, x, y) for replays\n"
            "  --no-physics          no Bullet checks and straight-line drives (fast sweeps);\n"
-           "                        the ordering and reachability rules still apply\n" +
+           "                        the ordering and reachability rules still apply\n"
+           "  --failure-movies DIR  a clip of each unstable placement and final check (at most\n"
+           "                        20), as in 'cobuild validate --failure-movies'\n" +
            std::string(kFrameOptionsHelp) +
            "Exit: 0 complete without violations, 1 a violation, a deadlock or stuck, 2 bad input.\n";
   }

@@ -1,9 +1,13 @@
 #include "cli/replay.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <cstdlib>
 #include <sstream>
 
+#include "models/geometry.h"
 #include "models/load.h"
 #include "render/frame_writer.h"
 
@@ -128,6 +132,75 @@ int RenderReplay(const models::World& world, const Replay& replay, const render:
   for (int k = 0; k < count; ++k) writer->Push(renderer.Render(replay.At(k * every)));
   if (!writer->Finish(error)) return -1;
   return writer->frames();
+}
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
+int WriteFailureMovies(const models::World& world, const std::vector<engine::UnstableCheck>& checks,
+                       const std::string& dir, int max_clips, std::string* error) {
+  std::error_code made;
+  std::filesystem::create_directories(dir, made);
+  if (made) {
+    *error = dir + ": error: cannot make the folder: " + made.message();
+    return -1;
+  }
+  render::FrameSettings settings;
+  settings.width = 960;
+  settings.height = 540;
+  render::Renderer renderer(world, settings);
+  const models::Blueprint& bp = *world.blueprint;
+  const std::vector<Eigen::AlignedBox3d> bounds = models::PartBounds(bp);
+  const bool movie = render::FfmpegAvailable();
+  int clips = 0;
+  for (const engine::UnstableCheck& check : checks) {
+    if (clips >= max_clips) break;
+    const engine::CheckResult r = engine::RecordCheck(world, check);
+    char name[32];
+    std::snprintf(name, sizeof name, "%02d_", clips + 1);
+    const std::string stem = dir + "/" + name + (check.part >= 0 ? bp.part(check.part).id : std::string("final"));
+    auto writer = render::FrameWriter::Open(stem, movie ? stem + ".mp4" : "", settings.width, settings.height, 30.0, error);
+    if (!writer) return -1;
+    // the camera on the placed parts, from the default's side, far enough
+    // back for their bounding sphere to fit the frame's height
+    Eigen::AlignedBox3d seen;
+    for (models::PartIndex u : check.placed) seen.extend(bounds[u]);
+    if (check.part >= 0) seen.extend(bounds[check.part]);
+    const double radius = std::max(0.25, 0.5 * seen.sizes().norm());
+    const render::Camera side;
+    const Eigen::Vector3d along = (side.eye - side.target).normalized();
+    renderer.SetCamera({seen.center() + along * (1.3 * radius / std::sin(0.5 * side.fov_deg * kPi / 180.0)), seen.center(),
+                        side.fov_deg, 0.0});
+    render::Snapshot snap;
+    snap.placed_by.assign(bp.size(), -1);
+    for (models::PartIndex u : check.placed) snap.placed_by[u] = 0;
+    snap.highlight.assign(bp.size(), 0);
+    for (const engine::PartMotion& m : r.moved) snap.highlight[m.part] = 1;
+    if (check.part >= 0) {
+      snap.placed_by[check.part] = 0;
+      snap.highlight[check.part] = 2;
+    }
+    const std::string what = check.part >= 0 ? "   placed " + bp.part(check.part).id : std::string("   all placed");
+    snap.caption = "t = 0.000 s" + what;
+    for (int k = 0; k < 15; ++k) writer->Push(renderer.Render(snap));  // as it was
+    for (const engine::CheckFrame& frame : r.frames) {
+      snap.moved.clear();
+      for (const auto& [v, pose] : frame.poses) {
+        Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+        at.translate(pose.position);
+        at.rotate(pose.rotation);
+        snap.moved.emplace_back(v, at);
+      }
+      char caption[32];
+      std::snprintf(caption, sizeof caption, "t = %.3f s", frame.t_s);
+      snap.caption = caption + what;
+      writer->Push(renderer.Render(snap));
+    }
+    if (!writer->Finish(error)) return -1;
+    ++clips;
+  }
+  return clips;
 }
 
 }  // namespace cobuild::cli

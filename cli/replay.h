@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/run.h"
+#include "engine/stability.h"
 #include "models/world.h"
 #include "render/renderer.h"
 
@@ -44,5 +45,16 @@ class Replay {
 /// or -1 with `error` set.
 int RenderReplay(const models::World& world, const Replay& replay, const render::FrameSettings& settings,
                  double every, const std::string& frames_dir, const std::string& movie, std::string* error);
+
+/// Clips of collapses: each unstable check is run again with its motion
+/// recorded (engine::RecordCheck) and drawn step by step, 8x slower than
+/// simulated (one 1/240 s step a frame at 30 frames/s), after half a second
+/// of the structure as it was: the parts that moved in red, the part just
+/// placed in amber, the others as placed. Frames go to DIR/NN_PART/ and,
+/// when ffmpeg is there, a movie to DIR/NN_PART.mp4 (NN from 01; PART
+/// "final" for a full check). At most `max_clips`. Returns the clips
+/// written, or -1 with *error.
+int WriteFailureMovies(const models::World& world, const std::vector<engine::UnstableCheck>& checks,
+                       const std::string& dir, int max_clips, std::string* error);
 
 }  // namespace cobuild::cli

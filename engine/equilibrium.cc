@@ -11,6 +11,9 @@ namespace cobuild::engine {
 namespace {
 
 constexpr double kGravity = 9.81;  // m/s^2, as in the Bullet scene
+// how many times a failing region grows by the parts touching it before the
+// whole structure is solved
+constexpr int kGrowth = 3;
 
 // A contact face: the force on the upper (or outer) block b pushes along
 // `normal`; the face's corners.
@@ -57,69 +60,41 @@ Face GroundFace(const Eigen::AlignedBox3d& b) {
 
 }  // namespace
 
-struct EquilibriumScreen::Lp {
-  glp_prob* prob{glp_create_prob()};
-  std::map<std::pair<models::PartIndex, models::PartIndex>, std::vector<int>> joint_columns;  // pull and shear
-  ~Lp() { glp_delete_prob(prob); }
-};
-
 EquilibriumScreen::EquilibriumScreen(const models::Blueprint& blueprint, std::span<const Eigen::AlignedBox3d> bounds,
                                      Settings settings)
-    : bp_(&blueprint), bounds_(bounds), settings_(settings), lp_(std::make_unique<Lp>()) {
+    : bp_(&blueprint), bounds_(bounds), settings_(settings) {
   glp_term_out(GLP_OFF);
-  first_row_.assign(bp_->size(), 0);
+  Clear();
 }
 
 EquilibriumScreen::~EquilibriumScreen() = default;
 
 void EquilibriumScreen::Clear() {
-  lp_ = std::make_unique<Lp>();
-  std::fill(first_row_.begin(), first_row_.end(), 0);
+  columns_.clear();
+  force_.clear();
+  columns_of_.assign(bp_->size(), {});
+  under_.assign(bp_->size(), {});
+  added_.assign(bp_->size(), 0);
+  pending_.clear();
+  joint_columns_.clear();
+  balanced_ = true;
   blocks_ = 0;
 }
 
 void EquilibriumScreen::Add(models::PartIndex v, std::span<const models::PartIndex> neighbours,
                             std::span<const char> fastened) {
-  if (first_row_[v] != 0) return;
-  glp_prob* lp = lp_->prob;
-  // the block's six equations: contact forces and their moments about its
-  // centre of mass balance its weight
-  const int row = glp_add_rows(lp, 6);
-  first_row_[v] = row;
+  if (added_[v]) return;
+  added_[v] = 1;
   ++blocks_;
-  const double weight = bp_->type_of(v).mass * kGravity;
-  for (int r = 0; r < 6; ++r) glp_set_row_bnds(lp, row + r, GLP_FX, r == 2 ? weight : 0.0, r == 2 ? weight : 0.0);
-
-  // one column: a force along d at p, on block `on` and (reversed) on block `from`
+  pending_.push_back(v);
   auto column = [&](const Eigen::Vector3d& d, const Eigen::Vector3d& p, models::PartIndex on, models::PartIndex from,
                     double upper) {
-    const int col = glp_add_cols(lp, 1);
-    if (upper > 0.0) {
-      glp_set_col_bnds(lp, col, GLP_DB, 0.0, upper);
-    } else {
-      glp_set_col_bnds(lp, col, GLP_LO, 0.0, 0.0);
-    }
-    std::array<int, 13> index{};
-    std::array<double, 13> value{};
-    int n = 0;
-    auto put = [&](models::PartIndex block, double sign) {
-      const Eigen::Vector3d arm = p - bp_->part(block).position;
-      const Eigen::Vector3d moment = arm.cross(d);
-      for (int r = 0; r < 3; ++r) {
-        ++n;
-        index[n] = first_row_[block] + r;
-        value[n] = sign * d[r];
-      }
-      for (int r = 0; r < 3; ++r) {
-        ++n;
-        index[n] = first_row_[block] + 3 + r;
-        value[n] = sign * moment[r];
-      }
-    };
-    put(on, 1.0);
-    if (from >= 0) put(from, -1.0);
-    glp_set_mat_col(lp, col, n, index.data(), value.data());
-    return col;
+    const int c = static_cast<int>(columns_.size());
+    columns_.push_back({d, p, on, from, upper});
+    force_.push_back(0.0);
+    columns_of_[on].push_back(c);
+    if (from >= 0) columns_of_[from].push_back(c);
+    return c;
   };
   // a contact face: at each corner the four edges of the friction pyramid;
   // a joint also pulls and shears, up to its strength shared by the corners
@@ -135,7 +110,7 @@ void EquilibriumScreen::Add(models::PartIndex v, std::span<const models::PartInd
         joint_cols.push_back(column(d, p, on, from, share));
       }
     }
-    if (joint) lp_->joint_columns[std::minmax(on, from)] = std::move(joint_cols);
+    if (joint) joint_columns_[std::minmax(on, from)] = std::move(joint_cols);
   };
 
   const Eigen::AlignedBox3d& box = bounds_[v];
@@ -143,36 +118,168 @@ void EquilibriumScreen::Add(models::PartIndex v, std::span<const models::PartInd
   if (box.min().z() <= settings_.contact_gap) face(GroundFace(box), v, -1, mu_v * settings_.ground_friction, false);
   for (std::size_t k = 0; k < neighbours.size(); ++k) {
     const models::PartIndex u = neighbours[k];
-    if (first_row_[u] == 0) continue;
-    const double mu = mu_v * bp_->type_of(u).friction;
-    face(FaceBetween(bounds_[u], box), v, u, mu, k < fastened.size() && fastened[k]);
+    if (!added_[u]) continue;
+    const Face f = FaceBetween(bounds_[u], box);
+    if (f.normal.z() > 0.5) under_[v].push_back(u);
+    if (f.normal.z() < -0.5) under_[u].push_back(v);
+    face(f, v, u, mu_v * bp_->type_of(u).friction, k < fastened.size() && fastened[k]);
   }
 }
 
 void EquilibriumScreen::Unfasten(models::PartIndex a, models::PartIndex b) {
-  const auto it = lp_->joint_columns.find(std::minmax(a, b));
-  if (it == lp_->joint_columns.end()) return;
-  for (int col : it->second) glp_set_col_bnds(lp_->prob, col, GLP_FX, 0.0, 0.0);
-  lp_->joint_columns.erase(it);
+  const auto it = joint_columns_.find(std::minmax(a, b));
+  if (it == joint_columns_.end()) return;
+  for (int c : it->second) {
+    columns_[c].upper = -1.0;  // fixed at zero
+    force_[c] = 0.0;
+  }
+  joint_columns_.erase(it);
+  // the two parts carry what the joint did some other way
+  pending_.push_back(a);
+  pending_.push_back(b);
+}
+
+bool EquilibriumScreen::Solve(const std::vector<models::PartIndex>& blocks, bool whole) {
+  ++solves_;
+  whole_solves_ += whole;
+  std::vector<int> row_of(bp_->size(), 0);
+  glp_prob* lp = glp_create_prob();
+  int rows = 0;
+  for (models::PartIndex b : blocks) row_of[b] = 1 + 6 * rows++;
+  if (rows > 0) glp_add_rows(lp, 6 * rows);
+  // each block's rows: its weight less what the forces not solved for carry
+  std::vector<double> rhs(6 * rows + 1, 0.0);
+  std::vector<int> solved;
+  auto effect = [&](const Column& c, models::PartIndex b, double* out) {
+    const double sign = b == c.on ? 1.0 : -1.0;
+    const Eigen::Vector3d moment = (c.p - bp_->part(b).position).cross(c.d);
+    for (int r = 0; r < 3; ++r) {
+      out[r] = sign * c.d[r];
+      out[3 + r] = sign * moment[r];
+    }
+  };
+  std::vector<char> seen(columns_.size(), 0);
+  for (models::PartIndex b : blocks) {
+    rhs[row_of[b] + 2] = bp_->type_of(b).mass * kGravity;
+    for (int c : columns_of_[b]) {
+      const Column& col = columns_[c];
+      const bool inside = row_of[col.on] != 0 && (col.from < 0 || row_of[col.from] != 0);
+      if (inside) {
+        if (!seen[c]) solved.push_back(c);
+        seen[c] = 1;
+        continue;
+      }
+      double e[6];
+      effect(col, b, e);
+      for (int r = 0; r < 6; ++r) rhs[row_of[b] + r] -= force_[c] * e[r];
+    }
+  }
+  for (int r = 1; r <= 6 * rows; ++r) glp_set_row_bnds(lp, r, GLP_FX, rhs[r], rhs[r]);
+  if (!solved.empty()) glp_add_cols(lp, static_cast<int>(solved.size()));
+  for (std::size_t k = 0; k < solved.size(); ++k) {
+    const Column& col = columns_[solved[k]];
+    const int j = static_cast<int>(k) + 1;
+    if (col.upper < 0.0) {
+      glp_set_col_bnds(lp, j, GLP_FX, 0.0, 0.0);
+    } else if (col.upper > 0.0) {
+      glp_set_col_bnds(lp, j, GLP_DB, 0.0, col.upper);
+    } else {
+      glp_set_col_bnds(lp, j, GLP_LO, 0.0, 0.0);
+    }
+    int index[13];
+    double value[13];
+    int n = 0;
+    for (const models::PartIndex b : {col.on, col.from}) {
+      if (b < 0) continue;
+      double e[6];
+      effect(col, b, e);
+      for (int r = 0; r < 6; ++r) {
+        ++n;
+        index[n] = row_of[b] + r;
+        value[n] = e[r];
+      }
+    }
+    glp_set_mat_col(lp, j, n, index, value);
+  }
+  bool feasible = rows == 0;
+  if (rows > 0 && !solved.empty() && !whole) {
+    // a region: small, the simplex method
+    glp_smcp parm;
+    glp_init_smcp(&parm);
+    parm.msg_lev = GLP_MSG_OFF;
+    parm.presolve = GLP_ON;
+    feasible = glp_simplex(lp, &parm) == 0 && (glp_get_status(lp) == GLP_OPT || glp_get_status(lp) == GLP_FEAS);
+    if (feasible) {
+      for (std::size_t k = 0; k < solved.size(); ++k) force_[solved[k]] = glp_get_col_prim(lp, static_cast<int>(k) + 1);
+    }
+  } else if (rows > 0 && !solved.empty()) {
+    // the whole structure: the interior-point method (on the airplane's
+    // 600 parts 0.17 s where the simplex method took 3.7 s, and growing
+    // with the size far slower); one that does not converge counts as no
+    // equilibrium, and the full Bullet check decides
+    glp_iptcp parm;
+    glp_init_iptcp(&parm);
+    parm.msg_lev = GLP_MSG_OFF;
+    feasible = glp_interior(lp, &parm) == 0 && glp_ipt_status(lp) == GLP_OPT;
+    if (feasible) {
+      for (std::size_t k = 0; k < solved.size(); ++k) {
+        const Column& col = columns_[solved[k]];
+        double x = std::max(0.0, glp_ipt_col_prim(lp, static_cast<int>(k) + 1));
+        if (col.upper < 0.0) x = 0.0;
+        if (col.upper > 0.0) x = std::min(x, col.upper);
+        force_[solved[k]] = x;
+      }
+    }
+  }
+  glp_delete_prob(lp);
+  return feasible;
 }
 
 bool EquilibriumScreen::Feasible() {
-  if (blocks_ == 0) return true;
-  glp_prob* lp = lp_->prob;
-  glp_smcp parm;
-  glp_init_smcp(&parm);
-  parm.msg_lev = GLP_MSG_OFF;
-  parm.presolve = GLP_OFF;  // keep the last basis: new rows start basic, new columns at zero
-  int ret = glp_simplex(lp, &parm);
-  if (ret == GLP_EBADB || ret == GLP_ESING || ret == GLP_ECOND) {
-    glp_adv_basis(lp, 0);
-    ret = glp_simplex(lp, &parm);
+  if (pending_.empty()) return balanced_;
+  if (balanced_) {
+    // the new parts and what they rest on, down to the ground; when those
+    // cannot carry them, also the parts touching those (the load may go
+    // sideways), and what they rest on, a few times over
+    std::vector<models::PartIndex> set;
+    std::vector<char> in(bp_->size(), 0);
+    auto take = [&](models::PartIndex v) {
+      if (!in[v]) set.push_back(v);
+      in[v] = 1;
+    };
+    auto down_to_the_ground = [&](std::size_t from) {
+      for (std::size_t k = from; k < set.size(); ++k) {
+        for (models::PartIndex u : under_[set[k]]) take(u);
+      }
+    };
+    for (models::PartIndex v : pending_) take(v);
+    down_to_the_ground(0);
+    for (int round = 0; round <= kGrowth; ++round) {
+      if (round > 0) {
+        const std::size_t before = set.size();
+        for (std::size_t k = 0; k < before; ++k) {
+          for (int c : columns_of_[set[k]]) {
+            for (const models::PartIndex b : {columns_[c].on, columns_[c].from}) {
+              if (b >= 0) take(b);
+            }
+          }
+        }
+        if (set.size() == before) break;  // nothing more touches it
+        down_to_the_ground(before);
+      }
+      if (Solve(set, false)) {
+        pending_.clear();
+        return true;
+      }
+    }
   }
-  if (ret != 0) {
-    glp_std_basis(lp);
-    ret = glp_simplex(lp, &parm);
+  std::vector<models::PartIndex> all;
+  for (models::PartIndex v = 0; v < bp_->size(); ++v) {
+    if (added_[v]) all.push_back(v);
   }
-  return ret == 0 && (glp_get_status(lp) == GLP_OPT || glp_get_status(lp) == GLP_FEAS);
+  balanced_ = Solve(all, true);
+  pending_.clear();
+  return balanced_;
 }
 
 }  // namespace cobuild::engine

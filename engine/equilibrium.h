@@ -7,8 +7,16 @@
 // fastened contacts also pull and shear up to the joint's strength. The
 // structure passes when contact forces exist that balance every block's
 // weight, forces and moments (six equations a block): a feasibility linear
-// programme, as in compas_cra's rigid-block equilibrium, solved with GLPK and
-// warm-started from the last basis as parts are added.
+// programme, as in compas_cra's rigid-block equilibrium, solved with GLPK.
+//
+// Incrementally, by superposition: the screen keeps the contact forces of
+// the last equilibrium it found. A new part's weight is carried by changes
+// to the forces of the faces among it and the parts under it (the parts it
+// rests on, what those rest on, down to the ground): a small programme. The
+// old forces plus those changes balance every block, so when it is feasible
+// the whole structure is in equilibrium (a certificate). When it is not,
+// the whole programme is solved: exact either way, and large only when the
+// load must travel sideways or the structure has no equilibrium.
 //
 // Contact faces are read from the parts' axis-aligned bounding boxes at
 // their target poses (the face contacts of Structure: boxes overlapping over
@@ -18,6 +26,7 @@
 // judge of motion, the screen tells them when to look at the whole.
 
 #include <Eigen/Geometry>
+#include <map>
 #include <memory>
 #include <span>
 #include <vector>
@@ -49,15 +58,37 @@ class EquilibriumScreen {
   /// Whether contact forces balancing every added block exist.
   bool Feasible();
   int blocks() const { return blocks_; }
+  /// How many programmes were solved, and how many of them over every block.
+  int solves() const { return solves_; }
+  int whole_solves() const { return whole_solves_; }
 
  private:
-  struct Lp;
+  // a generator of a contact force: a force along d at p on block `on`,
+  // reversed on block `from` (-1: the ground), of size in [0, upper]
+  // (upper 0: unbounded)
+  struct Column {
+    Eigen::Vector3d d, p;
+    models::PartIndex on, from;
+    double upper;
+  };
+  // Solves for the forces of `cols` balancing `blocks` (the other columns
+  // keep their forces), each block's weight carried when `weights`, else
+  // changes in its load only; changes the forces and says whether it could.
+  bool Solve(const std::vector<models::PartIndex>& blocks, bool whole);
+
   const models::Blueprint* bp_;
   std::span<const Eigen::AlignedBox3d> bounds_;
   Settings settings_;
-  std::unique_ptr<Lp> lp_;
-  std::vector<int> first_row_;  // by part: its six rows (1-based), 0 when not added
+  std::vector<Column> columns_;
+  std::vector<double> force_;                    // by column: the last equilibrium's
+  std::vector<std::vector<int>> columns_of_;     // by part
+  std::vector<std::vector<models::PartIndex>> under_;  // by part: the added parts it rests on
+  std::vector<char> added_;
+  std::vector<models::PartIndex> pending_;       // added since the last equilibrium
+  std::map<std::pair<models::PartIndex, models::PartIndex>, std::vector<int>> joint_columns_;  // pull and shear
+  bool balanced_{true};  // force_ balances every block but the pending ones
   int blocks_{0};
+  int solves_{0}, whole_solves_{0};
 };
 
 }  // namespace cobuild::engine

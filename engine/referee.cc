@@ -57,7 +57,14 @@ void Referee::PartDown(models::PartIndex v, std::span<const char> placed, double
   ++(r.screen == ScreenVerdict::kNoEquilibrium ? checks_.whole
      : r.screen == ScreenVerdict::kSuspended  ? checks_.suspended
                                               : checks_.local);
-  if (!r.stable) Violate("unstable", v, t, r.Describe(bp_));
+  if (!r.stable) {
+    Violate("unstable", v, t, r.Describe(bp_));
+    UnstableCheck& again = checks_unstable_.emplace_back();
+    again.part = v;
+    for (models::PartIndex u = 0; u < bp_.size(); ++u) {
+      if (placed[u] && u != v) again.placed.push_back(u);
+    }
+  }
 }
 
 void Referee::Finish(double t) {
@@ -65,7 +72,13 @@ void Referee::Finish(double t) {
   const auto start = Clock::now();
   const CheckResult r = structure_->CheckAll();  // one full dynamic check of the whole structure
   physics_s_ += Since(start);
-  if (!r.stable) Violate("final_unstable", -1, t, r.Describe(bp_));
+  if (!r.stable) {
+    Violate("final_unstable", -1, t, r.Describe(bp_));
+    UnstableCheck& again = checks_unstable_.emplace_back();
+    for (models::PartIndex u = 0; u < bp_.size(); ++u) {
+      if (structure_->placed(u)) again.placed.push_back(u);
+    }
+  }
   if (r.stable && !r.drifted.empty()) {
     CheckResult crept;
     crept.moved = r.drifted;

@@ -43,6 +43,8 @@ class Referee {
   double paths_s() const { return paths_s_; }
   double ordering_s() const { return ordering_s_; }
   const RunReport::Checks& checks() const { return checks_; }
+  /// the unstable placements and final check, to be seen again
+  const std::vector<UnstableCheck>& unstable_checks() const { return checks_unstable_; }
 
  private:
   void Violate(const std::string& kind, models::PartIndex part, double t, const std::string& detail);
@@ -55,6 +57,7 @@ class Referee {
   std::vector<Violation> violations_;
   double physics_s_{0.0}, paths_s_{0.0}, ordering_s_{0.0};
   RunReport::Checks checks_;
+  std::vector<UnstableCheck> checks_unstable_;
 };
 
 }  // namespace cobuild::engine

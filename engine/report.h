@@ -13,6 +13,13 @@
 
 namespace cobuild::engine {
 
+/// A check that found a structure unstable, to be seen again: the parts
+/// placed before it and the part placed (-1: the full check of them all).
+struct UnstableCheck {
+  models::PartIndex part{-1};
+  std::vector<models::PartIndex> placed;
+};
+
 /// A violation of a rule or a physical check, recorded, never thrown.
 struct Violation {
   std::string kind;  ///< order_gp, shut_in, unstable, final_unstable
@@ -106,6 +113,9 @@ struct RunReport {
     std::int64_t local{0}, whole{0}, suspended{0};
     std::string drift;
   } checks;
+  /// the placements (and final check) found unstable, to be seen again
+  /// (RecordCheck; not in the JSON report)
+  std::vector<UnstableCheck> unstable_checks;
   std::vector<TimelineRow> timeline;
   std::vector<LogEvent> log;
 

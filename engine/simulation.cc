@@ -109,6 +109,7 @@ class Simulation final : public controller::RobotWorld {
     report_.paths_s += t.paths_s + referee_.paths_s();
     report_.physics_s += referee_.physics_s();
     report_.checks = referee_.checks();
+    report_.unstable_checks = referee_.unstable_checks();
     return std::move(report_);
   }
 

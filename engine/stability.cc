@@ -242,6 +242,11 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
       fastest = std::max({fastest, scene.LinearVelocity(body[v]).norm() / settings_.rest_linear,
                           scene.AngularVelocity(body[v]).norm() / settings_.rest_angular});
     }
+    if (settings_.record_every > 0 && step % settings_.record_every == 0) {
+      CheckFrame frame{scene.time(), {}};
+      for (PartIndex v : dynamic_parts) frame.poses.emplace_back(v, scene.PoseOf(body[v]));
+      result.frames.push_back(std::move(frame));
+    }
     const bool rest = fastest <= 1.0;
     moving = rest ? 0 : moving + 1;
     // motion dies out: at rest and slowing down (or too slow to matter) for
@@ -300,6 +305,14 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
   }
   result.stable = result.moved.empty() && !result.still_moving;
   return result;
+}
+
+CheckResult RecordCheck(const models::World& world, const UnstableCheck& check) {
+  StabilitySettings settings = StabilitySettings::FromWorld(world.physics);
+  settings.record_every = 1;
+  Structure s(world, settings);
+  for (PartIndex u : check.placed) s.Add(u);
+  return check.part >= 0 ? s.Place(check.part) : s.CheckAll();
 }
 
 }  // namespace cobuild::engine

@@ -10,6 +10,7 @@
 
 #include "engine/bullet_scene.h"
 #include "engine/equilibrium.h"
+#include "engine/report.h"
 #include "models/world.h"
 
 namespace cobuild::engine {
@@ -29,6 +30,7 @@ struct StabilitySettings {
   double fasten_strength{2000.0};  ///< N a fastened joint carries before it breaks
   double contact_gap{0.002};   ///< m: parts whose bounding boxes are this close touch
   bool early_stop{true};       ///< local checks only: a full check always runs `settle`
+  int record_every{0};         ///< steps between recorded poses of the moving parts (0: none)
   bool screen{true};           ///< the static screen decides when a placement needs the full check
   double drift_factor{3.0};    ///< a full check's motion under this many tolerances, at rest, in equilibrium: drift
   SceneSettings scene;         ///< the full check's solver
@@ -53,6 +55,12 @@ enum class ScreenVerdict {
   kSuspended,      ///< no balance since a full check already judged this structure: the local check decides
 };
 
+/// The poses of a check's moving parts at one moment (a recorded check).
+struct CheckFrame {
+  double t_s{0.0};
+  std::vector<std::pair<PartIndex, Pose>> poses;
+};
+
 /// The verdict of one check.
 struct CheckResult {
   bool stable{true};
@@ -72,6 +80,7 @@ struct CheckResult {
   int dynamic_parts{0};
   int fixed_parts{0};
   std::uint64_t pose_hash{0};        ///< of the dynamic parts' final poses (determinism)
+  std::vector<CheckFrame> frames;    ///< every record_every steps, from the start (when recording)
 
   /// "b2 moved 0.31 m / 12.0 deg at t = 0.12 s; ..." for reports.
   std::string Describe(const models::Blueprint& blueprint) const;
@@ -131,5 +140,9 @@ class Structure {
   bool screen_suspended_{false};
   std::unique_ptr<ScenePools> pools_;  // the checks' contacts, one check after another
 };
+
+/// Runs `check` again with every step's poses recorded (checks are
+/// deterministic: the same verdict, now with its motion).
+CheckResult RecordCheck(const models::World& world, const UnstableCheck& check);
 
 }  // namespace cobuild::engine

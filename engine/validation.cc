@@ -192,6 +192,7 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
     const CheckResult r = StandsOn(geometry, ancestors[v], v);
     if (r.stable) continue;
     MissingDependency m{bp.part(v).id, "not stable with its Gp ancestors placed: " + r.Describe(bp)};
+    report.unstable_checks.push_back({v, ancestors[v]});
     if (options.suggest_supports) {
       // candidates: parts within two contact hops that are neither above v in Gp nor already below it
       const std::vector<char> below_v = DescendantMask(bp, v);
@@ -255,6 +256,7 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
     Structure& s = geometry;
     s.Clear();
     std::vector<std::string> prefix;
+    std::vector<PartIndex> before;
     bool failed = false;
     for (PartIndex v : order) {
       prefix.push_back(bp.part(v).id);
@@ -262,9 +264,11 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
       if (!r.stable) {
         unstable.insert(bp.part(v).id);
         orders->push_back({k, prefix, bp.part(v).id, r.Describe(bp)});
+        report.unstable_checks.push_back({v, before});
         failed = true;
         break;
       }
+      before.push_back(v);
     }
     // 4. the final structure, every part dynamic
     if (!failed) {
@@ -272,6 +276,7 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
       if (!r.stable) {
         for (const auto& m : r.moved) unstable.insert(bp.part(m.part).id);
         orders->push_back({k, prefix, "final check", r.Describe(bp)});
+        report.unstable_checks.push_back({-1, before});
       }
     }
   }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/report.h"
 #include "models/error.h"
 #include "models/world.h"
 
@@ -41,6 +42,7 @@ struct ValidationReport {
   std::vector<std::string> unreachable_detail; ///< why, for the physically unreachable ones
   std::vector<std::string> unstable;           ///< parts that fell in a build order or the final check
   std::vector<UnstableOrder> unstable_orders;  ///< the orders that showed it, shortest prefix
+  std::vector<UnstableCheck> unstable_checks;  ///< the checks behind missing and unstable, to be seen again
   bool physics_checked{false};                 ///< whether the Bullet checks ran
   std::string error;                           ///< the input error, if loading failed
 };

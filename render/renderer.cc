@@ -330,12 +330,22 @@ struct Renderer::Impl {
     }
     // placed parts, by shape; ghosts after the opaque pass
     std::vector<std::vector<Instance>> solid(type_shapes.size()), ghost(type_shapes.size());
+    std::vector<const Eigen::Isometry3d*> pose_of(snap.moved.empty() ? 0 : bp.size(), nullptr);
+    for (const auto& [v, pose] : snap.moved) {
+      if (v >= 0 && v < bp.size()) pose_of[v] = &pose;
+    }
     for (models::PartIndex v = 0; v < bp.size(); ++v) {
       const models::Part& part = bp.part(v);
       const models::PartType& type = bp.type_of(v);
-      const Eigen::Affine3f model = PartModel(type, part.position, part.rotation);
+      const Eigen::Affine3f model =
+          pose_of.empty() || !pose_of[v]
+              ? PartModel(type, part.position, part.rotation)
+              : PartModel(type, pose_of[v]->translation(), Eigen::Quaterniond(pose_of[v]->rotation()));
       const int by = v < static_cast<models::PartIndex>(snap.placed_by.size()) ? snap.placed_by[v] : -1;
-      if (by >= 0) solid[part.type].push_back(Make(model, RobotColor(by), 1.0f));
+      const char mark = v < static_cast<models::PartIndex>(snap.highlight.size()) ? snap.highlight[v] : 0;
+      if (by >= 0 && mark == 1) solid[part.type].push_back(Make(model, {0.88f, 0.18f, 0.14f}, 1.0f));
+      else if (by >= 0 && mark == 2) solid[part.type].push_back(Make(model, {1.0f, 0.72f, 0.08f}, 1.0f));
+      else if (by >= 0) solid[part.type].push_back(Make(model, RobotColor(by), 1.0f));
       else if (settings.ghosts) ghost[part.type].push_back(Make(model, {0.55f, 0.58f, 0.62f}, 0.16f));
     }
     // robots: a cylinder body and a cap; a delivery robot carries its part on top
@@ -371,7 +381,7 @@ struct Renderer::Impl {
       char text[96];
       std::snprintf(text, sizeof text, "t = %.1f s   placed %d / %d", snap.t, placed, bp.size());
       const int scale = std::max(1, settings.height / 240);
-      DrawText(image, 8 * scale, 6 * scale, text, scale, {0.1f, 0.1f, 0.12f});
+      DrawText(image, 8 * scale, 6 * scale, snap.caption.empty() ? text : snap.caption, scale, {0.1f, 0.1f, 0.12f});
     }
     return image;
   }
@@ -381,6 +391,7 @@ Renderer::Renderer(const models::World& world, const FrameSettings& settings)
     : impl_(std::make_unique<Impl>(world, settings)) {}
 Renderer::~Renderer() = default;
 Image Renderer::Render(const Snapshot& snapshot) { return impl_->Render(snapshot); }
+void Renderer::SetCamera(const Camera& camera) { impl_->settings.camera = camera; }
 int Renderer::last_draw_calls() const { return impl_->draw_calls; }
 std::string Renderer::Description() const { return impl_->context.Description(); }
 

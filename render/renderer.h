@@ -5,6 +5,7 @@
 // walls, a ground grid and a small overlay. One instanced draw per shape.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +29,12 @@ struct Snapshot {
   double t{0.0};                       ///< simulated s
   std::vector<int> placed_by;          ///< per part: the assembly robot that placed it, -1 if not placed
   std::vector<RobotPose> robots;
+  /// parts drawn away from their blueprint poses (a collapse as a check
+  /// simulated it): part, position, rotation
+  std::vector<std::pair<models::PartIndex, Eigen::Isometry3d>> moved;
+  /// per part: 1 drawn as moving (red), 2 as the part just placed (amber)
+  std::vector<char> highlight;
+  std::string caption;  ///< the overlay's text instead of time and parts, when set
 };
 
 /// Where the camera is.
@@ -66,6 +73,8 @@ class Renderer {
 
   /// The frame of `snapshot`, top row first.
   Image Render(const Snapshot& snapshot);
+  /// Moves the camera for the frames to come.
+  void SetCamera(const Camera& camera);
   /// How many draw calls the last frame took (one per shape and pass).
   int last_draw_calls() const;
   /// GL_RENDERER and GL_VERSION.
