@@ -1,6 +1,7 @@
 #include "cli/commands.h"
 
 #include <cmath>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "controller/partition_experiment.h"
 #include "cli/replay.h"
 #include "engine/derivation.h"
+#include "engine/junit.h"
 #include "engine/run.h"
 #include "engine/validation.h"
 #include "models/atomic_file.h"
@@ -345,7 +347,9 @@ bool WroteFailureMovies(const models::World& world, const std::vector<engine::Un
 }  // namespace
 
 int Validate(const Args& args) {
-  const Parsed p = Parse("validate", args, {"--report", "--orders", "--seed", "--failure-movies"}, {"--no-physics"}, 1);
+  const Parsed p =
+      Parse("validate", args, {"--report", "--orders", "--seed", "--failure-movies", "--junit"}, {"--no-physics"}, 1);
+  const auto started = std::chrono::steady_clock::now();
   const std::string& file = p.positional[0];
   engine::PhysicalValidationOptions options;
   options.random_orders = ParseInt(p, "--orders", 3, 0, 1000);
@@ -363,6 +367,11 @@ int Validate(const Args& args) {
   }
   if (p.Has("--report") && !WriteOutput(p.Get("--report"), engine::ValidationReportJson(report))) {
     return kBadInput;
+  }
+  if (p.Has("--junit")) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const std::string xml = engine::ValidationJUnit(report, world ? world->blueprint.get() : nullptr, seconds);
+    if (!WriteOutput(p.Get("--junit"), xml)) return kBadInput;
   }
   if (load_failed) {
     std::fprintf(stderr, "%s\n", report.error.c_str());
@@ -452,7 +461,7 @@ int Run(const Args& args) {
   const Parsed p = Parse("run", args,
                          {"--assembly", "--delivery", "--seed", "--ordering", "--controller", "--report", "--timeline",
                           "--log", "--frames", "--movie", "--frame-every", "--width", "--height", "--orbit", "--camera", "--look-at",
-                          "--fov", "--failure-movies"},
+                          "--fov", "--failure-movies", "--junit"},
                          {"--no-physics", "--no-ghosts"}, 1);
   const models::World world = models::LoadWorldOrBlueprintFile(p.positional[0]);
   engine::RunOptions options;
@@ -476,6 +485,7 @@ int Run(const Args& args) {
   if (p.Has("--report")) written = WriteOutput(p.Get("--report"), engine::RunReportJson(report)) && written;
   if (p.Has("--timeline")) written = WriteOutput(p.Get("--timeline"), engine::TimelineCsv(report)) && written;
   if (p.Has("--log")) written = WriteOutput(p.Get("--log"), engine::RunLogCsv(report, *world.blueprint)) && written;
+  if (p.Has("--junit")) written = WriteOutput(p.Get("--junit"), engine::RunJUnit(report)) && written;
   std::printf("%s\n", engine::RunSummary(report).c_str());
   if (frames_wanted) {
     std::string error;
@@ -530,7 +540,8 @@ std::vector<int> ParseRange(const Parsed& p, const std::string& name, int fallba
 
 int Sweep(const Args& args) {
   const Parsed p = Parse("sweep", args,
-                         {"--assembly", "--delivery", "--seeds", "--orderings", "--controller", "--index", "--csv"},
+                         {"--assembly", "--delivery", "--seeds", "--orderings", "--controller", "--index", "--csv",
+                          "--junit"},
                          {"--no-physics", "--list"}, 1);
   const models::World world = models::LoadWorldOrBlueprintFile(p.positional[0]);
   struct Config {
@@ -581,6 +592,7 @@ int Sweep(const Args& args) {
     return kOk;
   }
   bool all_ok = true;
+  std::vector<engine::SweepCase> cases;
   for (std::size_t k : chosen) {
     const Config& c = runs[k];
     engine::RunOptions options;
@@ -600,8 +612,15 @@ int Sweep(const Args& args) {
                   r.makespan_s, static_cast<long long>(r.messages), r.wall_s);
     csv += row;
     std::printf("%zu: %s\n", k, engine::RunSummary(r).c_str());
+    std::string summary = engine::RunSummary(r);
+    for (const auto& v : r.violations) summary += "\nviolation: " + v.kind + " " + v.part + ": " + v.detail;
+    for (const auto& st : r.stuck_detail) summary += "\nstuck: " + st.robot + " wants to " + st.wants + ": " + st.blocked_by;
+    cases.push_back({std::to_string(k) + ": " + std::to_string(c.assembly) + "+" + std::to_string(c.delivery) + " seed " +
+                         std::to_string(c.seed) + " " + r.ordering + " " + r.controller,
+                     r.ok(), summary, r.wall_s});
   }
   if (p.Has("--csv") && !WriteOutput(p.Get("--csv"), csv)) return kBadInput;
+  if (p.Has("--junit") && !WriteOutput(p.Get("--junit"), engine::SweepJUnit(world.name, cases))) return kBadInput;
   return all_ok ? kOk : kFailed;
 }
 
@@ -726,7 +745,7 @@ constexpr const char* kFrameOptionsHelp =
 std::string HelpText(const std::string& command) {
   if (command == "validate") {
     return "usage: cobuild validate BLUEPRINT|WORLD [--report FILE.json] [--orders N] [--seed S]\n"
-           "                       [--no-physics] [--failure-movies DIR]\n"
+           "                       [--no-physics] [--failure-movies DIR] [--junit FILE.xml]\n"
            "\n"
            "Checks a blueprint (or a world's blueprint): ids, types and references, Gp acyclic,\n"
            "every part reachable through Gr from an entry part; then physically, with Bullet:\n"
@@ -738,6 +757,7 @@ std::string HelpText(const std::string& command) {
            "  --orders N          random build orders to simulate (default 3)\n"
            "  --no-physics        structural checks only\n"
            "  --report FILE.json  write the JSON report (SPEC 8), also when loading fails\n"
+           "  --junit FILE.xml    JUnit XML: a test case per part (and one for Gp's cycles)\n"
            "  --failure-movies DIR  a clip of each check that found a collapse (at most 20):\n"
            "                      frames in DIR/NN_PART/, DIR/NN_PART.mp4 with ffmpeg; 8x slower,\n"
            "                      the parts that moved red, the part placed amber\n"
@@ -756,7 +776,8 @@ std::string HelpText(const std::string& command) {
     return "usage: cobuild run WORLD [--assembly N] [--delivery M] [--seed S]\n"
            "                  [--ordering mass|uniform] [--controller NAME] [--report FILE.json]\n"
            "                  [--timeline FILE.csv] [--log FILE.csv] [--no-physics] [--frames DIR]\n"
-           "                  [--movie FILE.mp4] [--failure-movies DIR] [frame options below]\n"
+           "                  [--movie FILE.mp4] [--failure-movies DIR] [--junit FILE.xml]\n"
+           "                  [frame options below]\n"
            "\n"
            "Simulates a build. The engine carries out what the robots ask only when it is\n"
            "physically possible (every placement checked with Bullet, every drive with convex\n"
@@ -769,6 +790,8 @@ std::string HelpText(const std::string& command) {
            "  --log FILE.csv        every event (t, event, robot, part, x, y) for replays\n"
            "  --no-physics          no Bullet checks and straight-line drives (fast sweeps);\n"
            "                        the ordering and reachability rules still apply\n"
+           "  --junit FILE.xml      JUnit XML: a test case per rule (complete, order_gp, shut_in,\n"
+           "                        unstable, final_unstable)\n"
            "  --failure-movies DIR  a clip of each unstable placement and final check (at most\n"
            "                        20), as in 'cobuild validate --failure-movies'\n" +
            std::string(kFrameOptionsHelp) +
@@ -793,14 +816,15 @@ std::string HelpText(const std::string& command) {
   if (command == "sweep") {
     return "usage: cobuild sweep WORLD [--assembly A-B] [--delivery A-B] [--seeds A-B]\n"
            "                    [--orderings mass,uniform] [--controller NAME,...] [--index K] [--list]\n"
-           "                    [--csv FILE] [--no-physics]\n"
+           "                    [--csv FILE] [--junit FILE.xml] [--no-physics]\n"
            "\n"
            "Many runs over controllers x orderings x robot counts x seeds (defaults: the world's),\n"
            "one summary line each and a CSV row each (index, robots, seed, ordering, controller,\n"
            "complete, deadlock, stuck, violations, refused, placed, parts, makespan_s, messages,\n"
            "wall_s). Runs are numbered in a fixed order (controller, ordering, assembly, delivery,\n"
            "seed): --list shows the numbers, --index K runs only run K, so that a cluster\n"
-           "scheduler can farm the runs out. No plots yet.\n"
+           "scheduler can farm the runs out. --junit writes JUnit XML, a test case per run.\n"
+           "No plots yet.\n"
            "Exit: 0 when every run completed without violations, 1 otherwise, 2 bad input.\n";
   }
   if (command == "render") {

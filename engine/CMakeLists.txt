@@ -6,6 +6,7 @@ add_library(cobuild_engine
   derivation.cc
   drive_checker.cc
   equilibrium.cc
+  junit.cc
   referee.cc
   report.cc
   simulation.cc

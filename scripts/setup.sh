@@ -6,6 +6,7 @@ packages=(
   cmake g++ make pkg-config
   libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev libosmesa6-dev
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg libglpk-dev
+  libxml2-utils
 )
 missing=()
 for p in "${packages[@]}"; do

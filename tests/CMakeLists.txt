@@ -62,6 +62,9 @@ cli_test(run_leaning_tower_clips 1 "failure movies: 2 clips in"
   run ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/leaning_tower.yaml --failure-movies ${CMAKE_CURRENT_BINARY_DIR}/leaning_tower_clips)
 cli_test(validate_failure_movies_need_physics 2 "--failure-movies needs the physics checks"
   validate ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/leaning_tower.yaml --no-physics --failure-movies ${CMAKE_CURRENT_BINARY_DIR}/unused)
+# JUnit XML of validate, run and sweep against the schema CI tools read (xmllint)
+add_test(NAME cli.junit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/junit.sh ${cli}
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/junit.xsd ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/junit)
 # a concave mesh, simulated as its convex pieces (engine/convex_decomposition.h)
 cli_test(validate_cradle 0 "^ok$" validate ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/cradle.yaml)
 cli_test(validate_missing_file 2 "nothere.yaml: error: no such file" validate ${bad}/nothere.yaml)
