@@ -5,13 +5,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "controller/controller.h"
 #include "controller/demanding_mass.h"
 #include "controller/partition_experiment.h"
 #include "cli/replay.h"
+#include "engine/baseline.h"
 #include "engine/derivation.h"
 #include "engine/junit.h"
 #include "engine/run.h"
@@ -328,6 +331,26 @@ double ParseBounded(const Parsed& p, const std::string& name, double fallback, d
 
 namespace {
 
+// A baseline file's text; a missing or unreadable one is bad input.
+std::string ReadBaseline(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0, 0}, "cannot read the baseline");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// --baseline FILE: prints what differs; whether nothing does.
+bool MatchesBaseline(const std::vector<std::string>& differences, const std::string& path) {
+  if (differences.empty()) {
+    std::printf("baseline %s: the same\n", path.c_str());
+    return true;
+  }
+  std::printf("baseline %s: %zu difference%s\n", path.c_str(), differences.size(), differences.size() == 1 ? "" : "s");
+  for (const std::string& d : differences) std::printf("  %s\n", d.c_str());
+  return false;
+}
+
 // --failure-movies DIR: the clips of the unstable checks; false when they
 // could not be written (the error is printed).
 bool WroteFailureMovies(const models::World& world, const std::vector<engine::UnstableCheck>& checks,
@@ -348,7 +371,9 @@ bool WroteFailureMovies(const models::World& world, const std::vector<engine::Un
 
 int Validate(const Args& args) {
   const Parsed p =
-      Parse("validate", args, {"--report", "--orders", "--seed", "--failure-movies", "--junit"}, {"--no-physics"}, 1);
+      Parse("validate", args, {"--report", "--orders", "--seed", "--failure-movies", "--junit", "--baseline", "--save-baseline"},
+            {"--no-physics"}, 1);
+  if (p.Has("--baseline") && p.Has("--save-baseline")) UsageError("give --baseline or --save-baseline, not both");
   const auto started = std::chrono::steady_clock::now();
   const std::string& file = p.positional[0];
   engine::PhysicalValidationOptions options;
@@ -380,6 +405,13 @@ int Validate(const Args& args) {
   std::fputs(engine::ValidationSummary(report).c_str(), stdout);
   if (p.Has("--failure-movies") && !WroteFailureMovies(*world, report.unstable_checks, p.Get("--failure-movies"))) {
     return kBadInput;
+  }
+  if (p.Has("--save-baseline") && !WriteOutput(p.Get("--save-baseline"), engine::ValidationBaselineYaml(report))) {
+    return kBadInput;
+  }
+  if (p.Has("--baseline")) {
+    const std::string& path = p.Get("--baseline");
+    return MatchesBaseline(engine::CompareValidationBaseline(ReadBaseline(path), path, report), path) ? kOk : kFailed;
   }
   return report.ok ? kOk : kFailed;
 }
@@ -461,8 +493,17 @@ int Run(const Args& args) {
   const Parsed p = Parse("run", args,
                          {"--assembly", "--delivery", "--seed", "--ordering", "--controller", "--report", "--timeline",
                           "--log", "--frames", "--movie", "--frame-every", "--width", "--height", "--orbit", "--camera", "--look-at",
-                          "--fov", "--failure-movies", "--junit"},
+                          "--fov", "--failure-movies", "--junit", "--baseline", "--save-baseline", "--baseline-level"},
                          {"--no-physics", "--no-ghosts"}, 1);
+  if (p.Has("--baseline") && p.Has("--save-baseline")) UsageError("give --baseline or --save-baseline, not both");
+  engine::BaselineLevel level = engine::BaselineLevel::kStrict;
+  if (p.Has("--baseline-level")) {
+    const std::string l = p.Get("--baseline-level");
+    if (l == "completion") level = engine::BaselineLevel::kCompletion;
+    else if (l != "strict") UsageError("--baseline-level must be 'strict' or 'completion', got '" + l + "'");
+    if (!p.Has("--save-baseline")) UsageError("--baseline-level goes with --save-baseline");
+  }
+  const std::string baseline = p.Has("--baseline") ? ReadBaseline(p.Get("--baseline")) : "";
   const models::World world = models::LoadWorldOrBlueprintFile(p.positional[0]);
   engine::RunOptions options;
   if (p.Has("--assembly")) options.assembly = ParseInt(p, "--assembly", 1, 1, 1000);
@@ -486,6 +527,9 @@ int Run(const Args& args) {
   if (p.Has("--timeline")) written = WriteOutput(p.Get("--timeline"), engine::TimelineCsv(report)) && written;
   if (p.Has("--log")) written = WriteOutput(p.Get("--log"), engine::RunLogCsv(report, *world.blueprint)) && written;
   if (p.Has("--junit")) written = WriteOutput(p.Get("--junit"), engine::RunJUnit(report)) && written;
+  if (p.Has("--save-baseline")) {
+    written = WriteOutput(p.Get("--save-baseline"), engine::RunBaselineYaml(report, level)) && written;
+  }
   std::printf("%s\n", engine::RunSummary(report).c_str());
   if (frames_wanted) {
     std::string error;
@@ -515,6 +559,10 @@ int Run(const Args& args) {
     return kBadInput;
   }
   if (!written) return kBadInput;
+  if (p.Has("--baseline")) {
+    const std::string& path = p.Get("--baseline");
+    return MatchesBaseline(engine::CompareRunBaseline(baseline, path, report), path) ? kOk : kFailed;
+  }
   return report.ok() ? kOk : kFailed;
 }
 
@@ -746,6 +794,7 @@ std::string HelpText(const std::string& command) {
   if (command == "validate") {
     return "usage: cobuild validate BLUEPRINT|WORLD [--report FILE.json] [--orders N] [--seed S]\n"
            "                       [--no-physics] [--failure-movies DIR] [--junit FILE.xml]\n"
+           "                       [--save-baseline FILE | --baseline FILE]\n"
            "\n"
            "Checks a blueprint (or a world's blueprint): ids, types and references, Gp acyclic,\n"
            "every part reachable through Gr from an entry part; then physically, with Bullet:\n"
@@ -758,6 +807,8 @@ std::string HelpText(const std::string& command) {
            "  --no-physics        structural checks only\n"
            "  --report FILE.json  write the JSON report (SPEC 8), also when loading fails\n"
            "  --junit FILE.xml    JUnit XML: a test case per part (and one for Gp's cycles)\n"
+           "  --save-baseline FILE  the verdicts as a baseline (YAML); --baseline FILE compares\n"
+           "                      with one: exit 0 the same, 1 with what differs\n"
            "  --failure-movies DIR  a clip of each check that found a collapse (at most 20):\n"
            "                      frames in DIR/NN_PART/, DIR/NN_PART.mp4 with ffmpeg; 8x slower,\n"
            "                      the parts that moved red, the part placed amber\n"
@@ -777,6 +828,7 @@ std::string HelpText(const std::string& command) {
            "                  [--ordering mass|uniform] [--controller NAME] [--report FILE.json]\n"
            "                  [--timeline FILE.csv] [--log FILE.csv] [--no-physics] [--frames DIR]\n"
            "                  [--movie FILE.mp4] [--failure-movies DIR] [--junit FILE.xml]\n"
+           "                  [--save-baseline FILE [--baseline-level strict|completion] | --baseline FILE]\n"
            "                  [frame options below]\n"
            "\n"
            "Simulates a build. The engine carries out what the robots ask only when it is\n"
@@ -792,6 +844,11 @@ std::string HelpText(const std::string& command) {
            "                        the ordering and reachability rules still apply\n"
            "  --junit FILE.xml      JUnit XML: a test case per rule (complete, order_gp, shut_in,\n"
            "                        unstable, final_unstable)\n"
+           "  --save-baseline FILE  what must not change, as YAML: completion, violations and\n"
+           "                        (--baseline-level strict, the default) each robot's order and\n"
+           "                        the final positions; --baseline-level completion: not those\n"
+           "  --baseline FILE       compares the run with a baseline: exit 0 the same, 1 with\n"
+           "                        what differs (positions within the file's tolerance, 1 mm)\n"
            "  --failure-movies DIR  a clip of each unstable placement and final check (at most\n"
            "                        20), as in 'cobuild validate --failure-movies'\n" +
            std::string(kFrameOptionsHelp) +

@@ -1,6 +1,7 @@
 # engine: the Bullet world, the checks, the reports and the event loop.
 # Depends on controller and models; Bullet and GLPK are linked PRIVATE.
 add_library(cobuild_engine
+  baseline.cc
   bullet_scene.cc
   convex_decomposition.cc
   derivation.cc

@@ -72,6 +72,7 @@ void Referee::Finish(double t) {
   const auto start = Clock::now();
   const CheckResult r = structure_->CheckAll();  // one full dynamic check of the whole structure
   physics_s_ += Since(start);
+  for (const auto& [v, at] : r.final_positions) final_positions_.emplace_back(bp_.part(v).id, at);
   if (!r.stable) {
     Violate("final_unstable", -1, t, r.Describe(bp_));
     UnstableCheck& again = checks_unstable_.emplace_back();

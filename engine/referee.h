@@ -45,6 +45,8 @@ class Referee {
   const RunReport::Checks& checks() const { return checks_; }
   /// the unstable placements and final check, to be seen again
   const std::vector<UnstableCheck>& unstable_checks() const { return checks_unstable_; }
+  /// where each part ended up in the final check, by id
+  const std::vector<std::pair<std::string, Eigen::Vector3d>>& final_positions() const { return final_positions_; }
 
  private:
   void Violate(const std::string& kind, models::PartIndex part, double t, const std::string& detail);
@@ -58,6 +60,7 @@ class Referee {
   double physics_s_{0.0}, paths_s_{0.0}, ordering_s_{0.0};
   RunReport::Checks checks_;
   std::vector<UnstableCheck> checks_unstable_;
+  std::vector<std::pair<std::string, Eigen::Vector3d>> final_positions_;
 };
 
 }  // namespace cobuild::engine

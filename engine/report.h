@@ -116,6 +116,8 @@ struct RunReport {
   /// the placements (and final check) found unstable, to be seen again
   /// (RecordCheck; not in the JSON report)
   std::vector<UnstableCheck> unstable_checks;
+  /// where each part ended up in the final full check (physics on), by id
+  std::vector<std::pair<std::string, Eigen::Vector3d>> final_positions;
   std::vector<TimelineRow> timeline;
   std::vector<LogEvent> log;
 

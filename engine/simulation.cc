@@ -110,6 +110,7 @@ class Simulation final : public controller::RobotWorld {
     report_.physics_s += referee_.physics_s();
     report_.checks = referee_.checks();
     report_.unstable_checks = referee_.unstable_checks();
+    report_.final_positions = referee_.final_positions();
     return std::move(report_);
   }
 

@@ -267,6 +267,7 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
   for (PartIndex v : members) {
     if (role[v] != 1) continue;
     const Pose pose = scene.PoseOf(body[v]);
+    if (full) result.final_positions.emplace_back(v, pose.position);
     for (int i = 0; i < 3; ++i) hash = Mix(hash, pose.position[i]);
     hash = Mix(Mix(Mix(Mix(hash, pose.rotation.w()), pose.rotation.x()), pose.rotation.y()), pose.rotation.z());
   }

@@ -81,6 +81,8 @@ struct CheckResult {
   int fixed_parts{0};
   std::uint64_t pose_hash{0};        ///< of the dynamic parts' final poses (determinism)
   std::vector<CheckFrame> frames;    ///< every record_every steps, from the start (when recording)
+  /// full checks: where each part ended up, by part index
+  std::vector<std::pair<PartIndex, Eigen::Vector3d>> final_positions;
 
   /// "b2 moved 0.31 m / 12.0 deg at t = 0.12 s; ..." for reports.
   std::string Describe(const models::Blueprint& blueprint) const;

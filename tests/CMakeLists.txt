@@ -65,6 +65,9 @@ cli_test(validate_failure_movies_need_physics 2 "--failure-movies needs the phys
 # JUnit XML of validate, run and sweep against the schema CI tools read (xmllint)
 add_test(NAME cli.junit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/junit.sh ${cli}
   ${CMAKE_CURRENT_SOURCE_DIR}/data/junit.xsd ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/junit)
+# baselines of run and validate: strict and completion-only, tolerances, bad files
+add_test(NAME cli.baseline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/baseline.sh ${cli} ${PROJECT_SOURCE_DIR}/worlds
+  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/baseline)
 # a concave mesh, simulated as its convex pieces (engine/convex_decomposition.h)
 cli_test(validate_cradle 0 "^ok$" validate ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/cradle.yaml)
 cli_test(validate_missing_file 2 "nothere.yaml: error: no such file" validate ${bad}/nothere.yaml)
