@@ -23,6 +23,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(CobuildOptions)
 include(CobuildDependencies)
 
@@ -41,6 +42,4 @@ if(COBUILD_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-include(GNUInstallDirs)
-install(TARGETS cobuild RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY worlds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cobuild/worlds)
+include(CobuildPackage)

@@ -2,23 +2,28 @@
 # cobuild_flags. Determinism across builds: no fast-math, no -march=native,
 # no fused multiply-add contraction.
 
+# The flags are for cobuild's own build only (BUILD_INTERFACE): a project
+# that links the installed libraries gets the include folder, not our
+# warnings.
 add_library(cobuild_flags INTERFACE)
-target_compile_options(cobuild_flags INTERFACE
+target_compile_options(cobuild_flags INTERFACE $<BUILD_INTERFACE:
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-  -ffp-contract=off -fno-fast-math)
+  -ffp-contract=off -fno-fast-math>)
 # GCC 12 warns falsely about std::string concatenation (-Wrestrict, GCC bug
 # 105651, fixed in GCC 13); it would break -Werror builds on Debian 12.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(cobuild_flags INTERFACE -Wno-restrict)
+  target_compile_options(cobuild_flags INTERFACE $<BUILD_INTERFACE:-Wno-restrict>)
 endif()
 if(COBUILD_WERROR)
-  target_compile_options(cobuild_flags INTERFACE -Werror)
+  target_compile_options(cobuild_flags INTERFACE $<BUILD_INTERFACE:-Werror>)
 endif()
 if(COBUILD_SANITIZE)
-  target_compile_options(cobuild_flags INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(cobuild_flags INTERFACE -fsanitize=address,undefined)
+  target_compile_options(cobuild_flags INTERFACE $<BUILD_INTERFACE:
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined>)
+  target_link_options(cobuild_flags INTERFACE $<BUILD_INTERFACE:-fsanitize=address,undefined>)
 endif()
 
-# Every project header is included by its folder: #include "models/blueprint.h".
-target_include_directories(cobuild_flags INTERFACE ${PROJECT_SOURCE_DIR})
+# Every project header is included by its folder: #include "models/blueprint.h"
+# (installed under include/cobuild/).
+target_include_directories(cobuild_flags INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/cobuild>)

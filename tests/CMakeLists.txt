@@ -113,3 +113,9 @@ cli_test(run_walled_in_stuck_detail 1 "stuck: a[0-9] at .* wants to place boxed:
 cli_test(run_centralized 0 "tower-3: complete 3/3 parts .*centralized controller.*, 0 violations" run ${examples}/tower3.yaml --controller centralized)
 cli_test(run_unknown_controller 2 "--controller must be one of centralized, paper, got 'swarm'" run ${examples}/tower3.yaml --controller swarm)
 cli_test(run_world_unknown_controller 2 "unknown_controller.yaml:3:20: error: unknown controller 'swarm' \\(known: centralized, paper\\)" run ${bad}/unknown_controller.yaml)
+
+# A downstream project against an installed copy (issue #19): cmake --install
+# into a temporary prefix, find_package(cobuild), cobuild_add_stability_test;
+# a support removed fails its tests naming the part, restored they pass.
+add_test(NAME downstream.stability_tests
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/downstream)
