@@ -10,10 +10,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "engine/bullet_scene.h"
 #include "engine/stability.h"
+#include "models/load.h"
 #include "worlds/generators/scenes.h"
 
 namespace {
@@ -107,6 +110,52 @@ int main(int argc, char** argv) {
               lm / um, whole, static_cast<unsigned long long>(unscreened_hash));
   std::printf("local checks, medians: %.0f steps, %.0f dynamic and %.0f fixed parts\n", Median(local_steps),
               Median(local_dynamic), Median(local_fixed));
+
+  // random offset stacks (3-14 blocks of 0.2 x 0.2 x 0.1 m, each up to 5 cm
+  // off the one below), placed bottom up, both checks in turn
+  {
+    std::mt19937_64 rng(18);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<double> with_ms, without_ms;
+    int differ = 0, placements = 0;
+    for (int k = 0; k < 200; ++k) {
+      std::string text = "blueprint:\n  types:\n    b: {box: [0.2, 0.2, 0.1], mass: 1.0}\n  parts:\n";
+      const int blocks = 3 + static_cast<int>(rng() % 12);
+      double x = 0, y = 0;
+      for (int i = 0; i < blocks; ++i) {
+        char line[160];
+        std::snprintf(line, sizeof line, "    - {id: s%02d, type: b, at: [%.4f, %.4f, %.4f]}\n", i, x, y, 0.05 + 0.1 * i);
+        text += line;
+        x += 0.05 * u(rng);
+        y += 0.02 * u(rng);
+      }
+      const models::World stack = models::LoadWorldText(text, "stack.yaml", ".");
+      engine::StabilitySettings on = engine::StabilitySettings::FromWorld(stack.physics), off = on;
+      off.screen = false;
+      engine::Structure screened(stack, on), plain(stack, off);
+      for (models::PartIndex v = 0; v < stack.blueprint->size(); ++v) {
+        bool a = true, b = true;
+        auto time = [&](engine::Structure& s, std::vector<double>& ms, bool& stable) {
+          const auto t0 = Clock::now();
+          stable = s.Place(v).stable;
+          ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        };
+        if (v % 2 == 0) {
+          time(screened, with_ms, a);
+          time(plain, without_ms, b);
+        } else {
+          time(plain, without_ms, b);
+          time(screened, with_ms, a);
+        }
+        ++placements;
+        differ += a != b;
+        if (!a || !b) break;  // the rest would stand on a fallen stack
+      }
+    }
+    std::printf("random offset stacks: %d placements; median ms/placement with the screen %.3f, without %.3f "
+                "(%.2fx); verdicts that differ %d\n",
+                placements, Median(with_ms), Median(without_ms), Median(with_ms) / Median(without_ms), differ);
+  }
 
   // a convex sweep in a 10^4-part world
   models::World wide;
