@@ -140,8 +140,6 @@ void EquilibriumScreen::Unfasten(models::PartIndex a, models::PartIndex b) {
 }
 
 bool EquilibriumScreen::Solve(const std::vector<models::PartIndex>& blocks, bool whole) {
-  ++solves_;
-  whole_solves_ += whole;
   std::vector<int> row_of(bp_->size(), 0);
   glp_prob* lp = glp_create_prob();
   int rows = 0;

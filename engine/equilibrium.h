@@ -15,8 +15,9 @@
 // rests on, what those rest on, down to the ground): a small programme. The
 // old forces plus those changes balance every block, so when it is feasible
 // the whole structure is in equilibrium (a certificate). When it is not,
-// the whole programme is solved: exact either way, and large only when the
-// load must travel sideways or the structure has no equilibrium.
+// the region grows by the parts touching it (three times), then the whole
+// programme is solved: exact either way, and large only when the load must
+// travel sideways or the structure has no equilibrium.
 //
 // Contact faces are read from the parts' axis-aligned bounding boxes at
 // their target poses (the face contacts of Structure: boxes overlapping over
@@ -27,7 +28,6 @@
 
 #include <Eigen/Geometry>
 #include <map>
-#include <memory>
 #include <span>
 #include <vector>
 
@@ -58,9 +58,6 @@ class EquilibriumScreen {
   /// Whether contact forces balancing every added block exist.
   bool Feasible();
   int blocks() const { return blocks_; }
-  /// How many programmes were solved, and how many of them over every block.
-  int solves() const { return solves_; }
-  int whole_solves() const { return whole_solves_; }
 
  private:
   // a generator of a contact force: a force along d at p on block `on`,
@@ -71,9 +68,10 @@ class EquilibriumScreen {
     models::PartIndex on, from;
     double upper;
   };
-  // Solves for the forces of `cols` balancing `blocks` (the other columns
-  // keep their forces), each block's weight carried when `weights`, else
-  // changes in its load only; changes the forces and says whether it could.
+  // Solves for the forces of the columns among `blocks` (and the ground)
+  // so that each block's weight is balanced, the other columns keeping
+  // theirs; `whole`: every block, by the interior-point method. Sets the
+  // forces and says whether it could.
   bool Solve(const std::vector<models::PartIndex>& blocks, bool whole);
 
   const models::Blueprint* bp_;
@@ -88,7 +86,6 @@ class EquilibriumScreen {
   std::map<std::pair<models::PartIndex, models::PartIndex>, std::vector<int>> joint_columns_;  // pull and shear
   bool balanced_{true};  // force_ balances every block but the pending ones
   int blocks_{0};
-  int solves_{0}, whole_solves_{0};
 };
 
 }  // namespace cobuild::engine
