@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   std::printf("cube %dx%dx%d = %d parts, settle %.2f s, dt %.6f s\n", n, n, n, parts, local_settings.settle,
               local_settings.scene.dt);
   std::printf("| scheme | checks | median ms/placement | unstable verdicts |\n| --- | ---: | ---: | ---: |\n");
-  std::printf("| screen, then local (2 hops, early stop) | %zu | %.3f | %d |\n", local_ms.size(), lm, unstable_local);
+  std::printf("| local (2 hops, early stop) and the screen | %zu | %.3f | %d |\n", local_ms.size(), lm, unstable_local);
   std::printf("| local without the screen | %zu | %.3f | %d |\n", unscreened_ms.size(), um, unstable_unscreened);
   std::printf("| local, at the naive samples | %zu | %.3f | |\n", local_at_sample.size(), ls);
   std::printf("| naive (all placed parts dynamic, full settle) | %zu | %.3f | %d |\n", naive_ms.size(), nm, unstable_naive);

@@ -134,21 +134,23 @@ void Structure::Add(PartIndex v) {
 
 CheckResult Structure::Place(PartIndex v) {
   Add(v);
-  if (!settings_.screen) return CheckLocal(v);
+  CheckResult r = CheckLocal(v);
+  if (!settings_.screen) return r;
   if (screen_->Feasible()) {
     screen_suspended_ = false;
-    CheckResult r = CheckLocal(v);
     r.screen = ScreenVerdict::kEquilibrium;
     return r;
   }
-  if (screen_suspended_) {
-    CheckResult r = CheckLocal(v);
+  if (!r.stable || screen_suspended_) {
+    // the local check saw the collapse itself, or a full check has judged
+    // this structure already
+    screen_suspended_ = true;
     r.screen = ScreenVerdict::kSuspended;
     return r;
   }
-  // no contact forces balance the structure: where it gives way may be far
-  // from v, so everything placed moves
-  CheckResult r = CheckAll();
+  // the local check approves, but no contact forces balance the structure:
+  // where it gives way may be far from v, so everything placed moves
+  r = CheckAll();
   r.screen = ScreenVerdict::kNoEquilibrium;
   screen_suspended_ = true;
   return r;

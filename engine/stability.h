@@ -51,8 +51,9 @@ struct PartMotion {
 enum class ScreenVerdict {
   kOff,            ///< no screen (settings.screen false, or not a placement)
   kEquilibrium,    ///< contact forces balance every block: the local check decides
-  kNoEquilibrium,  ///< no balance found: the full check decided
-  kSuspended,      ///< no balance since a full check already judged this structure: the local check decides
+  kNoEquilibrium,  ///< no balance found and the local check approved: the full check decided
+  kSuspended,      ///< no balance found; the local check decided: it saw the collapse itself, or a
+                   ///< full check had judged this structure already
 };
 
 /// The poses of a check's moving parts at one moment (a recorded check).
@@ -98,15 +99,16 @@ class Structure {
   Structure(const models::World& world, StabilitySettings settings);
 
   /// Places v (joining it to the placed parts it touches when fasten: true)
-  /// and checks it. First the static screen (engine/equilibrium.h) looks at
-  /// the whole placed structure: when it finds equilibrium, a collapse can
-  /// only start near v, and v is checked locally: v and the placed parts
-  /// within local_hops contact hops move (a hop: boxes in face contact,
-  /// overlapping over an area; an edge or a corner carries next to nothing),
-  /// the parts touching those are held fixed, the rest are left out. When it
-  /// finds none, the full check decides (every placed part moves); until the
-  /// screen finds equilibrium again, later placements are checked locally
-  /// (the full check has judged that structure already).
+  /// and checks it locally: v and the placed parts within local_hops contact
+  /// hops move (a hop: boxes in face contact, overlapping over an area; an
+  /// edge or a corner carries next to nothing), the parts touching those are
+  /// held fixed, the rest are left out. The static screen
+  /// (engine/equilibrium.h) looks at the whole placed structure: when it
+  /// finds equilibrium, a collapse can only start near v and the local
+  /// verdict stands. When it finds none and the local check approved, the
+  /// full check decides (every placed part moves); until the screen finds
+  /// equilibrium again, later placements are checked locally (that
+  /// structure has been judged).
   CheckResult Place(PartIndex v);
   /// Marks v placed without a check (to set up a state).
   void Add(PartIndex v);
