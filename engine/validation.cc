@@ -154,26 +154,6 @@ CheckResult StandsOn(Structure& s, const std::vector<PartIndex>& support, PartIn
   return s.Place(v);
 }
 
-// A random topological order of Gp.
-std::vector<PartIndex> RandomOrder(const models::Blueprint& bp, std::mt19937_64& rng) {
-  std::vector<int> missing(bp.size());
-  std::vector<PartIndex> ready, order;
-  for (PartIndex v = 0; v < bp.size(); ++v) {
-    missing[v] = static_cast<int>(bp.GpParents(v).size());
-    if (missing[v] == 0) ready.push_back(v);
-  }
-  while (!ready.empty()) {
-    const std::size_t k = rng() % ready.size();
-    const PartIndex v = ready[k];
-    ready[k] = ready.back();
-    ready.pop_back();
-    order.push_back(v);
-    for (PartIndex c : bp.GpChildren(v)) {
-      if (--missing[c] == 0) ready.push_back(c);
-    }
-  }
-  return order;
-}
 
 }  // namespace
 
@@ -252,7 +232,7 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
   std::set<std::string> unstable;
   orders = &report.unstable_orders;
   for (int k = 0; k < options.random_orders; ++k) {
-    const std::vector<PartIndex> order = RandomOrder(bp, rng);
+    const std::vector<PartIndex> order = RandomBuildOrder(bp, rng);
     Structure& s = geometry;
     s.Clear();
     std::vector<std::string> prefix;
@@ -370,6 +350,26 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
   }
   report.ok = report.unreachable.empty() && report.missing.empty() && report.unstable.empty();
   return report;
+}
+
+std::vector<PartIndex> RandomBuildOrder(const models::Blueprint& bp, std::mt19937_64& rng) {
+  std::vector<int> missing(bp.size());
+  std::vector<PartIndex> ready, order;
+  for (PartIndex v = 0; v < bp.size(); ++v) {
+    missing[v] = static_cast<int>(bp.GpParents(v).size());
+    if (missing[v] == 0) ready.push_back(v);
+  }
+  while (!ready.empty()) {
+    const std::size_t k = rng() % ready.size();
+    const PartIndex v = ready[k];
+    ready[k] = ready.back();
+    ready.pop_back();
+    order.push_back(v);
+    for (PartIndex c : bp.GpChildren(v)) {
+      if (--missing[c] == 0) ready.push_back(c);
+    }
+  }
+  return order;
 }
 
 }  // namespace cobuild::engine

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,9 @@ struct PhysicalValidationOptions {
   std::uint64_t seed{1};
   bool suggest_supports{true};  ///< for a missing dependency, try the touching parts
 };
+
+/// A random build order allowed by Gp (a random topological order).
+std::vector<models::PartIndex> RandomBuildOrder(const models::Blueprint& blueprint, std::mt19937_64& rng);
 
 /// The structural checks, then the physical checks of Gp with Bullet:
 /// sufficiency (each part with exactly its Gp ancestors placed: missing

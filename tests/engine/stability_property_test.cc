@@ -9,6 +9,7 @@
 #include <random>
 
 #include "engine/stability.h"
+#include "engine/validation.h"
 #include "models/load.h"
 
 namespace cobuild::engine {
@@ -94,25 +95,6 @@ std::string RandomStructure(std::mt19937_64& rng, int kind) {
   return ToYaml(boxes, pier_mass);
 }
 
-std::vector<PartIndex> RandomOrder(const models::Blueprint& bp, std::mt19937_64& rng) {
-  std::vector<int> missing(bp.size());
-  std::vector<PartIndex> ready, order;
-  for (PartIndex v = 0; v < bp.size(); ++v) {
-    missing[v] = static_cast<int>(bp.GpParents(v).size());
-    if (missing[v] == 0) ready.push_back(v);
-  }
-  while (!ready.empty()) {
-    const std::size_t k = rng() % ready.size();
-    const PartIndex v = ready[k];
-    ready.erase(ready.begin() + static_cast<std::ptrdiff_t>(k));
-    order.push_back(v);
-    for (PartIndex c : bp.GpChildren(v)) {
-      if (--missing[c] == 0) ready.push_back(c);
-    }
-  }
-  return order;
-}
-
 struct Tally {
   int placements{0}, misses{0}, false_alarms{0}, collapses{0}, whole_checks{0};
 };
@@ -129,7 +111,7 @@ Tally Judge(int structures, bool screen) {
     settings.screen = screen;
     Structure fast(world, settings);
     std::vector<PartIndex> placed;
-    for (PartIndex v : RandomOrder(bp, rng)) {
+    for (PartIndex v : RandomBuildOrder(bp, rng)) {
       placed.push_back(v);
       const CheckResult r = fast.Place(v);
       t.whole_checks += r.screen == ScreenVerdict::kNoEquilibrium;
