@@ -177,12 +177,33 @@ class FlowLineScanner {
   std::size_t pos_{0};
 };
 
+// Where a document starts; nothing else of it is kept.
+class DocumentStart : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { mark_ = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  YAML::Mark mark_;
+};
+
 void ParseWithYamlCpp(std::string_view text, const std::string& file, Tree& tree) {
   try {
     std::istringstream in{std::string(text)};
     YAML::Parser parser(in);
     Builder builder(tree);
     parser.HandleNextDocument(builder);
+    // a file is one document: a second one would be silently dropped
+    DocumentStart second;
+    if (parser.HandleNextDocument(second)) {
+      throw InputError({file, second.mark_.line + 1, second.mark_.column + 1},
+                       "a second YAML document ('---'): a cobuild file holds one");
+    }
   } catch (const YAML::DeepRecursion& e) {
     throw InputError({file, e.mark.line + 1, e.mark.column + 1},
                      "nesting is too deep (more than " + std::to_string(e.depth()) +

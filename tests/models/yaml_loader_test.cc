@@ -83,6 +83,15 @@ TEST(BlueprintErrors, MalformedYaml) {
   ExpectError("types: {t: {box: [1, 1, 1], mass: 1}\nparts: [\n", 2, 1, "malformed YAML");
 }
 
+// a second document would be dropped without a word: it is an error, at
+// its '---' (yaml-cpp's parse and the fast path for parts alike)
+TEST(BlueprintErrors, ASecondDocumentIsAnError) {
+  ExpectError("types: {t: {box: [1, 1, 1], mass: 1}}\nparts:\n  - {id: a, type: t, at: [0, 0, 0.5]}\n---\n"
+              "types: {u: {box: [1, 1, 1], mass: 1}}\n",
+              4, 1, "a second YAML document");
+  ExpectError("---\ntypes: {t: {box: [1, 1, 1], mass: 1}}\n---\nparts: []\n", 3, 1, "a second YAML document");
+}
+
 TEST(BlueprintErrors, DeepNesting) {
   const std::string deep = "types: " + std::string(3000, '[') + std::string(3000, ']') + "\n";
   try {
