@@ -18,6 +18,12 @@ std::string FormatError(const SourceLocation& where, const std::string& message)
   return out;
 }
 
+std::string Readable(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
 InputError::InputError(SourceLocation where, std::string message)
     : std::runtime_error(FormatError(where, message)),
       where_(std::move(where)),

@@ -18,6 +18,10 @@ struct SourceLocation {
 /// the location that are unknown.
 std::string FormatError(const SourceLocation& where, const std::string& message);
 
+/// A number as an error message shows it: six significant digits ("1e+300",
+/// "0.1", "100"), never a hundred.
+std::string Readable(double x);
+
 /// Bad user input (a file or a command-line value). The CLI prints what() and
 /// exits with code 2. Never thrown for internal errors.
 class InputError : public std::runtime_error {

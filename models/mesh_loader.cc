@@ -56,7 +56,7 @@ TriangleMesh LoadMesh(const std::string& path, double scale, const SourceLocatio
                                 "' (supported: .stl .obj .ply .gltf .glb)");
   }
   if (!(scale > 0.0) || !std::isfinite(scale)) {
-    throw InputError(where, "mesh scale must be positive, got " + std::to_string(scale));
+    throw InputError(where, "mesh scale must be positive, got " + Readable(scale));
   }
   std::error_code ec;
   const auto bytes = std::filesystem::file_size(path, ec);
@@ -95,17 +95,17 @@ TriangleMesh LoadMesh(const std::string& path, double scale, const SourceLocatio
   }
   const Eigen::Vector3d size = mesh.bounds.sizes();
   if (size.maxCoeff() > MeshLimits::kMaxExtent) {
-    throw InputError(where, "mesh '" + path + "' is " + std::to_string(size.maxCoeff()) +
-                                " m across (limit " + std::to_string(MeshLimits::kMaxExtent) +
+    throw InputError(where, "mesh '" + path + "' is " + Readable(size.maxCoeff()) +
+                                " m across (limit " + Readable(MeshLimits::kMaxExtent) +
                                 " m); check 'scale'");
   }
   // a mesh is degenerate when it has no extent in two directions (a point or a line)
   std::array<double, 3> sides{size.x(), size.y(), size.z()};
   std::sort(sides.begin(), sides.end());
   if (sides[2] < MeshLimits::kMinExtent || sides[1] < MeshLimits::kMinExtent) {
-    throw InputError(where, "mesh '" + path + "' is degenerate (extent " + std::to_string(size.x()) +
-                                " x " + std::to_string(size.y()) + " x " +
-                                std::to_string(size.z()) + " m)");
+    throw InputError(where, "mesh '" + path + "' is degenerate (extent " + Readable(size.x()) +
+                                " x " + Readable(size.y()) + " x " +
+                                Readable(size.z()) + " m)");
   }
   return mesh;
 }

@@ -197,6 +197,9 @@ TEST(BlueprintErrors, UnsupportedMeshFormat) {
 TEST(BlueprintErrors, AbsurdMeshScale) {
   ExpectError("types:\n  p: {mesh: cube.obj, scale: 1000, mass: 1}\nparts:\n  - {id: a, type: p, at: [0, 0, 0]}\n",
               2, 13, "m across (limit 100");
+  // echoed at a readable precision, not as a 300-digit number
+  ExpectError("types:\n  p: {mesh: cube.obj, scale: 1e300, mass: 1}\nparts:\n  - {id: a, type: p, at: [0, 0, 0]}\n",
+              2, 13, "' is 1e+300 m across (limit 100 m); check 'scale'");
 }
 
 TEST(BlueprintErrors, FileOverSizeCap) {
