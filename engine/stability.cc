@@ -287,13 +287,17 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
   }
   // a full check of the whole structure: motion of a few tolerances that
   // died out, where statics finds equilibrium, is the solver creeping
-  const bool whole = full && static_cast<int>(dynamic_parts.size()) == static_cast<int>(std::count(placed_.begin(), placed_.end(), true));
+  const auto placed_count = std::count(placed_.begin(), placed_.end(), true);
+  const bool whole = full && static_cast<std::ptrdiff_t>(dynamic_parts.size()) == placed_count;
   if (whole && settings_.screen && !result.moved.empty() && !result.still_moving && result.broken_joints.empty()) {
     const bool small = std::all_of(result.moved.begin(), result.moved.end(), [&](const PartMotion& m) {
       return m.moved_m <= settings_.drift_factor * settings_.tol_position &&
              m.turned_deg <= settings_.drift_factor * settings_.tol_angle_deg;
     });
-    if (small && screen_->Feasible()) result.drifted = std::move(result.moved), result.moved.clear();
+    if (small && screen_->Feasible()) {
+      result.drifted = std::move(result.moved);
+      result.moved.clear();
+    }
   }
   // the first support to give way: under the lowest part that moved
   for (const PartMotion& m : result.moved) {
