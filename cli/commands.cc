@@ -660,12 +660,10 @@ int Sweep(const Args& args) {
                   r.makespan_s, static_cast<long long>(r.messages), r.wall_s);
     csv += row;
     std::printf("%zu: %s\n", k, engine::RunSummary(r).c_str());
-    std::string summary = engine::RunSummary(r);
-    for (const auto& v : r.violations) summary += "\nviolation: " + v.kind + " " + v.part + ": " + v.detail;
-    for (const auto& st : r.stuck_detail) summary += "\nstuck: " + st.robot + " wants to " + st.wants + ": " + st.blocked_by;
-    cases.push_back({std::to_string(k) + ": " + std::to_string(c.assembly) + "+" + std::to_string(c.delivery) + " seed " +
-                         std::to_string(c.seed) + " " + r.ordering + " " + r.controller,
-                     r.ok(), summary, r.wall_s});
+    cases.push_back(engine::SweepCaseOf(std::to_string(k) + ": " + std::to_string(c.assembly) + "+" +
+                                            std::to_string(c.delivery) + " seed " + std::to_string(c.seed) + " " +
+                                            r.ordering + " " + r.controller,
+                                        r));
   }
   if (p.Has("--csv") && !WriteOutput(p.Get("--csv"), csv)) return kBadInput;
   if (p.Has("--junit") && !WriteOutput(p.Get("--junit"), engine::SweepJUnit(world.name, cases))) return kBadInput;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <cstdlib>
 #include <sstream>
 
@@ -134,10 +135,6 @@ int RenderReplay(const models::World& world, const Replay& replay, const render:
   return writer->frames();
 }
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
-
 int WriteFailureMovies(const models::World& world, const std::vector<engine::UnstableCheck>& checks,
                        const std::string& dir, int max_clips, std::string* error) {
   std::error_code made;
@@ -170,7 +167,7 @@ int WriteFailureMovies(const models::World& world, const std::vector<engine::Uns
     const double radius = std::max(0.25, 0.5 * seen.sizes().norm());
     const render::Camera side;
     const Eigen::Vector3d along = (side.eye - side.target).normalized();
-    renderer.SetCamera({seen.center() + along * (1.3 * radius / std::sin(0.5 * side.fov_deg * kPi / 180.0)), seen.center(),
+    renderer.SetCamera({seen.center() + along * (1.3 * radius / std::sin(0.5 * side.fov_deg * std::numbers::pi / 180.0)), seen.center(),
                         side.fov_deg, 0.0});
     render::Snapshot snap;
     snap.placed_by.assign(bp.size(), -1);
@@ -186,12 +183,7 @@ int WriteFailureMovies(const models::World& world, const std::vector<engine::Uns
     for (int k = 0; k < 15; ++k) writer->Push(renderer.Render(snap));  // as it was
     for (const engine::CheckFrame& frame : r.frames) {
       snap.moved.clear();
-      for (const auto& [v, pose] : frame.poses) {
-        Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
-        at.translate(pose.position);
-        at.rotate(pose.rotation);
-        snap.moved.emplace_back(v, at);
-      }
+      for (const auto& [v, pose] : frame.poses) snap.moved.push_back({v, pose.position, pose.rotation});
       char caption[32];
       std::snprintf(caption, sizeof caption, "t = %.3f s", frame.t_s);
       snap.caption = caption + what;

@@ -81,8 +81,7 @@ void EquilibriumScreen::Clear() {
   blocks_ = 0;
 }
 
-void EquilibriumScreen::Add(models::PartIndex v, std::span<const models::PartIndex> neighbours,
-                            std::span<const char> fastened) {
+void EquilibriumScreen::Add(models::PartIndex v, std::span<const models::PartIndex> neighbours, bool fastened) {
   if (added_[v]) return;
   added_[v] = 1;
   ++blocks_;
@@ -116,13 +115,12 @@ void EquilibriumScreen::Add(models::PartIndex v, std::span<const models::PartInd
   const Eigen::AlignedBox3d& box = bounds_[v];
   const double mu_v = bp_->type_of(v).friction;
   if (box.min().z() <= settings_.contact_gap) face(GroundFace(box), v, -1, mu_v * settings_.ground_friction, false);
-  for (std::size_t k = 0; k < neighbours.size(); ++k) {
-    const models::PartIndex u = neighbours[k];
+  for (const models::PartIndex u : neighbours) {
     if (!added_[u]) continue;
     const Face f = FaceBetween(bounds_[u], box);
     if (f.normal.z() > 0.5) under_[v].push_back(u);
     if (f.normal.z() < -0.5) under_[u].push_back(v);
-    face(f, v, u, mu_v * bp_->type_of(u).friction, k < fastened.size() && fastened[k]);
+    face(f, v, u, mu_v * bp_->type_of(u).friction, fastened);
   }
 }
 
@@ -200,6 +198,7 @@ bool EquilibriumScreen::Solve(const std::vector<models::PartIndex>& blocks, bool
     glp_set_mat_col(lp, j, n, index, value);
   }
   bool feasible = rows == 0;
+  bool interior = false;
   if (rows > 0 && !solved.empty() && !whole) {
     // a region: small, the simplex method
     glp_smcp parm;
@@ -207,9 +206,6 @@ bool EquilibriumScreen::Solve(const std::vector<models::PartIndex>& blocks, bool
     parm.msg_lev = GLP_MSG_OFF;
     parm.presolve = GLP_ON;
     feasible = glp_simplex(lp, &parm) == 0 && (glp_get_status(lp) == GLP_OPT || glp_get_status(lp) == GLP_FEAS);
-    if (feasible) {
-      for (std::size_t k = 0; k < solved.size(); ++k) force_[solved[k]] = glp_get_col_prim(lp, static_cast<int>(k) + 1);
-    }
   } else if (rows > 0 && !solved.empty()) {
     // the whole structure: the interior-point method (on the airplane's
     // 600 parts 0.17 s where the simplex method took 3.7 s, and growing
@@ -219,15 +215,17 @@ bool EquilibriumScreen::Solve(const std::vector<models::PartIndex>& blocks, bool
     glp_init_iptcp(&parm);
     parm.msg_lev = GLP_MSG_OFF;
     feasible = glp_interior(lp, &parm) == 0 && glp_ipt_status(lp) == GLP_OPT;
-    if (feasible) {
-      for (std::size_t k = 0; k < solved.size(); ++k) {
-        const Column& col = columns_[solved[k]];
-        double x = std::max(0.0, glp_ipt_col_prim(lp, static_cast<int>(k) + 1));
-        if (col.upper < 0.0) x = 0.0;
-        if (col.upper > 0.0) x = std::min(x, col.upper);
-        force_[solved[k]] = x;
-      }
-    }
+    interior = true;
+  }
+  // the new forces, inside their bounds (the interior-point method leaves
+  // them within its tolerance of them)
+  for (std::size_t k = 0; feasible && k < solved.size(); ++k) {
+    const Column& col = columns_[solved[k]];
+    const int j = static_cast<int>(k) + 1;
+    double x = std::max(0.0, interior ? glp_ipt_col_prim(lp, j) : glp_get_col_prim(lp, j));
+    if (col.upper < 0.0) x = 0.0;
+    if (col.upper > 0.0) x = std::min(x, col.upper);
+    force_[solved[k]] = x;
   }
   glp_delete_prob(lp);
   return feasible;

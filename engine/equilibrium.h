@@ -48,9 +48,9 @@ class EquilibriumScreen {
   EquilibriumScreen(const EquilibriumScreen&) = delete;
   EquilibriumScreen& operator=(const EquilibriumScreen&) = delete;
 
-  /// Adds part v, in face contact with the placed parts `neighbours`;
-  /// `fastened[k]` says whether the contact with neighbours[k] is a joint.
-  void Add(models::PartIndex v, std::span<const models::PartIndex> neighbours, std::span<const char> fastened);
+  /// Adds part v, in face contact with the placed parts `neighbours`,
+  /// joined to each of them when `fastened`.
+  void Add(models::PartIndex v, std::span<const models::PartIndex> neighbours, bool fastened);
   /// A joint broke: the contact between a and b only pushes from now on.
   void Unfasten(models::PartIndex a, models::PartIndex b);
   /// Back to no part.

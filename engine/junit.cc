@@ -122,37 +122,54 @@ std::string ValidationJUnit(const ValidationReport& report, const models::Bluepr
   return Suite(suite, "cobuild.validate." + blueprint->name(), cases, seconds);
 }
 
+namespace {
+
+// Why a run is not complete: how far it got, who is stuck and why, what is left.
+std::string NotComplete(const RunReport& report) {
+  std::string text = "not complete: " + std::to_string(report.placed) + " of " + std::to_string(report.parts) +
+                     " parts placed";
+  if (report.deadlock) text += "; deadlock";
+  for (const std::string& b : report.deadlock_blockers) text += "\nblocked: " + b;
+  for (const StuckRobot& s : report.stuck_detail) {
+    text += "\nstuck: " + s.robot + (s.wants.empty() ? "" : " wants to " + s.wants) + ": " + s.blocked_by;
+  }
+  if (!report.unplaced.empty()) {
+    text += "\nunplaced:";
+    for (const std::string& id : report.unplaced) text += " " + id;
+  }
+  return text;
+}
+
+std::string ViolationText(const Violation& v) {
+  char t[32];
+  std::snprintf(t, sizeof t, "%.2f", v.t);
+  return v.kind + (v.part.empty() ? "" : " " + v.part) + " at t = " + t + " s: " + v.detail;
+}
+
+}  // namespace
+
 std::string RunJUnit(const RunReport& report) {
   const std::string classname = "cobuild.run." + report.world;
   Case complete{"complete", {}, RunSummary(report) + "\n", report.wall_s};
-  if (!report.complete) {
-    std::string text = "not complete: " + std::to_string(report.placed) + " of " + std::to_string(report.parts) +
-                       " parts placed";
-    if (report.deadlock) text += "; deadlock";
-    for (const std::string& b : report.deadlock_blockers) text += "\nblocked: " + b;
-    for (const StuckRobot& s : report.stuck_detail) {
-      text += "\nstuck: " + s.robot + (s.wants.empty() ? "" : " wants to " + s.wants) + ": " + s.blocked_by;
-    }
-    if (!report.unplaced.empty()) {
-      text += "\nunplaced:";
-      for (const std::string& id : report.unplaced) text += " " + id;
-    }
-    complete.failures.push_back(text);
-  }
+  if (!report.complete) complete.failures.push_back(NotComplete(report));
   std::vector<Case> cases{complete};
   for (const char* rule : {"order_gp", "shut_in", "unstable", "final_unstable"}) {
     Case c{rule, {}, "", 0.0};
     for (const Violation& v : report.violations) {
-      if (v.kind != rule) continue;
-      char t[32];
-      std::snprintf(t, sizeof t, "%.2f", v.t);
-      c.failures.push_back(v.kind + (v.part.empty() ? "" : " " + v.part) + " at t = " + t + " s: " + v.detail);
+      if (v.kind == rule) c.failures.push_back(ViolationText(v));
     }
     cases.push_back(c);
   }
   const std::string suite = "run " + report.world + " " + std::to_string(report.assembly) + "+" +
                             std::to_string(report.delivery) + " seed " + std::to_string(report.seed);
   return Suite(suite, classname, cases, report.wall_s);
+}
+
+SweepCase SweepCaseOf(std::string name, const RunReport& report) {
+  std::string summary = RunSummary(report);
+  if (!report.complete) summary += "\n" + NotComplete(report);
+  for (const Violation& v : report.violations) summary += "\nviolation: " + ViolationText(v);
+  return {std::move(name), report.ok(), std::move(summary), report.wall_s};
 }
 
 std::string SweepJUnit(const std::string& world, const std::vector<SweepCase>& cases) {

@@ -31,6 +31,9 @@ struct SweepCase {
   std::string summary;  ///< the run's summary line (and what went wrong)
   double seconds{0.0};
 };
+/// A run of a sweep as its case: its summary line, and when it failed why
+/// (as RunJUnit says it).
+SweepCase SweepCaseOf(std::string name, const RunReport& report);
 /// `cobuild sweep`: one case per run.
 std::string SweepJUnit(const std::string& world, const std::vector<SweepCase>& cases);
 

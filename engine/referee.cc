@@ -59,11 +59,7 @@ void Referee::PartDown(models::PartIndex v, std::span<const char> placed, double
                                               : checks_.local);
   if (!r.stable) {
     Violate("unstable", v, t, r.Describe(bp_));
-    UnstableCheck& again = checks_unstable_.emplace_back();
-    again.part = v;
-    for (models::PartIndex u = 0; u < bp_.size(); ++u) {
-      if (placed[u] && u != v) again.placed.push_back(u);
-    }
+    KeepUnstableCheck(v);
   }
 }
 
@@ -75,15 +71,22 @@ void Referee::Finish(double t) {
   for (const auto& [v, at] : r.final_positions) final_positions_.emplace_back(bp_.part(v).id, at);
   if (!r.stable) {
     Violate("final_unstable", -1, t, r.Describe(bp_));
-    UnstableCheck& again = checks_unstable_.emplace_back();
-    for (models::PartIndex u = 0; u < bp_.size(); ++u) {
-      if (structure_->placed(u)) again.placed.push_back(u);
-    }
+    KeepUnstableCheck(-1);
   }
   if (r.stable && !r.drifted.empty()) {
     CheckResult crept;
     crept.moved = r.drifted;
     checks_.drift = crept.Describe(bp_) + " (came to rest; statics finds equilibrium)";
+  }
+}
+
+// The check of `part` (-1: the final check), to be seen again: the parts
+// placed before it.
+void Referee::KeepUnstableCheck(models::PartIndex part) {
+  UnstableCheck& again = checks_unstable_.emplace_back();
+  again.part = part;
+  for (models::PartIndex u = 0; u < bp_.size(); ++u) {
+    if (structure_->placed(u) && u != part) again.placed.push_back(u);
   }
 }
 

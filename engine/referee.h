@@ -50,6 +50,7 @@ class Referee {
 
  private:
   void Violate(const std::string& kind, models::PartIndex part, double t, const std::string& detail);
+  void KeepUnstableCheck(models::PartIndex part);
 
   const models::Blueprint& bp_;
   bool physics_;

@@ -122,14 +122,11 @@ void Structure::Add(PartIndex v) {
       if (placed_[u]) joints_.push_back({v, u});
     }
   }
-  std::vector<PartIndex> below;
-  std::vector<char> joined;
+  std::vector<PartIndex> faces;  // the placed parts v is in face contact with
   for (PartIndex u : bearing_[v]) {
-    if (!placed_[u]) continue;
-    below.push_back(u);
-    joined.push_back(fasten ? 1 : 0);
+    if (placed_[u]) faces.push_back(u);
   }
-  screen_->Add(v, below, joined);
+  screen_->Add(v, faces, fasten);
 }
 
 CheckResult Structure::Place(PartIndex v) {

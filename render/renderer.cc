@@ -330,17 +330,16 @@ struct Renderer::Impl {
     }
     // placed parts, by shape; ghosts after the opaque pass
     std::vector<std::vector<Instance>> solid(type_shapes.size()), ghost(type_shapes.size());
-    std::vector<const Eigen::Isometry3d*> pose_of(snap.moved.empty() ? 0 : bp.size(), nullptr);
-    for (const auto& [v, pose] : snap.moved) {
-      if (v >= 0 && v < bp.size()) pose_of[v] = &pose;
+    std::vector<const Snapshot::PartPose*> pose_of(snap.moved.empty() ? 0 : bp.size(), nullptr);
+    for (const Snapshot::PartPose& pose : snap.moved) {
+      if (pose.part >= 0 && pose.part < bp.size()) pose_of[pose.part] = &pose;
     }
     for (models::PartIndex v = 0; v < bp.size(); ++v) {
       const models::Part& part = bp.part(v);
       const models::PartType& type = bp.type_of(v);
-      const Eigen::Affine3f model =
-          pose_of.empty() || !pose_of[v]
-              ? PartModel(type, part.position, part.rotation)
-              : PartModel(type, pose_of[v]->translation(), Eigen::Quaterniond(pose_of[v]->rotation()));
+      const Snapshot::PartPose* moved = pose_of.empty() ? nullptr : pose_of[v];
+      const Eigen::Affine3f model = moved ? PartModel(type, moved->position, moved->rotation)
+                                          : PartModel(type, part.position, part.rotation);
       const int by = v < static_cast<models::PartIndex>(snap.placed_by.size()) ? snap.placed_by[v] : -1;
       const char mark = v < static_cast<models::PartIndex>(snap.highlight.size()) ? snap.highlight[v] : 0;
       if (by >= 0 && mark == 1) solid[part.type].push_back(Make(model, {0.88f, 0.18f, 0.14f}, 1.0f));

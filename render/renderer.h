@@ -29,9 +29,15 @@ struct Snapshot {
   double t{0.0};                       ///< simulated s
   std::vector<int> placed_by;          ///< per part: the assembly robot that placed it, -1 if not placed
   std::vector<RobotPose> robots;
+  /// A part drawn away from its blueprint pose.
+  struct PartPose {
+    models::PartIndex part{-1};
+    Eigen::Vector3d position{Eigen::Vector3d::Zero()};
+    Eigen::Quaterniond rotation{Eigen::Quaterniond::Identity()};
+  };
   /// parts drawn away from their blueprint poses (a collapse as a check
-  /// simulated it): part, position, rotation
-  std::vector<std::pair<models::PartIndex, Eigen::Isometry3d>> moved;
+  /// simulated it)
+  std::vector<PartPose> moved;
   /// per part: 1 drawn as moving (red), 2 as the part just placed (amber)
   std::vector<char> highlight;
   std::string caption;  ///< the overlay's text instead of time and parts, when set

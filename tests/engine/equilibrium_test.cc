@@ -27,7 +27,7 @@ class Screen {
   explicit Screen(const models::World& world)
       : world_(world), bounds_(models::PartBounds(*world.blueprint)), screen_(*world.blueprint, bounds_, {}) {}
   bool Add(models::PartIndex v, std::vector<models::PartIndex> on, bool fastened = false) {
-    screen_.Add(v, on, std::vector<char>(on.size(), fastened ? 1 : 0));
+    screen_.Add(v, on, fastened);
     return screen_.Feasible();
   }
   EquilibriumScreen& screen() { return screen_; }

@@ -111,12 +111,7 @@ TEST(FailureMovies, TheLeaningTowersClipShowsTheUpperBlocksMoving) {
   };
   const render::Image as_placed = renderer.Render(snap);
   EXPECT_GT(red(as_placed), 100);  // the moving parts are marked
-  for (const auto& [v, pose] : last.poses) {
-    Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
-    at.translate(pose.position);
-    at.rotate(pose.rotation);
-    snap.moved.emplace_back(v, at);
-  }
+  for (const auto& [v, pose] : last.poses) snap.moved.push_back({v, pose.position, pose.rotation});
   const render::Image fallen = renderer.Render(snap);
   std::size_t differ = 0;
   for (std::size_t p = 0; p < fallen.rgba.size(); ++p) differ += fallen.rgba[p] != as_placed.rgba[p];
