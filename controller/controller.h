@@ -154,6 +154,9 @@ class RobotWorld {
   /// The part being placed goes down now (after Place's Wake::kDone, once the
   /// controller has cleared its footprint). The referee checks it.
   virtual Outcome PutDown(RobotId robot) = 0;
+  /// The part being placed does not go down (after Place's Wake::kDone): the
+  /// robot keeps holding it at its working spot, idle, and may Place it again.
+  virtual Outcome HoldOn(RobotId robot) = 0;
   /// A radio message, heard when `to` is within comm_radius of the sender.
   virtual bool Send(RobotId from, RobotId to, Message message) = 0;
   /// A message relayed through the team to `to`, wherever it is (one message).

@@ -34,6 +34,7 @@ void GroundTeam::Start(RobotWorld& io) {
   placed_.assign(bp_.size(), 0);
   const int na = io.team_size(Team::kAssembly), nd = io.team_size(Team::kDelivery);
   blocked_a_.assign(na, "");
+  retry_at_.assign(na, -1.0);
   blocked_d_.assign(nd, "");
   for (int i = 0; i < na; ++i) assembly_.emplace_back(i);
   delivery_.assign(nd, {});
@@ -249,30 +250,42 @@ bool GroundTeam::StepWithin(RobotId robot, const Eigen::Vector2d& to, double wit
       }
     }
   }
-  return path && path->points.size() > 1 && io_->Step(robot, *path).done;
+  if (!path || path->points.size() < 2 || !io_->Step(robot, *path).done) return false;
+  // an assembly robot sent off the lasting floor comes back when it can (LeaveClosingFloor)
+  if (robot.team == Team::kAssembly && !lasting_loaded_.empty() && !loaded_planner_.InCells(lasting_loaded_, Spot(s))) {
+    RetryLater(robot.index);
+  }
+  return true;
 }
 
-// Whether placing a part with this footprint would cut an assembly robot at
-// work off from the depot. Idle robots and delivery robots are sent out of
-// the way instead (ClearFootprint).
-bool GroundTeam::WouldTrapWorkingRobot(const Eigen::AlignedBox2d& foot, int placer) {
+// The robot that placing a part with this footprint would cut off from the
+// depot: an assembly robot at work (idle robots and delivery robots are sent
+// out of the way first: ClearFootprint), or, with `idle_too`, any robot
+// other than the placer (after they were sent out: one that did not get out
+// keeps the part from going down).
+std::optional<RobotId> GroundTeam::WouldShutIn(const Eigen::AlignedBox2d& foot, int placer, bool idle_too) {
   ScopedTimer timed(times_.paths_s);
   planner_.SetParked({});
   const std::vector<char> before = planner_.ConnectedCells(map_.depot, kNoPart);
   const std::vector<char> after = planner_.ConnectedCells(map_.depot, foot);
   auto trapped = [&](const Eigen::Vector2d& p) { return planner_.InCells(before, p) && !planner_.InCells(after, p); };
   for (int k = 0; k < na(); ++k) {
-    if (k != placer && A(k).working && trapped(A(k).position)) return true;
+    if (k != placer && (idle_too || A(k).working) && trapped(A(k).position)) return Assembler(k);
   }
-  return false;  // delivery robots are sent out of the way instead (ClearFootprint)
+  for (int j = 0; idle_too && j < nd(); ++j) {
+    if (trapped(Spot(D(j)))) return Deliverer(j);
+  }
+  return std::nullopt;
 }
 
-// Whether putting v down now would leave a placeable part nearby that a
-// robot with a load can drive to and place now with no way to it after.
-// The reachability graph says where a part can be reached from, not
-// whether a loaded robot fits there (a board's place between two laid
-// boards is too narrow for a robot carrying one): so v waits until that
-// part is placed.
+// Whether putting v down now would leave a part nearby, not yet placed,
+// that a robot with a load can drive to and place now with no way to it
+// after. The floor only closes as parts go down, so such a part could never
+// be placed. The reachability graph says where a part can be reached from,
+// not whether a loaded robot can get there or fits there (a board's place
+// between two laid boards is too narrow for a robot carrying one; the back
+// of a box that fills a hallway's end is cut off by its front): so v waits
+// until that part is placed.
 bool GroundTeam::WouldShutOut(PartIndex v) {
   ScopedTimer timed(times_.paths_s);
   const double near = map_.robots.reach + 2.0 * loaded_planner_.radius() + 0.5;
@@ -287,12 +300,6 @@ bool GroundTeam::WouldShutOut(PartIndex v) {
   bool shut_out = false;
   for (PartIndex u = 0; u < bp_.size() && !shut_out; ++u) {
     if (u == v || placed_[u] || (bp_.part(u).position.head<2>() - at).norm() > near) continue;
-    bool placeable;
-    {
-      ScopedTimer ordering(times_.ordering_s);
-      placeable = mass_.Placeable(u);
-    }
-    if (!placeable) continue;
     const Eigen::AlignedBox3d ub = part_bounds_[u];
     const Eigen::AlignedBox2d ufoot = models::Footprint(ub);
     const Eigen::AlignedBox2d* keep = InTheWayOfRobots(ub) ? &ufoot : nullptr;
@@ -320,7 +327,7 @@ std::vector<PartIndex> GroundTeam::PartsGoingDown(int except) const {
 
 // Whether the parts the other assembly robots are putting down now, once
 // down, cut `spot` off from the depot (it is not cut off now). A robot must
-// not start work there: WouldTrapWorkingRobot let those placements go
+// not start work there: WouldShutIn let those placements go
 // ahead because it was idle, and idle robots are sent out first.
 bool GroundTeam::ShutInByWorkInProgress(const Eigen::Vector2d& spot, int i) {
   std::vector<char> after = placed_;
@@ -551,7 +558,8 @@ void GroundTeam::StepBackOntoLastingFloor(int i) {
     out = planner_.Plan(position, position, 4.0, nullptr, &lasting_loaded_);
     if (out) StepAside(out->points.back(), planner_.radius(), i);
   }
-  if (out && StepTo(Assembler(i), out->points.back())) Announce(i);
+  const bool went = out && StepTo(Assembler(i), out->points.back());
+  if (went) Announce(i);
 }
 
 // A delivery robot that cannot get through backs off towards the depot, out
@@ -647,13 +655,13 @@ void GroundTeam::DeliveryHandOver(int j) {
 // Algorithm 4 lines 10-12: place a held part once it may be placed.
 void GroundTeam::TryPlace(int i) {
   AssemblyAgent& a = assembly_[i];
-  if (A(i).working || a.held() == 0) return;
+  if (A(i).working) return;
   std::optional<PartIndex> v;
-  {
+  if (a.held() > 0) {
     ScopedTimer timed(times_.ordering_s);
     v = a.NextToPlace([&](PartIndex p) { return mass_.Placeable(p); });  // re-checked on arrival
   }
-  if (!v) return;
+  if (!v) return LeaveClosingFloor(i);
   const Eigen::Vector2d target = bp_.part(*v).position.head<2>();
   // stand where the part, once placed, will not be in the way of the robot
   const Eigen::AlignedBox3d box = part_bounds_[*v];
@@ -661,8 +669,9 @@ void GroundTeam::TryPlace(int i) {
   const bool low = InTheWayOfRobots(box);
   auto wait = [&](std::string why) {
     blocked_a_[i] = std::move(why);
-    a.Receive(*v);  // keep it; try again soon
-    io_->WakeAt(Assembler(i), io_->now() + kRetry);
+    a.Receive(*v);  // keep it; try again soon, waiting where no placement shuts it in
+    StepBackOntoLastingFloor(i);
+    RetryLater(i);
   };
   const std::string& id = bp_.part(*v).id;
   const double body = map_.robots.radius + PlannerSettings{}.clearance;
@@ -673,7 +682,7 @@ void GroundTeam::TryPlace(int i) {
     return false;
   };
   if (physics_ && low && on_a_robot_at_work()) return wait("placing " + id + " would put it where a robot at work stands");
-  if (physics_ && low && WouldTrapWorkingRobot(foot, i)) return wait("placing " + id + " would shut a robot at work in");
+  if (physics_ && low && WouldShutIn(foot, i, false)) return wait("placing " + id + " would shut a robot at work in");
   if (physics_ && low && WouldShutOut(*v)) return wait("placing " + id + " now would shut a placeable part out");
   std::string why;
   const auto path = PlanDrive(A(i).position, target, map_.robots.reach, i, -1, *v, low ? &foot : nullptr, &why);
@@ -707,12 +716,25 @@ void GroundTeam::AssemblyPlaced(int i) {
   const PartIndex v = A(i).working_on;
   // robots in its way, or that it would shut in, move first (with v not yet
   // down: the way out of a closing box is through v's place)
-  if (physics_) ClearFootprint(v, i);
+  if (physics_) {
+    ClearFootprint(v, i);
+    const Eigen::AlignedBox3d box = part_bounds_[v];
+    if (InTheWayOfRobots(box)) {
+      if (const auto shut = WouldShutIn(models::Footprint(box), i, true)) {
+        // one did not get out: v waits (the floor rules never shut a robot in)
+        io_->HoldOn(Assembler(i));
+        assembly_[i].Receive(v);
+        blocked_a_[i] = "putting " + bp_.part(v).id + " down would shut " + RobotName(*shut) + " in";
+        RetryLater(i);
+        return;
+      }
+    }
+  }
   if (const Outcome down = io_->PutDown(Assembler(i)); !down) {
     // a robot did not get out of its way: it holds the part and tries again
     assembly_[i].Receive(v);
     blocked_a_[i] = "the world refused to put " + bp_.part(v).id + " down: " + down.why;
-    io_->WakeAt(Assembler(i), io_->now() + kRetry);
+    RetryLater(i);
     return;
   }
   {
@@ -729,6 +751,23 @@ void GroundTeam::AssemblyPlaced(int i) {
   AfterPlacement(i, v);
   if (mass_.remaining() == 0) return;
   for (int k = 0; k < na(); ++k) TryPlace(k);
+}
+
+// An assembly robot with nothing to place now that stands off the lasting
+// floor (where a later placement may shut it in: a room behind a door, a
+// box going up round it) keeps trying to get back onto it.
+void GroundTeam::LeaveClosingFloor(int i) {
+  if (!physics_ || lasting_loaded_.empty() || loaded_planner_.InCells(lasting_loaded_, A(i).position)) return;
+  StepBackOntoLastingFloor(i);
+  if (!loaded_planner_.InCells(lasting_loaded_, Spot(A(i)))) RetryLater(i);
+}
+
+// Assembly robot i tries again in a while (one wake pending at a time).
+void GroundTeam::RetryLater(int i) {
+  const double now = io_->now();
+  if (retry_at_[i] > now) return;
+  retry_at_[i] = now + kRetry;
+  io_->WakeAt(Assembler(i), retry_at_[i]);
 }
 
 // The blueprint itself blocks every part (nothing claimed, nothing held,

@@ -114,7 +114,7 @@ class GroundTeam : public Controller {
   std::optional<FloorPath> PlanDrive(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
                                      int except_assembly, int except_delivery, PartIndex load,
                                      const Eigen::AlignedBox2d* keep_clear, std::string* why);
-  bool WouldTrapWorkingRobot(const Eigen::AlignedBox2d& foot, int placer);
+  std::optional<RobotId> WouldShutIn(const Eigen::AlignedBox2d& foot, int placer, bool idle_too);
   bool WouldShutOut(PartIndex v);
   std::vector<PartIndex> PartsGoingDown(int except) const;
   bool ShutInByWorkInProgress(const Eigen::Vector2d& spot, int i);
@@ -125,6 +125,8 @@ class GroundTeam : public Controller {
                    int except_delivery);
   void MakeWay(int i);
   void StepBackOntoLastingFloor(int i);
+  void LeaveClosingFloor(int i);
+  void RetryLater(int i);
   void DeliveryAtDepot(int j);
   void DeliveryLoaded(int j);
   void DeliveryHandOver(int j);
@@ -134,6 +136,7 @@ class GroundTeam : public Controller {
   FloorPlanner planner_;         // for robots as they are: their body, and their load (PlanCarrying)
   FloorPlanner loaded_planner_;  // where any robot fits, whatever it carries (a disc round the widest load)
   std::vector<char> placed_;     // the parts the team knows are placed
+  std::vector<double> retry_at_;  // when each assembly robot's pending retry wakes it (RetryLater)
   std::vector<Eigen::AlignedBox3d> part_bounds_;
   std::vector<char> lasting_empty_, lasting_loaded_;  // floor cells connected to the depot when all is built
 };

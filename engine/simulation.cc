@@ -229,11 +229,7 @@ class Simulation final : public controller::RobotWorld {
   Outcome PutDown(RobotId r) override {
     Body& b = body(r);
     if (b.doing != Body::Doing::kPlacing || !placing_due_) return Refuse(r, "put down", "it is not placing a part now");
-    const PartIndex v = b.state.working_on;
-    placing_due_ = false;
-    b.doing = Body::Doing::kNothing;
-    b.state.working = false;
-    b.state.working_on = -1;
+    const PartIndex v = StopPlacing(b);
     if (const auto on = options_.physics ? RobotUnder(v) : std::nullopt) {  // off: no floor is modelled
       b.held.push_back(v);  // it still holds the part, at its working spot
       return Refuse(r, "put down " + PartName(v), "a robot stands where it goes: " + controller::RobotName(*on));
@@ -246,6 +242,13 @@ class Simulation final : public controller::RobotWorld {
     report_.placements.push_back({now_, bp_.part(v).id, r.index});
     ++report_.placed_by[r.index];
     ++report_.placed;
+    return {};
+  }
+
+  Outcome HoldOn(RobotId r) override {
+    Body& b = body(r);
+    if (b.doing != Body::Doing::kPlacing || !placing_due_) return Refuse(r, "hold on", "it is not placing a part now");
+    b.held.push_back(StopPlacing(b));  // at its working spot
     return {};
   }
 
@@ -280,6 +283,15 @@ class Simulation final : public controller::RobotWorld {
   }
 
  private:
+  // The placement in progress ends (put down or not): the part placed.
+  PartIndex StopPlacing(Body& b) {
+    const PartIndex v = b.state.working_on;
+    placing_due_ = false;
+    b.doing = Body::Doing::kNothing;
+    b.state.working = false;
+    b.state.working_on = -1;
+    return v;
+  }
   Body& body(RobotId r) { return r.team == Team::kAssembly ? assembly_[r.index] : delivery_[r.index]; }
   const Body& body(RobotId r) const { return r.team == Team::kAssembly ? assembly_[r.index] : delivery_[r.index]; }
   std::string PartName(PartIndex v) const { return v >= 0 && v < bp_.size() ? bp_.part(v).id : "?"; }

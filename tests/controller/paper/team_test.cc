@@ -56,6 +56,10 @@ class FakeWorld final : public RobotWorld {
     Note(RobotName(r) + " puts down");
     return {};
   }
+  Outcome HoldOn(RobotId r) override {
+    Note(RobotName(r) + " holds on");
+    return {};
+  }
   bool Send(RobotId from, RobotId to, Message m) override {
     Note(RobotName(from) + " sends to " + RobotName(to));
     m.position = robot(from).position;
