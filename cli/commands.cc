@@ -10,10 +10,14 @@
 #include <set>
 #include <sstream>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "controller/controller.h"
 #include "controller/demanding_mass.h"
 #include "controller/partition_experiment.h"
 #include "cli/replay.h"
+#include "cli/sweep.h"
 #include "engine/baseline.h"
 #include "engine/derivation.h"
 #include "engine/junit.h"
@@ -587,16 +591,17 @@ std::vector<int> ParseRange(const Parsed& p, const std::string& name, int fallba
 }  // namespace
 
 int Sweep(const Args& args) {
-  const Parsed p = Parse("sweep", args,
-                         {"--assembly", "--delivery", "--seeds", "--orderings", "--controller", "--index", "--csv",
-                          "--junit"},
+  Args normalized;  // -j N and -jN are --jobs N
+  for (const std::string& a : args) {
+    if (a == "-j") normalized.push_back("--jobs");
+    else if (a.rfind("-j", 0) == 0 && a.rfind("--", 0) != 0) normalized.push_back("--jobs=" + a.substr(2));
+    else normalized.push_back(a);
+  }
+  const Parsed p = Parse("sweep", normalized,
+                         {"--assembly", "--delivery", "--seeds", "--runs", "--seed", "--orderings", "--controller",
+                          "--index", "--csv", "--junit", "--out", "--jobs"},
                          {"--no-physics", "--list"}, 1);
   const models::World world = models::LoadWorldOrBlueprintFile(p.positional[0]);
-  struct Config {
-    int assembly, delivery, seed;
-    models::Ordering ordering;
-    std::string controller;
-  };
   std::vector<std::string> controllers;
   for (const std::string& c : SplitIds(p.Get("--controller", world.controller.name))) {
     controllers.push_back(ControllerOption(c));
@@ -607,67 +612,103 @@ int Sweep(const Args& args) {
     else if (o == "uniform") orderings.push_back(models::Ordering::kUniform);
     else UsageError("--orderings takes mass and/or uniform, got '" + o + "'");
   }
+  // the seeds: listed (--seeds A-B), or derived from a base seed (--runs N)
+  std::vector<std::uint64_t> seeds;
+  if (p.Has("--runs")) {
+    if (p.Has("--seeds")) UsageError("give --seeds A-B or --runs N, not both");
+    const int n = ParseInt(p, "--runs", 1, 1, 100000);
+    const std::uint64_t base = static_cast<std::uint64_t>(ParseInt(p, "--seed", static_cast<int>(world.seed), 0, 2147483647));
+    for (int r = 0; r < n; ++r) seeds.push_back(DeriveSeed(base, r));
+  } else {
+    if (p.Has("--seed")) UsageError("--seed is the base seed of --runs N (for listed seeds: --seeds A-B)");
+    for (int s : ParseRange(p, "--seeds", static_cast<int>(world.seed), 0, 2147483647)) {
+      seeds.push_back(static_cast<std::uint64_t>(s));
+    }
+  }
   // the runs, in a fixed order so that an index names the same run everywhere
-  std::vector<Config> runs;
+  std::vector<SweepRun> runs;
   for (const std::string& c : controllers) {
     for (models::Ordering o : orderings) {
       for (int a : ParseRange(p, "--assembly", world.robots.assembly, 1, 1000)) {
         for (int d : ParseRange(p, "--delivery", world.robots.delivery, 1, 1000)) {
-          for (int s : ParseRange(p, "--seeds", static_cast<int>(world.seed), 0, 2147483647)) {
-            runs.push_back({a, d, s, o, c});
+          for (std::size_t r = 0; r < seeds.size(); ++r) {
+            runs.push_back({runs.size(), c, o, a, d, static_cast<int>(r), seeds[r]});
           }
         }
       }
     }
   }
-  std::vector<std::size_t> chosen;
   if (p.Has("--index")) {
     const int k = ParseInt(p, "--index", 0, 0, static_cast<int>(runs.size()) - 1);
-    chosen.push_back(static_cast<std::size_t>(k));
-  } else {
-    for (std::size_t k = 0; k < runs.size(); ++k) chosen.push_back(k);
+    runs = {runs[static_cast<std::size_t>(k)]};
   }
-  std::string csv =
-      "index,assembly,delivery,seed,ordering,controller,complete,deadlock,stuck,violations,refused,placed,parts,"
-      "makespan_s,messages,wall_s\n";
   if (p.Has("--list")) {
-    for (std::size_t k : chosen) {
-      const Config& c = runs[k];
-      std::printf("%zu assembly %d delivery %d seed %d %s%s%s\n", k, c.assembly, c.delivery, c.seed,
-                  c.ordering == models::Ordering::kMass ? "mass" : "uniform", controllers.size() > 1 ? " " : "",
-                  controllers.size() > 1 ? c.controller.c_str() : "");
+    for (const SweepRun& c : runs) {
+      std::printf("%zu assembly %d delivery %d seed %llu %s%s%s\n", c.index, c.assembly, c.delivery,
+                  static_cast<unsigned long long>(c.seed), c.ordering == models::Ordering::kMass ? "mass" : "uniform",
+                  controllers.size() > 1 ? " " : "", controllers.size() > 1 ? c.controller.c_str() : "");
     }
     return kOk;
   }
-  bool all_ok = true;
-  std::vector<engine::SweepCase> cases;
-  for (std::size_t k : chosen) {
-    const Config& c = runs[k];
-    engine::RunOptions options;
-    options.assembly = c.assembly;
-    options.delivery = c.delivery;
-    options.seed = static_cast<std::uint64_t>(c.seed);
-    options.ordering = c.ordering;
-    options.controller = c.controller;
-    options.physics = !p.Has("--no-physics");
-    options.log = false;  // a sweep keeps only the summary rows
-    const engine::RunReport r = engine::RunConstruction(world, options);
-    all_ok = all_ok && r.ok();
-    char row[320];
-    std::snprintf(row, sizeof row, "%zu,%d,%d,%d,%s,%s,%d,%d,%d,%zu,%lld,%d,%d,%.3f,%lld,%.3f\n", k, c.assembly,
-                  c.delivery, c.seed, r.ordering.c_str(), r.controller.c_str(), r.complete ? 1 : 0, r.deadlock ? 1 : 0,
-                  r.stuck ? 1 : 0, r.violations.size(), static_cast<long long>(r.refusals), r.placed, r.parts,
-                  r.makespan_s, static_cast<long long>(r.messages), r.wall_s);
-    csv += row;
-    std::printf("%zu: %s\n", k, engine::RunSummary(r).c_str());
-    cases.push_back(engine::SweepCaseOf(std::to_string(k) + ": " + std::to_string(c.assembly) + "+" +
-                                            std::to_string(c.delivery) + " seed " + std::to_string(c.seed) + " " +
-                                            r.ordering + " " + r.controller,
-                                        r));
+  SweepSettings settings;
+  settings.out_dir = p.Get("--out");
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  settings.jobs = ParseInt(p, "--jobs", static_cast<int>(std::max(1L, cores)), 1, 1024);
+  settings.physics = !p.Has("--no-physics");
+  const SweepResult result = RunSweep(world, runs, settings);
+  if (p.Has("--csv")) {
+    std::string csv = SweepCsvHeader() + ",wall_s\n";
+    for (std::size_t k = 0; k < result.rows.size(); ++k) {
+      char wall[32];
+      std::snprintf(wall, sizeof wall, ",%.3f\n", result.wall_s[k]);
+      csv += result.rows[k] + wall;
+    }
+    if (!WriteOutput(p.Get("--csv"), csv)) return kBadInput;
   }
-  if (p.Has("--csv") && !WriteOutput(p.Get("--csv"), csv)) return kBadInput;
-  if (p.Has("--junit") && !WriteOutput(p.Get("--junit"), engine::SweepJUnit(world.name, cases))) return kBadInput;
-  return all_ok ? kOk : kFailed;
+  if (p.Has("--junit") && !WriteOutput(p.Get("--junit"), engine::SweepJUnit(world.name, result.cases))) return kBadInput;
+  return result.failed == 0 ? kOk : kFailed;
+}
+
+namespace {
+
+// The plotting script: $COBUILD_PLOT_SCRIPT, else the installed one next to
+// the binary (../share/cobuild), else the source tree's.
+std::string PlotScript() {
+  if (const char* env = std::getenv("COBUILD_PLOT_SCRIPT")) return env;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = exe.parent_path() / ".." / "share" / "cobuild" / "plot_sweep.py";
+    if (std::filesystem::exists(installed)) return installed.string();
+  }
+  return COBUILD_SOURCE_DIR "/scripts/plot_sweep.py";
+}
+
+}  // namespace
+
+int Plot(const Args& args) {
+  const Parsed p = Parse("plot", args, {"--output"}, {"--svg"}, 1);
+  const std::string script = PlotScript();
+  if (!std::filesystem::exists(script)) UsageError("the plotting script is missing: " + script);
+  // Debian's python3 (where python3-matplotlib installs), unless told otherwise
+  std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  if (const char* env = std::getenv("COBUILD_PYTHON")) python = env;
+  std::vector<std::string> argv = {python, script, p.positional[0]};
+  if (p.Has("--output")) argv.insert(argv.end(), {"--output", p.Get("--output")});
+  if (p.Has("--svg")) argv.push_back("--svg");
+  std::fflush(stdout);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> c;
+    for (std::string& a : argv) c.push_back(a.data());
+    c.push_back(nullptr);
+    execvp(c[0], c.data());
+    std::fprintf(stderr, "cobuild: error: 'cobuild plot' needs python3 with matplotlib: apt-get install python3-matplotlib\n");
+    _exit(kBadInput);
+  }
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) < 0) UsageError("cannot start python3");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : kInternal;
 }
 
 int Derive(const Args& args) {
@@ -869,18 +910,42 @@ std::string HelpText(const std::string& command) {
            "Exit: 0 ok, 1 the invariant failed or a set did not converge, 2 bad input.\n";
   }
   if (command == "sweep") {
-    return "usage: cobuild sweep WORLD [--assembly A-B] [--delivery A-B] [--seeds A-B]\n"
+    return "usage: cobuild sweep WORLD [--assembly A-B] [--delivery A-B] [--seeds A-B | --runs N [--seed S]]\n"
            "                    [--orderings mass,uniform] [--controller NAME,...] [--index K] [--list]\n"
-           "                    [--csv FILE] [--junit FILE.xml] [--no-physics]\n"
+           "                    [--out DIR] [-j N] [--csv FILE] [--junit FILE.xml] [--no-physics]\n"
            "\n"
            "Many runs over controllers x orderings x robot counts x seeds (defaults: the world's),\n"
-           "one summary line each and a CSV row each (index, robots, seed, ordering, controller,\n"
-           "complete, deadlock, stuck, violations, refused, placed, parts, makespan_s, messages,\n"
-           "wall_s). Runs are numbered in a fixed order (controller, ordering, assembly, delivery,\n"
-           "seed): --list shows the numbers, --index K runs only run K, so that a cluster\n"
-           "scheduler can farm the runs out. --junit writes JUnit XML, a test case per run.\n"
-           "No plots yet.\n"
+           "each in a worker process of its own, -j N at a time (default: the cores).\n"
+           "  --seeds A-B     the seeds themselves\n"
+           "  --runs N        N seeds derived from the base seed --seed S (default: the world's)\n"
+           "                  and the replicate number r (SplitMix64): every configuration's run r\n"
+           "                  has the same seed\n"
+           "  --out DIR       one directory a run (DIR/runs/K: report.json, timeline.csv, row.csv,\n"
+           "                  summary.txt, wall.txt), each written whole; DIR/runs.csv (a row a run,\n"
+           "                  no wall times: the same for any -j), DIR/summary.csv (per configuration:\n"
+           "                  runs, failures, makespan, mean availability and throughput, messages)\n"
+           "                  and DIR/wall.csv. Runs finished in DIR are skipped: a killed sweep\n"
+           "                  resumes where it stopped.\n"
+           "  --index K       only run K: the same run on every machine (Slurm job arrays, GNU\n"
+           "                  parallel; scripts/slurm_sweep.sh)\n"
+           "  --list          the runs and their numbers (controller, ordering, assembly,\n"
+           "                  delivery, replicate)\n"
+           "  --csv FILE      runs.csv's rows of the runs asked for, with wall_s\n"
+           "  --junit FILE    JUnit XML, a test case per run\n"
+           "A line a run as it finishes; on a terminal a progress line (done, failed, time left).\n"
            "Exit: 0 when every run completed without violations, 1 otherwise, 2 bad input.\n";
+  }
+  if (command == "plot") {
+    return "usage: cobuild plot DIR [--output DIR2] [--svg]\n"
+           "\n"
+           "Plots of a 'cobuild sweep --out DIR' directory into DIR/plots (or DIR2), PNG (and SVG):\n"
+           "  availability.png     parts with positive mass over time, mean and 10-90 % band over\n"
+           "                       runs, mass ordering against uniform (the paper's Fig. 5)\n"
+           "  throughput.png       assembly robots holding a placeable part over time, likewise\n"
+           "  parts_per_robot.png  parts each assembly robot placed, over runs\n"
+           "  makespan.png         makespan against assembly robots, a line per delivery count\n"
+           "Runs scripts/plot_sweep.py with python3 and matplotlib (python3-matplotlib).\n"
+           "Exit: 0 ok, 2 bad input or matplotlib missing.\n";
   }
   if (command == "render") {
     return "usage: cobuild render RUNLOG [--world WORLD] [--frames DIR] [--movie FILE.mp4]\n"
@@ -921,7 +986,8 @@ std::string HelpText(const std::string& command) {
          "  inspect    show the demanding mass of every part\n"
          "  run        simulate a construction run\n"
          "  partition  run hull vertex swap standalone\n"
-         "  sweep      many runs over controllers x orderings x robots x seeds (CSV; runs by index)\n"
+         "  sweep      many runs over controllers x orderings x robots x seeds, in parallel, resumable\n"
+         "  plot       plots of a sweep's result directory (availability, throughput, work split)\n"
          "  render     replay a run log into frames or a movie\n"
          "  generate   write the shipped worlds (other sizes too)\n"
          "  derive     read Gp and Gr from the geometry; --diff against the blueprint's\n"

@@ -21,6 +21,8 @@ int Generate(const Args& args);
 int Derive(const Args& args);
 /// `cobuild sweep WORLD [--assembly A-B] [--delivery A-B] [--seeds A-B] [--orderings ...] [--index K] ...`.
 int Sweep(const Args& args);
+/// `cobuild plot DIR [--output DIR2] [--svg]`: a sweep directory's plots.
+int Plot(const Args& args);
 /// `cobuild inspect BLUEPRINT [--placed ID,ID,...] [--json]`.
 int Inspect(const Args& args);
 

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
       {"inspect", cobuild::cli::Inspect},
       {"partition", cobuild::cli::Partition},
       {"sweep", cobuild::cli::Sweep},
+      {"plot", cobuild::cli::Plot},
       {"render", cobuild::cli::Render},
       {"generate", cobuild::cli::Generate},
       {"derive", cobuild::cli::Derive},

@@ -21,6 +21,7 @@ install(TARGETS cobuild_flags cobuild_bullet cobuild_glpk cobuild_models cobuild
   EXPORT cobuildTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cobuild)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/worlds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cobuild/worlds
   PATTERN "generators" EXCLUDE PATTERN "CMakeLists.txt" EXCLUDE)
 

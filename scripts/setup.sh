@@ -7,6 +7,7 @@ packages=(
   libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev libosmesa6-dev
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg libglpk-dev
   libxml2-utils
+  python3-matplotlib python3-scipy parallel
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -65,6 +65,12 @@ cli_test(validate_failure_movies_need_physics 2 "--failure-movies needs the phys
 # JUnit XML of validate, run and sweep against the schema CI tools read (xmllint)
 add_test(NAME cli.junit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/junit.sh ${cli}
   ${CMAKE_CURRENT_SOURCE_DIR}/data/junit.xsd ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/junit)
+# sweeps: rows, -j 1 = -j 2, --index, resume after a killed worker or sweep,
+# GNU parallel and Slurm array tasks (scripts/slurm_sweep.sh); plots
+add_test(NAME cli.sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep.sh ${cli} ${PROJECT_SOURCE_DIR}/worlds
+  ${PROJECT_SOURCE_DIR}/scripts ${CMAKE_CURRENT_BINARY_DIR}/sweep)
+add_test(NAME cli.plot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot.sh ${cli} ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep
+  ${CMAKE_CURRENT_BINARY_DIR}/plot)
 # baselines of run and validate: strict and completion-only, tolerances, bad files
 add_test(NAME cli.baseline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/baseline.sh ${cli} ${PROJECT_SOURCE_DIR}/worlds
   ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/baseline)
