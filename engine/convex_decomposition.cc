@@ -11,6 +11,9 @@
 #include <tuple>
 #include <utility>
 
+#include "models/error.h"
+#include "models/mesh_loader.h"
+
 namespace cobuild::engine {
 namespace {
 
@@ -54,29 +57,29 @@ std::vector<Eigen::Vector3d> Vertices(const models::TriangleMesh& mesh, const Ei
 
 }  // namespace
 
-std::optional<double> ClosedMeshVolume(const models::TriangleMesh& mesh) {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
-  for (const auto& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
+void CheckMeshesForPhysics(const models::Blueprint& blueprint) {
+  for (const models::PartType& type : blueprint.types()) {
+    const auto* mesh = std::get_if<models::TriangleMesh>(&type.shape);
+    if (mesh == nullptr) continue;
+    const std::string name = "mesh '" + mesh->source_path + "' of type '" + type.name + "'";
+    const Eigen::Vector3d size = mesh->bounds.sizes();
+    const auto fail = [&](const std::string& what) {
+      throw models::InputError(mesh->where, name + " " + what + "; the physics checks simulate parts as solids "
+                                                               "(fix the mesh, or --no-physics to only draw it)");
+    };
+    if (size.minCoeff() < models::MeshLimits::kMinExtent) {
+      fail("is flat (" + models::Readable(size.x()) + " x " + models::Readable(size.y()) + " x " +
+           models::Readable(size.z()) + " m)");
+    }
+    if (!mesh->closed) fail("is not a closed surface (an edge is not shared by exactly two triangles wound oppositely)");
+    if (mesh->volume < 1e-6 * size.prod()) fail("encloses no volume");
   }
-  for (const auto& [edge, count] : directed) {
-    const auto back = directed.find({edge.second, edge.first});
-    if (count != 1 || back == directed.end() || back->second != 1) return std::nullopt;
-  }
-  const Eigen::Vector3d c = mesh.bounds.center();  // about the middle: less rounding
-  double volume = 0.0;
-  for (const auto& t : mesh.triangles) {
-    volume += SignedVolume(mesh.vertices[t[0]].cast<double>() - c, mesh.vertices[t[1]].cast<double>() - c,
-                           mesh.vertices[t[2]].cast<double>() - c);
-  }
-  return std::abs(volume);
 }
 
 double HullVolume(const models::TriangleMesh& mesh) { return HullVolumeOf(Vertices(mesh, mesh.bounds.center())); }
 
 bool IsConcave(const models::TriangleMesh& mesh) {
-  const std::optional<double> volume = ClosedMeshVolume(mesh);
-  return volume && *volume < kConcaveVolumeRatio * HullVolume(mesh);
+  return mesh.closed && mesh.volume < kConcaveVolumeRatio * HullVolume(mesh);
 }
 
 namespace {

@@ -13,16 +13,18 @@
 
 namespace cobuild::engine {
 
-/// The volume of a closed, consistently oriented triangle mesh (divergence
-/// theorem), m^3; nullopt when some edge is not shared by exactly two
-/// triangles running it in opposite directions (an open or non-manifold mesh).
-std::optional<double> ClosedMeshVolume(const models::TriangleMesh& mesh);
+/// Throws models::InputError, at the blueprint's line naming the file, for a
+/// mesh the physics checks cannot simulate as a solid: open or inconsistently
+/// wound (TriangleMesh::closed), flat (a side under 0.1 mm), or enclosing no
+/// volume. Meshes are fine for rendering alone (--no-physics).
+void CheckMeshesForPhysics(const models::Blueprint& blueprint);
 
 /// The volume of the convex hull of the mesh's vertices, m^3 (0 when flat).
 double HullVolume(const models::TriangleMesh& mesh);
 
-/// A closed mesh whose volume is under 99 % of its hull's is concave; an open
-/// mesh counts as convex (its inside is not defined: it is simulated as its hull).
+/// A closed mesh whose volume (TriangleMesh::volume) is under 99 % of its
+/// hull's is concave; an open mesh counts as convex (its inside is not
+/// defined; the physics checks refuse it: CheckMeshesForPhysics).
 bool IsConcave(const models::TriangleMesh& mesh);
 
 /// The point sets of the convex pieces the mesh is simulated as, relative to

@@ -81,6 +81,11 @@ void CheckType(const PartType& type, const SourceLocation& where) {
     CheckExtent(cylinder->radius, where, "cylinder radius of " + name);
     CheckExtent(cylinder->length, where, "cylinder length of " + name);
   }
+  const double length = ShapeBounds(type.shape).sizes().head<2>().maxCoeff();
+  if (length > BlueprintLimits::kMaxLoadLength) {
+    throw InputError(where, name + " is " + Readable(length) + " m long; robots carry parts of at most " +
+                                Readable(BlueprintLimits::kMaxLoadLength) + " m");
+  }
 }
 
 }  // namespace

@@ -38,6 +38,12 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3f> vertices;          ///< m, part frame
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< indices into vertices
   Eigen::AlignedBox3d bounds;                     ///< of the vertices, m
+  /// a closed surface: every edge shared by exactly two triangles, which run
+  /// it in opposite directions (consistently wound); only then is `volume` its volume
+  bool closed{false};
+  double volume{0.0};          ///< m³, enclosed (the winding made outward on loading)
+  bool winding_reversed{false};  ///< the file's triangles faced inward (flipped on loading)
+  SourceLocation where;          ///< where the blueprint names the file
 };
 
 /// What a part type looks like: exactly one of these.
@@ -101,6 +107,9 @@ struct BlueprintLimits {
   static constexpr double kMaxExtent = 1.0e3;      ///< m, any shape size
   static constexpr double kMinExtent = 1.0e-5;     ///< m
   static constexpr double kMaxMass = 1.0e6;        ///< kg
+  /// m, a part's longest side in x or y: robots carry every part, and the
+  /// planners sweep its footprint over the floor
+  static constexpr double kMaxLoadLength = 10.0;
 };
 
 /// Compressed adjacency lists (CSR): row v lists the neighbours of v.

@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <system_error>
 
 namespace cobuild::models {
@@ -30,9 +31,14 @@ void Collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
     }
     const auto base = static_cast<std::uint32_t>(out.vertices.size());
     for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
-      const aiVector3D p = transform * mesh.mVertices[i];
+      const aiVector3D& raw = mesh.mVertices[i];
+      const aiVector3D p = transform * raw;
       const Eigen::Vector3d v = scale * Eigen::Vector3d(p.x, p.y, p.z);
-      if (!v.allFinite()) throw InputError(where, "mesh '" + path + "' has a non-finite vertex");
+      if (!v.allFinite()) {
+        throw InputError(where, "mesh '" + path + "' has a vertex that is not a finite number (vertex " +
+                                    std::to_string(out.vertices.size() + 1) + ": " + Readable(raw.x) + ", " +
+                                    Readable(raw.y) + ", " + Readable(raw.z) + ")");
+      }
       out.vertices.push_back(v.cast<float>());
       out.bounds.extend(v);
     }
@@ -45,6 +51,34 @@ void Collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
   for (unsigned c = 0; c < node.mNumChildren; ++c) {
     Collect(scene, *node.mChildren[c], transform, scale, out, path, where);
   }
+}
+
+// Whether the mesh is closed and consistently wound (each directed edge
+// matched once by its reverse); then its signed volume decides the winding:
+// negative (the triangles face inward, as some STL exporters write them) is
+// repaired by reversing every triangle.
+void OrientOutward(TriangleMesh& mesh) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
+  }
+  mesh.closed = std::all_of(directed.begin(), directed.end(), [&](const auto& entry) {
+    const auto back = directed.find({entry.first.second, entry.first.first});
+    return entry.second == 1 && back != directed.end() && back->second == 1;
+  });
+  if (!mesh.closed) return;
+  const Eigen::Vector3d c = mesh.bounds.center();  // about the middle: less rounding
+  double six_volume = 0.0;
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d a = mesh.vertices[t[0]].cast<double>() - c, b = mesh.vertices[t[1]].cast<double>() - c,
+                          d = mesh.vertices[t[2]].cast<double>() - c;
+    six_volume += a.dot(b.cross(d));
+  }
+  if (six_volume < 0.0) {
+    for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+    mesh.winding_reversed = true;
+  }
+  mesh.volume = std::abs(six_volume) / 6.0;
 }
 
 }  // namespace
@@ -77,8 +111,7 @@ TriangleMesh LoadMesh(const std::string& path, double scale, const SourceLocatio
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_RemoveComponent |
                          aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                         aiProcess_FindDegenerates | aiProcess_FindInvalidData |
-                         aiProcess_SortByPType;
+                         aiProcess_FindDegenerates | aiProcess_SortByPType;
   const aiScene* scene = importer.ReadFile(path, flags);
   if (scene == nullptr || scene->mRootNode == nullptr ||
       (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
@@ -93,6 +126,8 @@ TriangleMesh LoadMesh(const std::string& path, double scale, const SourceLocatio
   if (mesh.triangles.empty()) {
     throw InputError(where, "mesh '" + path + "' has no triangles");
   }
+  mesh.where = where;
+  OrientOutward(mesh);
   const Eigen::Vector3d size = mesh.bounds.sizes();
   if (size.maxCoeff() > MeshLimits::kMaxExtent) {
     throw InputError(where, "mesh '" + path + "' is " + Readable(size.maxCoeff()) +

@@ -86,4 +86,17 @@ SiteRect DefaultSite(const Blueprint& blueprint);
 /// The depot a world gets when its file does not give one.
 Eigen::Vector2d DefaultDepot(const SiteRect& site);
 
+/// The floor robots drive on is a grid of 5 cm cells over the site, the walls,
+/// the depot and the parts' footprints; its size is bounded so that a world
+/// runs in bounded memory (a few hundred bytes a cell over the planners).
+struct FloorLimits {
+  static constexpr double kMaxArea = 1.0e4;  ///< m² of that bounding rectangle (100 m x 100 m)
+};
+/// The floor's bounding rectangle: site, walls, depot and parts' footprints.
+Eigen::AlignedBox2d FloorExtent(const World& world);
+/// Throws InputError at `where` when FloorExtent exceeds FloorLimits::kMaxArea,
+/// naming its size and the limit (before anything the size of the floor is
+/// allocated).
+void CheckFloorLimits(const World& world, const SourceLocation& where);
+
 }  // namespace cobuild::models

@@ -442,11 +442,25 @@ Wall ReadWall(const Reader& r, const YNode& node) {
   return wall;
 }
 
+// Where to point at when the floor is too large and no site was given: the
+// part farthest from the parts' centre.
+SourceLocation FarthestPart(const Blueprint& bp) {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (PartIndex v = 0; v < bp.size(); ++v) centre += bp.part(v).position.head<2>();
+  centre /= static_cast<double>(std::max<PartIndex>(1, bp.size()));
+  PartIndex far = 0;
+  for (PartIndex v = 1; v < bp.size(); ++v) {
+    if ((bp.part(v).position.head<2>() - centre).norm() > (bp.part(far).position.head<2>() - centre).norm()) far = v;
+  }
+  return bp.size() > 0 ? bp.part(far).where : SourceLocation{};
+}
+
 World ReadWorld(const Reader& r, const YNode& root, const fs::path& base_dir) {
   World world;
   world.source = r.file();
   world.name = fs::path(r.file()).stem().string();
   bool has_site = false, has_depot = false;
+  SourceLocation site_at;
   r.ForEach(root, Described("world"),
             {"format_version", "name", "blueprint", "seed", "site", "depot", "walls", "robots", "controller",
              "physics"},
@@ -461,12 +475,18 @@ World ReadWorld(const Reader& r, const YNode& root, const fs::path& base_dir) {
                 } else {
                   const fs::path path = Resolve(r.String(value, {"blueprint"}), base_dir);
                   if (!fs::exists(path)) r.Fail(value, "blueprint file '" + path.string() + "' does not exist");
+                  std::error_code same_ec;
+                  if (fs::equivalent(path, r.file(), same_ec)) {
+                    r.Fail(value, "'blueprint' names this world file itself; give the blueprint's own file, "
+                                  "or the blueprint inline (a mapping of types and parts)");
+                  }
                   world.blueprint = std::make_shared<Blueprint>(LoadBlueprintFile(path.string()));
                 }
               } else if (key == "seed") {
                 world.seed = static_cast<std::uint64_t>(r.Integer(value, {"seed"}, 0, 0x7fffffffL));
               } else if (key == "site") {
                 has_site = true;
+                site_at = r.At(value);
                 r.ForEach(value, {"site"}, {"min", "max"}, [&](const std::string& k, const YNode& v) {
                   (k == "min" ? world.site.min : world.site.max) = r.Vec2(v, {k, "'site'"});
                 });
@@ -492,6 +512,7 @@ World ReadWorld(const Reader& r, const YNode& root, const fs::path& base_dir) {
   r.Require(root, "blueprint", Described("world"));
   if (!has_site) world.site = DefaultSite(*world.blueprint);
   if (!has_depot) world.depot = DefaultDepot(world.site);
+  CheckFloorLimits(world, has_site ? site_at : FarthestPart(*world.blueprint));
   return world;
 }
 
@@ -552,6 +573,7 @@ World LoadWorldOrBlueprintFile(const std::string& path) {
   world.name = world.blueprint->name();
   world.site = DefaultSite(*world.blueprint);
   world.depot = DefaultDepot(world.site);
+  CheckFloorLimits(world, FarthestPart(*world.blueprint));
   return world;
 }
 

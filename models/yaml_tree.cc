@@ -6,9 +6,11 @@
 #include <yaml-cpp/exceptions.h>
 #include <yaml-cpp/parser.h>
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 namespace cobuild::models::yaml {
 namespace {
@@ -192,6 +194,44 @@ class DocumentStart : public YAML::EventHandler {
   YAML::Mark mark_;
 };
 
+struct OpenBracket {
+  int line, column;
+  char bracket;
+};
+
+// The outermost flow collection ('[' or '{') still open at byte `end` of the
+// text, skipping quoted scalars and comments; none when every one is closed.
+std::optional<OpenBracket> UnclosedFlow(std::string_view text, std::size_t end) {
+  std::vector<OpenBracket> open;
+  int line = 1, column = 1;
+  char quote = 0;
+  bool comment = false;
+  for (std::size_t i = 0; i < std::min(end, text.size()); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      column = 1;
+      comment = false;
+      continue;
+    }
+    if (comment) {
+    } else if (quote != 0) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t')) {
+      comment = true;
+    } else if (c == '[' || c == '{') {
+      open.push_back({line, column, c});
+    } else if ((c == ']' || c == '}') && !open.empty()) {
+      open.pop_back();
+    }
+    ++column;
+  }
+  if (open.empty()) return std::nullopt;
+  return open.front();
+}
+
 void ParseWithYamlCpp(std::string_view text, const std::string& file, Tree& tree) {
   try {
     std::istringstream in{std::string(text)};
@@ -210,7 +250,15 @@ void ParseWithYamlCpp(std::string_view text, const std::string& file, Tree& tree
                          " levels); cobuild files need only a few");
   } catch (const YAML::Exception& e) {
     SourceLocation where{file, 0, 0};
-    if (!e.mark.is_null()) where = {file, e.mark.line + 1, e.mark.column + 1};
+    if (e.mark.is_null()) throw InputError(where, "malformed YAML: " + e.msg);
+    where = {file, e.mark.line + 1, e.mark.column + 1};
+    // yaml-cpp notices an unclosed '[' or '{' only lines later, where what
+    // follows no longer fits in it: point at the bracket itself
+    if (const auto open = UnclosedFlow(text, static_cast<std::size_t>(e.mark.pos))) {
+      throw InputError({file, open->line, open->column},
+                       std::string("malformed YAML: this '") + open->bracket + "' is never closed (yaml-cpp: " + e.msg +
+                           " at " + std::to_string(where.line) + ":" + std::to_string(where.column) + ")");
+    }
     throw InputError(where, "malformed YAML: " + e.msg);
   }
 }

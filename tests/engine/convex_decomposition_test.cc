@@ -32,16 +32,16 @@ TEST(ConvexDecomposition, VolumesOfACubeAndACradle) {
       "blueprint:\n  types:\n    p: {mesh: cube.obj, mass: 1}\n  parts:\n    - {id: a, type: p, at: [0, 0, 0.5]}\n", "w.yaml",
       kData);
   // the unit cube: its own hull
-  ASSERT_TRUE(ClosedMeshVolume(MeshOf(cube, 0)).has_value());
-  EXPECT_NEAR(*ClosedMeshVolume(MeshOf(cube, 0)), 1.0, 1e-9);
+  ASSERT_TRUE(MeshOf(cube, 0).closed);
+  EXPECT_NEAR(MeshOf(cube, 0).volume, 1.0, 1e-9);
   EXPECT_NEAR(HullVolume(MeshOf(cube, 0)), 1.0, 1e-9);
   EXPECT_FALSE(IsConcave(MeshOf(cube, 0)));
   EXPECT_EQ(ConvexPieces(MeshOf(cube, 0), Eigen::Vector3d::Zero()).size(), 1u);
   // the cradle, by hand: (0.3 x 0.2 - 0.1 x 0.1) x 0.2 = 0.01 m^3; its hull 0.3 x 0.2 x 0.2 = 0.012 m^3
   const models::World world = CradleWorld("[0, 0, 0.14]");
   const models::TriangleMesh& cradle = MeshOf(world, 0);
-  ASSERT_TRUE(ClosedMeshVolume(cradle).has_value());
-  EXPECT_NEAR(*ClosedMeshVolume(cradle), 0.01, 1e-6);
+  ASSERT_TRUE(cradle.closed);
+  EXPECT_NEAR(cradle.volume, 0.01, 1e-6);
   EXPECT_NEAR(HullVolume(cradle), 0.012, 1e-6);
   EXPECT_TRUE(IsConcave(cradle));
 }

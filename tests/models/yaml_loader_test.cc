@@ -2,6 +2,9 @@
 // its FILE:LINE:COL, and the fast path for one-line parts against yaml-cpp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -79,8 +82,9 @@ TEST(BlueprintLoad, TowerWithDefaults) {
   EXPECT_EQ(bp.Find("nope"), std::nullopt);
 }
 
+// yaml-cpp notices the unclosed '{' on the next line; the error points at it
 TEST(BlueprintErrors, MalformedYaml) {
-  ExpectError("types: {t: {box: [1, 1, 1], mass: 1}\nparts: [\n", 2, 1, "malformed YAML");
+  ExpectError("types: {t: {box: [1, 1, 1], mass: 1}\nparts: [\n", 1, 8, "malformed YAML: this '{' is never closed");
 }
 
 // a second document would be dropped without a word: it is an error, at
@@ -187,6 +191,42 @@ TEST(BlueprintErrors, UnreadableMesh) {
 TEST(BlueprintErrors, DegenerateMesh) {
   ExpectError("types:\n  p: {mesh: needle.obj, mass: 1}\nparts:\n  - {id: a, type: p, at: [0, 0, 0]}\n", 2, 13,
               "needle.obj' is degenerate");
+}
+
+// The cradle (tests/data/cradle.obj, by hand: (0.3 x 0.2 - 0.1 x 0.1) x 0.2 =
+// 0.01 m^3) and the same file wound inward: both closed, the same volume,
+// the second's triangles reversed on loading so that each faces out.
+TEST(Meshes, InwardWindingIsRepairedOnLoading) {
+  const Blueprint outward = Load("types:\n  p: {mesh: cradle.obj, mass: 1}\nparts:\n  - {id: a, type: p, at: [0, 0, 0]}\n");
+  const Blueprint inward =
+      Load("types:\n  p: {mesh: bad/inward_cradle.obj, mass: 1}\nparts:\n  - {id: a, type: p, at: [0, 0, 0]}\n");
+  const auto& a = std::get<TriangleMesh>(outward.types()[0].shape);
+  const auto& b = std::get<TriangleMesh>(inward.types()[0].shape);
+  EXPECT_TRUE(a.closed);
+  EXPECT_FALSE(a.winding_reversed);
+  EXPECT_NEAR(a.volume, 0.01, 1e-6);
+  EXPECT_TRUE(b.closed);
+  EXPECT_TRUE(b.winding_reversed);
+  EXPECT_NEAR(b.volume, 0.01, 1e-6);
+  // the same faces, wound the same way: each as its corners from the smallest
+  auto faces = [](const TriangleMesh& m) {
+    std::vector<std::array<std::array<float, 3>, 3>> out;
+    for (const auto& t : m.triangles) {
+      std::array<std::array<float, 3>, 3> f;
+      for (int k = 0; k < 3; ++k) f[k] = {m.vertices[t[k]].x(), m.vertices[t[k]].y(), m.vertices[t[k]].z()};
+      std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+      out.push_back(f);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  EXPECT_EQ(faces(a), faces(b));
+}
+
+TEST(Meshes, AnOpenMeshIsNotClosed) {
+  const Blueprint bp =
+      Load("types:\n  p: {mesh: bad/open_box.obj, mass: 1}\nparts:\n  - {id: a, type: p, at: [0, 0, 0]}\n");
+  EXPECT_FALSE(std::get<TriangleMesh>(bp.types()[0].shape).closed);
 }
 
 TEST(BlueprintErrors, UnsupportedMeshFormat) {
