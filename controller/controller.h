@@ -100,6 +100,9 @@ struct TeamFigures {
   int availability{0};             ///< parts with positive mass (paper Fig. 5)
   int throughput{0};               ///< assembly robots holding a placeable unclaimed part, capped
   std::vector<double> robot_mass;  ///< per assembly robot (M_P, or what the controller balances)
+  /// per assembly robot, the messages it sent so far to balance the work
+  /// (hull vertex swap's); empty for a controller with no such protocol
+  std::vector<std::int64_t> partition_messages;
 };
 
 /// Wall time a controller spent, s (the run's shares).

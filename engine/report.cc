@@ -86,6 +86,8 @@ std::string RunSummary(const RunReport& r) {
 std::string TimelineCsv(const RunReport& r) {
   std::string out = "t,placed,availability,throughput";
   for (int i = 0; i < r.assembly; ++i) out += ",mass_a" + std::to_string(i);
+  const bool messages = !r.timeline.empty() && !r.timeline.front().partition_messages.empty();
+  for (int i = 0; messages && i < r.assembly; ++i) out += ",pmsg_a" + std::to_string(i);
   out += "\n";
   char buf[64];
   for (const auto& row : r.timeline) {
@@ -95,6 +97,7 @@ std::string TimelineCsv(const RunReport& r) {
       std::snprintf(buf, sizeof buf, ",%.6g", m);
       out += buf;
     }
+    for (std::int64_t m : row.partition_messages) out += "," + std::to_string(m);
     out += "\n";
   }
   return out;

@@ -56,6 +56,7 @@ struct TimelineRow {
   int availability{0};  ///< parts with positive mass (paper Fig. 5)
   int throughput{0};    ///< assembly robots holding a placeable unclaimed part, capped at the delivery robots
   std::vector<double> robot_mass;  ///< M_P of each assembly robot (scaled, see README)
+  std::vector<std::int64_t> partition_messages;  ///< each assembly robot's, sent so far (TeamFigures)
 };
 
 /// What a run log row records.
@@ -129,7 +130,9 @@ struct RunReport {
 std::string RunReportJson(const RunReport& report);
 /// One line for people.
 std::string RunSummary(const RunReport& report);
-/// t,placed,availability,throughput,mass_a0,mass_a1,...
+/// t,placed,availability,throughput,mass_a0,mass_a1,...[,pmsg_a0,pmsg_a1,...]
+/// (pmsg: the partitioning messages each assembly robot sent so far, for a
+/// controller that has such a protocol)
 std::string TimelineCsv(const RunReport& report);
 /// t,event,robot,part,x,y
 std::string RunLogCsv(const RunReport& report, const models::Blueprint& blueprint);

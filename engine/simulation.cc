@@ -472,7 +472,7 @@ class Simulation final : public controller::RobotWorld {
 
   void RecordTimeline() {
     const controller::TeamFigures f = controller_->Figures(*this);
-    report_.timeline.push_back({now_, report_.placed, f.availability, f.throughput, f.robot_mass});
+    report_.timeline.push_back({now_, report_.placed, f.availability, f.throughput, f.robot_mass, f.partition_messages});
   }
 
   // Nothing moves forward: the run stops, saying who is stuck and why.

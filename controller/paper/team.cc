@@ -182,6 +182,7 @@ TeamFigures PaperTeam::Figures(const RobotWorld& io) const {
     }
     holding += has;
     f.robot_mass.push_back(m);
+    f.partition_messages.push_back(partition_->messages_sent(i));
   }
   f.throughput = std::min(holding, io.team_size(Team::kDelivery));
   return f;

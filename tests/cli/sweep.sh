@@ -15,6 +15,9 @@ args=(--assembly 1-2 --delivery 2 --runs 3 --seed 7)
 [ "$(cut -d, -f8 "$work/j1/runs.csv" | grep -c '^ok$')" -eq 6 ]
 [ "$(grep -c ': board-box: complete 12/12' "$work/j1.out")" -eq 6 ]
 for k in 0 1 2 3 4 5; do [ -s "$work/j1/runs/00000$k/report.json" ] && [ -s "$work/j1/runs/00000$k/timeline.csv" ]; done
+# the timeline has each assembly robot's partition messages so far (V-B's measure)
+head -1 "$work/j1/runs/000003/timeline.csv" | grep -q ',pmsg_a0,pmsg_a1$'
+[ "$(tail -1 "$work/j1/runs/000003/timeline.csv" | awk -F, '{print $(NF-1) + $NF}')" -gt 0 ]
 grep -q '^paper,mass,1,2,3,3,0,' "$work/j1/summary.csv"
 grep -q '^paper,mass,2,2,3,3,0,' "$work/j1/summary.csv"
 # the seeds derive from (base seed, replicate): both robot counts share them
