@@ -220,69 +220,6 @@ int Inspect(const Args& args) {
 
 namespace {
 
-// A points file: CSV with a header `x,y,mass` or `x,y,z,mass`.
-controller::PointSet ReadPointsCsv(const std::string& path) {
-  const std::string text = models::ReadInputFile(path);
-  controller::PointSet set;
-  std::size_t at = 0;
-  int line = 0;
-  int columns = 0;
-  while (at < text.size()) {
-    std::size_t end = text.find('\n', at);
-    if (end == std::string::npos) end = text.size();
-    std::string row = text.substr(at, end - at);
-    at = end + 1;
-    ++line;
-    if (!row.empty() && row.back() == '\r') row.pop_back();
-    if (row.empty()) continue;
-    std::vector<std::string> cells;
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t comma = row.find(',', start);
-      cells.push_back(row.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    for (auto& c : cells) {
-      while (!c.empty() && c.front() == ' ') c.erase(c.begin());
-      while (!c.empty() && c.back() == ' ') c.pop_back();
-    }
-    if (columns == 0) {
-      if (cells == std::vector<std::string>{"x", "y", "mass"}) columns = 3;
-      else if (cells == std::vector<std::string>{"x", "y", "z", "mass"}) columns = 4;
-      else throw InputError({path, line, 1}, "the header must be 'x,y,mass' or 'x,y,z,mass'");
-      continue;
-    }
-    if (static_cast<int>(cells.size()) != columns) {
-      throw InputError({path, line, 1}, "expected " + std::to_string(columns) + " values, got " +
-                                            std::to_string(cells.size()));
-    }
-    std::vector<double> v(cells.size());
-    int column = 1;
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-      char* end_ptr = nullptr;
-      v[k] = std::strtod(cells[k].c_str(), &end_ptr);
-      if (cells[k].empty() || *end_ptr != '\0' || !std::isfinite(v[k])) {
-        throw InputError({path, line, column}, "expected a number, got '" + cells[k] + "'");
-      }
-      column += static_cast<int>(cells[k].size()) + 1;
-    }
-    const double mass = v.back();
-    if (mass < 0.0) throw InputError({path, line, column}, "mass must be >= 0");
-    for (std::size_t k = 0; k + 1 < v.size(); ++k) {
-      if (std::abs(v[k]) > models::BlueprintLimits::kMaxCoordinate) {
-        throw InputError({path, line, 1}, "coordinate " + cells[k] + " is absurd (limit " +
-                                              std::to_string(static_cast<int>(models::BlueprintLimits::kMaxCoordinate)) +
-                                              " m)");
-      }
-    }
-    set.positions.push_back({v[0], v[1], columns == 4 ? v[2] : 0.0});
-    set.masses.push_back(mass);
-  }
-  if (set.positions.empty()) throw InputError({path, 0, 0}, "no points");
-  return set;
-}
-
 int ParseInt(const Parsed& p, const std::string& name, int fallback, int lo, int hi) {
   if (!p.Has(name)) return fallback;
   const std::string text = p.Get(name);
@@ -776,7 +713,7 @@ int Partition(const Args& args) {
   int points = 0;
   if (p.Has("--points")) {
     if (p.Has("--random")) UsageError("give either --points FILE.csv or --random N, not both");
-    given.push_back(ReadPointsCsv(p.Get("--points")));
+    given.push_back(controller::ParsePointsCsv(models::ReadInputFile(p.Get("--points")), p.Get("--points")));
     points = static_cast<int>(given[0].positions.size());
   } else {
     points = ParseInt(p, "--random", 250, 1, 10000000);
@@ -945,6 +882,8 @@ std::string HelpText(const std::string& command) {
            "  throughput.png       assembly robots holding a placeable part over time, likewise\n"
            "  parts_per_robot.png  parts each assembly robot placed, over runs\n"
            "  makespan.png         makespan against assembly robots, a line per delivery count\n"
+           "  partition_sigma.png  with DIR/partition.jsonl (lines of 'cobuild partition --json'):\n"
+           "                       sigma of partition masses against points and robots\n"
            "Runs scripts/plot_sweep.py with python3 and matplotlib (python3-matplotlib).\n"
            "Exit: 0 ok, 2 bad input or matplotlib missing.\n";
   }

@@ -7,12 +7,16 @@
   parts_per_robot.png  parts each assembly robot placed, over runs
   makespan.png      makespan against the number of assembly robots, a line per
                     delivery count and ordering (complete runs, mean and sd)
+  partition_sigma.png  when DIR holds partition.jsonl (lines of `cobuild
+                    partition --json`): σ of partition masses against points
+                    and robots, mean and worst over the sets
 Each also as SVG with --svg. One panel per configuration (controller and
 robot counts), at most 25.
 Exit: 0 ok, 2 bad input or matplotlib missing.
 """
 import argparse
 import csv
+import json
 import math
 import os
 import sys
@@ -165,15 +169,49 @@ def makespan(rows, out, svg):
     save(fig, out, "makespan", svg)
 
 
+def partition_sigma(path, out, svg):
+    rs = [json.loads(line) for line in open(path) if line.strip()]
+    if not rs:
+        return
+    configs = sorted({(r["points"], r["robots"]) for r in rs})
+    kinds = sorted({(r["variant"], r["source"]) for r in rs})
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    width = 0.8 / len(kinds)
+    for k, (variant, dist) in enumerate(kinds):
+        xs, mean, worst = [], [], []
+        for i, c in enumerate(configs):
+            r = [x for x in rs if (x["points"], x["robots"]) == c and (x["variant"], x["source"]) == (variant, dist)]
+            if r:
+                xs.append(i + (k - (len(kinds) - 1) / 2) * width)
+                mean.append(r[0]["sigma_ratio_mean"])
+                worst.append(r[0]["sigma_ratio_worst"])
+        ax.bar(xs, worst, width, alpha=0.35, color=f"C{k}")
+        ax.bar(xs, mean, width, color=f"C{k}", label=f"{variant}, {dist}")
+    ax.axhline(2.0, color="k", linestyle="--", linewidth=1, label="paper's bound")
+    ax.set_xticks(range(len(configs)), [f"{p} points / {r} robots" for p, r in configs])
+    ax.set_ylabel("σ of partition masses / mean point mass")
+    ax.set_title("mean (solid) and worst (light) over the sets", fontsize=9)
+    ax.legend(fontsize=7)
+    save(fig, out, "partition_sigma", svg)
+
+
 def main():
     parser = argparse.ArgumentParser(description="plots of a cobuild sweep directory")
     parser.add_argument("dir")
     parser.add_argument("--output", help="where the plots go (default: DIR/plots)")
     parser.add_argument("--svg", action="store_true", help="SVG files too")
     args = parser.parse_args()
-    rows = read_runs(args.dir)
     out = args.output or os.path.join(args.dir, "plots")
+    partitions = os.path.join(args.dir, "partition.jsonl")
+    if os.path.exists(partitions) and not os.path.exists(os.path.join(args.dir, "runs.csv")):
+        os.makedirs(out, exist_ok=True)
+        partition_sigma(partitions, out, args.svg)
+        print(f"plots: partition_sigma in {out}")
+        return
+    rows = read_runs(args.dir)
     os.makedirs(out, exist_ok=True)
+    if os.path.exists(partitions):
+        partition_sigma(partitions, out, args.svg)
     over_time(args.dir, rows, out, "availability", "parts with positive mass", "availability", args.svg)
     over_time(args.dir, rows, out, "throughput", "robots with a placeable part", "throughput", args.svg)
     parts_per_robot(rows, out, args.svg)

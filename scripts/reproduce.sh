@@ -85,6 +85,7 @@ for w in solid_box empty_box airplane; do
     --out "$out/matrix_$w" -j "$jobs"
 done
 
+"$cobuild" plot "$out" > /dev/null  # partition.jsonl: σ against points and robots
 for d in "$out"/fig5_fill "$out"/fig5_shipped "$out"/fig5_shuffled "$out"/airplane "$out"/board_box; do
   "$cobuild" plot "$d" > /dev/null
 done

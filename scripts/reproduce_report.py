@@ -122,34 +122,6 @@ def rebalance_messages(out):
     return worst, per_robot
 
 
-def sigma_plot(path, png):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    rs = [json.loads(line) for line in open(path)]
-    configs = sorted({(r["points"], r["robots"]) for r in rs})
-    fig, ax = plt.subplots(figsize=(7, 3.6))
-    width = 0.2
-    for k, (variant, dist) in enumerate([(v, d) for v in ("plain", "swap") for d in ("uniform", "gauss")]):
-        xs, mean, worst = [], [], []
-        for i, c in enumerate(configs):
-            r = [x for x in rs if (x["points"], x["robots"]) == c and x["variant"] == variant and x["source"] == dist]
-            if r:
-                xs.append(i + (k - 1.5) * width)
-                mean.append(r[0]["sigma_ratio_mean"])
-                worst.append(r[0]["sigma_ratio_worst"])
-        ax.bar(xs, worst, width, alpha=0.35, color=f"C{k}")
-        ax.bar(xs, mean, width, color=f"C{k}", label=f"{variant}, {dist}")
-    ax.axhline(2.0, color="k", linestyle="--", linewidth=1, label="paper's bound")
-    ax.set_xticks(range(len(configs)), [f"{p} points / {r} robots" for p, r in configs])
-    ax.set_ylabel("σ of partition masses / mean point mass")
-    ax.set_title("mean (solid) and worst (light) over the sets", fontsize=9)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(png, dpi=110)
-    plt.close(fig)
-
-
 def spread(x):
     counts = [int(n) for n in x["placed_per_robot"].split("/")]
     return (max(counts) - min(counts)) / statistics.mean(counts)
@@ -211,8 +183,8 @@ def main():
             w(f"| {r['variant']} | {r['source']} | {r['points']} / {r['robots']} | {r['sets']} | {ok} | "
               f"{r['sigma_ratio_mean']:.3f}, {r['sigma_ratio_worst']:.3f} | {r['wall_ms_median']:.2f} |")
     w("")
-    if os.path.exists(path):
-        sigma_plot(path, os.path.join(pictures, "partition_sigma.png"))
+    if os.path.exists(os.path.join(out, "plots", "partition_sigma.png")):
+        shutil.copy(os.path.join(out, "plots", "partition_sigma.png"), os.path.join(pictures, "partition_sigma.png"))
         w("![σ against points and robots](reproduction/partition_sigma.png)")
         w("")
     w(f"Command: `cobuild partition --random N --robots R --dist uniform|gauss --sets {a.sets} --variant plain|swap --json`. "

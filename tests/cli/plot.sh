@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # usage: plot.sh COBUILD FIXTURE WORK
 # `cobuild plot` draws non-empty PNGs (and SVGs) from a fixture sweep
-# (tests/data/sweep: board box, mass and uniform, 2 seeds each), and names
+# (tests/data/sweep: board box, mass and uniform, 2 seeds each, and a
+# partition.jsonl of two `cobuild partition --json` rows), and names
 # the package when matplotlib is missing.
 set -euo pipefail
 cobuild=$1; fixture=$2; work=$3
 rm -rf "$work"; mkdir -p "$work"
 "$cobuild" plot "$fixture" --output "$work/plots" --svg > "$work/out.txt"
-for name in availability throughput parts_per_robot makespan; do
+for name in availability throughput parts_per_robot makespan partition_sigma; do
   [ "$(stat -c %s "$work/plots/$name.png")" -gt 10000 ]
   head -c 8 "$work/plots/$name.png" | od -An -c | grep -q 'P   N   G'
   grep -q '<svg' "$work/plots/$name.svg"

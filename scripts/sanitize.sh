@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (with
+# LeakSanitizer), in build-asan/: every suite but the long world matrices and
+# golden runs, which the normal build runs. Leaks inside libOSMesa are
+# suppressed (tests/sanitizers/lsan.supp), after showing that a program which
+# only creates and destroys an OSMesa context leaks them too.
+# Usage: bash scripts/sanitize.sh   (after scripts/setup.sh)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+cmake -S . -B build-asan -DCOBUILD_SANITIZE=ON -DCOBUILD_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCOBUILD_WERROR="${COBUILD_WERROR:-OFF}" > build-asan.log
+cmake --build build-asan -j "$jobs" --target cobuild_tests >> build-asan.log
+
+# the OSMesa leak is the library's: the smallest OSMesa program leaks the same
+cc -fsanitize=address -g tests/sanitizers/osmesa_context.c -o build-asan/osmesa_context \
+  $(pkg-config --cflags --libs osmesa)
+leak=$(ASAN_OPTIONS=detect_leaks=1 build-asan/osmesa_context 2>&1 || true)
+if grep -q "in OSMesaMakeCurrent" <<< "$leak"; then
+  echo "sanitize: $(grep SUMMARY <<< "$leak" | sed 's/^SUMMARY: //') by an OSMesa-only program: suppressed in the tests"
+else
+  echo "sanitize: the OSMesa-only program leaks nothing now: drop the suppression in tests/sanitizers/lsan.supp"
+fi
+
+export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
+export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+long='*GoldenRuns*:*RunMatrix*:*StabilityProperty*:ShippedWorlds.*'
+# one shard a core (the sanitized tests are several times slower)
+pids=()
+for ((shard = 0; shard < jobs; ++shard)); do
+  (cd build-asan/tests && GTEST_TOTAL_SHARDS=$jobs GTEST_SHARD_INDEX=$shard \
+     ./cobuild_tests --gtest_filter="-$long" --gtest_brief=1 > "../shard_$shard.log" 2>&1) &
+  pids+=($!)
+done
+status=0
+for ((shard = 0; shard < jobs; ++shard)); do
+  if ! wait "${pids[$shard]}"; then
+    status=1
+    echo "sanitize: shard $shard failed:"
+    tail -n 60 "build-asan/shard_$shard.log"
+  fi
+done
+[ "$status" -eq 0 ] || exit 1
+tests=$(grep -ho '^\[==========\] [0-9]* tests' build-asan/shard_*.log | awk '{n += $2} END {print n}')
+echo "sanitize: ok, $tests tests under ASan + UBSan + LSan (every suite but $long)"
