@@ -13,6 +13,7 @@ option(COBUILD_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(COBUILD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COBUILD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(COBUILD_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(COBUILD_FUZZ "Link the loaders' fuzz harnesses with libFuzzer (clang; scripts/fuzz.sh)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -283,7 +283,9 @@ std::vector<int> FloorPlanner::Search(int start, const std::function<bool(int)>&
   open.push({heuristic(start), start});
   int goal = -1;
   while (!open.empty()) {
-    const auto [f, at] = open.top();
+    // plain variables, not a structured binding: the lambdas below use them
+    const double f = open.top().first;
+    const int at = open.top().second;
     open.pop();
     if (f > cost[at] + heuristic(at) + 1e-12) continue;  // stale
     if (is_goal(at)) {
@@ -520,7 +522,8 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   }
   std::int64_t goal = -1;
   while (!open.empty()) {
-    const auto [f, s] = open.top();
+    const double f = open.top().first;
+    const std::int64_t s = open.top().second;  // not a structured binding: a lambda below uses it
     open.pop();
     const double g = state(s).cost;
     if (f > g + heuristic(s) + 1e-6) continue;  // stale

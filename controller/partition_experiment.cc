@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <random>
+#include <string_view>
+
+#include "models/blueprint.h"
+#include "models/error.h"
 
 namespace cobuild::controller {
 
@@ -98,6 +103,67 @@ ExperimentResult RunExperiment(const ExperimentConfig& config, int points, Point
     out.wall_ms_median = walls[walls.size() / 2];
   }
   return out;
+}
+
+PointSet ParsePointsCsv(std::string_view text, const std::string& path) {
+  PointSet set;
+  std::size_t at = 0;
+  int line = 0;
+  int columns = 0;
+  while (at < text.size()) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    std::string row(text.substr(at, end - at));
+    at = end + 1;
+    ++line;
+    if (!row.empty() && row.back() == '\r') row.pop_back();
+    if (row.empty()) continue;
+    std::vector<std::string> cells;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = row.find(',', start);
+      cells.push_back(row.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    for (auto& c : cells) {
+      while (!c.empty() && c.front() == ' ') c.erase(c.begin());
+      while (!c.empty() && c.back() == ' ') c.pop_back();
+    }
+    if (columns == 0) {
+      if (cells == std::vector<std::string>{"x", "y", "mass"}) columns = 3;
+      else if (cells == std::vector<std::string>{"x", "y", "z", "mass"}) columns = 4;
+      else throw models::InputError({path, line, 1}, "the header must be 'x,y,mass' or 'x,y,z,mass'");
+      continue;
+    }
+    if (static_cast<int>(cells.size()) != columns) {
+      throw models::InputError({path, line, 1}, "expected " + std::to_string(columns) + " values, got " +
+                                            std::to_string(cells.size()));
+    }
+    std::vector<double> v(cells.size());
+    int column = 1;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      char* end_ptr = nullptr;
+      v[k] = std::strtod(cells[k].c_str(), &end_ptr);
+      if (cells[k].empty() || *end_ptr != '\0' || !std::isfinite(v[k])) {
+        throw models::InputError({path, line, column}, "expected a number, got '" + cells[k] + "'");
+      }
+      column += static_cast<int>(cells[k].size()) + 1;
+    }
+    const double mass = v.back();
+    if (mass < 0.0) throw models::InputError({path, line, column}, "mass must be >= 0");
+    for (std::size_t k = 0; k + 1 < v.size(); ++k) {
+      if (std::abs(v[k]) > models::BlueprintLimits::kMaxCoordinate) {
+        throw models::InputError({path, line, 1}, "coordinate " + cells[k] + " is absurd (limit " +
+                                              std::to_string(static_cast<int>(models::BlueprintLimits::kMaxCoordinate)) +
+                                              " m)");
+      }
+    }
+    set.positions.push_back({v[0], v[1], columns == 4 ? v[2] : 0.0});
+    set.masses.push_back(mass);
+  }
+  if (set.positions.empty()) throw models::InputError({path, 0, 0}, "no points");
+  return set;
 }
 
 }  // namespace cobuild::controller

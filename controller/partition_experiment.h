@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "controller/hull_vertex_swap.h"
@@ -23,6 +24,10 @@ struct PointSet {
 /// N points in Q = [0, 10]² (z uniform in [0, 3] for the 3-D space):
 /// uniform, or a 2-D Gaussian around the centre with σ = 1.5 m clipped to Q.
 PointSet RandomPointSet(std::uint64_t seed, int n, PointDistribution distribution);
+/// A points file's text (`cobuild partition --points`): CSV with the header
+/// `x,y,mass` or `x,y,z,mass`, one point a row. Throws models::InputError
+/// at `file`'s line and column for anything else.
+PointSet ParsePointsCsv(std::string_view text, const std::string& file);
 
 /// One configuration of the experiment.
 struct ExperimentConfig {

@@ -136,3 +136,6 @@ cli_test(run_world_unknown_controller 2 "unknown_controller.yaml:3:20: error: un
 # a support removed fails its tests naming the part, restored they pass.
 add_test(NAME downstream.stability_tests
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/downstream)
+
+# the loaders' fuzz harnesses, each replaying its seed corpus
+add_subdirectory(fuzz)

@@ -1,0 +1,31 @@
+# Fuzz harnesses of the loaders (libFuzzer's entry point). In every build
+# each one replays its seed corpus (corpus/NAME) through corpus_main.cc as a
+# test; with -DCOBUILD_FUZZ=ON and clang (scripts/fuzz.sh) they are also
+# linked with libFuzzer as fuzzers (NAME_fuzzer).
+set(_fuzz_defs COBUILD_FUZZ_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+  COBUILD_FUZZ_WORLDS="${PROJECT_SOURCE_DIR}/worlds")
+foreach(name world mesh points runlog)
+  add_executable(fuzz_${name}_corpus fuzz_${name}.cc corpus_main.cc)
+  target_compile_definitions(fuzz_${name}_corpus PRIVATE ${_fuzz_defs})
+  add_test(NAME fuzz.${name}_corpus COMMAND fuzz_${name}_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  if(COBUILD_FUZZ)
+    add_executable(fuzz_${name}_fuzzer fuzz_${name}.cc)
+    target_compile_definitions(fuzz_${name}_fuzzer PRIVATE ${_fuzz_defs})
+    target_link_options(fuzz_${name}_fuzzer PRIVATE -fsanitize=fuzzer)
+  endif()
+endforeach()
+foreach(target fuzz_world_corpus fuzz_world_fuzzer fuzz_mesh_corpus fuzz_mesh_fuzzer)
+  if(TARGET ${target})
+    target_link_libraries(${target} PRIVATE cobuild::models)
+  endif()
+endforeach()
+foreach(target fuzz_points_corpus fuzz_points_fuzzer)
+  if(TARGET ${target})
+    target_link_libraries(${target} PRIVATE cobuild::controller)
+  endif()
+endforeach()
+foreach(target fuzz_runlog_corpus fuzz_runlog_fuzzer)
+  if(TARGET ${target})
+    target_link_libraries(${target} PRIVATE cobuild::replay)
+  endif()
+endforeach()

@@ -1,0 +1,6 @@
+format_version: 1
+types:
+  block: {box: [0.2, 0.2, 0.1], mass: 1}
+parts:
+  - {id: a, type: block, at: [0, 0, 0.05], needs: [b]}
+  - {id: b, type: block, at: [0, 0, 0.15], needs: [a]}
