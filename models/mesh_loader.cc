@@ -53,10 +53,8 @@ void Collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
   }
 }
 
-// Whether the mesh is closed and consistently wound (each directed edge
-// matched once by its reverse); then its signed volume decides the winding:
-// negative (the triangles face inward, as some STL exporters write them) is
-// repaired by reversing every triangle.
+}  // namespace
+
 void OrientOutward(TriangleMesh& mesh) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
   for (const auto& t : mesh.triangles) {
@@ -80,8 +78,6 @@ void OrientOutward(TriangleMesh& mesh) {
   }
   mesh.volume = std::abs(six_volume) / 6.0;
 }
-
-}  // namespace
 
 TriangleMesh LoadMesh(const std::string& path, double scale, const SourceLocation& where) {
   const std::string ext = Lower(std::filesystem::path(path).extension().string());

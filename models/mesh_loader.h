@@ -22,4 +22,11 @@ struct MeshLimits {
 /// empty, degenerate or oversized mesh; never crashes on a bad file.
 TriangleMesh LoadMesh(const std::string& path, double scale, const SourceLocation& where);
 
+/// Sets `closed` (each directed edge matched once by its reverse: a closed,
+/// consistently wound surface) and, when closed, `volume`; a closed mesh
+/// with negative signed volume (triangles facing inward, as some STL
+/// exporters write them) has every triangle reversed (`winding_reversed`).
+/// LoadMesh calls it; so does code that builds a mesh itself.
+void OrientOutward(TriangleMesh& mesh);
+
 }  // namespace cobuild::models

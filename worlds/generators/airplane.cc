@@ -8,6 +8,7 @@
 
 #include "models/blueprint.h"
 #include "models/blueprint_writer.h"
+#include "models/mesh_loader.h"
 #include "worlds/generators/world_text.h"
 
 namespace cobuild::worlds {
@@ -93,6 +94,7 @@ models::TriangleMesh MeshOf(const Prism& p, const std::string& source_path) {
     mesh.triangles.push_back({static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
                               static_cast<std::uint32_t>(t[2])});
   }
+  models::OrientOutward(mesh);
   return mesh;
 }
 
