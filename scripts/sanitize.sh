@@ -22,6 +22,15 @@ else
   echo "sanitize: the OSMesa-only program leaks nothing now: drop the suppression in tests/sanitizers/lsan.supp"
 fi
 
+# and the assimp leak the mesh fuzzer found is the library's
+c++ -fsanitize=address -g tests/sanitizers/assimp_read.cc -o build-asan/assimp_read -lassimp
+leak=$(ASAN_OPTIONS=detect_leaks=1 build-asan/assimp_read tests/sanitizers/truncated.obj 2>&1 || true)
+if grep -q "libassimp" <<< "$leak" && grep -q "SUMMARY" <<< "$leak"; then
+  echo "sanitize: $(grep SUMMARY <<< "$leak" | sed 's/^SUMMARY: //') by an assimp-only program: suppressed"
+else
+  echo "sanitize: the assimp-only program leaks nothing now: drop its suppression in tests/sanitizers/lsan.supp"
+fi
+
 export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
