@@ -60,6 +60,12 @@ std::string HostName() {
   return name;
 }
 
+// A runs.csv row's status column (the 8th: SweepCsvHeader) says "ok".
+bool RowOk(const std::string& row) {
+  const std::vector<std::string> cells = SplitCsv(row);
+  return cells.size() > 7 && cells[7] == "ok";
+}
+
 const char* OrderingName(models::Ordering o) { return o == models::Ordering::kMass ? "mass" : "uniform"; }
 
 // The time-weighted means of availability and throughput over the build (a
@@ -274,7 +280,7 @@ SweepResult RunSweep(const models::World& world, const std::vector<SweepRun>& ru
   std::size_t next = 0, done_now = 0;
   int failed = 0;
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    if (finished[k] && row[k].find(",ok,") == std::string::npos) ++failed;
+    if (finished[k] && !RowOk(row[k])) ++failed;
   }
   auto progress = [&] {
     if (!tty) return;
@@ -312,7 +318,7 @@ SweepResult RunSweep(const models::World& world, const std::vector<SweepRun>& ru
                    ")";
       ++result.crashed;
     }
-    if (row[k].find(",ok,") == std::string::npos) ++failed;
+    if (!RowOk(row[k])) ++failed;
     if (tty) std::fprintf(stderr, "\r\033[K");
     std::printf("%zu: %s\n", runs[k].index, summary[k].substr(0, summary[k].find('\n')).c_str());
     std::fflush(stdout);
@@ -325,7 +331,7 @@ SweepResult RunSweep(const models::World& world, const std::vector<SweepRun>& ru
     result.wall_s.push_back(wall[k]);
     engine::SweepCase c;
     c.name = CaseName(runs[k]);
-    c.ok = row[k].find(",ok,") != std::string::npos;
+    c.ok = RowOk(row[k]);
     c.summary = summary[k];
     c.seconds = wall[k];
     result.cases.push_back(std::move(c));
