@@ -428,14 +428,47 @@ std::string ControllerOption(const std::string& name) {
   UsageError("--controller must be one of " + known + ", got '" + name + "'");
 }
 
+// --lose-robot ID@T[,ID@T...], --message-loss P, --message-delay S (README "Faults").
+void ParseFaults(const Parsed& p, engine::RunOptions& options) {
+  if (p.Has("--lose-robot")) {
+    const std::string text = p.Get("--lose-robot");
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      const std::size_t comma = std::min(text.find(',', start), text.size());
+      const std::string item = text.substr(start, comma - start);
+      const std::size_t at = item.find('@');
+      auto robot = at == std::string::npos ? std::nullopt : models::ParseRobotName(item.substr(0, at));
+      char* end = nullptr;
+      const std::string when = at == std::string::npos ? "" : item.substr(at + 1);
+      const double t = std::strtod(when.c_str(), &end);
+      if (!robot || when.empty() || *end != '\0' || !(t >= 0.0) || !std::isfinite(t)) {
+        UsageError("--lose-robot takes ID@T (as a1@120, several comma-separated), got '" + item + "'");
+      }
+      robot->t = t;
+      options.lose_robot.push_back(*robot);
+      start = comma + 1;
+    }
+  }
+  if (p.Has("--message-loss")) {
+    const double loss = ParseBounded(p, "--message-loss", 0.0, 0.0, 1.0);
+    if (!(loss < 1.0)) UsageError("--message-loss is a probability below 1, got '" + p.Get("--message-loss") + "'");
+    options.message_loss = loss;
+  }
+  if (p.Has("--message-delay")) {
+    options.message_delay = ParseBounded(p, "--message-delay", 0.0, 0.0, models::FaultsConfig::kMaxDelay);
+  }
+  options.fault_cost = !p.Has("--no-fault-cost");
+}
+
 }  // namespace
 
 int Run(const Args& args) {
   const Parsed p = Parse("run", args,
                          {"--assembly", "--delivery", "--seed", "--ordering", "--controller", "--report", "--timeline",
                           "--log", "--frames", "--movie", "--frame-every", "--width", "--height", "--orbit", "--camera", "--look-at",
-                          "--fov", "--failure-movies", "--junit", "--baseline", "--save-baseline", "--baseline-level"},
-                         {"--no-physics", "--no-ghosts"}, 1);
+                          "--fov", "--failure-movies", "--junit", "--baseline", "--save-baseline", "--baseline-level",
+                          "--lose-robot", "--message-loss", "--message-delay"},
+                         {"--no-physics", "--no-ghosts", "--no-fault-cost"}, 1);
   if (p.Has("--baseline") && p.Has("--save-baseline")) UsageError("give --baseline or --save-baseline, not both");
   engine::BaselineLevel level = engine::BaselineLevel::kStrict;
   if (p.Has("--baseline-level")) {
@@ -457,6 +490,7 @@ int Run(const Args& args) {
     else UsageError("--ordering must be 'mass' or 'uniform', got '" + o + "'");
   }
   if (p.Has("--controller")) options.controller = ControllerOption(p.Get("--controller"));
+  ParseFaults(p, options);
   options.physics = !p.Has("--no-physics");
   options.timeline = p.Has("--timeline");
   const bool frames_wanted = p.Has("--frames") || p.Has("--movie");
@@ -805,6 +839,7 @@ std::string HelpText(const std::string& command) {
            "                  [--timeline FILE.csv] [--log FILE.csv] [--no-physics] [--frames DIR]\n"
            "                  [--movie FILE.mp4] [--failure-movies DIR] [--junit FILE.xml]\n"
            "                  [--save-baseline FILE [--baseline-level strict|completion] | --baseline FILE]\n"
+           "                  [--lose-robot ID@T] [--message-loss P] [--message-delay S] [--no-fault-cost]\n"
            "                  [frame options below]\n"
            "\n"
            "Simulates a build. The engine carries out what the robots ask only when it is\n"
@@ -827,7 +862,12 @@ std::string HelpText(const std::string& command) {
            "  --baseline FILE       compares the run with a baseline: exit 0 the same, 1 with\n"
            "                        what differs (positions within the file's tolerance, 1 mm)\n"
            "  --failure-movies DIR  a clip of each unstable placement and final check (at most\n"
-           "                        20), as in 'cobuild validate --failure-movies'\n" +
+           "                        20), as in 'cobuild validate --failure-movies'\n"
+           "  --lose-robot ID@T[,ID@T]  faults (besides the world's 'faults:'): robot ID (a1, d0)\n"
+           "                        stops for good at T s, with what it carries\n"
+           "  --message-loss P      each radio message is lost with probability P (from the seed)\n"
+           "  --message-delay S     each radio message arrives S s late\n"
+           "  --no-fault-cost       with faults, skip the fault-free run that measures their cost\n" +
            std::string(kFrameOptionsHelp) +
            "Exit: 0 complete without violations, 1 a violation, a deadlock or stuck, 2 bad input.\n";
   }

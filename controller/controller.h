@@ -50,12 +50,18 @@ struct Message {
     kHandOver,     ///< delivery → assembly: here is `part`
     kPlaced,       ///< assembly → neighbours: I placed `part` (Alg. 4 line 12)
     kMakeWay,      ///< any → any: step out of my way
+    kDecline,      ///< delivery → assembly: I will not bring `part` (its claim is released)
+    /// the radio → every robot: no heartbeat came from robot `from` of team
+    /// `from_team` for a while; it is taken for lost (README "Faults")
+    kLost,
   };
   Kind kind{Kind::kHello};
   int from{-1};  ///< robot index in its team
   int to{-1};    ///< robot index in its team; -1 for a broadcast
   PartIndex part{-1};
   Eigen::Vector2d position{Eigen::Vector2d::Zero()};  ///< the sender's, m
+  Team from_team{Team::kAssembly};  ///< the sender's team (stamped by the engine)
+  double sent_at{0.0};              ///< s, when it was sent (stamped by the engine)
 };
 
 /// What every robot can see of another (SPEC §10 robots.sense_radius; the
@@ -103,6 +109,9 @@ struct TeamFigures {
   /// per assembly robot, the messages it sent so far to balance the work
   /// (hull vertex swap's); empty for a controller with no such protocol
   std::vector<std::int64_t> partition_messages;
+  /// claims released so far (their part offered again): a lost robot's, a
+  /// declined offer's, one that timed out
+  std::int64_t released_claims{0};
 };
 
 /// Wall time a controller spent, s (the run's shares).
@@ -160,10 +169,14 @@ class RobotWorld {
   /// The part being placed does not go down (after Place's Wake::kDone): the
   /// robot keeps holding it at its working spot, idle, and may Place it again.
   virtual Outcome HoldOn(RobotId robot) = 0;
-  /// A radio message, heard when `to` is within comm_radius of the sender.
+  /// A radio message, sent when `to` is within comm_radius of the sender
+  /// (else false). With faults it may be lost on the way (silently) or take
+  /// a while to arrive (README "Faults"); a kHandOver is said face to face
+  /// at a handover and always arrives at once.
   virtual bool Send(RobotId from, RobotId to, Message message) = 0;
-  /// A message relayed through the team to `to`, wherever it is (one message).
-  virtual void Relay(RobotId from, RobotId to, Message message) = 0;
+  /// A message relayed through the team to `to`, wherever it is (one
+  /// message); false when it is lost on the way.
+  virtual bool Relay(RobotId from, RobotId to, Message message) = 0;
   /// One message heard by every robot of `team` (within comm_radius when `radio`).
   virtual void Broadcast(RobotId from, Team team, Message message, bool radio) = 0;
   /// Messages exchanged inside a protocol the controller simulates itself
@@ -190,6 +203,9 @@ class Controller {
   virtual void Woken(RobotId robot, Wake why, RobotWorld& world) = 0;
   /// `to` hears a message.
   virtual void Hear(RobotId to, const Message& message, RobotWorld& world) = 0;
+  /// `robot` stops for good now (a fault): its own decisions end here. The
+  /// others learn of it only from the radio's kLost notice, later.
+  virtual void Lost(RobotId /*robot*/, RobotWorld& /*world*/) {}
   /// A TickAt the controller asked for.
   virtual void Tick(RobotWorld& world) = 0;
   /// Each robot that has something to do and cannot, and why (for a run that

@@ -105,7 +105,14 @@ void FloorPlanner::SetPlaced(std::span<const char> placed) {
 
 void FloorPlanner::SetParked(std::vector<Eigen::Vector2d> robots) {
   parked_ = std::move(robots);
+  parked_.insert(parked_.end(), fixed_.begin(), fixed_.end());
   Rebuild();
+}
+
+void FloorPlanner::SetFixed(std::vector<Eigen::Vector2d> robots) {
+  std::vector<Eigen::Vector2d> parked(parked_.begin(), parked_.end() - static_cast<std::ptrdiff_t>(fixed_.size()));
+  fixed_ = std::move(robots);
+  SetParked(std::move(parked));
 }
 
 bool FloorPlanner::CanReach(const Eigen::Vector2d& spot, const Eigen::Vector2d& target, double reach) const {

@@ -68,8 +68,11 @@ class FloorPlanner {
 
   /// Which parts stand on the floor now (one flag per part).
   void SetPlaced(std::span<const char> placed);
-  /// Robots standing still, as circles of the robot radius.
+  /// Robots standing still, as circles of the robot radius (besides the
+  /// fixed ones).
   void SetParked(std::vector<Eigen::Vector2d> robots);
+  /// Robots that never move again (lost), parked in every plan from now on.
+  void SetFixed(std::vector<Eigen::Vector2d> robots);
 
   /// A shortest path (8-connected grid, then shortcut) from `from` to a free
   /// point within `reach` of `target`, which also keeps the footprint clear of
@@ -166,7 +169,8 @@ class FloorPlanner {
   std::vector<Eigen::AlignedBox3d> bounds_;  // of every part at its target pose
   std::vector<Eigen::AlignedBox2d> walls_;   // the walls' footprints
   std::vector<char> placed_;
-  std::vector<Eigen::Vector2d> parked_;
+  std::vector<Eigen::Vector2d> parked_;  // SetParked's, then the fixed ones
+  std::vector<Eigen::Vector2d> fixed_;
   std::vector<char> blocked_;
   mutable std::deque<std::pair<double, std::vector<char>>> static_grids_;  // by radius (references stay valid)
   // The lattice's states (cell * kHeadings + heading), reused between plans:

@@ -26,7 +26,9 @@ GroundTeam::GroundTeam(const models::World& map)
       mass_(bp_, {map.controller.ordering, map.controller.gamma}),
       planner_(map),
       loaded_planner_(map, {.radius = LoadedRadius(map)}),
-      part_bounds_(models::PartBounds(bp_)) {}
+      part_bounds_(models::PartBounds(bp_)) {
+  claim_timeout_ = std::max(120.0, 4.0 * models::DeliveryRoundTrip(map));
+}
 
 void GroundTeam::Start(RobotWorld& io) {
   io_ = &io;
@@ -38,18 +40,28 @@ void GroundTeam::Start(RobotWorld& io) {
   blocked_d_.assign(nd, "");
   for (int i = 0; i < na; ++i) assembly_.emplace_back(i);
   delivery_.assign(nd, {});
+  claims_.assign(static_cast<std::size_t>(bp_.size()), {});
+  dead_a_.assign(na, 0);
+  lost_a_.assign(na, 0);
+  dead_d_.assign(nd, 0);
+  lost_d_.assign(nd, 0);
   SetUp();
-  if (physics_) {
-    // the floor that stays connected to the depot when everything is built
-    std::vector<char> all(bp_.size(), 1);
-    planner_.SetPlaced(all);
-    loaded_planner_.SetPlaced(all);
-    lasting_empty_ = planner_.ConnectedCells(map_.depot, kNoPart);
-    lasting_loaded_ = loaded_planner_.ConnectedCells(map_.depot, kNoPart);
-    planner_.SetPlaced(placed_);
-    loaded_planner_.SetPlaced(placed_);
-  }
+  if (physics_) FindLastingFloor();
   for (int j = 0; j < nd; ++j) io.WakeAt(Deliverer(j), 0.0);
+}
+
+// The floor that stays connected to the depot when everything is built
+// (and the robots taken for lost stand where they stopped, for good).
+void GroundTeam::FindLastingFloor() {
+  std::vector<char> all(bp_.size(), 1);
+  planner_.SetPlaced(all);
+  loaded_planner_.SetPlaced(all);
+  planner_.SetParked({});
+  loaded_planner_.SetParked({});
+  lasting_empty_ = planner_.ConnectedCells(map_.depot, kNoPart);
+  lasting_loaded_ = loaded_planner_.ConnectedCells(map_.depot, kNoPart);
+  planner_.SetPlaced(placed_);
+  loaded_planner_.SetPlaced(placed_);
 }
 
 void GroundTeam::Woken(RobotId robot, Wake why, RobotWorld& io) {
@@ -59,7 +71,9 @@ void GroundTeam::Woken(RobotId robot, Wake why, RobotWorld& io) {
     return TryPlace(robot.index);
   }
   const int j = robot.index;
+  if (HandleLostAssembler(j)) return;
   switch (delivery_[j].next) {
+    case Step::kAwaitReply: return;  // the answer, or the tick that gives up on it, goes on
     case Step::kDecide: return DeliveryDecide(j);
     case Step::kAtAssembler: return DeliveryAtAssembler(j);
     case Step::kToDepot: return DeliveryToDepot(j);
@@ -75,22 +89,163 @@ void GroundTeam::Woken(RobotId robot, Wake why, RobotWorld& io) {
 
 void GroundTeam::Hear(RobotId to, const Message& m, RobotWorld& io) {
   io_ = &io;
+  if (m.kind == Message::Kind::kLost) return TakeForLost({m.from_team, m.from});
   if (to.team == Team::kAssembly && m.kind == Message::Kind::kHandOver) {
+    // a part whose claim was released on the way (it came late) is claimed
+    // again: it is here now
+    if (mass_.status(m.part) == PartStatus::kUnplaced) {
+      ScopedTimer timed(times_.ordering_s);
+      mass_.Claim(m.part);
+      masses_changed_ = true;
+    }
+    std::erase(open_claims_, m.part);
+    claims_[m.part] = {ClaimRecord::State::kHanded, to.index, m.from, io.now()};
     assembly_[to.index].Receive(m.part);  // Alg. 4 line 11
     return TryPlace(to.index);
+  }
+  if (to.team == Team::kAssembly && m.kind == Message::Kind::kDecline) {
+    const ClaimRecord& c = claims_[m.part];
+    if (c.state != ClaimRecord::State::kHanded && c.state != ClaimRecord::State::kNone && c.deliverer == m.from) {
+      ReleaseClaim(m.part);
+    }
+    return;
   }
   OnMessage(to, m);  // a "make way" is answered by the team's step (ClearTheWay, MakeWay)
 }
 
 void GroundTeam::Tick(RobotWorld& io) {
   io_ = &io;
+  ReviewClaims();
   OnTick();
+}
+
+void GroundTeam::Lost(RobotId robot, RobotWorld& io) {
+  io_ = &io;
+  (robot.team == Team::kAssembly ? dead_a_ : dead_d_)[robot.index] = 1;
+}
+
+// ---- claims and lost robots (README "Faults")
+
+void GroundTeam::RecordClaim(PartIndex v, int assembler, int deliverer) {
+  claims_[v] = {ClaimRecord::State::kOffered, assembler, deliverer, io_->now()};
+  open_claims_.push_back(v);
+}
+
+// The claim on v is released: v may be offered again (a delivery robot
+// fetches another from the depot).
+void GroundTeam::ReleaseClaim(PartIndex v) {
+  claims_[v] = {};
+  std::erase(open_claims_, v);
+  if (mass_.status(v) != PartStatus::kClaimed) return;
+  {
+    ScopedTimer timed(times_.ordering_s);
+    mass_.Unclaim(v);
+  }
+  masses_changed_ = true;
+  ++released_claims_;
+}
+
+// An assembly robot whose offered part has not come after claim_timeout_
+// releases its claim (the offer or the delivery robot may be lost).
+void GroundTeam::ReviewClaims() {
+  const double now = io_->now();
+  std::vector<PartIndex> late;
+  for (PartIndex v : open_claims_) {
+    if (now - claims_[v].since > claim_timeout_) late.push_back(v);
+  }
+  for (PartIndex v : late) ReleaseClaim(v);
+}
+
+// The radio says `robot` is silent: every robot takes it for lost. Its
+// claims are settled: the parts handed to a lost assembly robot, or offered
+// to a lost delivery robot, are offered again; a delivery robot with a part
+// for a lost assembly robot takes it to another (HandleLostAssembler). It
+// stands where it stopped, in everyone's way, for good.
+void GroundTeam::TakeForLost(RobotId robot) {
+  std::vector<char>& lost = robot.team == Team::kAssembly ? lost_a_ : lost_d_;
+  if (lost[robot.index]) return;  // every robot hears the notice: once is enough
+  lost[robot.index] = 1;
+  for (PartIndex v = 0; v < bp_.size(); ++v) {
+    const ClaimRecord& c = claims_[v];
+    if (c.state == ClaimRecord::State::kNone) continue;
+    if (robot.team == Team::kDelivery) {
+      if (c.deliverer == robot.index && c.state != ClaimRecord::State::kHanded) ReleaseClaim(v);
+    } else if (c.assembler == robot.index) {
+      // an offer whose delivery robot is not on it (the offer was lost) is released now
+      const bool on_it = c.state != ClaimRecord::State::kHanded && c.deliverer >= 0 && !lost_d_[c.deliverer] &&
+                         delivery_[c.deliverer].part == v;
+      if (!on_it) ReleaseClaim(v);
+    }
+  }
+  if (robot.team == Team::kAssembly) assembly_[robot.index].DropAll();
+  else delivery_[robot.index].part = -1;
+  OnRobotLost(robot);
+  if (physics_) {
+    // it is in the way for good: every plan keeps clear of it, and the
+    // floor it cuts off is no place to wait
+    std::vector<Eigen::Vector2d> fixed;
+    for (int i = 0; i < na(); ++i) {
+      if (lost_a_[i]) fixed.push_back(A(i).position);
+    }
+    for (int j = 0; j < nd(); ++j) {
+      if (lost_d_[j]) fixed.push_back(D(j).position);
+    }
+    planner_.SetFixed(fixed);
+    loaded_planner_.SetFixed(std::move(fixed));
+    FindLastingFloor();
+  }
+  // the others go on: a part that waited for it may go now
+  if (mass_.remaining() > 0) {
+    for (int k = 0; k < na(); ++k) TryPlace(k);
+  }
+}
+
+int GroundTeam::Redirect(int j) {
+  const Eigen::Vector2d at = bp_.part(delivery_[j].part).position.head<2>();
+  int best = -1;
+  for (int i = 0; i < na(); ++i) {
+    if (!lost_a_[i] && (best < 0 || (A(i).position - at).norm() < (A(best).position - at).norm())) best = i;
+  }
+  return best;
+}
+
+// Delivery robot j works for an assembly robot the team takes for lost:
+// with a part on board it takes it to another; without, it gives the job
+// up. Whether it did either (and its next step is under way).
+bool GroundTeam::HandleLostAssembler(int j) {
+  DeliveryRobot& d = delivery_[j];
+  if (d.assembler < 0 || !lost_a_[d.assembler] || d.next == Step::kAwaitReply) return false;
+  if (d.part < 0) {
+    if (d.next != Step::kAtAssembler) return false;
+    d.next = Step::kDecide;  // it was on its way to ask it
+    DeliveryDecide(j);
+    return true;
+  }
+  if (D(j).carrying < 0) {
+    if (claims_[d.part].deliverer == j) ReleaseClaim(d.part);
+    d.part = -1;
+    d.next = Step::kDecide;
+    DeliveryDecide(j);
+    return true;
+  }
+  const int other = Redirect(j);
+  if (other < 0) {
+    blocked_d_[j] = "it carries " + bp_.part(d.part).id + " for a lost assembly robot and knows no other";
+    io_->WakeAt(Deliverer(j), io_->now() + kRetry);
+    return true;
+  }
+  d.assembler = other;
+  if (claims_[d.part].deliverer == j) claims_[d.part].assembler = other;
+  d.next = Step::kLoaded;
+  DeliveryLoaded(j);
+  return true;
 }
 
 std::vector<RobotStatus> GroundTeam::Stuck(const RobotWorld& io) const {
   std::vector<RobotStatus> out;
   for (std::size_t i = 0; i < assembly_.size(); ++i) {
     const RobotId id = Assembler(static_cast<int>(i));
+    if (dead_a_[i]) continue;  // the engine reports the lost robots
     // a robot at work or with nothing held is not stuck (a blocked robot
     // keeps the part it could not place: TryPlace)
     if (io.robot(id).working || assembly_[i].held() == 0) continue;
@@ -101,6 +256,7 @@ std::vector<RobotStatus> GroundTeam::Stuck(const RobotWorld& io) const {
   for (std::size_t j = 0; j < delivery_.size(); ++j) {
     const DeliveryRobot& d = delivery_[j];
     const RobotId id = Deliverer(static_cast<int>(j));
+    if (dead_d_[j]) continue;
     std::string wants = d.part >= 0 ? "deliver " + bp_.part(d.part).id + " to a" + std::to_string(d.assembler)
                                     : "find an assembly robot with a part to deliver";
     // nothing recorded: the world's reason (no placement for so long) stands
@@ -121,12 +277,13 @@ std::vector<Eigen::Vector2d> GroundTeam::Parked(int except_assembly, int except_
   return out;
 }
 
-// The assembly robots at work (placing a part): they stay put. One that
-// holds a part it may not place yet waits, and steps aside like an idle one.
+// The assembly robots at work (placing a part): they stay put; so do the
+// ones taken for lost. One that holds a part it may not place yet waits, and
+// steps aside like an idle one.
 std::vector<Eigen::Vector2d> GroundTeam::AtWork(int except_assembly) const {
   std::vector<Eigen::Vector2d> out;
   for (int i = 0; i < na(); ++i) {
-    if (i != except_assembly && A(i).working) out.push_back(A(i).position);
+    if (i != except_assembly && (A(i).working || lost_a_[i])) out.push_back(A(i).position);
   }
   return out;
 }
@@ -196,8 +353,11 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
   if (!path) {
     planner_.SetParked({});
     const bool structure_blocks = !plan(goals).has_value();
-    *why = structure_blocks ? "no way on the floor even with no other robot on it (walls and placed parts close it)"
-                            : "other robots stand in the way";
+    const bool any_lost = std::find(lost_a_.begin(), lost_a_.end(), 1) != lost_a_.end() ||
+                          std::find(lost_d_.begin(), lost_d_.end(), 1) != lost_d_.end();
+    *why = !structure_blocks ? "other robots stand in the way"
+           : any_lost        ? "no way on the floor with only the lost robots on it (they, the walls and placed parts close it)"
+                             : "no way on the floor even with no other robot on it (walls and placed parts close it)";
     return std::nullopt;
   }
   StepAside(path->points.back(), footprint, except_assembly);
@@ -218,7 +378,7 @@ bool GroundTeam::StepTo(RobotId robot, const Eigen::Vector2d& to) {
 bool GroundTeam::StepWithin(RobotId robot, const Eigen::Vector2d& to, double within, const std::vector<char>* goals) {
   const RobotState& s = io_->robot(robot);
   const Eigen::Vector2d from = Spot(s);
-  if (s.working) return false;  // at work (placing, loading): it stays
+  if (s.working || Dead(robot)) return false;  // at work (placing, loading), or lost: it stays
   const PartIndex load = robot.team == Team::kDelivery ? s.carrying : -1;
   auto plan = [&] {
     return load >= 0 ? planner_.PlanCarrying(from, s.heading, LoadExtent(bp_.type_of(load)), to, within, nullptr, goals)
@@ -270,10 +430,10 @@ std::optional<RobotId> GroundTeam::WouldShutIn(const Eigen::AlignedBox2d& foot, 
   const std::vector<char> after = planner_.ConnectedCells(map_.depot, foot);
   auto trapped = [&](const Eigen::Vector2d& p) { return planner_.InCells(before, p) && !planner_.InCells(after, p); };
   for (int k = 0; k < na(); ++k) {
-    if (k != placer && (idle_too || A(k).working) && trapped(A(k).position)) return Assembler(k);
+    if (k != placer && !lost_a_[k] && (idle_too || A(k).working) && trapped(A(k).position)) return Assembler(k);
   }
   for (int j = 0; idle_too && j < nd(); ++j) {
-    if (trapped(Spot(D(j)))) return Deliverer(j);
+    if (!lost_d_[j] && trapped(Spot(D(j)))) return Deliverer(j);
   }
   return std::nullopt;
 }
@@ -619,9 +779,17 @@ void GroundTeam::DeliveryAtDepot(int j) {
   DeliveryRobot& d = delivery_[j];
   const Outcome loaded = io_->Load(Deliverer(j), d.part);
   if (!loaded) {
-    // not at the depot after all: drive there again
     blocked_d_[j] = "the world refused the load: " + loaded.why;
-    return DeliveryToDepot(j);
+    if ((D(j).position - map_.depot).norm() > 0.5) return DeliveryToDepot(j);  // not there after all: again
+    // there, and the part is not to be had (another robot has it on its
+    // way, after this claim was released): it declines the job
+    io_->Relay(Deliverer(j), Assembler(d.assembler), {Message::Kind::kDecline, j, d.assembler, d.part});
+    d.part = -1;
+    d.next = Step::kDecide;
+    return io_->WakeAt(Deliverer(j), io_->now() + kRetry);
+  }
+  if (claims_[d.part].deliverer == j && claims_[d.part].state == ClaimRecord::State::kOffered) {
+    claims_[d.part].state = ClaimRecord::State::kCarried;
   }
   d.next = Step::kLoaded;
 }
@@ -655,7 +823,7 @@ void GroundTeam::DeliveryHandOver(int j) {
 // Algorithm 4 lines 10-12: place a held part once it may be placed.
 void GroundTeam::TryPlace(int i) {
   AssemblyAgent& a = assembly_[i];
-  if (A(i).working) return;
+  if (A(i).working || dead_a_[i]) return;
   std::optional<PartIndex> v;
   if (a.held() > 0) {
     ScopedTimer timed(times_.ordering_s);
@@ -675,6 +843,15 @@ void GroundTeam::TryPlace(int i) {
   };
   const std::string& id = bp_.part(*v).id;
   const double body = map_.robots.radius + PlannerSettings{}.clearance;
+  auto on_a_lost_robot = [&] {
+    for (int k = 0; k < na(); ++k) {
+      if (lost_a_[k] && models::BoxDistance(foot, A(k).position) < map_.robots.radius) return true;
+    }
+    for (int j = 0; j < nd(); ++j) {
+      if (lost_d_[j] && models::BoxDistance(foot, D(j).position) < map_.robots.radius) return true;
+    }
+    return false;
+  };
   auto on_a_robot_at_work = [&] {
     for (int k = 0; k < na(); ++k) {
       if (k != i && A(k).working && models::BoxDistance(foot, A(k).position) < body) return true;
@@ -682,6 +859,7 @@ void GroundTeam::TryPlace(int i) {
     return false;
   };
   if (physics_ && low && on_a_robot_at_work()) return wait("placing " + id + " would put it where a robot at work stands");
+  if (physics_ && low && on_a_lost_robot()) return wait("placing " + id + " would put it where a lost robot stands");
   if (physics_ && low && WouldShutIn(foot, i, false)) return wait("placing " + id + " would shut a robot at work in");
   if (physics_ && low && WouldShutOut(*v)) return wait("placing " + id + " now would shut a placeable part out");
   std::string why;
@@ -743,6 +921,7 @@ void GroundTeam::AssemblyPlaced(int i) {
   }
   masses_changed_ = true;
   placed_[v] = 1;
+  claims_[v] = {};
   if (physics_) {
     planner_.SetPlaced(placed_);
     loaded_planner_.SetPlaced(placed_);

@@ -47,18 +47,34 @@ class GroundTeam : public Controller {
   void Woken(RobotId robot, Wake why, RobotWorld& io) override;
   void Hear(RobotId to, const Message& m, RobotWorld& io) override;
   void Tick(RobotWorld& io) override;
+  void Lost(RobotId robot, RobotWorld& io) override;
   std::vector<RobotStatus> Stuck(const RobotWorld& io) const override;
   TeamTimes times() const override { return times_; }
 
  protected:
   // What a delivery robot does when it is woken next (Algorithm 3's steps).
-  enum class Step { kDecide, kAtAssembler, kToDepot, kAtDepot, kLoaded, kHandOver, kBackedOff, kBackedOffEmpty };
+  // kAwaitReply: it asked an assembly robot for a part and waits for the
+  // answer (until reply_deadline: the controller's tick gives up then)
+  enum class Step { kDecide, kAtAssembler, kToDepot, kAtDepot, kLoaded, kHandOver, kBackedOff, kBackedOffEmpty, kAwaitReply };
 
   struct DeliveryRobot {
     Step next{Step::kDecide};
     Step after_backing_off{Step::kDecide};  // kBackedOff*: what it tries again
     int assembler{-1};   // whom it serves now
     PartIndex part{-1};  // what it carries or fetches
+    double reply_deadline{0.0};  // kAwaitReply: when it stops waiting
+  };
+
+  // A claim as the two robots that made it know it: the assembly robot that
+  // offered the part, the delivery robot it is for, since when, and how far
+  // it got. Released (the part offered again) when the delivery robot
+  // declines it, when either robot is taken for lost, or when the part has
+  // not come after claim_timeout_.
+  struct ClaimRecord {
+    enum class State : std::uint8_t { kNone, kOffered, kCarried, kHanded };
+    State state{State::kNone};
+    int assembler{-1}, deliverer{-1};
+    double since{0.0};
   };
 
   // ---- what a controller adds
@@ -76,6 +92,13 @@ class GroundTeam : public Controller {
   virtual void Announce(int /*i*/) {}
   /// Part v is down, placed by assembly robot i.
   virtual void AfterPlacement(int /*i*/, PartIndex /*v*/) {}
+  /// The team takes `robot` for lost (the radio's notice), after the claims
+  /// it was part of are settled: hand its work on.
+  virtual void OnRobotLost(RobotId /*robot*/) {}
+  /// Another assembly robot for delivery robot j, whose part's assembly robot
+  /// is lost; -1 when it knows of none. By default the one not taken for
+  /// lost nearest where the part goes.
+  virtual int Redirect(int j);
 
   // ---- the team's moves, for the controllers
   const RobotState& A(int i) const { return io_->robot(Assembler(i)); }
@@ -91,6 +114,12 @@ class GroundTeam : public Controller {
   void Retreat(int j, Step again);
   void DeliveryToDepot(int j);
   void CheckDeadlock();
+  // the claims (README "Faults")
+  void RecordClaim(PartIndex v, int assembler, int deliverer);
+  void ReleaseClaim(PartIndex v);
+  void ReviewClaims();
+  bool Dead(RobotId r) const { return (r.team == Team::kAssembly ? dead_a_ : dead_d_)[r.index] != 0; }
+  bool TakenForLost(RobotId r) const { return (r.team == Team::kAssembly ? lost_a_ : lost_d_)[r.index] != 0; }
 
   const models::World& map_;
   const models::Blueprint& bp_;
@@ -103,6 +132,12 @@ class GroundTeam : public Controller {
   bool masses_changed_{true};  // since the last tick
   bool deadlocked_{false};
   TeamTimes times_;
+  std::vector<ClaimRecord> claims_;  // by part
+  std::vector<PartIndex> open_claims_;  // offered or carried, not handed over yet
+  std::int64_t released_claims_{0};
+  double claim_timeout_{0.0};  // s: four delivery round trips, at least 120 s
+  std::vector<char> dead_a_, dead_d_;  // robots whose own decisions ended (lost)
+  std::vector<char> lost_a_, lost_d_;  // robots the team takes for lost (the radio's notice)
 
  private:
   std::vector<Eigen::Vector2d> Parked(int except_assembly, int except_delivery) const;
@@ -127,6 +162,9 @@ class GroundTeam : public Controller {
   void StepBackOntoLastingFloor(int i);
   void LeaveClosingFloor(int i);
   void RetryLater(int i);
+  void TakeForLost(RobotId robot);
+  void FindLastingFloor();
+  bool HandleLostAssembler(int j);
   void DeliveryAtDepot(int j);
   void DeliveryLoaded(int j);
   void DeliveryHandOver(int j);

@@ -774,6 +774,20 @@ HullVertexSwap::HullVertexSwap(std::vector<Site> sites, std::span<const Eigen::V
   for (std::size_t r = 0; r < agents_.size(); ++r) {
     for (int s : initial[r]) agents_[r]->Add(s);
   }
+  gone_.assign(agents_.size(), 0);
+}
+
+void HullVertexSwap::Leave(int robot) {
+  if (gone_[robot]) return;
+  gone_[robot] = 1;
+  PartitionAgent& a = *agents_[robot];
+  const std::vector<int> owned = a.owned();
+  for (int site : owned) {
+    a.Remove(site);
+    owner_[site] = -1;
+    if (sites_[site].mass > 0.0) woken_.push_back(site);  // its neighbours take it in
+  }
+  converged_ = false;
 }
 
 HullVertexSwap::~HullVertexSwap() = default;
@@ -796,6 +810,7 @@ void HullVertexSwap::ClaimWokenSites() {
     std::vector<std::pair<double, int>>& bound = claim_bounds_;  // (lower bound, robot), ascending
     bound.clear();
     for (int r = 0; r < robots(); ++r) {
+      if (gone_[r]) continue;
       const PartitionAgent& a = *agents_[r];
       bound.push_back({a.hull().empty() ? (p - a.position()).norm() : geometry_.BoxDistanceBound(p, a.hull_box()), r});
     }
@@ -860,6 +875,7 @@ StepReport HullVertexSwap::Step() {
   range_cache_.resize(static_cast<std::size_t>(n) * n);
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
+      if (gone_[i] || gone_[j]) continue;  // a robot that left hears and says nothing
       const PartitionAgent& a = *agents_[i];
       const PartitionAgent& b = *agents_[j];
       // the radio's answer stands while neither robot's hull or position
@@ -905,6 +921,7 @@ StepReport HullVertexSwap::Step() {
   // round 1: everyone broadcasts its mass and hull
   for (auto& agent : agents_) agent->ForgetNeighbours();
   for (int i = 0; i < n; ++i) {
+    if (gone_[i]) continue;
     const Hello hello = agents_[i]->Greeting();
     for (int j : in_range[i]) agents_[j]->Hear(hello);
   }
@@ -915,6 +932,7 @@ StepReport HullVertexSwap::Step() {
   std::vector<char>& requesting = requesting_;
   requesting.assign(static_cast<std::size_t>(n), 0);
   for (int i = 0; i < n; ++i) {
+    if (gone_[i]) continue;
     if (auto request = agents_[i]->Propose(settings_.pair_swaps)) {
       requesting[i] = 1;
       ++report.requests;
@@ -980,9 +998,8 @@ StepReport HullVertexSwap::Step() {
       ++report.transfers;
     }
   }
-  converged_ = report.requests == 0 && woken_.empty() &&
-               std::all_of(agents_.begin(), agents_.end(),
-                           [&](const auto& agent) { return agent->Settled(settings_.pair_swaps); });
+  converged_ = report.requests == 0 && woken_.empty();
+  for (int i = 0; i < n && converged_; ++i) converged_ = gone_[i] || agents_[i]->Settled(settings_.pair_swaps);
   return report;
 }
 
@@ -1029,12 +1046,19 @@ bool HullVertexSwap::HullsMatchPartitions() const {
 }
 
 double HullVertexSwap::MassStddev() const {
-  const int n = robots();
+  int n = 0;
   double mean = 0.0;
-  for (int r = 0; r < n; ++r) mean += mass_of(r);
+  for (int r = 0; r < robots(); ++r) {
+    if (gone_[r]) continue;
+    mean += mass_of(r);
+    ++n;
+  }
+  if (n == 0) return 0.0;
   mean /= n;
   double var = 0.0;
-  for (int r = 0; r < n; ++r) var += (mass_of(r) - mean) * (mass_of(r) - mean);
+  for (int r = 0; r < robots(); ++r) {
+    if (!gone_[r]) var += (mass_of(r) - mean) * (mass_of(r) - mean);
+  }
   return std::sqrt(var / n);
 }
 

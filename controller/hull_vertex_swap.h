@@ -84,6 +84,13 @@ class HullVertexSwap {
   /// mass, the nearest robot that can take it in claims it at the next step.
   void SetSiteMass(int site, double mass);
 
+  /// Robot r leaves the team for good (it is lost): its sites are dormant
+  /// for a moment and the others take them in as they take in a site that
+  /// gains mass (the nearest that can, at the next step). It sends and hears
+  /// nothing from now on.
+  void Leave(int robot);
+  bool gone(int robot) const { return gone_[robot] != 0; }
+
   int robots() const { return static_cast<int>(agents_.size()); }
   /// The robot that owns a site; -1 for a dormant one (zero mass).
   int owner(int site) const { return owner_[site]; }
@@ -102,7 +109,7 @@ class HullVertexSwap {
   /// partition recomputed from scratch (so the invariant above is about the
   /// true partitions).
   bool HullsMatchPartitions() const;
-  /// σ of the partition masses.
+  /// σ of the partition masses (of the robots that did not leave).
   double MassStddev() const;
 
  private:
@@ -112,6 +119,7 @@ class HullVertexSwap {
   PartitionGeometry geometry_;
   PartitionSettings settings_;
   std::vector<int> owner_;
+  std::vector<char> gone_;  // robots that left (Leave)
   std::vector<int> woken_;  // sites that gained mass, to be claimed
   std::vector<std::pair<double, int>> claim_bounds_;  // ClaimWokenSites' buffer
   std::vector<std::unique_ptr<PartitionAgent>> agents_;

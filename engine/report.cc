@@ -6,6 +6,44 @@
 
 namespace cobuild::engine {
 
+namespace {
+
+std::string LostName(const models::FaultsConfig::LostRobot& lost) {
+  return (lost.delivery ? "d" : "a") + std::to_string(lost.index);
+}
+
+// SPEC §10 `faults`: what was injected, what happened, what it cost.
+void WriteFaults(models::JsonWriter& json, const RunReport& r) {
+  const FaultReport& f = *r.faults;
+  json.Key("faults").BeginObject();
+  json.Key("lose_robot").BeginArray();
+  for (const auto& lost : f.injected.lose_robot) json.BeginObject().Key("robot").String(LostName(lost)).Key("t").Number(lost.t).EndObject();
+  json.EndArray();
+  json.Key("message_loss").Number(f.injected.message_loss).Key("message_delay").Number(f.injected.message_delay);
+  json.Key("lost").BeginArray();
+  for (const auto& lost : f.lost) {
+    json.BeginObject().Key("robot").String(lost.robot).Key("t").Number(lost.t);
+    json.Key("at").BeginArray().Number(lost.at.x()).Number(lost.at.y()).EndArray();
+    json.Key("carrying").String(lost.carrying).Key("held").BeginArray();
+    for (const auto& id : lost.held) json.String(id);
+    json.EndArray().EndObject();
+  }
+  json.EndArray();
+  json.Key("messages_lost").Integer(f.messages_lost).Key("messages_delayed").Integer(f.messages_delayed);
+  json.Key("released_claims").Integer(f.released_claims);
+  if (f.fault_free.measured) {
+    json.Key("cost").BeginObject();
+    json.Key("fault_free_complete").Bool(f.fault_free.complete).Key("fault_free_makespan_s").Number(f.fault_free.makespan_s);
+    json.Key("fault_free_messages").Integer(f.fault_free.messages);
+    json.Key("extra_makespan_s").Number(r.makespan_s - f.fault_free.makespan_s);
+    json.Key("extra_messages").Integer(r.messages - f.fault_free.messages);
+    json.EndObject();
+  }
+  json.EndObject();
+}
+
+}  // namespace
+
 std::string RunReportJson(const RunReport& r) {
   models::JsonWriter json;
   json.BeginObject();
@@ -60,6 +98,7 @@ std::string RunReportJson(const RunReport& r) {
   json.Key("events").Integer(r.events);
   json.Key("checks").BeginObject().Key("local").Integer(r.checks.local).Key("whole").Integer(r.checks.whole);
   json.Key("suspended").Integer(r.checks.suspended).Key("drift").String(r.checks.drift).EndObject();
+  if (r.faults) WriteFaults(json, r);
   json.Key("wall_s").Number(r.wall_s);
   json.Key("wall_shares_s").BeginObject();
   json.Key("physics").Number(r.physics_s).Key("paths").Number(r.paths_s);
@@ -80,7 +119,28 @@ std::string RunSummary(const RunReport& r) {
                 r.placed, r.parts, r.makespan_s, r.assembly, r.delivery, static_cast<unsigned long long>(r.seed),
                 r.ordering.c_str(), r.controller.c_str(), r.physics ? "" : ", physics off", r.violations.size(),
                 static_cast<long long>(r.refusals), by.c_str(), static_cast<long long>(r.messages), r.wall_s);
-  return buf;
+  std::string out = buf;
+  if (r.faults) {
+    const FaultReport& f = *r.faults;
+    out += "\n  faults:";
+    for (const auto& lost : f.lost) {
+      std::snprintf(buf, sizeof buf, " %s lost at %.1f s%s%s,", lost.robot.c_str(), lost.t,
+                    lost.carrying.empty() ? "" : " with ", lost.carrying.c_str());
+      out += buf;
+    }
+    std::snprintf(buf, sizeof buf, " %lld messages lost, %lld delayed, %lld claims released",
+                  static_cast<long long>(f.messages_lost), static_cast<long long>(f.messages_delayed),
+                  static_cast<long long>(f.released_claims));
+    out += buf;
+    if (f.fault_free.measured) {
+      std::snprintf(buf, sizeof buf, "; without faults %s in %.1f s, %lld messages (cost %+.1f s, %+lld messages)",
+                    f.fault_free.complete ? "complete" : "not complete", f.fault_free.makespan_s,
+                    static_cast<long long>(f.fault_free.messages), r.makespan_s - f.fault_free.makespan_s,
+                    static_cast<long long>(r.messages - f.fault_free.messages));
+      out += buf;
+    }
+  }
+  return out;
 }
 
 std::string TimelineCsv(const RunReport& r) {
@@ -104,7 +164,7 @@ std::string TimelineCsv(const RunReport& r) {
 }
 
 namespace {
-constexpr const char* kLogWords[] = {"deploy", "move", "claim", "load", "handover", "place", "step"};
+constexpr const char* kLogWords[] = {"deploy", "move", "claim", "load", "handover", "place", "step", "lost"};
 }  // namespace
 
 const char* LogKindName(LogKind kind) { return kLogWords[static_cast<int>(kind)]; }

@@ -61,9 +61,10 @@ struct TimelineRow {
 
 /// What a run log row records.
 /// kStep: a small move out of the way starts (where it starts; its end is
-/// the "move" that follows).
-enum class LogKind : std::uint8_t { kDeploy, kMove, kClaim, kLoad, kHandover, kPlace, kStep };
-/// "deploy", "move", "claim", "load", "handover", "place", "step" (the log's words).
+/// the "move" that follows). kLost: the robot stops for good there (a fault),
+/// with the part it carries.
+enum class LogKind : std::uint8_t { kDeploy, kMove, kClaim, kLoad, kHandover, kPlace, kStep, kLost };
+/// "deploy", "move", "claim", "load", "handover", "place", "step", "lost" (the log's words).
 const char* LogKindName(LogKind kind);
 /// The kind a log word names, if any.
 std::optional<LogKind> ParseLogKind(std::string_view word);
@@ -78,6 +79,30 @@ struct LogEvent {
   LogKind kind{LogKind::kMove};
   bool delivery{false};  ///< a delivery robot ("d1"), else an assembly robot ("a0")
   Eigen::Vector2d position{Eigen::Vector2d::Zero()};
+};
+
+/// What faults were injected into a run and what they cost (SPEC §10 `faults`).
+struct FaultReport {
+  models::FaultsConfig injected;
+  /// a robot lost: when, where it stopped, and what went with it
+  struct Lost {
+    std::string robot;
+    double t{0.0};
+    Eigen::Vector2d at{Eigen::Vector2d::Zero()};
+    std::string carrying;           ///< the part it carried or was putting down, or empty
+    std::vector<std::string> held;  ///< an assembly robot's parts, handed over and not placed
+  };
+  std::vector<Lost> lost;
+  std::int64_t messages_lost{0};     ///< radio messages that never arrived
+  std::int64_t messages_delayed{0};  ///< radio messages that arrived late
+  std::int64_t released_claims{0};   ///< claims released and their parts offered again
+  /// the same run without faults (RunOptions::fault_cost)
+  struct Cost {
+    bool measured{false};
+    bool complete{false};
+    double makespan_s{0.0};
+    std::int64_t messages{0};
+  } fault_free;
 };
 
 /// The run report (SPEC §8) and the rest of what a run records.
@@ -121,6 +146,7 @@ struct RunReport {
   std::vector<std::pair<std::string, Eigen::Vector3d>> final_positions;
   std::vector<TimelineRow> timeline;
   std::vector<LogEvent> log;
+  std::optional<FaultReport> faults;  ///< when faults were injected
 
   /// Built completely, by actions the engine carried out, breaking no rule.
   bool ok() const { return complete && !deadlock && !stuck && violations.empty(); }

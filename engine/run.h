@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/report.h"
 #include "models/world.h"
@@ -26,6 +27,13 @@ struct RunOptions {
   std::optional<double> stall_limit_s;
   bool timeline{false};                    ///< record availability / throughput after each placement
   bool log{true};                          ///< record the run log (RunReport::log: replays, rendering)
+  /// Faults (README "Faults"): robots lost besides the world's (--lose-robot),
+  /// and the radio's loss and delay instead of the world's.
+  std::vector<models::FaultsConfig::LostRobot> lose_robot;
+  std::optional<double> message_loss, message_delay;
+  /// With faults: the same run without them too, for what they cost (the
+  /// report's faults.cost).
+  bool fault_cost{true};
 };
 
 /// The default stall limit of a world: 10 x (a drive from the depot to the
@@ -36,6 +44,15 @@ double StallLimit(const models::World& world);
 
 /// The controller a run uses: --controller, else the world's controller.name.
 std::string ControllerName(const models::World& world, const RunOptions& options);
+
+/// How long after a robot is lost the others take it for lost: its heartbeat
+/// comes once a second, and five missed ones (plus the radio's delay) say so.
+constexpr double kLostAfterSilence = 5.0;
+
+/// The world's faults with the options' on top. Throws models::InputError
+/// for a lost robot the run does not have (at the file's line, when it came
+/// from one).
+models::FaultsConfig RunFaults(const models::World& world, const RunOptions& options);
 
 /// Simulates a build. Deterministic: the same world, options and build give
 /// the same report except wall times. Throws models::InputError when the

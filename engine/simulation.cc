@@ -35,11 +35,14 @@ constexpr double kDepotReach = 0.5;  // m: a part is picked up this close to the
 constexpr std::size_t kRefusalsKept = 100;
 
 struct Event {
-  enum class Kind : std::uint8_t { kTimer, kDone, kTick, kStepDone };
+  // kLose: the robot stops for good; kNotice: the others take it for lost;
+  // kMessage: a delayed message arrives (payload: its index in `in_flight_`)
+  enum class Kind : std::uint8_t { kTimer, kDone, kTick, kStepDone, kLose, kNotice, kMessage };
   double t;
   std::uint64_t seq;  // ties in time keep the order they were scheduled in
   Kind kind;
   RobotId robot;
+  std::uint32_t payload{0};
   bool operator>(const Event& o) const { return t != o.t ? t > o.t : seq > o.seq; }
 };
 
@@ -52,12 +55,20 @@ struct Body {
   double busy_until{0.0};       // its steps end then; its next action starts no earlier
   double done_at{0.0};          // when its action (doing) is done
   std::uint64_t done_seq{0};    // the event that says so (a step on the way moves it later)
+  bool lost{false};             // stopped for good (a fault): it stands where it stopped
+  // the drive under way, kept when a robot may be lost (where it stops)
+  controller::FloorPath path;
+  double drive_start{0.0}, drive_time{0.0};
 };
 
 class Simulation final : public controller::RobotWorld {
  public:
-  Simulation(const models::World& world, const RunOptions& options, std::unique_ptr<controller::Controller> controller)
+  // `map` is the world as the robots know it (no faults: they do not know
+  // what will fail)
+  Simulation(const models::World& world, const models::World& map, const RunOptions& options,
+             std::unique_ptr<controller::Controller> controller)
       : world_(world),
+        map_(map),
         bp_(*world.blueprint),
         options_(options),
         controller_(std::move(controller)),
@@ -80,10 +91,14 @@ class Simulation final : public controller::RobotWorld {
     report_.placements.reserve(static_cast<std::size_t>(bp_.size()));
     if (options.physics) floor_.emplace(world);
     part_bounds_ = models::PartBounds(bp_);
+    if (world.faults.any()) report_.faults.emplace().injected = world.faults;
     Deploy();
   }
 
   RunReport Run() {
+    for (const auto& lost : world_.faults.lose_robot) {
+      Schedule(lost.t, Event::Kind::kLose, {lost.delivery ? Team::kDelivery : Team::kAssembly, lost.index});
+    }
     controller_->Start(*this);
     if (options_.timeline) RecordTimeline();
     while (!events_.empty() && !finished_) {
@@ -112,12 +127,13 @@ class Simulation final : public controller::RobotWorld {
     report_.checks = referee_.checks();
     report_.unstable_checks = referee_.unstable_checks();
     report_.final_positions = referee_.final_positions();
+    if (report_.faults) report_.faults->released_claims = controller_->Figures(*this).released_claims;
     return std::move(report_);
   }
 
   // ---- RobotWorld: perception
   double now() const override { return now_; }
-  const models::World& map() const override { return world_; }
+  const models::World& map() const override { return map_; }
   int team_size(Team team) const override { return team == Team::kAssembly ? report_.assembly : report_.delivery; }
   const RobotState& robot(RobotId r) const override { return body(r).state; }
   std::span<const char> placed() const override { return placed_; }
@@ -138,6 +154,11 @@ class Simulation final : public controller::RobotWorld {
     b.state.moving = true;
     b.state.destination = path.points.back();
     const double t = DriveTime(path, b.state.heading);
+    if (!world_.faults.lose_robot.empty()) {  // where it would stop on the way
+      b.path = path;
+      b.drive_start = Start(b);
+      b.drive_time = t;
+    }
     if (!path.headings.empty()) b.state.heading = path.headings.back();
     ScheduleDone(b, Start(b) + t + linger_s, r);
     return {};
@@ -145,6 +166,7 @@ class Simulation final : public controller::RobotWorld {
 
   Outcome Step(RobotId r, const controller::FloorPath& path) override {
     Body& b = body(r);
+    if (b.lost) return Refuse(r, "step", "it is lost");
     if (b.state.working) return Refuse(r, "step", "it is at work");
     const Eigen::Vector2d from = b.state.moving ? b.state.destination : b.state.position;
     if (const auto why = BadPath(path, from)) return Refuse(r, "step", *why);
@@ -192,6 +214,7 @@ class Simulation final : public controller::RobotWorld {
     if (const auto why = Idle(d)) return Refuse(from, action, *why);
     if (d.state.carrying < 0) return Refuse(from, action, "it carries nothing");
     Body& a = body(to);
+    if (a.lost) return Refuse(from, action, controller::RobotName(to) + " is lost: it takes nothing");
     if (d.busy_until > now_ || a.busy_until > now_) return Refuse(from, action, "a robot is still stepping aside");
     if ((a.state.position - d.state.position).norm() > handover_reach_) return Refuse(from, action, "too far apart");
     Log(LogKind::kHandover, from, d.state.carrying, d.state.position);
@@ -254,26 +277,34 @@ class Simulation final : public controller::RobotWorld {
   }
 
   bool Send(RobotId from, RobotId to, Message m) override {
+    if (body(from).lost) return false;
     if ((body(from).state.position - body(to).state.position).norm() > world_.robots.comm_radius) return false;
-    Deliver(from, to, m);
-    return true;
+    ++report_.messages;
+    Transmit(from, to, m);
+    return true;  // sent; with faults it may still be lost on the way
   }
 
-  void Relay(RobotId from, RobotId to, Message m) override { Deliver(from, to, m); }
+  bool Relay(RobotId from, RobotId to, Message m) override {
+    if (body(from).lost) return false;
+    ++report_.messages;
+    return Transmit(from, to, m);
+  }
 
   void Broadcast(RobotId from, Team team, Message m, bool radio) override {
+    if (body(from).lost) return;
     ++report_.messages;
-    m.position = body(from).state.position;
     for (int k = 0; k < team_size(team); ++k) {
       const RobotId to{team, k};
       if (to == from) continue;
-      if (radio && (body(to).state.position - m.position).norm() > world_.robots.comm_radius) continue;
-      controller_->Hear(to, m, *this);
+      if (radio && (body(to).state.position - body(from).state.position).norm() > world_.robots.comm_radius) continue;
+      Transmit(from, to, m);
     }
   }
 
   void CountMessages(std::int64_t n) override { report_.messages += n; }
-  void WakeAt(RobotId r, double t) override { Schedule(std::max(t, now_), Event::Kind::kTimer, r); }
+  void WakeAt(RobotId r, double t) override {
+    if (!body(r).lost) Schedule(std::max(t, now_), Event::Kind::kTimer, r);
+  }
   void TickAt(double t) override { Schedule(std::max(t, now_), Event::Kind::kTick, {}); }
   void NoteClaim(RobotId r, PartIndex part) override { Log(LogKind::kClaim, r, part, body(r).state.position); }
 
@@ -297,7 +328,9 @@ class Simulation final : public controller::RobotWorld {
   const Body& body(RobotId r) const { return r.team == Team::kAssembly ? assembly_[r.index] : delivery_[r.index]; }
   std::string PartName(PartIndex v) const { return v >= 0 && v < bp_.size() ? bp_.part(v).id : "?"; }
 
-  void Schedule(double t, Event::Kind kind, RobotId r) { events_.push({t, next_seq_++, kind, r}); }
+  void Schedule(double t, Event::Kind kind, RobotId r, std::uint32_t payload = 0) {
+    events_.push({t, next_seq_++, kind, r, payload});
+  }
   // The robot's action is done at t (an earlier event saying otherwise is stale).
   void ScheduleDone(Body& b, double t, RobotId r) {
     b.done_at = t;
@@ -335,6 +368,7 @@ class Simulation final : public controller::RobotWorld {
 
   // Why a robot cannot start an action now, if it cannot.
   static std::optional<std::string> Idle(const Body& b) {
+    if (b.lost) return "it is lost";
     switch (b.doing) {
       case Body::Doing::kNothing: return std::nullopt;
       case Body::Doing::kDriving: return "it is driving";
@@ -364,13 +398,17 @@ class Simulation final : public controller::RobotWorld {
     return std::nullopt;
   }
 
-  // Whether a part is on its way: being loaded, carried or held.
+  // Whether a part is on its way: being loaded, carried or held (by a
+  // robot that is not lost: the depot has another of a part a lost robot
+  // took with it).
   bool InUse(PartIndex part) const {
     for (const Body& b : delivery_) {
-      if (b.state.carrying == part || b.loading == part) return true;
+      if (!b.lost && (b.state.carrying == part || b.loading == part)) return true;
     }
     for (const Body& b : assembly_) {
-      if (b.state.working_on == part || std::find(b.held.begin(), b.held.end(), part) != b.held.end()) return true;
+      if (!b.lost && (b.state.working_on == part || std::find(b.held.begin(), b.held.end(), part) != b.held.end())) {
+        return true;
+      }
     }
     return false;
   }
@@ -390,13 +428,14 @@ class Simulation final : public controller::RobotWorld {
     return Outcome::Refused(why);
   }
 
-  // The robots a drive of `driver` must not touch: assembly robots at work,
-  // and delivery robots at rest or where a moving one's drive ends (idle
-  // assembly robots yield: they step aside when a robot comes).
+  // The robots a drive of `driver` must not touch: assembly robots at work
+  // or lost, and delivery robots at rest or where a moving one's drive ends
+  // (idle assembly robots yield: they step aside when a robot comes).
   std::vector<Eigen::Vector2d> AtRest(RobotId driver) const {
     std::vector<Eigen::Vector2d> out;
     for (int i = 0; i < report_.assembly; ++i) {
-      if (!(driver == controller::Assembler(i)) && assembly_[i].state.working) out.push_back(assembly_[i].state.position);
+      const Body& a = assembly_[i];
+      if (!(driver == controller::Assembler(i)) && (a.state.working || a.lost)) out.push_back(a.state.position);
     }
     for (int j = 0; j < report_.delivery; ++j) {
       if (driver == controller::Deliverer(j)) continue;
@@ -406,10 +445,85 @@ class Simulation final : public controller::RobotWorld {
     return out;
   }
 
-  void Deliver(RobotId from, RobotId to, Message m) {
-    ++report_.messages;
+  // A message on its way from `from` to `to` (counted by the caller): heard
+  // now, or after the radio's delay, or never (lost on the way, or its
+  // receiver is lost). Whether it arrives (now or later). A handover's
+  // message is said face to face: never lost, never late.
+  bool Transmit(RobotId from, RobotId to, Message m) {
     m.position = body(from).state.position;
+    m.from_team = from.team;
+    m.sent_at = now_;
+    if (body(to).lost) return false;
+    const bool radio = m.kind != Message::Kind::kHandOver;
+    if (radio && world_.faults.message_loss > 0.0 &&
+        std::uniform_real_distribution<double>(0.0, 1.0)(radio_rng_) < world_.faults.message_loss) {
+      ++report_.faults->messages_lost;
+      return false;
+    }
+    if (radio && world_.faults.message_delay > 0.0) {
+      in_flight_.push_back({to, m});
+      ++report_.faults->messages_delayed;
+      Schedule(now_ + world_.faults.message_delay, Event::Kind::kMessage, to, static_cast<std::uint32_t>(in_flight_.size() - 1));
+      return true;
+    }
     controller_->Hear(to, m, *this);
+    return true;
+  }
+
+  // Where a driving robot is now along its drive.
+  static Eigen::Vector2d PositionOnDrive(const Body& b, double now) {
+    const std::vector<Eigen::Vector2d>& p = b.path.points;
+    if (p.empty()) return b.state.position;
+    if (b.drive_time <= 0.0 || now >= b.drive_start + b.drive_time) return b.state.destination;
+    double length = 0.0;
+    for (std::size_t k = 1; k < p.size(); ++k) length += (p[k] - p[k - 1]).norm();
+    double to_go = std::max(0.0, (now - b.drive_start) / b.drive_time) * length;
+    for (std::size_t k = 1; k < p.size(); ++k) {
+      const double segment = (p[k] - p[k - 1]).norm();
+      if (to_go <= segment && segment > 0.0) return p[k - 1] + (p[k] - p[k - 1]) * (to_go / segment);
+      to_go -= segment;
+    }
+    return p.back();
+  }
+
+  // Robot r stops for good (a fault): where it is now along what it was
+  // doing, with what it carries. It stays there, in the way of the others.
+  void Lose(RobotId r) {
+    Body& b = body(r);
+    if (b.lost) return;
+    FaultReport::Lost lost;
+    lost.robot = controller::RobotName(r);
+    lost.t = now_;
+    if (b.doing == Body::Doing::kDriving) b.state.position = PositionOnDrive(b, now_);
+    if (b.doing == Body::Doing::kPlacing) b.held.push_back(b.state.working_on);  // in its gripper
+    b.loading = -1;  // a part being picked up stays at the depot
+    b.doing = Body::Doing::kNothing;
+    b.state.moving = false;
+    b.state.destination = b.state.position;
+    b.state.working = false;
+    b.state.working_on = -1;
+    b.lost = true;
+    if (b.state.carrying >= 0) lost.carrying = PartName(b.state.carrying);
+    else if (!b.held.empty()) lost.carrying = PartName(b.held.back());
+    for (PartIndex v : b.held) lost.held.push_back(PartName(v));
+    lost.at = b.state.position;
+    Log(LogKind::kLost, r, b.state.carrying, b.state.position);
+    report_.faults->lost.push_back(std::move(lost));
+    controller_->Lost(r, *this);
+    Schedule(now_ + kLostAfterSilence + world_.faults.message_delay, Event::Kind::kNotice, r);
+  }
+
+  // No heartbeat came from robot r for kLostAfterSilence: every other robot
+  // takes it for lost (the notice is the silence: never lost itself).
+  void Notice(RobotId r) {
+    Message m{Message::Kind::kLost, r.index, -1, -1, body(r).state.position, r.team, now_};
+    for (int t = 0; t < 2; ++t) {
+      const Team team = t == 0 ? Team::kAssembly : Team::kDelivery;
+      for (int k = 0; k < team_size(team); ++k) {
+        const RobotId to{team, k};
+        if (!(to == r) && !body(to).lost) controller_->Hear(to, m, *this);
+      }
+    }
   }
 
   // Algorithm 1 line 1: assembly robots at random free poses in Q (free for
@@ -440,8 +554,12 @@ class Simulation final : public controller::RobotWorld {
 
   void Handle(const Event& e) {
     if (e.kind == Event::Kind::kTick) return controller_->Tick(*this);
-    if (e.kind == Event::Kind::kTimer) return controller_->Woken(e.robot, controller::Wake::kTimer, *this);
+    if (e.kind == Event::Kind::kLose) return Lose(e.robot);
+    if (e.kind == Event::Kind::kNotice) return Notice(e.robot);
     Body& b = body(e.robot);
+    if (b.lost) return;  // a lost robot hears nothing and does nothing
+    if (e.kind == Event::Kind::kMessage) return controller_->Hear(e.robot, in_flight_[e.payload].second, *this);
+    if (e.kind == Event::Kind::kTimer) return controller_->Woken(e.robot, controller::Wake::kTimer, *this);
     if (e.kind == Event::Kind::kStepDone) {
       return Log(LogKind::kMove, e.robot, e.robot.team == Team::kDelivery ? b.state.carrying : -1, b.state.position);
     }
@@ -480,8 +598,16 @@ class Simulation final : public controller::RobotWorld {
     report_.stuck = true;
     finished_ = true;
     for (const controller::RobotStatus& s : controller_->Stuck(*this)) {
+      if (body(s.robot).lost) continue;
       report_.stuck_detail.push_back({controller::RobotName(s.robot), body(s.robot).state.position, s.wants,
                                       s.blocked_by.empty() ? why : s.blocked_by});
+    }
+    if (report_.faults) {
+      for (const FaultReport::Lost& lost : report_.faults->lost) {
+        char when[64];
+        std::snprintf(when, sizeof when, "lost at t = %.1f s", lost.t);
+        report_.stuck_detail.push_back({lost.robot, lost.at, lost.carrying.empty() ? "" : "carry " + lost.carrying, when});
+      }
     }
     if (report_.stuck_detail.empty()) report_.stuck_detail.push_back({"", Eigen::Vector2d::Zero(), "", why});
   }
@@ -502,6 +628,7 @@ class Simulation final : public controller::RobotWorld {
   }
 
   const models::World& world_;
+  const models::World& map_;  // what the robots know of it
   const models::Blueprint& bp_;
   RunOptions options_;
   std::unique_ptr<controller::Controller> controller_;
@@ -513,6 +640,8 @@ class Simulation final : public controller::RobotWorld {
   std::vector<Body> assembly_, delivery_;
   std::vector<char> placed_;
   std::priority_queue<Event, std::vector<Event>, std::greater<>> events_;
+  std::vector<std::pair<RobotId, Message>> in_flight_;  // delayed messages (Event::payload)
+  std::mt19937_64 radio_rng_{world_.seed ^ 0x9e3779b97f4a7c15ULL};  // which messages are lost
   std::uint64_t next_seq_{0};
   double now_{0.0};
   double last_placement_t_{0.0};
@@ -524,15 +653,7 @@ class Simulation final : public controller::RobotWorld {
 
 }  // namespace
 
-double StallLimit(const models::World& world) {
-  double far = 0.0;
-  for (const Eigen::Vector2d& corner : {world.site.min, world.site.max, Eigen::Vector2d(world.site.min.x(), world.site.max.y()),
-                                        Eigen::Vector2d(world.site.max.x(), world.site.min.y())}) {
-    far = std::max(far, (corner - world.depot).norm());
-  }
-  const double round_trip = 2.0 * far / world.robots.speed + world.robots.load_time + world.robots.place_time;
-  return std::max(600.0, 10.0 * round_trip);
-}
+double StallLimit(const models::World& world) { return std::max(600.0, 10.0 * models::DeliveryRoundTrip(world)); }
 
 std::string ControllerName(const models::World& world, const RunOptions& options) {
   return options.controller.value_or(world.controller.name);
@@ -547,17 +668,59 @@ RunReport RunConstruction(const models::World& world, const RunOptions& options)
   if (options.seed) w.seed = *options.seed;
   if (options.ordering) w.controller.ordering = *options.ordering;
   w.controller.name = ControllerName(world, options);
-  std::unique_ptr<controller::Controller> controller = controller::MakeController(w.controller.name, w);
+  w.faults = RunFaults(w, options);
+  models::World map = w;  // the robots do not know what will fail
+  map.faults = {};
+  std::unique_ptr<controller::Controller> controller = controller::MakeController(map.controller.name, map);
   if (!controller) {
     std::string known;
     for (const std::string& name : controller::ControllerNames()) known += (known.empty() ? "" : ", ") + name;
     const models::SourceLocation at = options.controller ? models::SourceLocation{} : world.controller.name_at;
     throw models::InputError(at, "unknown controller '" + w.controller.name + "' (known: " + known + ")");
   }
-  Simulation simulation(w, options, std::move(controller));
+  Simulation simulation(w, map, options, std::move(controller));
   RunReport report = simulation.Run();
+  if (report.faults && options.fault_cost) {
+    // what the faults cost: the same run without them
+    models::World fault_free = world;
+    fault_free.faults = {};
+    RunOptions o = options;
+    o.lose_robot.clear();
+    o.message_loss.reset();
+    o.message_delay.reset();
+    o.log = o.timeline = o.fault_cost = false;
+    const RunReport base = RunConstruction(fault_free, o);
+    report.faults->fault_free = {true, base.complete, base.makespan_s, base.messages};
+  }
   report.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return report;
+}
+
+models::FaultsConfig RunFaults(const models::World& world, const RunOptions& options) {
+  models::FaultsConfig faults = world.faults;
+  for (const auto& lost : options.lose_robot) faults.lose_robot.push_back(lost);
+  if (options.message_loss) faults.message_loss = *options.message_loss;
+  if (options.message_delay) faults.message_delay = *options.message_delay;
+  const int assembly = options.assembly.value_or(world.robots.assembly);
+  const int delivery = options.delivery.value_or(world.robots.delivery);
+  for (std::size_t k = 0; k < faults.lose_robot.size(); ++k) {
+    const auto& lost = faults.lose_robot[k];
+    const std::string name = std::string(lost.delivery ? "d" : "a") + std::to_string(lost.index);
+    const int team = lost.delivery ? delivery : assembly;
+    const std::string where = lost.at.file.empty() ? "--lose-robot: " : "";
+    if (lost.index >= team) {
+      throw models::InputError(lost.at, where + "cannot lose " + name + ": the run has " + std::to_string(team) +
+                                            (lost.delivery ? " delivery" : " assembly") + " robots (" +
+                                            (lost.delivery ? "d0" : "a0") + ".." + (lost.delivery ? "d" : "a") +
+                                            std::to_string(team - 1) + ")");
+    }
+    for (std::size_t e = 0; e < k; ++e) {
+      if (faults.lose_robot[e].delivery == lost.delivery && faults.lose_robot[e].index == lost.index) {
+        throw models::InputError(lost.at, where + name + " is lost twice");
+      }
+    }
+  }
+  return faults;
 }
 
 }  // namespace cobuild::engine

@@ -1,5 +1,7 @@
 #include "models/world.h"
 
+#include <algorithm>
+
 #include "models/error.h"
 #include "models/geometry.h"
 
@@ -38,6 +40,29 @@ void CheckFloorLimits(const World& world, const SourceLocation& where) {
                               Readable(size.y()) + " m = " + Readable(area) + " m² (limit " +
                               Readable(FloorLimits::kMaxArea) + " m², e.g. 100 m x 100 m); place the parts "
                               "closer together or give a smaller site");
+}
+
+double DeliveryRoundTrip(const World& world) {
+  double far = 0.0;
+  for (const Eigen::Vector2d& corner : {world.site.min, world.site.max, Eigen::Vector2d(world.site.min.x(), world.site.max.y()),
+                                        Eigen::Vector2d(world.site.max.x(), world.site.min.y())}) {
+    far = std::max(far, (corner - world.depot).norm());
+  }
+  return 2.0 * far / world.robots.speed + world.robots.load_time + world.robots.place_time;
+}
+
+std::optional<FaultsConfig::LostRobot> ParseRobotName(std::string_view name) {
+  if (name.size() < 2 || name.size() > 5 || (name[0] != 'a' && name[0] != 'd')) return std::nullopt;
+  int index = 0;
+  for (char c : name.substr(1)) {
+    if (c < '0' || c > '9') return std::nullopt;
+    index = index * 10 + (c - '0');
+  }
+  if (name.size() > 2 && name[1] == '0') return std::nullopt;  // "a01"
+  FaultsConfig::LostRobot robot;
+  robot.delivery = name[0] == 'd';
+  robot.index = index;
+  return robot;
 }
 
 }  // namespace cobuild::models

@@ -3,7 +3,9 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "models/blueprint.h"
@@ -65,6 +67,27 @@ struct PhysicsConfig {
   bool screen{true};
 };
 
+/// Faults injected into a run (SPEC §10 `faults`): robots that stop for good
+/// and an unreliable radio. None by default.
+struct FaultsConfig {
+  /// A robot that stops for good at time t, with whatever it carries.
+  struct LostRobot {
+    bool delivery{false};  ///< "d<index>", else "a<index>"
+    int index{0};
+    double t{0.0};         ///< simulated s, >= 0
+    SourceLocation at;     ///< where the file names it (no file: the command line)
+  };
+  std::vector<LostRobot> lose_robot;
+  double message_loss{0.0};   ///< each radio message is lost with this probability, in [0, 1)
+  double message_delay{0.0};  ///< s each radio message takes to arrive
+  bool any() const { return !lose_robot.empty() || message_loss > 0.0 || message_delay > 0.0; }
+  /// Limits: a delay of at most an hour.
+  static constexpr double kMaxDelay = 3600.0;
+};
+
+/// "a1" or "d0" → the robot, or nothing when `name` is not such a name.
+std::optional<FaultsConfig::LostRobot> ParseRobotName(std::string_view name);
+
 /// A blueprint plus its environment (SPEC §3). Every field has a default;
 /// the site and depot defaults are derived from the blueprint when absent.
 struct World {
@@ -78,7 +101,13 @@ struct World {
   RobotsConfig robots;
   ControllerConfig controller;
   PhysicsConfig physics;
+  FaultsConfig faults;
 };
+
+/// A delivery robot's round trip to the site's farthest corner, s: the drive
+/// from the depot there and back, a load and a placement (what the run's
+/// stall limit and the controllers' claim timeout are measured in).
+double DeliveryRoundTrip(const World& world);
 
 /// The site a world gets when its file does not give one: the floor bounds of
 /// the parts, grown by 0.5 m on each side.

@@ -424,6 +424,43 @@ void ReadPhysics(const Reader& r, const YNode& node, PhysicsConfig& physics) {
             });
 }
 
+void ReadFaults(const Reader& r, const YNode& node, FaultsConfig& faults) {
+  r.ForEach(node, {"faults"}, {"lose_robot", "message_loss", "message_delay"}, [&](const std::string& key, const YNode& value) {
+    if (key == "lose_robot") {
+      r.ExpectSeq(value, {"faults.lose_robot"});
+      for (std::size_t i = 0; i < value.items.size(); ++i) {
+        const YNode& item = r.Item(value, i);
+        FaultsConfig::LostRobot lost;
+        r.ForEach(item, Described("a lost robot"), {"robot", "t"}, [&](const std::string& k, const YNode& v) {
+          if (k == "robot") {
+            const auto robot = ParseRobotName(r.String(v, {"robot", "a lost robot"}));
+            if (!robot) r.Fail(v, "'robot' of a lost robot must name one, as a0 or d1, got '" + v.text + "'");
+            lost.delivery = robot->delivery;
+            lost.index = robot->index;
+            lost.at = r.At(v);
+          } else {
+            lost.t = r.Number(v, {"t", "a lost robot"});
+            if (lost.t < 0.0) r.Fail(v, "'t' of a lost robot must not be negative, got " + v.text);
+          }
+        });
+        r.Require(item, "robot", Described("a lost robot"));
+        r.Require(item, "t", Described("a lost robot"));
+        faults.lose_robot.push_back(lost);
+      }
+    } else if (key == "message_loss") {
+      faults.message_loss = r.Number(value, {"faults.message_loss"});
+      if (!(faults.message_loss >= 0.0 && faults.message_loss < 1.0)) {
+        r.Fail(value, "'faults.message_loss' is a probability in [0, 1), got " + value.text);
+      }
+    } else {
+      faults.message_delay = r.Number(value, {"faults.message_delay"});
+      if (!(faults.message_delay >= 0.0 && faults.message_delay <= FaultsConfig::kMaxDelay)) {
+        r.Fail(value, "'faults.message_delay' must lie in [0, 3600] s, got " + value.text);
+      }
+    }
+  });
+}
+
 Wall ReadWall(const Reader& r, const YNode& node) {
   Wall wall;
   r.ForEach(node, Described("a wall"), {"box", "at", "rot"}, [&](const std::string& key, const YNode& value) {
@@ -463,7 +500,7 @@ World ReadWorld(const Reader& r, const YNode& root, const fs::path& base_dir) {
   SourceLocation site_at;
   r.ForEach(root, Described("world"),
             {"format_version", "name", "blueprint", "seed", "site", "depot", "walls", "robots", "controller",
-             "physics"},
+             "physics", "faults"},
             [&](const std::string& key, const YNode& value) {
               if (key == "format_version") {
                 CheckFormatVersion(r, value);
@@ -507,6 +544,8 @@ World ReadWorld(const Reader& r, const YNode& root, const fs::path& base_dir) {
                 ReadController(r, value, world.controller);
               } else if (key == "physics") {
                 ReadPhysics(r, value, world.physics);
+              } else if (key == "faults") {
+                ReadFaults(r, value, world.faults);
               }
             });
   r.Require(root, "blueprint", Described("world"));

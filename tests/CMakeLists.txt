@@ -18,6 +18,7 @@ add_executable(cobuild_tests
   engine/derivation_test.cc
   engine/drive_checker_test.cc
   engine/equilibrium_test.cc
+  engine/faults_test.cc
   engine/golden_runs_test.cc
   engine/simulation_test.cc
   engine/referee_test.cc
@@ -62,6 +63,21 @@ cli_test(run_leaning_tower_clips 1 "failure movies: 2 clips in"
   run ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/leaning_tower.yaml --failure-movies ${CMAKE_CURRENT_BINARY_DIR}/leaning_tower_clips)
 cli_test(validate_failure_movies_need_physics 2 "--failure-movies needs the physics checks"
   validate ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/leaning_tower.yaml --no-physics --failure-movies ${CMAKE_CURRENT_BINARY_DIR}/unused)
+# faults (README "Faults"): from the world file, from the command line, and bad ones
+cli_test(run_faults_from_the_world 0 "^  faults: a0 lost at 5.0 s, d1 lost at 20.0 s, [0-9]+ messages lost, [0-9]+ delayed, [0-9]+ claims released. without faults complete in"
+  run ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/faulty_hallway.yaml)
+cli_test(run_lose_robot 0 "^  faults: a1 lost at 40.0 s, 0 messages lost"
+  run ${examples}/hallway_world.yaml --lose-robot a1@40 --no-fault-cost)
+# lost where a part goes: honestly stuck, saying so
+cli_test(run_lost_where_a_part_goes 1 "stuck: a0 at .* wants to place h0: placing h0 would put it where a lost robot stands"
+  run ${examples}/hallway_world.yaml --lose-robot a1@12.5 --no-fault-cost)
+cli_test(run_lose_robot_syntax 2 "--lose-robot takes ID@T \\(as a1@120, several comma-separated\\), got 'a1'"
+  run ${examples}/tower3.yaml --lose-robot a1)
+cli_test(run_lose_absent_robot 2 "cobuild: error: --lose-robot: cannot lose a5: the run has 3 assembly robots \\(a0..a2\\)"
+  run ${examples}/tower3.yaml --lose-robot a5@1)
+cli_test(run_certain_message_loss 2 "--message-loss is a probability below 1, got '1'" run ${examples}/tower3.yaml --message-loss 1)
+cli_test(run_faults_absent_robot 2 "faults_absent_robot.yaml:5:24: error: cannot lose d2: the run has 2 delivery robots \\(d0..d1\\)"
+  run ${bad}/faults_absent_robot.yaml)
 # JUnit XML of validate, run and sweep against the schema CI tools read (xmllint)
 add_test(NAME cli.junit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/junit.sh ${cli}
   ${CMAKE_CURRENT_SOURCE_DIR}/data/junit.xsd ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/junit)

@@ -34,6 +34,7 @@ class Scheduler final : public GroundTeam {
       f.robot_mass.push_back(queued[i]);  // the parts on their way to it or held
     }
     f.throughput = std::min(busy, io.team_size(Team::kDelivery));
+    f.released_claims = released_claims_;
     return f;
   }
 
@@ -64,6 +65,7 @@ class Scheduler final : public GroundTeam {
     double best_d = std::numeric_limits<double>::infinity();
     int best_queued = std::numeric_limits<int>::max();
     for (int i = 0; i < na(); ++i) {
+      if (lost_a_[i]) continue;
       int queued = static_cast<int>(assembly_[i].held());
       for (const DeliveryRobot& other : delivery_) queued += other.part >= 0 && other.assembler == i;
       const double dist = (A(i).position - at).norm();
@@ -77,6 +79,7 @@ class Scheduler final : public GroundTeam {
       ScopedTimer timed(times_.ordering_s);
       mass_.Claim(*part);
     }
+    RecordClaim(*part, best, j);
     d.assembler = best;
     d.part = *part;
     io_->NoteClaim(Deliverer(j), *part);

@@ -23,6 +23,7 @@ Message AssemblyAgent::Answer(const Message& request, const PartitionView& view)
 
 void DeliveryAgent::Hear(const Message& message) {
   if (message.kind != Message::Kind::kHello && message.kind != Message::Kind::kPlaced) return;
+  if (std::find(forgotten_.begin(), forgotten_.end(), message.from) != forgotten_.end()) return;  // a late message
   auto it = std::lower_bound(known_.begin(), known_.end(), message.from,
                              [](const Known& k, int id) { return k.id < id; });
   if (it != known_.end() && it->id == message.from) {
@@ -35,6 +36,11 @@ void DeliveryAgent::Hear(const Message& message) {
 std::optional<int> DeliveryAgent::ChooseAssembler() {
   if (known_.empty()) return std::nullopt;
   return known_[rng_() % known_.size()].id;
+}
+
+void DeliveryAgent::Forget(int assembler) {
+  forgotten_.push_back(assembler);
+  std::erase_if(known_, [&](const Known& k) { return k.id == assembler; });
 }
 
 std::optional<Eigen::Vector2d> DeliveryAgent::LastKnownPosition(int assembler) const {

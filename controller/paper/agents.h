@@ -52,6 +52,8 @@ class AssemblyAgent {
     return std::nullopt;
   }
   std::size_t held() const { return held_.size(); }
+  /// The robot is lost: what it held is gone with it.
+  void DropAll() { held_.clear(); }
   const std::deque<PartIndex>& held_parts() const { return held_; }
 
  private:
@@ -70,6 +72,8 @@ class DeliveryAgent {
   /// Algorithm 3 line 2: a random assembly robot among those it has heard of;
   /// none if it has heard of none.
   std::optional<int> ChooseAssembler();
+  /// `assembler` is lost: it is never chosen again.
+  void Forget(int assembler);
   /// Where it last heard `assembler` was.
   std::optional<Eigen::Vector2d> LastKnownPosition(int assembler) const;
   std::size_t known() const { return known_.size(); }
@@ -82,6 +86,7 @@ class DeliveryAgent {
   int id_;
   std::mt19937_64 rng_;
   std::vector<Known> known_;  // sorted by id
+  std::vector<int> forgotten_;  // lost: never heard of again
 };
 
 }  // namespace cobuild::controller

@@ -14,6 +14,7 @@ namespace {
 
 constexpr double kPartitionPeriod = 1.0;  // simulated s between partition rounds
 constexpr int kPartitionSteps = 8;        // hull vertex swap rounds per partition round
+constexpr double kReplyWait = 1.0;        // s a delivery robot waits for an answer, beyond twice the latency it has seen
 
 class PaperTeam final : public GroundTeam {
  public:
@@ -23,12 +24,15 @@ class PaperTeam final : public GroundTeam {
 
  private:
   void SetUp() override;
-  void OnTick() override { PartitionRound(); }
+  void OnTick() override;
   void DeliveryDecide(int j) override;
   void DeliveryAtAssembler(int j) override;
   void OnMessage(RobotId to, const Message& m) override;
   void Announce(int i) override;
   void AfterPlacement(int i, PartIndex v) override;
+  void OnRobotLost(RobotId robot) override;
+  int Redirect(int j) override;
+  void Answered(int j, const Message& answer);
 
   std::span<const int> SiteParts(int site) const {
     return {site_parts_.data() + site_start_[site], site_parts_.data() + site_start_[site + 1]};
@@ -49,7 +53,7 @@ class PaperTeam final : public GroundTeam {
   double ref_log2_{0.0};  // the scale of the partition's masses (PartitionMass)
   std::vector<double> scratch_log2_;  // SiteMasses: every part's log2 φ
   PartitionView view_;  // a request's answer: the assembler's parts
-  std::optional<Message> reply_;  // the answer to a request, while it is being made
+  std::vector<double> latency_;  // per delivery robot, the longest a message took to reach it
 };
 
 // Algorithm 1: the roster and the partition.
@@ -58,6 +62,7 @@ void PaperTeam::SetUp() {
   std::vector<Eigen::Vector3d> poses;
   for (int i = 0; i < na(); ++i) poses.push_back({A(i).position.x(), A(i).position.y(), 0.0});
   for (int j = 0; j < nd(); ++j) choosers_.emplace_back(j, io.seed() * 7919 + static_cast<std::uint64_t>(j));
+  latency_.assign(nd(), 0.0);
   // the team's roster: every assembly robot announces itself at deployment
   for (int i = 0; i < na(); ++i) {
     io.Broadcast(Assembler(i), Team::kDelivery, {Message::Kind::kHello, i, -1, -1}, false);
@@ -87,18 +92,34 @@ void PaperTeam::SetUp() {
 
 void PaperTeam::OnMessage(RobotId to, const Message& m) {
   if (to.team == Team::kDelivery) {
-    DeliveryAgent& d = choosers_[to.index];
+    const int j = to.index;
+    DeliveryAgent& d = choosers_[j];
+    latency_[j] = std::max(latency_[j], io_->now() - m.sent_at);
     if (m.kind == Message::Kind::kOffer || m.kind == Message::Kind::kNothing) {
       Message hello = m;  // the answer says where its sender is
       hello.kind = Message::Kind::kHello;
       d.Hear(hello);
-      reply_ = m;
+      if (delivery_[j].next == Step::kAwaitReply && m.from == delivery_[j].assembler) return Answered(j, m);
+      // an answer that came after it gave up: an offer is declined (its claim released)
+      if (m.kind == Message::Kind::kOffer) {
+        io_->Relay(to, Assembler(m.from), {Message::Kind::kDecline, j, m.from, m.part});
+      }
     } else if (m.kind == Message::Kind::kHello || m.kind == Message::Kind::kPlaced) {
       d.Hear(m);
     }
     return;
   }
   if (m.kind != Message::Kind::kRequestPart) return;
+  // it asks again while a part is claimed for it here: it never heard that
+  // offer (lost on the way), so it hears it again
+  for (PartIndex v : open_claims_) {
+    ClaimRecord& c = claims_[v];
+    if (c.assembler == to.index && c.deliverer == m.from && c.state == ClaimRecord::State::kOffered) {
+      c.since = io_->now();
+      io_->Send(to, Deliverer(m.from), {Message::Kind::kOffer, to.index, m.from, v});
+      return;
+    }
+  }
   // Algorithm 4: answer from its own partition; the part it offers is
   // claimed for the asker (SPEC §6: nobody else may claim it)
   PartitionView& view = view_;  // kept between requests: no allocations
@@ -116,11 +137,41 @@ void PaperTeam::OnMessage(RobotId to, const Message& m) {
   }
   const Message reply = assembly_[to.index].Answer(m, view);
   if (reply.kind == Message::Kind::kOffer) {
-    ScopedTimer timed(times_.ordering_s);
-    mass_.Claim(reply.part);
+    {
+      ScopedTimer timed(times_.ordering_s);
+      mass_.Claim(reply.part);
+    }
+    RecordClaim(reply.part, to.index, m.from);
     masses_changed_ = true;
   }
   io_->Send(to, Deliverer(m.from), reply);
+}
+
+// A lost assembly robot's sites go to its neighbours through the
+// partitioning (hull vertex swap's dormant sites: the nearest robot that can
+// take each in); no delivery robot asks it again.
+void PaperTeam::OnRobotLost(RobotId robot) {
+  if (robot.team != Team::kAssembly) return;
+  partition_->Leave(robot.index);
+  for (DeliveryAgent& d : choosers_) d.Forget(robot.index);
+  masses_changed_ = true;
+}
+
+// A part for a lost assembly robot goes to another, chosen as Algorithm 3
+// chooses (at random among those it knows).
+int PaperTeam::Redirect(int j) { return choosers_[j].ChooseAssembler().value_or(-1); }
+
+void PaperTeam::OnTick() {
+  // a delivery robot that had no answer in time asks again (the request or
+  // the answer was lost, or the robot it asked is)
+  for (int j = 0; j < nd(); ++j) {
+    DeliveryRobot& d = delivery_[j];
+    if (d.next == Step::kAwaitReply && io_->now() >= d.reply_deadline && !Dead(Deliverer(j))) {
+      d.next = Step::kDecide;
+      DeliveryDecide(j);
+    }
+  }
+  PartitionRound();
 }
 
 // An assembly robot's new position, relayed through the team to every
@@ -147,21 +198,29 @@ void PaperTeam::DeliveryDecide(int j) {
   if (!StartDrive(j, target, MeetDistance(false), -1, Step::kAtAssembler)) Retreat(j, Step::kDecide);
 }
 
-// Algorithm 3 line 3: ask for the highest-mass unclaimed part of its partition.
+// Algorithm 3 line 3: ask for the highest-mass unclaimed part of its
+// partition. The answer comes in OnMessage (at once, or after the radio's
+// delay), or not at all: the tick gives up on it at reply_deadline.
 void PaperTeam::DeliveryAtAssembler(int j) {
   DeliveryRobot& d = delivery_[j];
-  reply_.reset();
+  d.next = Step::kAwaitReply;
+  d.reply_deadline = io_->now() + kReplyWait + 2.0 * latency_[j];
   if (!io_->Send(Deliverer(j), Assembler(d.assembler), {Message::Kind::kRequestPart, j, d.assembler, -1})) {
     // it moved away since we last heard from it: try again
     d.next = Step::kDecide;
     return io_->WakeAt(Deliverer(j), io_->now() + 0.5);
   }
-  if (!reply_ || reply_->kind != Message::Kind::kOffer) {
+}
+
+void PaperTeam::Answered(int j, const Message& answer) {
+  DeliveryRobot& d = delivery_[j];
+  d.next = Step::kDecide;
+  if (answer.kind != Message::Kind::kOffer) {
     CheckDeadlock();
     if (deadlocked_) return;
     return Retreat(j, Step::kDecide);  // wait by the depot, out of the way
   }
-  d.part = reply_->part;
+  d.part = answer.part;
   io_->NoteClaim(Deliverer(j), d.part);
   DeliveryToDepot(j);
 }
@@ -184,6 +243,7 @@ TeamFigures PaperTeam::Figures(const RobotWorld& io) const {
     f.robot_mass.push_back(m);
     f.partition_messages.push_back(partition_->messages_sent(i));
   }
+  f.released_claims = released_claims_;
   f.throughput = std::min(holding, io.team_size(Team::kDelivery));
   return f;
 }

@@ -213,6 +213,55 @@ TEST(HullVertexSwap, DormantSitesWakeToTheRobotThatCanTakeThemIn) {
   EXPECT_EQ(hvs.sites_of(0).size(), 5u);
 }
 
+TEST(HullVertexSwap, ALostRobotsSitesGoToTheOthers) {
+  // the two rows again: robot 1 (y = 4) leaves; robot 0, the only one
+  // left, takes in all five of its sites at the next step
+  std::vector<Eigen::Vector3d> points;
+  for (int x = 0; x < 5; ++x) {
+    points.push_back({static_cast<double>(x), 0, 0});
+    points.push_back({static_cast<double>(x), 4, 0});
+  }
+  const std::vector<Eigen::Vector3d> poses{{2, -1, 0}, {2, 5, 0}};
+  HullVertexSwap hvs(MergeSites(points, std::vector<double>(points.size(), 1.0), true), poses, {});
+  hvs.Leave(1);
+  EXPECT_TRUE(hvs.gone(1));
+  EXPECT_TRUE(hvs.sites_of(1).empty());
+  EXPECT_EQ(hvs.mass_of(1), 0.0);
+  EXPECT_FALSE(hvs.converged());
+  hvs.Step();
+  EXPECT_EQ(hvs.sites_of(0).size(), 10u);
+  EXPECT_EQ(hvs.MassStddev(), 0.0);  // of the robots still there: one
+  hvs.RunToConvergence();
+  EXPECT_TRUE(hvs.sites_of(1).empty());  // it never takes a site again
+
+  // 150 random sites among 8 robots: after one leaves, the other seven own
+  // every site again, with disjoint hulls, and balance them
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 10.0), m(0.5, 1.5);
+  std::vector<Eigen::Vector3d> random_points;
+  std::vector<double> masses;
+  for (int k = 0; k < 150; ++k) {
+    random_points.push_back({u(rng), u(rng), 0});
+    masses.push_back(m(rng));
+  }
+  std::vector<Eigen::Vector3d> robots;
+  for (int r = 0; r < 8; ++r) robots.push_back({u(rng), u(rng), 0});
+  PartitionSettings settings;
+  settings.comm_radius = 4.0;
+  HullVertexSwap team(MergeSites(random_points, masses, true), robots, settings);
+  team.RunToConvergence();
+  team.Leave(3);
+  team.RunToConvergence();
+  EXPECT_TRUE(team.converged());
+  EXPECT_TRUE(team.HullsPairwiseDisjoint());
+  EXPECT_TRUE(team.HullsMatchPartitions());
+  for (std::size_t site = 0; site < team.sites().size(); ++site) {
+    EXPECT_GE(team.owner(static_cast<int>(site)), 0) << "site " << site << " has no owner";
+    EXPECT_NE(team.owner(static_cast<int>(site)), 3);
+  }
+  EXPECT_LT(team.MassStddev(), 2.0);  // balanced again (paper III-C: σ < 2 × the mean point mass, 1 here)
+}
+
 TEST(MergeSites, PointsWithinAMillimetreShareASite) {
   const std::vector<Eigen::Vector3d> pts{{0, 0, 0}, {0, 0, 0.1}, {0.0005, 0, 0.2}, {0.01, 0, 0}, {1, 1, 0}};
   const std::vector<double> masses{1, 2, 3, 4, 5};

@@ -5,41 +5,17 @@
 #include <gtest/gtest.h>
 
 #include <map>
-#include <regex>
 
 #include "controller/controller.h"
-#include "controller/demanding_mass.h"
 #include "engine/validation.h"
 #include "models/load.h"
+#include "engine/run_checks.h"
 #include "test_worlds.h"
 
 namespace cobuild::engine {
 namespace {
 
 const std::string kSource = COBUILD_SOURCE_DIR;
-
-// Every placement after its Gp parents, and no placement leaves a part
-// without an access chain (replayed on a fresh ordering state).
-void ExpectOrderObeysTheRules(const models::World& world, const RunReport& r) {
-  const models::Blueprint& bp = *world.blueprint;
-  controller::DemandingMass mass(bp, {});
-  std::map<std::string, double> placed_at;
-  for (const auto& p : r.placements) {
-    const auto v = bp.Find(p.part);
-    ASSERT_TRUE(v.has_value());
-    ASSERT_EQ(placed_at.count(p.part), 0u) << p.part << " placed twice";
-    for (models::PartIndex u : bp.GpParents(*v)) {
-      ASSERT_TRUE(placed_at.count(bp.part(u).id)) << p.part << " before its parent " << bp.part(u).id;
-    }
-    placed_at[p.part] = p.t;
-    mass.Place(*v);
-    for (models::PartIndex u = 0; u < bp.size(); ++u) {
-      if (mass.status(u) == controller::PartStatus::kUnplaced) {
-        ASSERT_NE(mass.dist(u), controller::kUnreachable) << "placing " << p.part << " shut in " << bp.part(u).id;
-      }
-    }
-  }
-}
 
 struct MatrixCase {
   std::string world;
@@ -98,11 +74,6 @@ TEST(Run, TwoRoomsClosesTheDoorLast) {
     EXPECT_GT(order["door"], order["r2a"]);
     EXPECT_GT(order["door"], order["r2b"]);
   }
-}
-
-std::string WithoutWallTimes(std::string json) {
-  json = std::regex_replace(json, std::regex("\"wall_s\":[^,}]*"), "");
-  return std::regex_replace(json, std::regex("\"wall_shares_s\":\\{[^}]*\\}"), "");
 }
 
 TEST(Run, SameWorldAndSeedSameReport) {

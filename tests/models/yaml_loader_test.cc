@@ -310,6 +310,55 @@ TEST(WorldErrors, BadControllerValue) {
   }
 }
 
+TEST(WorldLoad, Faults) {
+  const World w = LoadWorldText(R"(blueprint: {types: {t: {box: [1, 1, 1], mass: 1}}, parts: [{id: a, type: t, at: [0, 0, 0.5]}]}
+faults:
+  lose_robot: [{robot: a1, t: 600}, {robot: d12, t: 0}]
+  message_loss: 0.1
+  message_delay: 0.5
+)",
+                                "w.yaml", kData);
+  ASSERT_EQ(w.faults.lose_robot.size(), 2u);
+  EXPECT_FALSE(w.faults.lose_robot[0].delivery);
+  EXPECT_EQ(w.faults.lose_robot[0].index, 1);
+  EXPECT_DOUBLE_EQ(w.faults.lose_robot[0].t, 600.0);
+  EXPECT_EQ(w.faults.lose_robot[0].at.line, 3);
+  EXPECT_TRUE(w.faults.lose_robot[1].delivery);
+  EXPECT_EQ(w.faults.lose_robot[1].index, 12);
+  EXPECT_DOUBLE_EQ(w.faults.message_loss, 0.1);
+  EXPECT_DOUBLE_EQ(w.faults.message_delay, 0.5);
+  EXPECT_TRUE(w.faults.any());
+  EXPECT_FALSE(World{}.faults.any());  // none by default
+}
+
+TEST(WorldErrors, BadFaults) {
+  const std::string bp = "blueprint: {types: {t: {box: [1, 1, 1], mass: 1}}, parts: [{id: a, type: t, at: [0, 0, 0]}]}\n";
+  const struct {
+    std::string faults;
+    int line, column;
+    std::string message;
+  } cases[] = {
+      {"faults: {message_loss: 1}", 2, 24, "'faults.message_loss' is a probability in [0, 1), got 1"},
+      {"faults: {message_loss: -0.1}", 2, 24, "'faults.message_loss' is a probability in [0, 1), got -0.1"},
+      {"faults: {message_delay: 5000}", 2, 25, "'faults.message_delay' must lie in [0, 3600] s, got 5000"},
+      {"faults: {lose_robots: []}", 2, 10, "unknown key 'lose_robots' in 'faults' (allowed: lose_robot, message_loss, message_delay)"},
+      {"faults: {lose_robot: [{robot: b1, t: 3}]}", 2, 31, "'robot' of a lost robot must name one, as a0 or d1, got 'b1'"},
+      {"faults: {lose_robot: [{robot: a01, t: 3}]}", 2, 31, "must name one, as a0 or d1, got 'a01'"},
+      {"faults: {lose_robot: [{robot: a1, t: -3}]}", 2, 38, "'t' of a lost robot must not be negative, got -3"},
+      {"faults: {lose_robot: [{robot: a1}]}", 2, 23, "missing required key 't' in a lost robot"},
+  };
+  for (const auto& c : cases) {
+    try {
+      LoadWorldText(bp + c.faults + "\n", "w.yaml", kData);
+      ADD_FAILURE() << "accepted: " << c.faults;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().line, c.line) << e.what();
+      EXPECT_EQ(e.where().column, c.column) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+  }
+}
+
 // The fast path (one flow-style line per part) and yaml-cpp give equal blueprints.
 TEST(BlueprintLoad, FastPathEqualsYamlCpp) {
   const std::string fast = R"(format_version: 1

@@ -66,7 +66,7 @@ class FakeWorld final : public RobotWorld {
     controller_->Hear(to, m, *this);
     return true;
   }
-  void Relay(RobotId from, RobotId to, Message m) override { Send(from, to, m); }
+  bool Relay(RobotId from, RobotId to, Message m) override { return Send(from, to, m); }
   void Broadcast(RobotId from, Team team, Message m, bool) override { Send(from, {team, 0}, m); }
   void CountMessages(std::int64_t) override {}
   void WakeAt(RobotId r, double) override { Note("wake " + RobotName(r)); }
