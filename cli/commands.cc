@@ -660,7 +660,8 @@ std::string PlotScript() {
 int Plot(const Args& args) {
   const Parsed p = Parse("plot", args, {"--output"}, {"--svg"}, 1);
   const std::string script = PlotScript();
-  if (!std::filesystem::exists(script)) UsageError("the plotting script is missing: " + script);
+  std::error_code ec;
+  if (!std::filesystem::exists(script, ec)) UsageError("the plotting script is missing: " + script);
   // Debian's python3 (where python3-matplotlib installs), unless told otherwise
   std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   if (const char* env = std::getenv("COBUILD_PYTHON")) python = env;

@@ -257,7 +257,7 @@ SweepResult RunSweep(const models::World& world, const std::vector<SweepRun>& ru
   std::vector<char> finished(runs.size(), 0);
   auto collect = [&](std::size_t k) {
     const fs::path d = run_dir / RunName(runs[k].index);
-    if (!fs::exists(d / "row.csv")) return false;
+    if (!fs::exists(d / "row.csv", ec)) return false;
     row[k] = Slurp(d / "row.csv");
     summary[k] = Slurp(d / "summary.txt");
     wall[k] = std::atof(Slurp(d / "wall.txt").c_str());
@@ -346,7 +346,7 @@ SweepResult RunSweep(const models::World& world, const std::vector<SweepRun>& ru
     for (const auto& entry : fs::directory_iterator(run_dir)) {
       const std::string name = entry.path().filename().string();
       const bool numbered = !name.empty() && name.find_first_not_of("0123456789") == std::string::npos;
-      if (!numbered || !fs::exists(entry.path() / "row.csv")) continue;
+      if (!numbered || !fs::exists(entry.path() / "row.csv", ec)) continue;
       all[std::stoul(name)] = Slurp(entry.path() / "row.csv");
       walls[std::stoul(name)] = Slurp(entry.path() / "wall.txt");
     }

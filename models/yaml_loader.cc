@@ -511,7 +511,10 @@ World ReadWorld(const Reader& r, const YNode& root, const fs::path& base_dir) {
                   world.blueprint = std::make_shared<Blueprint>(ReadBlueprint(r, value, base_dir));
                 } else {
                   const fs::path path = Resolve(r.String(value, {"blueprint"}), base_dir);
-                  if (!fs::exists(path)) r.Fail(value, "blueprint file '" + path.string() + "' does not exist");
+                  std::error_code exists_ec;
+                  const bool exists = fs::exists(path, exists_ec);
+                  if (exists_ec) r.Fail(value, "blueprint file '" + path.string() + "': " + exists_ec.message());
+                  if (!exists) r.Fail(value, "blueprint file '" + path.string() + "' does not exist");
                   std::error_code same_ec;
                   if (fs::equivalent(path, r.file(), same_ec)) {
                     r.Fail(value, "'blueprint' names this world file itself; give the blueprint's own file, "

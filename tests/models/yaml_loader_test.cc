@@ -272,6 +272,26 @@ TEST(WorldErrors, MissingBlueprintPath) {
   }
 }
 
+// The world fuzzer's first find: a file name longer than the system allows
+// made std::filesystem throw past the loader. Now it is an input error.
+TEST(WorldErrors, FileNamesTooLongAreNamed) {
+  const std::string long_name(5000, 'x');
+  try {
+    LoadWorldText("blueprint: " + long_name + ".yaml\n", "w.yaml", kData);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_EQ(e.where().column, 12);
+    EXPECT_NE(std::string(e.what()).find("File name too long"), std::string::npos) << e.what();
+  }
+  try {
+    Load("types: {t: {mesh: " + long_name + ".obj, mass: 1}}\nparts: [{id: a, type: t, at: [0, 0, 0]}]\n");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 1) << e.what();
+  }
+}
+
 TEST(WorldLoad, DefaultsAndOverrides) {
   const World w = LoadWorldText(R"(name: w
 blueprint:
