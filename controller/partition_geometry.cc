@@ -166,37 +166,62 @@ double SegmentSquaredDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a
 // ---- 3-D: GJK distance between convex hulls of point sets ----
 
 // The point of the convex hull of `simplex` (1-4 points) nearest the origin,
-// by trying every face of the simplex (15 at most).
+// by trying every face of the simplex (15 at most): the nearest point of a
+// face's affine hull counts when it lies inside the face. Barycentric
+// weights come from signed areas and volumes (cross products and
+// determinants of the points themselves, not a solve of the Gram matrix,
+// whose squared condition number made nearly flat tetrahedra "contain" the
+// origin: two hulls 3 cm apart were found to meet); a face thinner than a
+// relative 1e-12 is degenerate and left to its sub-faces.
 Eigen::Vector3d NearestOnSimplex(std::vector<Eigen::Vector3d>& simplex) {
   const int n = static_cast<int>(simplex.size());
   double best = kInf;
   Eigen::Vector3d best_point = simplex[0];
   int best_mask = 1;
-  for (int mask = 1; mask < (1 << n); ++mask) {
-    std::vector<Eigen::Vector3d> s;
-    for (int i = 0; i < n; ++i) {
-      if (mask & (1 << i)) s.push_back(simplex[i]);
-    }
-    // minimize |s0 + Σ t_k (s_k - s0)| over the affine hull, then require barycentric weights > 0
-    const int k = static_cast<int>(s.size()) - 1;
-    Eigen::VectorXd w(k + 1);
-    Eigen::Vector3d p = s[0];
-    if (k > 0) {
-      Eigen::MatrixXd e(3, k);
-      for (int j = 0; j < k; ++j) e.col(j) = s[j + 1] - s[0];
-      const Eigen::MatrixXd gram = e.transpose() * e;
-      if (std::abs(gram.determinant()) < 1e-30) continue;  // degenerate face
-      const Eigen::VectorXd t = gram.ldlt().solve(-e.transpose() * s[0]);
-      w[0] = 1.0 - t.sum();
-      w.tail(k) = t;
-      if ((w.array() <= 0.0).any()) continue;
-      p = s[0] + e * t;
-    }
+  auto consider = [&](int mask, const Eigen::Vector3d& p) {
     const double d = p.squaredNorm();
     if (d < best) {
       best = d;
       best_point = p;
       best_mask = mask;
+    }
+  };
+  for (int mask = 1; mask < (1 << n); ++mask) {
+    std::array<Eigen::Vector3d, 4> s;
+    int k = 0;
+    for (int i = 0; i < n; ++i) {
+      if (mask & (1 << i)) s[k++] = simplex[i];
+    }
+    if (k == 1) {
+      consider(mask, s[0]);
+    } else if (k == 2) {
+      const Eigen::Vector3d ab = s[1] - s[0];
+      const double len2 = ab.squaredNorm();
+      if (len2 <= 0.0) continue;
+      const double t = -s[0].dot(ab) / len2;
+      if (t > 0.0 && t < 1.0) consider(mask, s[0] + t * ab);
+    } else if (k == 3) {
+      const Eigen::Vector3d ab = s[1] - s[0], ac = s[2] - s[0];
+      const Eigen::Vector3d normal = ab.cross(ac);
+      const double n2 = normal.squaredNorm();
+      if (n2 <= 1e-24 * ab.squaredNorm() * ac.squaredNorm()) continue;  // a sliver
+      const Eigen::Vector3d p = normal * (normal.dot(s[0]) / n2);  // the origin projected onto the plane
+      // signed areas of the sub-triangles opposite each vertex
+      const double wa = normal.dot((s[1] - p).cross(s[2] - p));
+      const double wb = normal.dot((s[2] - p).cross(s[0] - p));
+      const double wc = normal.dot((s[0] - p).cross(s[1] - p));
+      if (wa > 0.0 && wb > 0.0 && wc > 0.0) consider(mask, p);
+    } else {
+      const Eigen::Vector3d ab = s[1] - s[0], ac = s[2] - s[0], ad = s[3] - s[0];
+      const double volume = ab.dot(ac.cross(ad));
+      if (std::abs(volume) <= 1e-12 * ab.norm() * ac.norm() * ad.norm()) continue;  // flat
+      // the origin's barycentric weights: signed volumes with the origin
+      // in place of each vertex, all of the whole's sign when it is inside
+      const double wa = s[1].dot(s[2].cross(s[3])) * (volume > 0 ? 1.0 : -1.0);
+      const double wb = (-s[0]).dot(ac.cross(ad)) * (volume > 0 ? 1.0 : -1.0);
+      const double wc = ab.dot((-s[0]).cross(ad)) * (volume > 0 ? 1.0 : -1.0);
+      const double wd = ab.dot(ac.cross(-s[0])) * (volume > 0 ? 1.0 : -1.0);
+      if (wa > 0.0 && wb > 0.0 && wc > 0.0 && wd > 0.0) consider(mask, Eigen::Vector3d::Zero());
     }
   }
   std::vector<Eigen::Vector3d> kept;

@@ -51,6 +51,7 @@ class NearestFirst final : public GroundTeam {
     }
     mass_.Claim(*best);
     delivery_[j].assembler = next_++ % na();
+    RecordClaim(*best, delivery_[j].assembler, j);  // released if a robot is lost (README "Faults")
     delivery_[j].part = *best;
     io_->NoteClaim(Deliverer(j), *best);
     DeliveryToDepot(j);  // then the team's loop: load, drive to the assembly robot, hand over
