@@ -422,11 +422,29 @@ std::vector<int> PartitionGeometry::Hull(std::span<const int> sites) const {
     return hull;  // all collinear: the two end points
   }
   // 3-D: a site is a vertex when it lies outside the hull of the others
+  // (farther than kTouch3d). One that stands out of all the others by more
+  // than that along its direction from their centroid is (it is extreme
+  // there): GJK only for the rest
   std::sort(pts.begin(), pts.end());
   if (pts.size() <= 2) return pts;
   std::vector<int> out;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (int p : pts) centroid += points_[p];
+  centroid /= static_cast<double>(pts.size());
   std::vector<Eigen::Vector3d> others, self(1);
   for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector3d& p = points_[pts[i]];
+    const Eigen::Vector3d out_of = p - centroid;
+    if (out_of.squaredNorm() > 0.0) {
+      const Eigen::Vector3d d = out_of.normalized();
+      const double reach = p.dot(d) - kTouch3d;
+      bool extreme = true;
+      for (std::size_t j = 0; j < pts.size() && extreme; ++j) extreme = j == i || points_[pts[j]].dot(d) < reach;
+      if (extreme) {
+        out.push_back(pts[i]);
+        continue;
+      }
+    }
     others.clear();
     for (std::size_t j = 0; j < pts.size(); ++j) {
       if (j != i) others.push_back(points_[pts[j]]);

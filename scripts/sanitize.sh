@@ -34,7 +34,7 @@ fi
 export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-long='*GoldenRuns*:*RunMatrix*:*StabilityProperty*:ShippedWorlds.*'
+long='*GoldenRuns*:*RunMatrix*:*StabilityProperty*:ShippedWorlds.*:FaultRuns.Airplane*'
 # one shard a core (the sanitized tests are several times slower)
 pids=()
 for ((shard = 0; shard < jobs; ++shard)); do
