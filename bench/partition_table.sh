@@ -21,6 +21,17 @@ print(f\"| {r['variant']} | {r['source']} | {r['points']}/{r['robots']} | {r['st
   done
 done
 echo
+echo "3-D (cones3d) against the floor, 500 points / 12 robots, uniform, the same sets one after the other:"
+for variant in plain swap; do
+  for space in cones3d floor; do
+    $cobuild partition --random 500 --robots 12 --sets "$sets" --space "$space" --variant "$variant" --json
+  done | python3 -c "
+import json,sys
+r3,r2=[json.loads(l) for l in sys.stdin]
+ok=lambda r:'yes' if r['disjoint_hulls'] and r['hulls_match_partitions'] else 'NO'
+print(f\"  {r3['variant']}: 3-D median {r3['wall_ms_median']:.1f} ms (max {r3['wall_ms_max']:.1f}), σ ratio mean {r3['sigma_ratio_mean']:.3f} worst {r3['sigma_ratio_worst']:.3f}, disjoint {ok(r3)}, converged {'yes' if r3['converged'] else 'NO'}; floor median {r2['wall_ms_median']:.2f} ms; ratio {r3['wall_ms_median']/r2['wall_ms_median']:.0f}x\")"
+done
+echo
 echo "growth, 32 robots, uniform, comm_radius 3 m, one set:"
 for n in 1000 10000 100000; do
   $cobuild partition --random "$n" --robots 32 --comm-radius 3 --json |
