@@ -24,7 +24,9 @@ models::FaultsConfig::LostRobot Lose(const char* name, double t) {
 // No placement by `robot` after it was lost.
 void ExpectNothingPlacedAfterLoss(const RunReport& r, int robot, double lost_at) {
   for (const Placement& p : r.placements) {
-    if (p.robot == robot) EXPECT_LE(p.t, lost_at) << p.part << " placed by a lost robot";
+    if (p.robot == robot) {
+      EXPECT_LE(p.t, lost_at) << p.part << " placed by a lost robot";
+    }
   }
 }
 
@@ -126,6 +128,22 @@ TEST(FaultRuns, APartLostWithItsRobotComesAgainFromTheDepot) {
   EXPECT_DOUBLE_EQ(lost->t, loaded);
   EXPECT_TRUE(lost->position.isApprox(r.faults->lost[0].at));
   EXPECT_GT((lost->position - world.depot).norm(), 0.3);  // on its way, not back at the depot
+}
+
+// The centralized scheduler shares the team's coping (GroundTeam): its
+// claims are released with a lost robot, its parts go to another.
+TEST(FaultRuns, TheCentralizedSchedulerCopesToo) {
+  const models::World world = models::LoadWorldFile(kSource + "/worlds/empty_box.yaml");
+  RunOptions options;
+  options.controller = "centralized";
+  options.assembly = 3;
+  options.delivery = 3;
+  options.lose_robot = {Lose("d2", 50.0), Lose("a0", 100.0)};
+  options.fault_cost = false;
+  const RunReport r = RunConstruction(world, options);
+  ASSERT_TRUE(r.ok()) << RunSummary(r);
+  ExpectNothingPlacedAfterLoss(r, 0, 100.0);
+  ASSERT_EQ(r.faults->lost.size(), 2u);
 }
 
 // With its only assembly robot lost, nothing can move forward: the run says
