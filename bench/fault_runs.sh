@@ -39,8 +39,8 @@ done
 python3 - "$tmp" "$n" <<'PY'
 import json, sys
 tmp, n = sys.argv[1], int(sys.argv[2])
-print("| run | result | makespan s | without faults s | extra s | messages lost | claims released |")
-print("| --- | --- | ---: | ---: | ---: | ---: | ---: |")
+print("| run | result | makespan s | without faults s | extra s | extra messages | messages lost | claims released |")
+print("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |")
 built = violations = 0
 for k in range(1, n + 1):
     label = open(f"{tmp}/{k}.label").read().strip()
@@ -52,6 +52,7 @@ for k in range(1, n + 1):
     result = "complete" if ok else ("STUCK " if r["stuck"] else "not built ") + f"{r['placed']}/{r['parts']}"
     c = f.get("cost", {})
     print(f"| {label} | {result} | {r['makespan_s']:.1f} | {c.get('fault_free_makespan_s', float('nan')):.1f} | "
-          f"{c.get('extra_makespan_s', float('nan')):+.1f} | {f['messages_lost']} | {f['released_claims']} |")
+          f"{c.get('extra_makespan_s', float('nan')):+.1f} | {c.get('extra_messages', 0):+d} | {f['messages_lost']} | "
+          f"{f['released_claims']} |")
 print(f"\n{n} fault runs, {built} complete without violations, {violations} violations")
 PY
