@@ -278,7 +278,10 @@ class Simulation final : public controller::RobotWorld {
 
   bool Send(RobotId from, RobotId to, Message m) override {
     if (body(from).lost) return false;
-    if ((body(from).state.position - body(to).state.position).norm() > world_.robots.comm_radius) return false;
+    // a handover's message is said face to face, however long the load
+    // between the two (the handover itself checked they are that close)
+    const bool radio = m.kind != Message::Kind::kHandOver;
+    if (radio && (body(from).state.position - body(to).state.position).norm() > world_.robots.comm_radius) return false;
     ++report_.messages;
     Transmit(from, to, m);
     return true;  // sent; with faults it may still be lost on the way

@@ -76,6 +76,24 @@ TEST(Run, TwoRoomsClosesTheDoorLast) {
   }
 }
 
+// A robot carrying a 3 m plank meets an assembly robot 1.75 m away, past a
+// 1 m radio range: the handover's message is said face to face. It once went
+// by radio, was never heard, and the assembly robot never knew it held the
+// plank (stuck at 0/1; a 10 m slab on a large floor likewise).
+TEST(Run, AHandoverIsHeardWhateverTheLoadsLength) {
+  const models::World world = models::LoadWorldText(R"(site: {min: [0, 0], max: [6, 6]}
+depot: [7, 3]
+robots: {comm_radius: 1.0}
+blueprint:
+  types: {plank: {box: [3, 0.3, 0.05], mass: 2}}
+  parts:
+    - {id: p, type: plank, at: [3, 3, 0.025]}
+)",
+                                                    "plank.yaml", ".");
+  const RunReport r = RunConstruction(world, {});
+  EXPECT_TRUE(r.ok()) << RunSummary(r);
+}
+
 TEST(Run, SameWorldAndSeedSameReport) {
   const models::World world = models::LoadWorldFile(kSource + "/worlds/examples/hallway_world.yaml");
   for (const char* controller : {"paper", "centralized"}) {
