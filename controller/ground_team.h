@@ -119,7 +119,6 @@ class GroundTeam : public Controller {
   void ReleaseClaim(PartIndex v);
   void ReviewClaims();
   bool Dead(RobotId r) const { return (r.team == Team::kAssembly ? dead_a_ : dead_d_)[r.index] != 0; }
-  bool TakenForLost(RobotId r) const { return (r.team == Team::kAssembly ? lost_a_ : lost_d_)[r.index] != 0; }
 
   const models::World& map_;
   const models::Blueprint& bp_;

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "controller/controller.h"
 #include "models/json_writer.h"
 
 namespace cobuild::engine {
@@ -9,7 +10,7 @@ namespace cobuild::engine {
 namespace {
 
 std::string LostName(const models::FaultsConfig::LostRobot& lost) {
-  return (lost.delivery ? "d" : "a") + std::to_string(lost.index);
+  return controller::RobotName({lost.delivery ? controller::Team::kDelivery : controller::Team::kAssembly, lost.index});
 }
 
 // SPEC §10 `faults`: what was injected, what happened, what it cost.

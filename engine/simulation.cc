@@ -34,6 +34,14 @@ using Clock = std::chrono::steady_clock;
 constexpr double kDepotReach = 0.5;  // m: a part is picked up this close to the depot
 constexpr std::size_t kRefusalsKept = 100;
 
+RobotId LostId(const models::FaultsConfig::LostRobot& lost) {
+  return {lost.delivery ? Team::kDelivery : Team::kAssembly, lost.index};
+}
+
+// A message that goes by radio (may be out of range, lost or late); a
+// handover's is said face to face, however long the load between the two.
+bool ByRadio(const Message& m) { return m.kind != Message::Kind::kHandOver; }
+
 struct Event {
   // kLose: the robot stops for good; kNotice: the others take it for lost;
   // kMessage: a delayed message arrives (payload: its index in `in_flight_`)
@@ -97,7 +105,7 @@ class Simulation final : public controller::RobotWorld {
 
   RunReport Run() {
     for (const auto& lost : world_.faults.lose_robot) {
-      Schedule(lost.t, Event::Kind::kLose, {lost.delivery ? Team::kDelivery : Team::kAssembly, lost.index});
+      Schedule(lost.t, Event::Kind::kLose, LostId(lost));
     }
     controller_->Start(*this);
     if (options_.timeline) RecordTimeline();
@@ -278,10 +286,7 @@ class Simulation final : public controller::RobotWorld {
 
   bool Send(RobotId from, RobotId to, Message m) override {
     if (body(from).lost) return false;
-    // a handover's message is said face to face, however long the load
-    // between the two (the handover itself checked they are that close)
-    const bool radio = m.kind != Message::Kind::kHandOver;
-    if (radio && (body(from).state.position - body(to).state.position).norm() > world_.robots.comm_radius) return false;
+    if (ByRadio(m) && (body(from).state.position - body(to).state.position).norm() > world_.robots.comm_radius) return false;
     ++report_.messages;
     Transmit(from, to, m);
     return true;  // sent; with faults it may still be lost on the way
@@ -457,7 +462,7 @@ class Simulation final : public controller::RobotWorld {
     m.from_team = from.team;
     m.sent_at = now_;
     if (body(to).lost) return false;
-    const bool radio = m.kind != Message::Kind::kHandOver;
+    const bool radio = ByRadio(m);
     if (radio && world_.faults.message_loss > 0.0 &&
         std::uniform_real_distribution<double>(0.0, 1.0)(radio_rng_) < world_.faults.message_loss) {
       ++report_.faults->messages_lost;
@@ -708,7 +713,7 @@ models::FaultsConfig RunFaults(const models::World& world, const RunOptions& opt
   const int delivery = options.delivery.value_or(world.robots.delivery);
   for (std::size_t k = 0; k < faults.lose_robot.size(); ++k) {
     const auto& lost = faults.lose_robot[k];
-    const std::string name = std::string(lost.delivery ? "d" : "a") + std::to_string(lost.index);
+    const std::string name = controller::RobotName(LostId(lost));
     const int team = lost.delivery ? delivery : assembly;
     const std::string where = lost.at.file.empty() ? "--lose-robot: " : "";
     if (lost.index >= team) {
