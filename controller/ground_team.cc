@@ -18,6 +18,27 @@ Eigen::Vector2d DirectionOr(const Eigen::Vector2d& v, const Eigen::Vector2d& oth
   return v.norm() > 1e-6 ? v.normalized() : otherwise;
 }
 
+// The distance from p to the polyline `way`, and how far along it (m from
+// its start) the nearest point lies.
+struct AlongWay {
+  double distance{0.0}, arc{0.0};
+};
+AlongWay DistanceToWay(const Eigen::Vector2d& p, const FloorPath& way) {
+  AlongWay best{(p - way.points.front()).norm(), 0.0};
+  double arc = 0.0;
+  for (std::size_t k = 1; k < way.points.size(); ++k) {
+    const Eigen::Vector2d a = way.points[k - 1], ab = way.points[k] - a;
+    const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double d = (p - (a + t * ab)).norm();
+    if (d < best.distance) best = {d, arc + t * ab.norm()};
+    arc += ab.norm();
+  }
+  return best;
+}
+
+// A robot's rank for ties: the assembly team first, by index.
+int Order(RobotId r) { return (r.team == Team::kAssembly ? 0 : 1 << 20) + r.index; }
+
 }  // namespace
 
 GroundTeam::GroundTeam(const models::World& map)
@@ -400,14 +421,9 @@ bool GroundTeam::StepWithin(RobotId robot, const Eigen::Vector2d& to, double wit
     planner_.SetParked(others);
     path = plan();
     const double touch = 2.0 * map_.robots.radius + 0.01;
-    for (std::size_t k = 1; path && k < path->points.size(); ++k) {
-      const Eigen::Vector2d a = path->points[k - 1], ab = path->points[k] - a;
-      for (const Eigen::Vector2d& q : close) {
-        const double t = ab.squaredNorm() > 0 ? std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-        const double d = (q - (a + t * ab)).norm();
-        if (d < touch && d < (q - from).norm() - 1e-9) path.reset();
-        if (!path) break;
-      }
+    for (const Eigen::Vector2d& q : close) {
+      const double d = path ? DistanceToWay(q, *path).distance : 0.0;
+      if (path && d < touch && d < (q - from).norm() - 1e-9) path.reset();
     }
   }
   if (!path || path->points.size() < 2 || !io_->Step(robot, *path).done) return false;
@@ -627,15 +643,7 @@ bool GroundTeam::ClearTheWay(const std::function<std::optional<FloorPath>()>& pl
   const std::optional<FloorPath> way = plan();
   if (!way) return false;
   const double clearance = footprint + loaded_planner_.radius() + 0.05;
-  auto distance_to_way = [&](const Eigen::Vector2d& p) {
-    double best = (p - way->points.front()).norm();
-    for (std::size_t k = 1; k < way->points.size(); ++k) {
-      const Eigen::Vector2d a = way->points[k - 1], ab = way->points[k] - a;
-      const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-      best = std::min(best, (p - (a + t * ab)).norm());
-    }
-    return best;
-  };
+  auto distance_to_way = [&](const Eigen::Vector2d& p) { return DistanceToWay(p, *way).distance; };
   const RobotId asker = except_delivery >= 0 ? Deliverer(except_delivery) : Assembler(std::max(0, except_assembly));
   // those at rest on or beside the way, and those driving empty to a spot
   // there; a loaded one keeps its drive (loaded robots redirecting each other
@@ -668,6 +676,92 @@ bool GroundTeam::ClearTheWay(const std::function<std::optional<FloorPath>()>& pl
     if (moved) break;
   }
   return moved;
+}
+
+// Whether `robot` stands still and may be asked to move: an assembly robot
+// not at work, a delivery robot neither at work nor on its way; neither lost.
+bool GroundTeam::Movable(RobotId robot) const {
+  const RobotState& s = io_->robot(robot);
+  const bool lost = (robot.team == Team::kAssembly ? lost_a_ : lost_d_)[robot.index] != 0;
+  return !s.working && !s.moving && !lost && !Dead(robot);
+}
+
+// Where the robots that do not move for others stand (or are going).
+std::vector<Eigen::Vector2d> GroundTeam::StayingPut() const {
+  std::vector<Eigen::Vector2d> out;
+  for (int i = 0; i < na(); ++i) {
+    if (!Movable(Assembler(i))) out.push_back(A(i).position);
+  }
+  for (int j = 0; j < nd(); ++j) {
+    if (!Movable(Deliverer(j))) out.push_back(Spot(D(j)));
+  }
+  return out;
+}
+
+// The robots at rest that `way` (the last asker's drive, with this
+// footprint radius) would run into move off it first, and off the ways of
+// the robots they make way for: each to the nearest free spot on the lasting
+// floor within 3 m that is clear of all those ways, by a planned, swept and
+// timed step, the one furthest along the way first. One whose own step runs
+// into others at rest asks them in turn (at most `depth` deep): so a robot
+// that must leave a dead end gets out past a queue of robots waiting in a
+// lane one robot wide. No robot of the chain, and none that moved for it
+// already, is asked. Whether every one of them moved.
+bool GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chain, int depth) {
+  const RobotId asker = chain.robots.back();
+  const double touch = footprint + loaded_planner_.radius() + 0.01;
+  const double clear = footprint + loaded_planner_.radius() + 0.05;
+  std::vector<std::pair<double, RobotId>> in_the_way;  // how far along the way, who
+  auto consider = [&](RobotId r) {
+    if (!Movable(r) || std::find(chain.robots.begin(), chain.robots.end(), r) != chain.robots.end()) return;
+    const AlongWay w = DistanceToWay(Spot(io_->robot(r)), way);
+    if (w.distance < touch) in_the_way.push_back({w.arc, r});
+  };
+  for (int i = 0; i < na(); ++i) consider(Assembler(i));
+  for (int j = 0; j < nd(); ++j) consider(Deliverer(j));
+  if (in_the_way.empty()) return true;
+  std::sort(in_the_way.begin(), in_the_way.end(), [](const auto& x, const auto& y) {
+    return x.first > y.first || (x.first == y.first && Order(x.second) < Order(y.second));
+  });
+  chain.ways.push_back(way);
+  const auto off_every_way = [&](const Eigen::Vector2d& q) {
+    return std::all_of(chain.ways.begin(), chain.ways.end(),
+                       [&](const FloorPath& w) { return DistanceToWay(q, w).distance >= clear; });
+  };
+  bool all_moved = true;
+  for (const auto& [arc, r] : in_the_way) {
+    const RobotState& s = io_->robot(r);
+    const Eigen::Vector2d from = Spot(s);
+    if (std::find(chain.robots.begin(), chain.robots.end(), r) != chain.robots.end()) continue;  // moved already
+    chain.robots.push_back(r);
+    loaded_planner_.SetParked(r.team == Team::kDelivery ? Everyone(-1, r.index) : Everyone(r.index, -1));
+    const auto spot = loaded_planner_.NearestFree(from, 3.0, Lasting(), &from, off_every_way);
+    // its own step, past the robots that stay put; those at rest on it go first
+    const PartIndex load = r.team == Team::kDelivery ? s.carrying : -1;
+    std::optional<FloorPath> step;
+    if (spot) {
+      planner_.SetParked(StayingPut());
+      step = load >= 0 ? planner_.PlanCarrying(from, s.heading, LoadExtent(bp_.type_of(load)), *spot,
+                                               0.75 * PlannerSettings{}.cell)
+                       : planner_.Plan(from, *spot, 0.75 * PlannerSettings{}.cell);
+    }
+    if (step && depth > 0) {
+      const double own = load >= 0 ? EnclosingRadius(map_.robots.radius, LoadExtent(bp_.type_of(load))) : map_.robots.radius;
+      PushOff(*step, own, chain, depth - 1);
+    }
+    if (!step) {
+      all_moved = false;
+      continue;
+    }
+    io_->Relay(asker, r, {Message::Kind::kMakeWay, asker.index, r.index, -1});  // and it answers by moving
+    if (!StepTo(r, *spot)) {
+      all_moved = false;
+      continue;
+    }
+    if (r.team == Team::kAssembly) Announce(r.index);  // where to find it now
+  }
+  chain.ways.pop_back();
+  return all_moved;
 }
 
 // An assembly robot that cannot drive off because delivery robots wait
@@ -714,9 +808,15 @@ void GroundTeam::StepBackOntoLastingFloor(int i) {
     out = planner_.Plan(position, position, 4.0, nullptr, &lasting_loaded_);
   }
   if (!out) {
-    planner_.SetParked(Parked(i, -1));
+    // past the robots at rest, which move out of its way (a queue in a lane
+    // one robot wide backs out: PushOff)
+    planner_.SetParked(StayingPut());
     out = planner_.Plan(position, position, 4.0, nullptr, &lasting_loaded_);
-    if (out) StepAside(out->points.back(), planner_.radius(), i);
+    if (out) {
+      StepAside(out->points.back(), planner_.radius(), i);
+      PushChain chain{{}, {Assembler(i)}};
+      PushOff(*out, planner_.radius(), chain, na() + nd());
+    }
   }
   const bool went = out && StepTo(Assembler(i), out->points.back());
   if (went) Announce(i);

@@ -158,6 +158,14 @@ class GroundTeam : public Controller {
   bool ClearTheWay(const std::function<std::optional<FloorPath>()>& plan, double footprint, int except_assembly,
                    int except_delivery);
   void MakeWay(int i);
+  bool Movable(RobotId robot) const;
+  std::vector<Eigen::Vector2d> StayingPut() const;
+  // the robots making way for one another, and the ways they keep off (PushOff)
+  struct PushChain {
+    std::vector<FloorPath> ways;
+    std::vector<RobotId> robots;  // the first asker, then each robot asked
+  };
+  bool PushOff(const FloorPath& way, double footprint, PushChain& chain, int depth);
   void StepBackOntoLastingFloor(int i);
   void LeaveClosingFloor(int i);
   void RetryLater(int i);

@@ -11,6 +11,7 @@
 #include "models/load.h"
 #include "engine/run_checks.h"
 #include "test_worlds.h"
+#include "worlds/generators/shipped.h"
 
 namespace cobuild::engine {
 namespace {
@@ -61,6 +62,26 @@ INSTANTIATE_TEST_SUITE_P(Worlds, RunMatrix,
                            name = name.substr(0, name.find('.'));
                            return name;
                          });
+
+// A box three blocks wide filling the end of a hallway as wide as itself
+// (0.6 m: one robot wide, nobody passes anybody) with 5 + 4 robots: a
+// robot that placed a part at the back gets out past the queue waiting at
+// the box's mouth, which backs out of the lane, each one a planned step.
+TEST(Run, AQueueBacksOutOfALaneOneRobotWide) {
+  for (int layers : {1, 3}) {
+    const std::optional<worlds::GeneratedWorld> generated =
+        worlds::GenerateWorld("solid-box", {.size = 3, .layers = layers, .hallway_width = 0.6});
+    ASSERT_TRUE(generated.has_value());
+    ASSERT_TRUE(generated->refused.empty()) << generated->refused;
+    const models::World world = models::LoadWorldText(generated->yaml, "box3.yaml", kSource);
+    RunOptions options;
+    options.assembly = 5;
+    options.delivery = 4;
+    const RunReport r = RunConstruction(world, options);
+    EXPECT_TRUE(r.ok()) << RunSummary(r);
+    ExpectOrderObeysTheRules(world, r);
+  }
+}
 
 TEST(Run, TwoRoomsClosesTheDoorLast) {
   const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/two_rooms.yaml");
