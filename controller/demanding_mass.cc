@@ -59,6 +59,7 @@ void DemandingMass::InitFrom(std::span<const PartStatus> statuses) {
   log2_epsilon_ = Log2Epsilon(c_, static_cast<int>(max_needs), static_cast<int>(max_access_from));
 
   status_.assign(statuses.begin(), statuses.end());
+  closed_.assign(n, 0);
   deg_in_.assign(n, 0);
   dist_.assign(n, kUnreachable);
   deg_out_.assign(n, 0);
@@ -165,9 +166,10 @@ void DemandingMass::TouchPhysics(PartIndex x) { touched_physics_.push_back(x); }
 
 // v stopped relaying (claimed or placed): the parts whose every shortest
 // access chain went through v get their distance recomputed, and no others.
-void DemandingMass::RemoveRelay(PartIndex v) {
+// Whether a part that had access has none now.
+bool DemandingMass::RemoveRelay(PartIndex v) {
   const models::Blueprint& bp = *bp_;
-  if (dist_[v] == kUnreachable) return;  // nothing reached anyone through v
+  if (dist_[v] == kUnreachable) return false;  // nothing reached anyone through v
   std::vector<PartIndex> queue, invalid;
   auto depends_on = [&](PartIndex y, PartIndex z) {
     return mark_[z] == 0 && status_[z] != PartStatus::kPlaced && !bp.part(z).entry &&
@@ -227,10 +229,13 @@ void DemandingMass::RemoveRelay(PartIndex v) {
       }
     }
   }
+  bool shut_in = false;
   for (std::size_t k = 0; k < invalid.size(); ++k) {
     if (dist_[invalid[k]] != old[k]) TouchReach(invalid[k]);
+    shut_in = shut_in || (old[k] != kUnreachable && dist_[invalid[k]] == kUnreachable);
   }
   for (PartIndex y : queue) mark_[y] = 0;
+  return shut_in;
 }
 
 // v relays again (unclaimed): distances shrink outward from it.
@@ -308,6 +313,22 @@ void DemandingMass::Unclaim(PartIndex v) {
   TouchReach(v);
   Journal(v);
   FinishUpdate();
+}
+
+bool DemandingMass::CloseStanding(PartIndex w) {
+  COBUILD_DEMAND(status_[w] != PartStatus::kPlaced);
+  if (closed_[w]) return true;
+  if (!Relays(w)) return false;  // claimed: it left G'r already (and may come back when unclaimed)
+  closed_[w] = 1;
+  if (RemoveRelay(w)) {
+    // some part's last access: the graph's access stands (distances back as they were)
+    closed_[w] = 0;
+    AddRelay(w);
+  }
+  TouchReach(w);
+  Journal(w);
+  FinishUpdate();
+  return closed_[w] != 0;
 }
 
 // Recomputes deg⁺_G'r where a distance or status changed, then φ where any of
@@ -394,7 +415,9 @@ double DemandingMass::ComputeLog2Mass(PartIndex v, MassTerms* terms) const {
   }
   const int d = dist_[v];
   t.xi_p = deg_in_[v] != 0;  // eq. 8
-  for (PartIndex u : bp.Accessors(v)) {
+  // where no robot fits any more, v is nobody's way out and relays nothing (CloseStanding)
+  const std::span<const PartIndex> accessors = closed_[v] ? std::span<const PartIndex>{} : bp.Accessors(v);
+  for (PartIndex u : accessors) {
     // eq. 9: (u, v) in E'r and v is u's only way out
     if (status_[u] != PartStatus::kPlaced && dist_[u] > d && deg_out_[u] == 1) {
       t.xi_r = true;
@@ -417,7 +440,7 @@ double DemandingMass::ComputeLog2Mass(PartIndex v, MassTerms* terms) const {
       t.kdist = KDist(d, dist_hist_.max());                    // eq. 18
       // eq. 22: φ'r(v) = kdist(v) · score(g', {u : (u, v) in E'r})
       Score score_r(c_);
-      for (PartIndex u : bp.Accessors(v)) {
+      for (PartIndex u : accessors) {
         if (status_[u] != PartStatus::kUnplaced || dist_[u] <= d) continue;  // eq. 7
         score_r.Add(GPrime(beta, max_out, deg_out_[u], options_.gamma));
       }

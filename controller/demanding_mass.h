@@ -72,6 +72,16 @@ class DemandingMass {
   void Claim(PartIndex v);
   /// Returns a claimed part to unplaced. Precondition: status(v) == kClaimed.
   void Unclaim(PartIndex v);
+  /// No robot fits where w goes any more (the parts placed round it leave
+  /// no room to stand anywhere on its footprint): SPEC §1's "a robot
+  /// standing at the location of w" cannot happen, so w relays no access from
+  /// now on, as if claimed for the reachability rule, while it still waits to
+  /// be placed; for good, as the floor only closes. Unless w is the last
+  /// access left to some part: then the graph's word stands (the part may be
+  /// reached from floor between the parts' places), and w may be closed
+  /// again later. Whether w is closed. Precondition: w is not placed.
+  bool CloseStanding(PartIndex w);
+  bool standing_closed(PartIndex w) const { return closed_[w] != 0; }
 
   PartStatus status(PartIndex v) const { return status_[v]; }
   /// Access distance of v; kUnreachable for ∞ and for placed parts.
@@ -124,10 +134,10 @@ class DemandingMass {
   };
 
   void InitFrom(std::span<const PartStatus> statuses);
-  bool Relays(PartIndex w) const { return status_[w] == PartStatus::kUnplaced; }
+  bool Relays(PartIndex w) const { return status_[w] == PartStatus::kUnplaced && !closed_[w]; }
   int SinkDist(PartIndex v, const std::vector<std::uint8_t>* excluded) const;
   int CountDegOut(PartIndex u) const;
-  void RemoveRelay(PartIndex v);
+  bool RemoveRelay(PartIndex v);
   void AddRelay(PartIndex v);
   void SetDist(PartIndex v, int d);
   void SetDegOut(PartIndex u, int d);
@@ -145,6 +155,7 @@ class DemandingMass {
   PartIndex claimed_{0};
 
   std::vector<PartStatus> status_;
+  std::vector<std::uint8_t> closed_;  // CloseStanding: no robot fits where the part goes
   std::vector<int> deg_in_;   // deg⁻_Gp: Gp parents not placed
   std::vector<int> dist_;     // Algorithm 4; kUnreachable when ∞ or placed
   std::vector<int> deg_out_;  // deg⁺_G'r: unplaced w in AccessFrom(u) with dist(w) < dist(u)

@@ -1025,11 +1025,44 @@ void GroundTeam::AssemblyPlaced(int i) {
   if (physics_) {
     planner_.SetPlaced(placed_);
     loaded_planner_.SetPlaced(placed_);
+    CloseStandingRoundPart(v);
     StepBackOntoLastingFloor(i);
   }
   AfterPlacement(i, v);
   if (mass_.remaining() == 0) return;
   for (int k = 0; k < na(); ++k) TryPlace(k);
+}
+
+// Part v is down: the parts on the floor beside it where a robot no longer
+// fits anywhere on their footprint (a hole between laid blocks narrower
+// than a robot) are no standing place of the reachability graph from now on
+// (DemandingMass::CloseStanding). A lane between laid blocks as wide as a
+// robot stays one: a robot fits on the line between two rows' parts.
+void GroundTeam::CloseStandingRoundPart(PartIndex v) {
+  constexpr double kOnTheFloor = 0.01;  // m, as derive reads standing places (controller/access_graph.h)
+  if (!InTheWayOfRobots(part_bounds_[v])) return;
+  const Eigen::AlignedBox2d foot = models::Footprint(part_bounds_[v]);
+  const double near = map_.robots.radius + PlannerSettings{}.clearance;
+  const double step = 0.5 * PlannerSettings{}.cell;
+  planner_.SetParked({});
+  auto room_on = [&](const Eigen::AlignedBox2d& box) {
+    for (double y = box.min().y(); y <= box.max().y() + 1e-9; y += step) {
+      for (double x = box.min().x(); x <= box.max().x() + 1e-9; x += step) {
+        if (planner_.Free({x, y})) return true;
+      }
+    }
+    return false;
+  };
+  for (PartIndex w = 0; w < bp_.size(); ++w) {
+    const Eigen::AlignedBox3d& wb = part_bounds_[w];
+    if (placed_[w] || mass_.standing_closed(w) || bp_.Accessors(w).empty()) continue;
+    if (wb.min().z() > kOnTheFloor || !InTheWayOfRobots(wb)) continue;
+    const Eigen::AlignedBox2d wfoot = models::Footprint(wb);
+    if (models::BoxDistance(foot, wfoot.center()) >= near + wfoot.diagonal().norm() || room_on(wfoot)) continue;
+    ScopedTimer timed(times_.ordering_s);
+    mass_.CloseStanding(w);
+    masses_changed_ = true;
+  }
 }
 
 // An assembly robot with nothing to place now that stands off the lasting

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include <random>
 
@@ -100,6 +101,40 @@ TEST(DemandingMass, ForkHandWorked) {
   EXPECT_EQ(state.remaining(), 0);
   EXPECT_TRUE(state.FindDeadlock().empty());
 }
+
+// The fork once no robot fits where a goes (parts laid round it): a relays
+// nothing, so c's one way out is b (eq. 9 holds b back); b, c's last access,
+// stays a standing place until c is placed.
+TEST(DemandingMass, ClosedStandingPlaceRelaysNothing) {
+  const Blueprint bp = Load(kFork);
+  DemandingMass state(bp, {});
+  const PartIndex e = Id(bp, "e"), a = Id(bp, "a"), b = Id(bp, "b"), c = Id(bp, "c");
+  EXPECT_FALSE(state.Terms(b).xi_r);  // c has two ways out, a and b
+  EXPECT_TRUE(state.CloseStanding(a));
+  EXPECT_TRUE(state.standing_closed(a));
+  // dist is unchanged (c is still 3, through b); deg⁺(c) = 1: b is its only way out
+  EXPECT_EQ(state.dist(a), 2);
+  EXPECT_EQ(state.dist(c), 3);
+  EXPECT_TRUE(state.Terms(b).xi_r);
+  // a is nobody's way out and relays nothing: φ'r(a) = kdist · score(∅) = 0,
+  // so φ(a) = φp + ε = 0 + 2^-10 (no Gp children)
+  const MassTerms ta = state.Terms(a);
+  EXPECT_FALSE(ta.xi_r);
+  EXPECT_TRUE(ta.phi_r.is_zero());
+  EXPECT_DOUBLE_EQ(state.Mass(a).ToDouble(), std::exp2(-10.0));
+  // b is c's last access: it stays a standing place
+  EXPECT_FALSE(state.CloseStanding(b));
+  EXPECT_FALSE(state.standing_closed(b));
+  EXPECT_EQ(state.dist(c), 3);
+  // once c is placed, b relays for nobody and closes; a and b still need e
+  // themselves (eq. 9 holds e back), and both may be placed
+  state.Place(c);
+  EXPECT_TRUE(state.CloseStanding(b));
+  EXPECT_TRUE(state.Terms(e).xi_r);
+  EXPECT_TRUE(state.Placeable(a));
+  EXPECT_TRUE(state.Placeable(b));
+}
+
 
 TEST(DemandingMass, ClaimCountsAsPlacedForReachabilityOnly) {
   const Blueprint bp = Load(kFork);

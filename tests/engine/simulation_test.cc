@@ -83,6 +83,25 @@ TEST(Run, AQueueBacksOutOfALaneOneRobotWide) {
   }
 }
 
+// A box ten blocks wide filling the end of its hallway (the paper's Fig. 4)
+// with 5 + 4 robots: the holes left between laid blocks, too narrow for a
+// robot, are no standing place of Gr any more (DemandingMass::CloseStanding),
+// so the ordering no longer holds them back as a deeper part's way out while
+// the floor rules wait for them to be placed.
+TEST(Run, AHoleNoRobotFitsInIsNobodysWayOut) {
+  const std::optional<worlds::GeneratedWorld> generated =
+      worlds::GenerateWorld("solid-box", {.size = 10, .layers = 3, .hallway_width = 2.0});
+  ASSERT_TRUE(generated.has_value());
+  ASSERT_TRUE(generated->refused.empty()) << generated->refused;
+  const models::World world = models::LoadWorldText(generated->yaml, "box10.yaml", kSource);
+  RunOptions options;
+  options.assembly = 5;
+  options.delivery = 4;
+  const RunReport r = RunConstruction(world, options);
+  EXPECT_TRUE(r.ok()) << RunSummary(r);
+  ExpectOrderObeysTheRules(world, r);
+}
+
 TEST(Run, TwoRoomsClosesTheDoorLast) {
   const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/two_rooms.yaml");
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
