@@ -173,10 +173,16 @@ double SegmentSquaredDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a
 // whose squared condition number made nearly flat tetrahedra "contain" the
 // origin: two hulls 3 cm apart were found to meet); a face thinner than a
 // relative 1e-12 is degenerate and left to its sub-faces.
-Eigen::Vector3d NearestOnSimplex(std::vector<Eigen::Vector3d>& simplex) {
-  const int n = static_cast<int>(simplex.size());
+// A GJK simplex: 1-4 points, kept on the stack.
+struct Simplex3 {
+  std::array<Eigen::Vector3d, 4> p;
+  int n{0};
+};
+
+Eigen::Vector3d NearestOnSimplex(Simplex3& simplex) {
+  const int n = simplex.n;
   double best = kInf;
-  Eigen::Vector3d best_point = simplex[0];
+  Eigen::Vector3d best_point = simplex.p[0];
   int best_mask = 1;
   auto consider = [&](int mask, const Eigen::Vector3d& p) {
     const double d = p.squaredNorm();
@@ -190,7 +196,7 @@ Eigen::Vector3d NearestOnSimplex(std::vector<Eigen::Vector3d>& simplex) {
     std::array<Eigen::Vector3d, 4> s;
     int k = 0;
     for (int i = 0; i < n; ++i) {
-      if (mask & (1 << i)) s[k++] = simplex[i];
+      if (mask & (1 << i)) s[k++] = simplex.p[i];
     }
     if (k == 1) {
       consider(mask, s[0]);
@@ -224,39 +230,61 @@ Eigen::Vector3d NearestOnSimplex(std::vector<Eigen::Vector3d>& simplex) {
       if (wa > 0.0 && wb > 0.0 && wc > 0.0 && wd > 0.0) consider(mask, Eigen::Vector3d::Zero());
     }
   }
-  std::vector<Eigen::Vector3d> kept;
+  Simplex3 kept;
   for (int i = 0; i < n; ++i) {
-    if (best_mask & (1 << i)) kept.push_back(simplex[i]);
+    if (best_mask & (1 << i)) kept.p[kept.n++] = simplex.p[i];
   }
   simplex = kept;
   return best_point;
 }
 
-double Distance3(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+// The points of a set for GJK, without copying them: points[index[k]] for
+// every k but `skip`, in order (or the one point `single`).
+struct Points3 {
+  const std::vector<Eigen::Vector3d>* points{nullptr};
+  std::span<const int> index{};
+  int skip{-1};
+  const Eigen::Vector3d* single{nullptr};
+
+  bool empty() const { return single == nullptr && index.size() <= (skip >= 0 ? 1u : 0u); }
+  // the first point, and the first one farthest along d (sign +1) or against it (-1)
+  const Eigen::Vector3d& First() const { return single ? *single : (*points)[index[skip == 0 ? 1 : 0]]; }
+  const Eigen::Vector3d& Extreme(const Eigen::Vector3d& d, double sign) const {
+    if (single) return *single;
+    const Eigen::Vector3d* best = &First();
+    double best_dot = sign * best->dot(d);
+    for (std::size_t k = 0; k < index.size(); ++k) {
+      if (static_cast<int>(k) == skip) continue;
+      const Eigen::Vector3d& q = (*points)[index[k]];
+      const double dot = sign * q.dot(d);
+      if (dot > best_dot) {
+        best = &q;
+        best_dot = dot;
+      }
+    }
+    return *best;
+  }
+};
+
+double Distance3(const Points3& a, const Points3& b) {
   if (a.empty() || b.empty()) return kInf;
-  auto support = [&](const Eigen::Vector3d& d) {
-    const Eigen::Vector3d* pa = &a[0];
-    for (const auto& p : a) {
-      if (p.dot(d) > pa->dot(d)) pa = &p;
-    }
-    const Eigen::Vector3d* pb = &b[0];
-    for (const auto& p : b) {
-      if (p.dot(d) < pb->dot(d)) pb = &p;
-    }
-    return Eigen::Vector3d(*pa - *pb);
-  };
-  std::vector<Eigen::Vector3d> simplex{a[0] - b[0]};
-  Eigen::Vector3d x = simplex[0];
+  auto support = [&](const Eigen::Vector3d& d) { return Eigen::Vector3d(a.Extreme(d, 1.0) - b.Extreme(d, -1.0)); };
+  Simplex3 simplex;
+  simplex.p[simplex.n++] = a.First() - b.First();
+  Eigen::Vector3d x = simplex.p[0];
   for (int iteration = 0; iteration < 64; ++iteration) {
     const double x2 = x.squaredNorm();
     if (x2 < kTouch3d * kTouch3d) return 0.0;
     const Eigen::Vector3d s = support(-x);
     // no point of the Minkowski difference is nearer the origin than x, by more than a tolerance
     if (x2 - x.dot(s) <= 1e-12 * x2 + 1e-24) break;
-    if (std::any_of(simplex.begin(), simplex.end(), [&](const Eigen::Vector3d& q) { return (q - s).norm() < 1e-15; })) break;
-    simplex.push_back(s);
+    if (std::any_of(simplex.p.begin(), simplex.p.begin() + simplex.n,
+                    [&](const Eigen::Vector3d& q) { return (q - s).norm() < 1e-15; })) {
+      break;
+    }
+    simplex.p[simplex.n++] = s;
     x = NearestOnSimplex(simplex);
-    if (simplex.size() == 4) return 0.0;  // the origin is inside a tetrahedron
+    if (simplex.n == 4) return 0.0;  // the origin is inside a tetrahedron
   }
   return x.norm();
 }
@@ -431,7 +459,6 @@ std::vector<int> PartitionGeometry::Hull(std::span<const int> sites) const {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (int p : pts) centroid += points_[p];
   centroid /= static_cast<double>(pts.size());
-  std::vector<Eigen::Vector3d> others, self(1);
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const Eigen::Vector3d& p = points_[pts[i]];
     const Eigen::Vector3d out_of = p - centroid;
@@ -445,11 +472,8 @@ std::vector<int> PartitionGeometry::Hull(std::span<const int> sites) const {
         continue;
       }
     }
-    others.clear();
-    for (std::size_t j = 0; j < pts.size(); ++j) {
-      if (j != i) others.push_back(points_[pts[j]]);
-    }
-    self[0] = points_[pts[i]];
+    const Points3 self{.single = &points_[pts[i]]};
+    const Points3 others{.points = &points_, .index = pts, .skip = static_cast<int>(i)};
     if (Distance3(self, others) > kTouch3d) out.push_back(pts[i]);
   }
   return out;
@@ -551,10 +575,7 @@ bool PartitionGeometry::BoxesApart(const Eigen::AlignedBox3d& a, const Eigen::Al
 double PartitionGeometry::Distance(std::span<const int> a, std::span<const int> b) const {
   if (a.empty() || b.empty()) return kInf;
   if (!planar_) {
-    std::vector<Eigen::Vector3d> pa, pb;
-    for (int s : a) pa.push_back(points_[s]);
-    for (int s : b) pb.push_back(points_[s]);
-    return Distance3(pa, pb);
+    return Distance3({.points = &points_, .index = a}, {.points = &points_, .index = b});
   }
   if (Intersect(a, b)) return 0.0;
   double best = kInf;
@@ -616,9 +637,7 @@ double PartitionGeometry::BoxDistanceBound(const Eigen::Vector3d& p, const Eigen
 double PartitionGeometry::PointDistance(const Eigen::Vector3d& p, std::span<const int> hull) const {
   if (hull.empty()) return kInf;
   if (!planar_) {
-    std::vector<Eigen::Vector3d> ph;
-    for (int s : hull) ph.push_back(points_[s]);
-    return Distance3({p}, ph);
+    return Distance3({.single = &p}, {.points = &points_, .index = hull});
   }
   const Eigen::Vector2d q = p.head<2>();
   const std::size_t n = hull.size();
