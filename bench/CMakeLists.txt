@@ -8,3 +8,7 @@ cobuild_bench(ordering_bench cobuild::controller cobuild::worlds)
 cobuild_bench(stability_bench cobuild::engine cobuild::worlds)
 cobuild_bench(render_bench cobuild::render cobuild::worlds)
 cobuild_bench(construction_bench cobuild::engine)
+# the centralized reference of the partition bench: LEMON's network simplex
+find_package(lemon REQUIRED CONFIG)
+cobuild_bench(partition_bench cobuild::controller ${LEMON_LIBRARIES})
+target_include_directories(partition_bench SYSTEM PRIVATE ${LEMON_INCLUDE_DIRS})

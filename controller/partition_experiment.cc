@@ -30,6 +30,23 @@ PointSet RandomPointSet(std::uint64_t seed, int n, PointDistribution distributio
   return set;
 }
 
+std::vector<Eigen::Vector3d> DeploymentPoses(const PointSet& set, int robots, std::uint64_t seed) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
+  for (const auto& p : set.positions) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Eigen::Vector3d> poses;
+  for (int r = 0; r < robots; ++r) {
+    poses.push_back(lo + (hi - lo).cwiseProduct(Eigen::Vector3d(unit(rng), unit(rng), unit(rng))));
+  }
+  return poses;
+}
+
+std::uint64_t SetSeed(std::uint64_t seed, int k) { return seed * 1000003ULL + static_cast<std::uint64_t>(k); }
+
 ExperimentResult RunExperiment(const ExperimentConfig& config, int points, PointDistribution distribution,
                                const std::vector<PointSet>& given) {
   ExperimentResult out;
@@ -37,25 +54,13 @@ ExperimentResult RunExperiment(const ExperimentConfig& config, int points, Point
   std::vector<double> walls;
   double messages = 0.0;
   for (int k = 0; k < count; ++k) {
-    const std::uint64_t seed = config.seed * 1000003ULL + static_cast<std::uint64_t>(k);
+    const std::uint64_t seed = SetSeed(config.seed, k);
     const PointSet set = given.empty() ? RandomPointSet(seed, points, distribution) : given[k];
     std::vector<Site> sites = MergeSites(set.positions, set.masses, config.settings.planar);
     double mean_point = 0.0;
     for (double m : set.masses) mean_point += m;
     mean_point /= static_cast<double>(std::max<std::size_t>(set.masses.size(), 1));
-    // deployment poses: uniform in the bounding box of the points
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
-    for (const auto& p : set.positions) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-    std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    std::vector<Eigen::Vector3d> poses;
-    for (int r = 0; r < config.robots; ++r) {
-      poses.push_back(lo + (hi - lo).cwiseProduct(Eigen::Vector3d(unit(rng), unit(rng), unit(rng))));
-    }
-    HullVertexSwap hvs(std::move(sites), poses, config.settings);
+    HullVertexSwap hvs(std::move(sites), DeploymentPoses(set, config.robots, seed), config.settings);
     const double voronoi = hvs.MassStddev() / mean_point;
     bool held = hvs.HullsPairwiseDisjoint();
     bool matched = hvs.HullsMatchPartitions();

@@ -29,6 +29,12 @@ PointSet RandomPointSet(std::uint64_t seed, int n, PointDistribution distributio
 /// at `file`'s line and column for anything else.
 PointSet ParsePointsCsv(std::string_view text, const std::string& file);
 
+/// The seed of a run's k-th random set (and of its robots' poses).
+std::uint64_t SetSeed(std::uint64_t seed, int k);
+/// The robots' deployment poses for a set: uniform in the bounding box of
+/// its points, from the set's seed.
+std::vector<Eigen::Vector3d> DeploymentPoses(const PointSet& set, int robots, std::uint64_t seed);
+
 /// One configuration of the experiment.
 struct ExperimentConfig {
   int robots{5};

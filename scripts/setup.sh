@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev libosmesa6-dev
-  libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg libglpk-dev
+  libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg libglpk-dev liblemon-dev
   libxml2-utils
   python3-matplotlib python3-scipy parallel
   clang-14 libfuzzer-14-dev
