@@ -706,8 +706,8 @@ std::vector<Eigen::Vector2d> GroundTeam::StayingPut() const {
 // into others at rest asks them in turn (at most `depth` deep): so a robot
 // that must leave a dead end gets out past a queue of robots waiting in a
 // lane one robot wide. No robot of the chain, and none that moved for it
-// already, is asked. Whether every one of them moved.
-bool GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chain, int depth) {
+// already, is asked.
+void GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chain, int depth) {
   const RobotId asker = chain.robots.back();
   const double touch = footprint + loaded_planner_.radius() + 0.01;
   const double clear = footprint + loaded_planner_.radius() + 0.05;
@@ -719,7 +719,7 @@ bool GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chai
   };
   for (int i = 0; i < na(); ++i) consider(Assembler(i));
   for (int j = 0; j < nd(); ++j) consider(Deliverer(j));
-  if (in_the_way.empty()) return true;
+  if (in_the_way.empty()) return;
   std::sort(in_the_way.begin(), in_the_way.end(), [](const auto& x, const auto& y) {
     return x.first > y.first || (x.first == y.first && Order(x.second) < Order(y.second));
   });
@@ -728,7 +728,6 @@ bool GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chai
     return std::all_of(chain.ways.begin(), chain.ways.end(),
                        [&](const FloorPath& w) { return DistanceToWay(q, w).distance >= clear; });
   };
-  bool all_moved = true;
   for (const auto& [arc, r] : in_the_way) {
     const RobotState& s = io_->robot(r);
     const Eigen::Vector2d from = Spot(s);
@@ -749,19 +748,11 @@ bool GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chai
       const double own = load >= 0 ? EnclosingRadius(map_.robots.radius, LoadExtent(bp_.type_of(load))) : map_.robots.radius;
       PushOff(*step, own, chain, depth - 1);
     }
-    if (!step) {
-      all_moved = false;
-      continue;
-    }
+    if (!step) continue;
     io_->Relay(asker, r, {Message::Kind::kMakeWay, asker.index, r.index, -1});  // and it answers by moving
-    if (!StepTo(r, *spot)) {
-      all_moved = false;
-      continue;
-    }
-    if (r.team == Team::kAssembly) Announce(r.index);  // where to find it now
+    if (StepTo(r, *spot) && r.team == Team::kAssembly) Announce(r.index);  // where to find it now
   }
   chain.ways.pop_back();
-  return all_moved;
 }
 
 // An assembly robot that cannot drive off because delivery robots wait

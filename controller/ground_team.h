@@ -165,7 +165,7 @@ class GroundTeam : public Controller {
     std::vector<FloorPath> ways;
     std::vector<RobotId> robots;  // the first asker, then each robot asked
   };
-  bool PushOff(const FloorPath& way, double footprint, PushChain& chain, int depth);
+  void PushOff(const FloorPath& way, double footprint, PushChain& chain, int depth);
   void StepBackOntoLastingFloor(int i);
   void LeaveClosingFloor(int i);
   void RetryLater(int i);
