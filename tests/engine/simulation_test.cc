@@ -63,44 +63,37 @@ INSTANTIATE_TEST_SUITE_P(Worlds, RunMatrix,
                            return name;
                          });
 
-// A box three blocks wide filling the end of a hallway as wide as itself
-// (0.6 m: one robot wide, nobody passes anybody) with 5 + 4 robots: a
-// robot that placed a part at the back gets out past the queue waiting at
-// the box's mouth, which backs out of the lane, each one a planned step.
-TEST(Run, AQueueBacksOutOfALaneOneRobotWide) {
-  for (int layers : {1, 3}) {
-    const std::optional<worlds::GeneratedWorld> generated =
-        worlds::GenerateWorld("solid-box", {.size = 3, .layers = layers, .hallway_width = 0.6});
-    ASSERT_TRUE(generated.has_value());
-    ASSERT_TRUE(generated->refused.empty()) << generated->refused;
-    const models::World world = models::LoadWorldText(generated->yaml, "box3.yaml", kSource);
-    RunOptions options;
-    options.assembly = 5;
-    options.delivery = 4;
-    const RunReport r = RunConstruction(world, options);
-    EXPECT_TRUE(r.ok()) << RunSummary(r);
-    ExpectOrderObeysTheRules(world, r);
-  }
-}
-
-// A box ten blocks wide filling the end of its hallway (the paper's Fig. 4)
-// with 5 + 4 robots: the holes left between laid blocks, too narrow for a
-// robot, are no standing place of Gr any more (DemandingMass::CloseStanding),
-// so the ordering no longer holds them back as a deeper part's way out while
-// the floor rules wait for them to be placed.
-TEST(Run, AHoleNoRobotFitsInIsNobodysWayOut) {
+// A solid box `size` blocks wide filling the end of a hallway as wide as
+// itself, built by 5 + 4 robots: complete, no violation, the rules obeyed.
+void ExpectTheFilledHallwayBuilt(int size, int layers) {
   const std::optional<worlds::GeneratedWorld> generated =
-      worlds::GenerateWorld("solid-box", {.size = 10, .layers = 3, .hallway_width = 2.0});
+      worlds::GenerateWorld("solid-box", {.size = size, .layers = layers, .hallway_width = 0.2 * size});
   ASSERT_TRUE(generated.has_value());
   ASSERT_TRUE(generated->refused.empty()) << generated->refused;
-  const models::World world = models::LoadWorldText(generated->yaml, "box10.yaml", kSource);
+  const models::World world = models::LoadWorldText(generated->yaml, "box.yaml", kSource);
   RunOptions options;
   options.assembly = 5;
   options.delivery = 4;
   const RunReport r = RunConstruction(world, options);
-  EXPECT_TRUE(r.ok()) << RunSummary(r);
+  EXPECT_TRUE(r.ok()) << size << "x" << layers << ": " << RunSummary(r);
   ExpectOrderObeysTheRules(world, r);
 }
+
+// A box three blocks wide in a hallway 0.6 m wide (one robot wide, nobody
+// passes anybody): a robot that placed a part at the back gets out past the
+// queue waiting at the box's mouth, which backs out of the lane, each one a
+// planned step.
+TEST(Run, AQueueBacksOutOfALaneOneRobotWide) {
+  ExpectTheFilledHallwayBuilt(3, 1);
+  ExpectTheFilledHallwayBuilt(3, 3);
+}
+
+// A box ten blocks wide filling the end of its hallway (the paper's Fig. 4):
+// the holes left between laid blocks, too narrow for a robot, are no
+// standing place of Gr any more (DemandingMass::CloseStanding), so the
+// ordering no longer holds them back as a deeper part's way out while the
+// floor rules wait for them to be placed.
+TEST(Run, AHoleNoRobotFitsInIsNobodysWayOut) { ExpectTheFilledHallwayBuilt(10, 3); }
 
 TEST(Run, TwoRoomsClosesTheDoorLast) {
   const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/two_rooms.yaml");
