@@ -79,7 +79,8 @@ class DemandingMass {
   /// be placed; for good, as the floor only closes. Unless w is the last
   /// access left to some part: then the graph's word stands (the part may be
   /// reached from floor between the parts' places), and w may be closed
-  /// again later. Whether w is closed. Precondition: w is not placed.
+  /// again later; and unless w is claimed (it relays nothing now, and may
+  /// again when unclaimed). Whether w is closed. Precondition: w is not placed.
   bool CloseStanding(PartIndex w);
   bool standing_closed(PartIndex w) const { return closed_[w] != 0; }
 
