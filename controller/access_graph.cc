@@ -30,7 +30,6 @@ DerivedAccess DeriveAccess(const models::World& world) {
 
   // standing places: the parts on the floor, where a robot fits among the walls
   planner.SetPlaced(std::vector<char>(static_cast<std::size_t>(bp.size()), 0));
-  constexpr double kOnTheFloor = 0.01;  // m
   std::map<std::pair<long, long>, std::vector<PartIndex>> buckets;  // standing places by reach-sized cell
   auto bucket = [&](const Eigen::Vector2d& p) {
     return std::pair{static_cast<long>(std::floor(p.x() / reach)), static_cast<long>(std::floor(p.y() / reach))};

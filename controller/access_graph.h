@@ -12,6 +12,10 @@ namespace cobuild::controller {
 
 using models::PartIndex;
 
+/// A part whose bottom is within this of the floor stands on it: its place
+/// is a place a robot may stand on (m).
+constexpr double kOnTheFloor = 0.01;
+
 /// A derived Gr: per part, the parts from whose location it is accessible,
 /// and whether it is an entry.
 struct DerivedAccess {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controller/access_graph.h"
 #include "models/geometry.h"
 
 namespace cobuild::controller {
@@ -1030,7 +1031,6 @@ void GroundTeam::AssemblyPlaced(int i) {
 // (DemandingMass::CloseStanding). A lane between laid blocks as wide as a
 // robot stays one: a robot fits on the line between two rows' parts.
 void GroundTeam::CloseStandingRoundPart(PartIndex v) {
-  constexpr double kOnTheFloor = 0.01;  // m, as derive reads standing places (controller/access_graph.h)
   if (!InTheWayOfRobots(part_bounds_[v])) return;
   const Eigen::AlignedBox2d foot = models::Footprint(part_bounds_[v]);
   const double near = map_.robots.radius + PlannerSettings{}.clearance;
