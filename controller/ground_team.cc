@@ -423,8 +423,9 @@ bool GroundTeam::StepWithin(RobotId robot, const Eigen::Vector2d& to, double wit
     path = plan();
     const double touch = 2.0 * map_.robots.radius + 0.01;
     for (const Eigen::Vector2d& q : close) {
-      const double d = path ? DistanceToWay(q, *path).distance : 0.0;
-      if (path && d < touch && d < (q - from).norm() - 1e-9) path.reset();
+      if (!path) break;
+      const double d = DistanceToWay(q, *path).distance;
+      if (d < touch && d < (q - from).norm() - 1e-9) path.reset();
     }
   }
   if (!path || path->points.size() < 2 || !io_->Step(robot, *path).done) return false;
@@ -738,15 +739,15 @@ void GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chai
     const auto spot = loaded_planner_.NearestFree(from, 3.0, Lasting(), &from, off_every_way);
     // its own step, past the robots that stay put; those at rest on it go first
     const PartIndex load = r.team == Team::kDelivery ? s.carrying : -1;
+    const Eigen::Vector2d extent = load >= 0 ? LoadExtent(bp_.type_of(load)) : Eigen::Vector2d::Zero();
     std::optional<FloorPath> step;
     if (spot) {
       planner_.SetParked(StayingPut());
-      step = load >= 0 ? planner_.PlanCarrying(from, s.heading, LoadExtent(bp_.type_of(load)), *spot,
-                                               0.75 * PlannerSettings{}.cell)
+      step = load >= 0 ? planner_.PlanCarrying(from, s.heading, extent, *spot, 0.75 * PlannerSettings{}.cell)
                        : planner_.Plan(from, *spot, 0.75 * PlannerSettings{}.cell);
     }
     if (step && depth > 0) {
-      const double own = load >= 0 ? EnclosingRadius(map_.robots.radius, LoadExtent(bp_.type_of(load))) : map_.robots.radius;
+      const double own = load >= 0 ? EnclosingRadius(map_.robots.radius, extent) : map_.robots.radius;
       PushOff(*step, own, chain, depth - 1);
     }
     if (!step) continue;
