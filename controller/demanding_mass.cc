@@ -60,6 +60,7 @@ void DemandingMass::InitFrom(std::span<const PartStatus> statuses) {
 
   status_.assign(statuses.begin(), statuses.end());
   closed_.assign(n, 0);
+  set_aside_.assign(n, 0);
   deg_in_.assign(n, 0);
   dist_.assign(n, kUnreachable);
   deg_out_.assign(n, 0);
@@ -262,6 +263,7 @@ void DemandingMass::Place(PartIndex v) {
   COBUILD_DEMAND(status_[v] != PartStatus::kPlaced);
   const models::Blueprint& bp = *bp_;
   const PartStatus was = status_[v];
+  const bool relayed = Relays(v);
   deg_in_hist_.Remove(deg_in_[v]);
   if (was == PartStatus::kUnplaced) {
     deg_out_hist_.Remove(deg_out_[v]);
@@ -280,8 +282,9 @@ void DemandingMass::Place(PartIndex v) {
     TouchPhysics(x);
   }
   TouchPhysics(v);
-  // ... and from Gr (a claimed part already left it as a relay)
-  if (was == PartStatus::kUnplaced) RemoveRelay(v);
+  // ... and from Gr (a claimed part already left it as a relay, unless set aside)
+  if (relayed) RemoveRelay(v);
+  set_aside_[v] = 0;
   TouchReach(v);
   dist_[v] = kUnreachable;
   deg_out_[v] = 0;
@@ -304,12 +307,34 @@ void DemandingMass::Claim(PartIndex v) {
 
 void DemandingMass::Unclaim(PartIndex v) {
   COBUILD_DEMAND(status_[v] == PartStatus::kClaimed);
+  const bool relayed = Relays(v);
   status_[v] = PartStatus::kUnplaced;
+  set_aside_[v] = 0;
   --claimed_;
   ++unplaced_;
   deg_out_hist_.Add(deg_out_[v]);
   if (dist_[v] != kUnreachable) dist_hist_.Add(dist_[v]);
-  AddRelay(v);
+  if (!relayed) AddRelay(v);
+  TouchReach(v);
+  Journal(v);
+  FinishUpdate();
+}
+
+void DemandingMass::SetAside(PartIndex v) {
+  COBUILD_DEMAND(status_[v] == PartStatus::kClaimed);
+  if (set_aside_[v]) return;
+  set_aside_[v] = 1;
+  if (Relays(v)) AddRelay(v);  // a closed place relays nothing, set aside or not
+  TouchReach(v);
+  Journal(v);
+  FinishUpdate();
+}
+
+void DemandingMass::TakeUp(PartIndex v) {
+  if (!set_aside_[v]) return;
+  const bool relayed = Relays(v);
+  set_aside_[v] = 0;
+  if (relayed) RemoveRelay(v);
   TouchReach(v);
   Journal(v);
   FinishUpdate();
@@ -404,6 +429,18 @@ void DemandingMass::FinishUpdate() {
 // ---------------------------------------------------------------------------
 // the mass function
 
+// ξr(v), eq. 9: some part u not placed has (u, v) in E'r and v is its only
+// way out. Where no robot fits any more, v is nobody's way out and relays
+// nothing (CloseStanding).
+bool DemandingMass::SomePartsOnlyWayOut(PartIndex v) const {
+  if (closed_[v]) return false;
+  const int d = dist_[v];
+  for (PartIndex u : bp_->Accessors(v)) {
+    if (status_[u] != PartStatus::kPlaced && dist_[u] > d && deg_out_[u] == 1) return true;
+  }
+  return false;
+}
+
 // φ(v) of eq. 23 (or φc for uniform ordering), as log2; fills `terms` if given.
 double DemandingMass::ComputeLog2Mass(PartIndex v, MassTerms* terms) const {
   const models::Blueprint& bp = *bp_;
@@ -415,15 +452,7 @@ double DemandingMass::ComputeLog2Mass(PartIndex v, MassTerms* terms) const {
   }
   const int d = dist_[v];
   t.xi_p = deg_in_[v] != 0;  // eq. 8
-  // where no robot fits any more, v is nobody's way out and relays nothing (CloseStanding)
-  const std::span<const PartIndex> accessors = closed_[v] ? std::span<const PartIndex>{} : bp.Accessors(v);
-  for (PartIndex u : accessors) {
-    // eq. 9: (u, v) in E'r and v is u's only way out
-    if (status_[u] != PartStatus::kPlaced && dist_[u] > d && deg_out_[u] == 1) {
-      t.xi_r = true;
-      break;
-    }
-  }
+  t.xi_r = SomePartsOnlyWayOut(v);  // eq. 9
   t.phi_c = (d != kUnreachable && !t.xi_p && !t.xi_r) ? 1 : 0;  // eq. 10
   t.placeable = t.phi_c == 1;
   double log2_phi = t.phi_c ? 0.0 : kNegInf;
@@ -438,7 +467,9 @@ double DemandingMass::ComputeLog2Mass(PartIndex v, MassTerms* terms) const {
       const int max_out = deg_out_hist_.max();
       const double beta = Beta(deg_in_hist_.max(), max_out);  // eq. 20
       t.kdist = KDist(d, dist_hist_.max());                    // eq. 18
-      // eq. 22: φ'r(v) = kdist(v) · score(g', {u : (u, v) in E'r})
+      // eq. 22: φ'r(v) = kdist(v) · score(g', {u : (u, v) in E'r}); a closed
+      // place relays nothing (CloseStanding)
+      const std::span<const PartIndex> accessors = closed_[v] ? std::span<const PartIndex>{} : bp.Accessors(v);
       Score score_r(c_);
       for (PartIndex u : accessors) {
         if (status_[u] != PartStatus::kUnplaced || dist_[u] <= d) continue;  // eq. 7
@@ -495,7 +526,8 @@ MassTerms DemandingMass::Terms(PartIndex v) const {
 bool DemandingMass::Placeable(PartIndex v) const {
   switch (status_[v]) {
     case PartStatus::kUnplaced: return Mass(v).is_positive();
-    case PartStatus::kClaimed: return deg_in_[v] == 0 && SinkDist(v, nullptr) != kUnreachable;
+    case PartStatus::kClaimed:
+      return deg_in_[v] == 0 && SinkDist(v, nullptr) != kUnreachable && !(set_aside_[v] && SomePartsOnlyWayOut(v));
     case PartStatus::kPlaced: return false;
   }
   return false;

@@ -83,6 +83,16 @@ class DemandingMass {
   /// again when unclaimed). Whether w is closed. Precondition: w is not placed.
   bool CloseStanding(PartIndex w);
   bool standing_closed(PartIndex w) const { return closed_[w] != 0; }
+  /// A claimed part its robot holds but may not put down now (putting it
+  /// down would cut the floor off from another part): it is not about to
+  /// go down, so its place relays access in G'r again, as an unplaced
+  /// part's does, until TakeUp. It stays claimed (no one else is offered
+  /// it). Precondition: status(v) == kClaimed.
+  void SetAside(PartIndex v);
+  /// Its robot goes to put a set-aside part down: it leaves G'r again, as
+  /// when it was claimed. Nothing happens if v is not set aside.
+  void TakeUp(PartIndex v);
+  bool set_aside(PartIndex v) const { return set_aside_[v] != 0; }
 
   PartStatus status(PartIndex v) const { return status_[v]; }
   /// Access distance of v; kUnreachable for ∞ and for placed parts.
@@ -92,7 +102,8 @@ class DemandingMass {
   /// All the terms of φ(v) (computed afresh, not from the cache).
   MassTerms Terms(PartIndex v) const;
   /// An unplaced part: φc(v) = 1. A claimed part (checked on arrival): its Gp
-  /// parents are placed and it is still reachable, so it may be placed now.
+  /// parents are placed and it is still reachable, so it may be placed now;
+  /// if set aside, also no part's only way out (eq. 9).
   bool Placeable(PartIndex v) const;
   /// The unplaced part of `parts` with the highest positive mass, ties to the
   /// lowest index; none if no part there has positive mass.
@@ -135,7 +146,10 @@ class DemandingMass {
   };
 
   void InitFrom(std::span<const PartStatus> statuses);
-  bool Relays(PartIndex w) const { return status_[w] == PartStatus::kUnplaced && !closed_[w]; }
+  bool Relays(PartIndex w) const {
+    return (status_[w] == PartStatus::kUnplaced || (status_[w] == PartStatus::kClaimed && set_aside_[w])) && !closed_[w];
+  }
+  bool SomePartsOnlyWayOut(PartIndex v) const;
   int SinkDist(PartIndex v, const std::vector<std::uint8_t>* excluded) const;
   int CountDegOut(PartIndex u) const;
   bool RemoveRelay(PartIndex v);
@@ -157,6 +171,7 @@ class DemandingMass {
 
   std::vector<PartStatus> status_;
   std::vector<std::uint8_t> closed_;  // CloseStanding: no robot fits where the part goes
+  std::vector<std::uint8_t> set_aside_;  // SetAside: claimed, and relaying
   std::vector<int> deg_in_;   // deg⁻_Gp: Gp parents not placed
   std::vector<int> dist_;     // Algorithm 4; kUnreachable when ∞ or placed
   std::vector<int> deg_out_;  // deg⁺_G'r: unplaced w in AccessFrom(u) with dist(w) < dist(u)

@@ -954,7 +954,10 @@ void GroundTeam::TryPlace(int i) {
   if (physics_ && low && on_a_robot_at_work()) return wait("placing " + id + " would put it where a robot at work stands");
   if (physics_ && low && on_a_lost_robot()) return wait("placing " + id + " would put it where a lost robot stands");
   if (physics_ && low && WouldShutIn(foot, i, false)) return wait("placing " + id + " would shut a robot at work in");
-  if (physics_ && low && WouldShutOut(*v)) return wait("placing " + id + " now would shut a placeable part out");
+  if (physics_ && low && WouldShutOut(*v)) {
+    SetAside(*v);
+    return wait("placing " + id + " now would shut a placeable part out");
+  }
   std::string why;
   const auto path = PlanDrive(A(i).position, target, map_.robots.reach, i, -1, *v, low ? &foot : nullptr, &why);
   if (!path) {
@@ -979,8 +982,25 @@ void GroundTeam::TryPlace(int i) {
     MakeWay(i);
     return wait("the world refused to place " + bp_.part(*v).id + ": " + placing.why);
   }
+  if (mass_.set_aside(*v)) {
+    ScopedTimer timed(times_.ordering_s);
+    mass_.TakeUp(*v);  // about to go down: no way through its place
+    masses_changed_ = true;
+  }
   blocked_a_[i].clear();
   Announce(i);  // where it works now
+}
+
+// A held part that may not go down now (it would cut the floor off from
+// another part) is set aside: its place relays access again until its robot
+// takes it up.
+void GroundTeam::SetAside(PartIndex v) {
+  if (mass_.status(v) != PartStatus::kClaimed || mass_.set_aside(v)) return;
+  {
+    ScopedTimer timed(times_.ordering_s);
+    mass_.SetAside(v);
+  }
+  masses_changed_ = true;
 }
 
 void GroundTeam::AssemblyPlaced(int i) {

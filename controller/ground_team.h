@@ -178,6 +178,7 @@ class GroundTeam : public Controller {
   void TryPlace(int i);
   void AssemblyPlaced(int i);
   void CloseStandingRoundPart(PartIndex v);
+  void SetAside(PartIndex v);
 
   FloorPlanner planner_;         // for robots as they are: their body, and their load (PlanCarrying)
   FloorPlanner loaded_planner_;  // where any robot fits, whatever it carries (a disc round the widest load)

@@ -136,6 +136,44 @@ TEST(DemandingMass, ClosedStandingPlaceRelaysNothing) {
 }
 
 
+TEST(DemandingMass, SetAsidePartRelaysUntilTakenUp) {
+  const Blueprint bp = Load(kFork);
+  DemandingMass state(bp, {});
+  const PartIndex e = Id(bp, "e"), a = Id(bp, "a"), b = Id(bp, "b"), c = Id(bp, "c");
+  // a and b claimed: neither relays, c has no way out (dist ∞, φ = 0)
+  state.Claim(a);
+  state.Claim(b);
+  EXPECT_EQ(state.dist(c), kUnreachable);
+  EXPECT_TRUE(state.Mass(c).is_zero());
+  // a's robot may not put it down now: a relays again, c is reached
+  // through it (dist 3), and a stays claimed (offered to no one)
+  state.SetAside(a);
+  EXPECT_TRUE(state.set_aside(a));
+  EXPECT_EQ(state.status(a), PartStatus::kClaimed);
+  EXPECT_EQ(state.dist(c), 3);
+  EXPECT_TRUE(state.Mass(c).is_positive());
+  EXPECT_TRUE(state.Mass(a).is_zero());
+  // eq. 9 for a: (c, a) in E'r, dist c = 3 > 2 and deg⁺(c) = 1 (b does not
+  // relay): a is c's only way out and may not be placed; b may
+  EXPECT_FALSE(state.Placeable(a));
+  EXPECT_TRUE(state.Placeable(b));
+  // taken up (its robot goes to put it down): c has no way out again
+  state.TakeUp(a);
+  EXPECT_FALSE(state.set_aside(a));
+  EXPECT_EQ(state.dist(c), kUnreachable);
+  EXPECT_TRUE(state.Placeable(a));
+  // set aside once more; c goes down first, then a may: placed, a leaves
+  // nothing behind (remaining: e and the claimed b)
+  state.SetAside(a);
+  state.Place(c);
+  EXPECT_TRUE(state.Placeable(a));
+  state.Place(a);
+  EXPECT_FALSE(state.set_aside(a));
+  EXPECT_EQ(state.remaining(), 2);
+  EXPECT_EQ(state.claimed_count(), 1);
+  EXPECT_TRUE(state.Terms(e).xi_r);  // b still needs e
+}
+
 TEST(DemandingMass, ClaimCountsAsPlacedForReachabilityOnly) {
   const Blueprint bp = Load(kFork);
   DemandingMass state(bp, {});
@@ -292,6 +330,12 @@ TEST(DemandingMassProperty, IncrementalEqualsFullRecomputation) {
         const auto roll = rng() % 10;
         if (!claimed.empty() && (placeable.empty() || roll < 4)) {
           const PartIndex v = claimed[rng() % claimed.size()];
+          if (roll == 1) {
+            // set aside (and maybe taken up again), then placed or
+            // unclaimed: the same state as without
+            state.SetAside(v);
+            if (rng() % 2 == 0) state.TakeUp(v);
+          }
           if (roll == 0) {
             state.Unclaim(v);
           } else if (state.Placeable(v)) {

@@ -65,17 +65,19 @@ INSTANTIATE_TEST_SUITE_P(Worlds, RunMatrix,
 
 // A solid box `size` blocks wide filling the end of a hallway as wide as
 // itself, built by 5 + 4 robots: complete, no violation, the rules obeyed.
-void ExpectTheFilledHallwayBuilt(int size, int layers) {
+void ExpectTheFilledHallwayBuilt(int size, int layers, int assembly = 5, int delivery = 4, std::uint64_t seed = 1) {
   const std::optional<worlds::GeneratedWorld> generated =
       worlds::GenerateWorld("solid-box", {.size = size, .layers = layers, .hallway_width = 0.2 * size});
   ASSERT_TRUE(generated.has_value());
   ASSERT_TRUE(generated->refused.empty()) << generated->refused;
   const models::World world = models::LoadWorldText(generated->yaml, "box.yaml", kSource);
   RunOptions options;
-  options.assembly = 5;
-  options.delivery = 4;
+  options.assembly = assembly;
+  options.delivery = delivery;
+  options.seed = seed;
   const RunReport r = RunConstruction(world, options);
-  EXPECT_TRUE(r.ok()) << size << "x" << layers << ": " << RunSummary(r);
+  EXPECT_TRUE(r.ok()) << size << "x" << layers << " " << assembly << "+" << delivery << " seed " << seed << ": "
+                      << RunSummary(r);
   ExpectOrderObeysTheRules(world, r);
 }
 
@@ -94,6 +96,18 @@ TEST(Run, AQueueBacksOutOfALaneOneRobotWide) {
 // ordering no longer holds them back as a deeper part's way out while the
 // floor rules wait for them to be placed.
 TEST(Run, AHoleNoRobotFitsInIsNobodysWayOut) { ExpectTheFilledHallwayBuilt(10, 3); }
+
+// The same box one layer high, two assembly robots: the front is laid
+// first, leaving a lane along a side wall and one along the back wall,
+// reached only through the first. One robot holds the side lane's parts,
+// which may not go down while the back lane is behind them. Set aside
+// (DemandingMass::SetAside), their places relay access again, so a hole
+// between laid blocks that seemed the back lane's last access is no longer
+// held back and goes down, and the back lane is built before the side one.
+TEST(Run, APartThatMayNotGoDownYetRelaysAccess) {
+  ExpectTheFilledHallwayBuilt(10, 1, 2, 2, 1);
+  ExpectTheFilledHallwayBuilt(10, 1, 2, 2, 2);
+}
 
 TEST(Run, TwoRoomsClosesTheDoorLast) {
   const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/two_rooms.yaml");
