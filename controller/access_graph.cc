@@ -9,6 +9,77 @@
 
 namespace cobuild::controller {
 
+namespace {
+
+// Closing floor: free floor that the finished structure cuts off from the
+// depot but that is open to it before anything is built (the inside of a
+// hollow box, a room behind its door). A robot reaches it, while a way in
+// is open, through where the floor parts between it and the lasting floor
+// go (its doors). A part that no robot reaches from the lasting floor or
+// from a part's place, but does from there (carrying it, with everything
+// built round it), is accessible from each door: so it is reached while a
+// door is unplaced, and eq. 9 keeps the last door for it. Only for such
+// parts: a door stands for the whole way in, not for where a robot stands.
+void AddClosingFloor(const models::World& world, const std::vector<Eigen::AlignedBox3d>& bounds,
+                     const std::vector<char>& lasting, DerivedAccess& out) {
+  const models::Blueprint& bp = *world.blueprint;
+  std::vector<PartIndex> unreached;
+  for (PartIndex u = 0; u < bp.size(); ++u) {
+    if (!out.entry[u] && out.access_from[u].empty()) unreached.push_back(u);
+  }
+  if (unreached.empty()) return;
+  FloorPlanner built(world);  // everything built: the closing floor at its narrowest
+  built.SetPlaced(std::vector<char>(static_cast<std::size_t>(bp.size()), 1));
+  const std::vector<std::vector<Eigen::Vector2d>> cut_off = built.RegionsOutside(lasting);
+  if (cut_off.empty()) return;
+  FloorPlanner bare(world);  // nothing built: what is open to the depot at the start
+  const Eigen::AlignedBox2d nothing(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9));
+  const std::vector<char> open = bare.ConnectedCells(world.depot, nothing);
+  // a door's footprint, grown by a robot and a cell, meets both sides
+  const double margin = world.robots.radius + PlannerSettings{}.clearance + 1.5 * PlannerSettings{}.cell;
+  std::vector<char> not_lasting(lasting.size());
+  for (std::size_t i = 0; i < lasting.size(); ++i) not_lasting[i] = !lasting[i];
+  std::vector<Eigen::Vector2d> outside;  // the lasting floor's cells
+  for (const auto& region : built.RegionsOutside(not_lasting)) outside.insert(outside.end(), region.begin(), region.end());
+  auto meets = [&](const Eigen::AlignedBox2d& box, const std::vector<Eigen::Vector2d>& centres) {
+    return std::any_of(centres.begin(), centres.end(),
+                       [&](const Eigen::Vector2d& c) { return models::BoxDistance(box, c) <= margin; });
+  };
+  for (const auto& region : cut_off) {
+    if (!std::any_of(region.begin(), region.end(), [&](const Eigen::Vector2d& c) { return bare.InCells(open, c); })) {
+      continue;  // walled in from the start: no way in
+    }
+    std::vector<PartIndex> doors;
+    for (PartIndex w = 0; w < bp.size(); ++w) {
+      if (bounds[w].min().z() > kOnTheFloor || !InTheWayOfRobots(bounds[w])) continue;
+      const Eigen::AlignedBox2d foot = models::Footprint(bounds[w]);
+      if (meets(foot, region) && meets(foot, outside)) doors.push_back(w);
+    }
+    for (PartIndex u : unreached) {
+      const Eigen::Vector2d at = bp.part(u).position.head<2>();
+      const Eigen::Vector2d load = LoadExtent(bp.type_of(u));
+      const bool reached = std::any_of(region.begin(), region.end(), [&](const Eigen::Vector2d& c) {
+        if (!built.CanReach(c, at, world.robots.reach)) return false;
+        for (int k = 0; k < FloorPlanner::kHeadings; ++k) {
+          if (built.FreeCarrying(c, k * M_PI / FloorPlanner::kHeadings, load)) return true;
+        }
+        return false;
+      });
+      if (!reached) continue;
+      for (PartIndex w : doors) {
+        if (w != u) out.access_from[u].push_back(w);
+      }
+    }
+  }
+  for (PartIndex u : unreached) {
+    std::vector<PartIndex>& from = out.access_from[u];
+    std::sort(from.begin(), from.end());
+    from.erase(std::unique(from.begin(), from.end()), from.end());
+  }
+}
+
+}  // namespace
+
 DerivedAccess DeriveAccess(const models::World& world) {
   const models::Blueprint& bp = *world.blueprint;
   const std::vector<Eigen::AlignedBox3d> bounds = models::PartBounds(bp);
@@ -60,6 +131,7 @@ DerivedAccess DeriveAccess(const models::World& world) {
     }
     std::sort(out.access_from[u].begin(), out.access_from[u].end());
   }
+  AddClosingFloor(world, bounds, lasting, out);
   return out;
 }
 

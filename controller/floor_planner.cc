@@ -240,6 +240,42 @@ std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, cons
   return seen;
 }
 
+std::vector<std::vector<Eigen::Vector2d>> FloorPlanner::RegionsOutside(const std::vector<char>& cells) const {
+  std::vector<std::vector<Eigen::Vector2d>> regions;
+  std::vector<char> seen(blocked_.size(), 0);
+  auto open = [&](int i) { return !blocked_[i] && !cells[i] && !seen[i]; };
+  for (int start = 0; start < static_cast<int>(blocked_.size()); ++start) {
+    if (!open(start)) continue;
+    std::vector<Eigen::Vector2d>& region = regions.emplace_back();
+    std::vector<int> stack{start};
+    seen[start] = 1;
+    while (!stack.empty()) {
+      const int at = stack.back();
+      stack.pop_back();
+      const int x = at % nx_, y = at / nx_;
+      region.push_back(Centre(x, y));
+      const int nbr[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+      for (const auto& d : nbr) {
+        const int qx = x + d[0], qy = y + d[1];
+        if (qx < 0 || qy < 0 || qx >= nx_ || qy >= ny_ || !open(Index(qx, qy))) continue;
+        seen[Index(qx, qy)] = 1;
+        stack.push_back(Index(qx, qy));
+      }
+    }
+  }
+  return regions;
+}
+
+Eigen::AlignedBox2d FloorPlanner::CellBounds(const std::vector<char>& cells) const {
+  Eigen::AlignedBox2d box;  // empty
+  for (int y = 0; y < ny_; ++y) {
+    for (int x = 0; x < nx_; ++x) {
+      if (cells[Index(x, y)]) box.extend(Centre(x, y));
+    }
+  }
+  return box;
+}
+
 std::vector<char> FloorPlanner::CellsWhere(const std::function<bool(const Eigen::Vector2d&)>& keep) const {
   std::vector<char> out(static_cast<std::size_t>(nx_) * ny_, 0);
   for (int y = 0; y < ny_; ++y) {

@@ -91,6 +91,12 @@ class FloorPlanner {
   /// `target` (Plan's goal test, without the path).
   bool AnyStandingSpot(const std::vector<char>& cells, const Eigen::Vector2d& target, double reach,
                        const Eigen::AlignedBox2d* keep_clear) const;
+  /// The free cells that are not among `cells` (from ConnectedCells), in
+  /// their 4-connected regions, each as its cells' centres: the floor cut off
+  /// from `cells`.
+  std::vector<std::vector<Eigen::Vector2d>> RegionsOutside(const std::vector<char>& cells) const;
+  /// The smallest box round the centres of `cells` (empty when there are none).
+  Eigen::AlignedBox2d CellBounds(const std::vector<char>& cells) const;
   /// The cells whose centre `keep` accepts (for Plan's `goal_cells`).
   std::vector<char> CellsWhere(const std::function<bool(const Eigen::Vector2d&)>& keep) const;
   /// Whether p lies in one of `cells` (from ConnectedCells).

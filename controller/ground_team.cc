@@ -466,8 +466,6 @@ std::optional<RobotId> GroundTeam::WouldShutIn(const Eigen::AlignedBox2d& foot, 
 // until that part is placed.
 bool GroundTeam::WouldShutOut(PartIndex v) {
   ScopedTimer timed(times_.paths_s);
-  const double near = map_.robots.reach + 2.0 * loaded_planner_.radius() + 0.5;
-  const Eigen::Vector2d at = bp_.part(v).position.head<2>();
   const Eigen::AlignedBox3d vb = part_bounds_[v];
   // the parts other robots are putting down now count as down (here only):
   // two placements that each leave a spot may together leave none
@@ -475,9 +473,14 @@ bool GroundTeam::WouldShutOut(PartIndex v) {
   for (PartIndex u : going_down) placed_[u] = 1;
   const std::vector<char> before = FloorReachableNow();
   const std::vector<char> after = loaded_planner_.ConnectedCells(map_.depot, models::Footprint(vb));
+  // only a part within reach of floor that v's placement cuts off can lose
+  // its last standing spot: beside v, or a whole region behind it
+  std::vector<char> lost(before.size());
+  for (std::size_t c = 0; c < before.size(); ++c) lost[c] = before[c] && !after[c];
+  const Eigen::AlignedBox2d cut = loaded_planner_.CellBounds(lost);
   bool shut_out = false;
-  for (PartIndex u = 0; u < bp_.size() && !shut_out; ++u) {
-    if (u == v || placed_[u] || (bp_.part(u).position.head<2>() - at).norm() > near) continue;
+  for (PartIndex u = 0; u < bp_.size() && !shut_out && !cut.isEmpty(); ++u) {
+    if (u == v || placed_[u] || cut.exteriorDistance(bp_.part(u).position.head<2>()) > map_.robots.reach) continue;
     const Eigen::AlignedBox3d ub = part_bounds_[u];
     const Eigen::AlignedBox2d ufoot = models::Footprint(ub);
     const Eigen::AlignedBox2d* keep = InTheWayOfRobots(ub) ? &ufoot : nullptr;

@@ -8,6 +8,7 @@
 #include "engine/run.h"
 #include "engine/validation.h"
 #include "models/load.h"
+#include "worlds/generators/shipped.h"
 
 namespace cobuild::engine {
 namespace {
@@ -77,6 +78,52 @@ TEST(Derive, NamesAPartThatStandsOnNothing) {
   const Derivation d = DeriveGraphs(world);
   EXPECT_EQ(d.not_stable, (std::vector<std::string>{"off"}));
   EXPECT_NE(DerivationDiff(world, d).find("! off: not stable"), std::string::npos);
+}
+
+// Floor that the finished structure closes off is reached through its
+// doors: in the two rooms, room 2 (behind its door) through the door; in a
+// hollow box six blocks wide that fills its hallway, the back wall (1 m from
+// the mouth, beyond reach from outside) through the four front blocks
+// between the corners. With those graphs both validate and build.
+TEST(Derive, ClosingFloorIsReachedThroughItsDoors) {
+  {
+    const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/two_rooms.yaml");
+    const models::Blueprint& bp = *world.blueprint;
+    const Derivation d = DeriveGraphs(world);
+    const std::vector<PartIndex> door{*bp.Find("door")};
+    EXPECT_EQ(d.access_from[*bp.Find("r2a")], door);
+    EXPECT_EQ(d.access_from[*bp.Find("r2b")], door);
+    EXPECT_FALSE(d.entry[*bp.Find("r2a")]);
+    const models::World derived = WithDerivedGraphs(world, d);
+    PhysicalValidationOptions quick;
+    quick.random_orders = 2;
+    const ValidationReport v = ValidateWorld(derived, quick);
+    EXPECT_TRUE(v.ok) << ValidationSummary(v);
+    const RunReport r = RunConstruction(derived, {});
+    EXPECT_TRUE(r.ok()) << RunSummary(r);
+  }
+  const std::optional<worlds::GeneratedWorld> generated =
+      worlds::GenerateWorld("empty-box", {.size = 6, .layers = 2, .hallway_width = 1.2});
+  ASSERT_TRUE(generated.has_value());
+  ASSERT_TRUE(generated->refused.empty()) << generated->refused;
+  const models::World world = models::LoadWorldText(generated->yaml, "box.yaml", kSource);
+  const models::Blueprint& bp = *world.blueprint;
+  const Derivation d = DeriveGraphs(world);
+  std::vector<PartIndex> front;
+  for (const char* id : {"b0_1_0", "b0_2_0", "b0_3_0", "b0_4_0"}) front.push_back(*bp.Find(id));
+  for (const char* id : {"b5_0_0", "b5_3_0", "b5_5_1"}) {
+    EXPECT_EQ(d.access_from[*bp.Find(id)], front) << id;
+    EXPECT_FALSE(d.entry[*bp.Find(id)]) << id;
+  }
+  PhysicalValidationOptions quick;
+  quick.random_orders = 2;
+  const ValidationReport v = ValidateWorld(world, quick);
+  EXPECT_TRUE(v.ok) << ValidationSummary(v);
+  RunOptions options;
+  options.assembly = 2;
+  options.delivery = 2;
+  const RunReport r = RunConstruction(world, options);
+  EXPECT_TRUE(r.ok()) << RunSummary(r);
 }
 
 }  // namespace

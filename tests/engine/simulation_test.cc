@@ -65,9 +65,10 @@ INSTANTIATE_TEST_SUITE_P(Worlds, RunMatrix,
 
 // A solid box `size` blocks wide filling the end of a hallway as wide as
 // itself, built by 5 + 4 robots: complete, no violation, the rules obeyed.
-void ExpectTheFilledHallwayBuilt(int size, int layers, int assembly = 5, int delivery = 4, std::uint64_t seed = 1) {
+void ExpectTheFilledHallwayBuilt(int size, int layers, int assembly = 5, int delivery = 4, std::uint64_t seed = 1,
+                                 const std::string& kind = "solid-box") {
   const std::optional<worlds::GeneratedWorld> generated =
-      worlds::GenerateWorld("solid-box", {.size = size, .layers = layers, .hallway_width = 0.2 * size});
+      worlds::GenerateWorld(kind, {.size = size, .layers = layers, .hallway_width = 0.2 * size});
   ASSERT_TRUE(generated.has_value());
   ASSERT_TRUE(generated->refused.empty()) << generated->refused;
   const models::World world = models::LoadWorldText(generated->yaml, "box.yaml", kSource);
@@ -76,7 +77,7 @@ void ExpectTheFilledHallwayBuilt(int size, int layers, int assembly = 5, int del
   options.delivery = delivery;
   options.seed = seed;
   const RunReport r = RunConstruction(world, options);
-  EXPECT_TRUE(r.ok()) << size << "x" << layers << " " << assembly << "+" << delivery << " seed " << seed << ": "
+  EXPECT_TRUE(r.ok()) << kind << " " << size << "x" << layers << " " << assembly << "+" << delivery << " seed " << seed << ": "
                       << RunSummary(r);
   ExpectOrderObeysTheRules(world, r);
 }
@@ -107,6 +108,16 @@ TEST(Run, AHoleNoRobotFitsInIsNobodysWayOut) { ExpectTheFilledHallwayBuilt(10, 3
 TEST(Run, APartThatMayNotGoDownYetRelaysAccess) {
   ExpectTheFilledHallwayBuilt(10, 1, 2, 2, 1);
   ExpectTheFilledHallwayBuilt(10, 1, 2, 2, 2);
+}
+
+// A hollow box twelve blocks wide that fills its hallway: its back is built
+// from inside, reached through the front (derive's closing floor). A front
+// block may not go down while the floor it cuts off is some unplaced part's
+// last standing place, however far that part is from the block (the far
+// corner, 2.2 m away, once the mouth is two blocks wide).
+TEST(Run, AHollowBoxThatFillsItsHallwayKeepsItsMouthOpen) {
+  ExpectTheFilledHallwayBuilt(12, 1, 2, 2, 1, "empty-box");
+  ExpectTheFilledHallwayBuilt(8, 3, 2, 2, 1, "empty-box");
 }
 
 TEST(Run, TwoRoomsClosesTheDoorLast) {
