@@ -535,25 +535,48 @@ class Simulation final : public controller::RobotWorld {
   }
 
   // Algorithm 1 line 1: assembly robots at random free poses in Q (free for
-  // a robot carrying the widest part); delivery robots parked in a row at
-  // the depot.
+  // a robot carrying the widest part, and clear of the robots already
+  // there); delivery robots parked in a row at the depot. A robot whose
+  // pose is not free (Q has no room left, the row runs into a wall) starts
+  // at the free spot nearest it on floor open to the depot; one that fits
+  // nowhere is an error of the world, not a robot inside a wall.
   void Deploy() {
-    const controller::FloorPlanner loaded(world_, {.radius = controller::LoadedRadius(world_)});
+    controller::FloorPlanner loaded(world_, {.radius = controller::LoadedRadius(world_)});
+    controller::FloorPlanner empty(world_);
+    const Eigen::AlignedBox2d nothing(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9));
+    const std::vector<char> open = empty.ConnectedCells(world_.depot, nothing);
+    const Eigen::AlignedBox2d extent = models::FloorExtent(world_);
+    std::vector<Eigen::Vector2d> deployed;
+    auto place = [&](controller::FloorPlanner& planner, const Eigen::Vector2d& p, const std::string& name) {
+      planner.SetParked(deployed);
+      if (planner.Free(p) && planner.InCells(open, p)) return p;
+      const auto free = planner.NearestFree(p, extent.diagonal().norm(), &open);
+      if (!free) {
+        throw models::InputError({}, "there is no room for " + name + " on the floor open to the depot (" +
+                                         std::to_string(report_.assembly) + " assembly and " +
+                                         std::to_string(report_.delivery) + " delivery robots)");
+      }
+      return *free;
+    };
     std::mt19937_64 rng(report_.seed);
     const double r = world_.robots.radius;
     std::uniform_real_distribution<double> ux(world_.site.min.x(), world_.site.max.x());
     std::uniform_real_distribution<double> uy(world_.site.min.y(), world_.site.max.y());
     for (int i = 0; i < report_.assembly; ++i) {
+      loaded.SetParked(deployed);
       Eigen::Vector2d p(ux(rng), uy(rng));
       for (int tries = 0; tries < 1000 && !loaded.Free(p); ++tries) p = {ux(rng), uy(rng)};
       Body b;
-      b.state.position = p;
+      b.state.position = place(loaded, p, controller::RobotName(controller::Assembler(i)));
+      deployed.push_back(b.state.position);
       assembly_.push_back(b);
     }
     for (int j = 0; j < report_.delivery; ++j) {
       Body b;
-      b.state.position = world_.depot + Eigen::Vector2d(0.0, (j - 0.5 * (report_.delivery - 1)) * 3.0 * r);
+      const Eigen::Vector2d row = world_.depot + Eigen::Vector2d(0.0, (j - 0.5 * (report_.delivery - 1)) * 3.0 * r);
+      b.state.position = place(empty, row, controller::RobotName(controller::Deliverer(j)));
       b.state.destination = b.state.position;
+      deployed.push_back(b.state.position);
       delivery_.push_back(b);
       Log(LogKind::kDeploy, controller::Deliverer(j), -1, b.state.position);
     }

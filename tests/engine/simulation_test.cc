@@ -7,6 +7,7 @@
 #include <map>
 
 #include "controller/controller.h"
+#include "controller/floor_planner.h"
 #include "engine/validation.h"
 #include "models/load.h"
 #include "engine/run_checks.h"
@@ -118,6 +119,59 @@ TEST(Run, APartThatMayNotGoDownYetRelaysAccess) {
 TEST(Run, AHollowBoxThatFillsItsHallwayKeepsItsMouthOpen) {
   ExpectTheFilledHallwayBuilt(12, 1, 2, 2, 1, "empty-box");
   ExpectTheFilledHallwayBuilt(8, 3, 2, 2, 1, "empty-box");
+}
+
+// Nine robots for a box two blocks wide that fills a hallway one robot wide:
+// every robot starts clear of the walls and of the others (a random pose in
+// the site, or the row at the depot, moved to the nearest free spot open to
+// the depot when it is not free), and the box is built.
+TEST(Run, RobotsStartClearOfTheWallsAndOfEachOther) {
+  const std::optional<worlds::GeneratedWorld> generated =
+      worlds::GenerateWorld("solid-box", {.size = 2, .layers = 1, .hallway_width = 0.4});
+  ASSERT_TRUE(generated.has_value());
+  const models::World world = models::LoadWorldText(generated->yaml, "box.yaml", kSource);
+  RunOptions options;
+  options.assembly = 4;
+  options.delivery = 5;
+  options.seed = 4;
+  options.log = true;
+  const RunReport r = RunConstruction(world, options);
+  EXPECT_TRUE(r.ok()) << RunSummary(r);
+  std::vector<Eigen::Vector2d> starts;
+  for (const LogEvent& e : r.log) {
+    if (e.kind == LogKind::kDeploy) starts.push_back(e.position);
+  }
+  ASSERT_EQ(starts.size(), 9u);
+  const controller::FloorPlanner floor(world);  // walls, nothing placed
+  for (std::size_t a = 0; a < starts.size(); ++a) {
+    EXPECT_TRUE(floor.Free(starts[a])) << a << " at " << starts[a].transpose();
+    for (std::size_t b = 0; b < a; ++b) EXPECT_GE((starts[a] - starts[b]).norm(), 2 * world.robots.radius) << a << " " << b;
+  }
+}
+
+// Robots that do not fit on the floor open to the depot are an error of the
+// world, named, not robots inside a wall.
+TEST(Run, RobotsThatDoNotFitOnTheFloorAreAnError) {
+  const models::World world = models::LoadWorldText(R"(site: {min: [-0.3, -0.3], max: [0.3, 0.3]}
+depot: [0, 0]
+walls:
+  - {box: [0.8, 0.1, 0.5], at: [0, -0.35, 0.25]}
+  - {box: [0.8, 0.1, 0.5], at: [0, 0.35, 0.25]}
+  - {box: [0.1, 0.6, 0.5], at: [-0.35, 0, 0.25]}
+  - {box: [0.1, 0.6, 0.5], at: [0.35, 0, 0.25]}
+robots: {assembly: 1, delivery: 9, radius: 0.12}
+blueprint:
+  types: {t: {box: [0.1, 0.1, 0.1], mass: 0.1}}
+  parts:
+    - {id: a, type: t, at: [0.2, 0.2, 0.05], entry: true}
+)",
+                                                    "closet.yaml", ".");
+  try {
+    RunConstruction(world, {});
+    ADD_FAILURE() << "ten robots deployed in a 0.6 m closet";
+  } catch (const models::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("there is no room for d"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Run, TwoRoomsClosesTheDoorLast) {
