@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
 
 #include "controller/controller.h"
@@ -461,6 +462,8 @@ TEST(Run, ALongPartGoesThroughACorridorLengthwiseOrHonestlyNot) {
   const ValidationReport v = ValidateWorld(narrow, quick);
   ASSERT_EQ(v.unreachable.size(), 1u);
   EXPECT_EQ(v.unreachable[0], "plank");
+  std::printf("[ corridor 0.6 m ] %s\n[ corridor 0.34 m ] %s\n[ corridor 0.34 m, validate ] %s\n",
+              RunSummary(built).c_str(), RunSummary(stuck).c_str(), ValidationSummary(v).c_str());
 }
 
 }  // namespace
