@@ -33,8 +33,7 @@ void AddClosingFloor(const models::World& world, const std::vector<Eigen::Aligne
   const std::vector<std::vector<Eigen::Vector2d>> cut_off = built.RegionsOutside(lasting);
   if (cut_off.empty()) return;
   FloorPlanner bare(world);  // nothing built: what is open to the depot at the start
-  const Eigen::AlignedBox2d nothing(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9));
-  const std::vector<char> open = bare.ConnectedCells(world.depot, nothing);
+  const std::vector<char> open = bare.ConnectedCells(world.depot, kNoExtraObstacle);
   // a door's footprint, grown by a robot and a cell, meets both sides
   const double margin = world.robots.radius + PlannerSettings{}.clearance + 1.5 * PlannerSettings{}.cell;
   std::vector<char> not_lasting(lasting.size());
@@ -91,8 +90,7 @@ DerivedAccess DeriveAccess(const models::World& world) {
   // entries: spots on the lasting floor (everything built, no robots)
   FloorPlanner planner(world);
   planner.SetPlaced(std::vector<char>(static_cast<std::size_t>(bp.size()), 1));
-  const Eigen::AlignedBox2d nothing(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9));
-  const std::vector<char> lasting = planner.ConnectedCells(world.depot, nothing);
+  const std::vector<char> lasting = planner.ConnectedCells(world.depot, kNoExtraObstacle);
   for (PartIndex u = 0; u < bp.size(); ++u) {
     const Eigen::AlignedBox2d foot = models::Footprint(bounds[u]);
     const Eigen::AlignedBox2d* keep = InTheWayOfRobots(bounds[u]) ? &foot : nullptr;

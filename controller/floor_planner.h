@@ -47,6 +47,10 @@ constexpr double kLowPartHeight = 0.6;  // m
 /// Whether a part with this bounding box stands in the robots' way on the floor.
 inline bool InTheWayOfRobots(const Eigen::AlignedBox3d& part) { return part.min().z() < kLowPartHeight; }
 
+/// ConnectedCells' `extra` when no part is about to be placed: a box far off
+/// every floor.
+inline const Eigen::AlignedBox2d kNoExtraObstacle(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9));
+
 /// Settings of the floor planner.
 struct PlannerSettings {
   double cell{0.05};          ///< m, grid resolution

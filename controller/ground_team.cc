@@ -9,9 +9,6 @@
 namespace cobuild::controller {
 namespace {
 
-// For ConnectedCells: no part about to be placed (a box far off the floor).
-const Eigen::AlignedBox2d kNoPart(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9));
-
 constexpr double kRetry = 2.0;  // s a blocked robot waits before it tries again
 
 // The direction of v, or `otherwise` when v is (nearly) zero.
@@ -80,8 +77,8 @@ void GroundTeam::FindLastingFloor() {
   loaded_planner_.SetPlaced(all);
   planner_.SetParked({});
   loaded_planner_.SetParked({});
-  lasting_empty_ = planner_.ConnectedCells(map_.depot, kNoPart);
-  lasting_loaded_ = loaded_planner_.ConnectedCells(map_.depot, kNoPart);
+  lasting_empty_ = planner_.ConnectedCells(map_.depot, kNoExtraObstacle);
+  lasting_loaded_ = loaded_planner_.ConnectedCells(map_.depot, kNoExtraObstacle);
   planner_.SetPlaced(placed_);
   loaded_planner_.SetPlaced(placed_);
 }
@@ -444,7 +441,7 @@ bool GroundTeam::StepWithin(RobotId robot, const Eigen::Vector2d& to, double wit
 std::optional<RobotId> GroundTeam::WouldShutIn(const Eigen::AlignedBox2d& foot, int placer, bool idle_too) {
   ScopedTimer timed(times_.paths_s);
   planner_.SetParked({});
-  const std::vector<char> before = planner_.ConnectedCells(map_.depot, kNoPart);
+  const std::vector<char> before = planner_.ConnectedCells(map_.depot, kNoExtraObstacle);
   const std::vector<char> after = planner_.ConnectedCells(map_.depot, foot);
   auto trapped = [&](const Eigen::Vector2d& p) { return planner_.InCells(before, p) && !planner_.InCells(after, p); };
   for (int k = 0; k < na(); ++k) {
@@ -611,7 +608,7 @@ void GroundTeam::ClearFootprint(PartIndex v, int placer) {
 std::vector<char> GroundTeam::FloorReachableNow() {
   loaded_planner_.SetPlaced(placed_);
   loaded_planner_.SetParked({});
-  return loaded_planner_.ConnectedCells(map_.depot, kNoPart);
+  return loaded_planner_.ConnectedCells(map_.depot, kNoExtraObstacle);
 }
 
 // An idle assembly robot standing where a robot is going moves to the

@@ -543,12 +543,11 @@ class Simulation final : public controller::RobotWorld {
   void Deploy() {
     controller::FloorPlanner loaded(world_, {.radius = controller::LoadedRadius(world_)});
     controller::FloorPlanner empty(world_);
-    const Eigen::AlignedBox2d nothing(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9));
-    const std::vector<char> open = empty.ConnectedCells(world_.depot, nothing);
+    const std::vector<char> open = empty.ConnectedCells(world_.depot, controller::kNoExtraObstacle);
     const Eigen::AlignedBox2d extent = models::FloorExtent(world_);
     std::vector<Eigen::Vector2d> deployed;
-    auto place = [&](controller::FloorPlanner& planner, const Eigen::Vector2d& p, const std::string& name) {
-      planner.SetParked(deployed);
+    // `planner` has the robots deployed so far parked
+    auto place = [&](const controller::FloorPlanner& planner, const Eigen::Vector2d& p, const std::string& name) {
       if (planner.Free(p) && planner.InCells(open, p)) return p;
       const auto free = planner.NearestFree(p, extent.diagonal().norm(), &open);
       if (!free) {
@@ -574,6 +573,7 @@ class Simulation final : public controller::RobotWorld {
     for (int j = 0; j < report_.delivery; ++j) {
       Body b;
       const Eigen::Vector2d row = world_.depot + Eigen::Vector2d(0.0, (j - 0.5 * (report_.delivery - 1)) * 3.0 * r);
+      empty.SetParked(deployed);
       b.state.position = place(empty, row, controller::RobotName(controller::Deliverer(j)));
       b.state.destination = b.state.position;
       deployed.push_back(b.state.position);

@@ -276,7 +276,6 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
     controller::DemandingMass mass(bp, {world.controller.ordering, world.controller.gamma});
     controller::FloorPlanner loaded(world, {.radius = controller::LoadedRadius(world)});
     const std::vector<Eigen::AlignedBox3d> bounds = models::PartBounds(bp);
-    const Eigen::AlignedBox2d nothing(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9));
     std::vector<char> placed(bp.size(), 0);
     auto keep_clear = [&](PartIndex v, Eigen::AlignedBox2d* foot) -> const Eigen::AlignedBox2d* {
       *foot = models::Footprint(bounds[v]);
@@ -308,7 +307,7 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
       std::sort(candidates.begin(), candidates.end(), [&](PartIndex x, PartIndex y) {
         return mass.Mass(x) > mass.Mass(y) || (mass.Mass(x) == mass.Mass(y) && x < y);
       });
-      const std::vector<char> before = loaded.ConnectedCells(world.depot, nothing);
+      const std::vector<char> before = loaded.ConnectedCells(world.depot, controller::kNoExtraObstacle);
       std::vector<char> reached(candidates.size());  // which candidates a robot can reach now
       for (std::size_t k = 0; k < candidates.size(); ++k) reached[k] = reaches(before, candidates[k], -1);
       std::optional<PartIndex> next, fallback;
