@@ -168,7 +168,7 @@ CheckResult Structure::CheckLocal(PartIndex v) {
       }
     }
   }
-  return CheckParts(dynamic, false);
+  return CheckParts(dynamic, false, false);
 }
 
 CheckResult Structure::CheckAll() {
@@ -176,12 +176,16 @@ CheckResult Structure::CheckAll() {
   for (PartIndex v = 0; v < static_cast<PartIndex>(placed_.size()); ++v) {
     if (placed_[v]) all.push_back(v);
   }
-  return CheckParts(all, true);
+  // when statics finds contact forces that balance every block, a fall can
+  // only be Bullet's motion growing: the check stops once the motion has
+  // died out. Without that certificate it runs the whole settle time.
+  const bool balanced = settings_.early_stop && settings_.screen && screen_->Feasible();
+  return CheckParts(all, true, balanced);
 }
 
-CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool full) {
+CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool full, bool balanced) {
   const SceneSettings& solver = full ? settings_.scene : settings_.local_scene;
-  const bool early_stop = settings_.early_stop && !full;
+  const bool early_stop = settings_.early_stop && (!full || balanced);
   const models::Blueprint& bp = *world_->blueprint;
   CheckResult result;
   std::vector<char> role(placed_.size(), 0);  // 1 dynamic, 2 fixed
@@ -218,6 +222,12 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
   const int max_steps = static_cast<int>(std::ceil(settings_.settle / solver.dt - 1e-9));
   const int min_steps = static_cast<int>(std::ceil(settings_.min_settle / solver.dt - 1e-9));
   int dying_steps = 0;  // steps in a row at rest and slowing down
+  // full checks of a balanced structure: windows of rest_steps steps at
+  // rest in a row after min_steps, the current one's peak motion, and how
+  // many windows in a row have peaked no higher than the one before
+  int rest_run = 0, calmer_windows = 0;
+  double window_peak = 0.0, last_window_peak = -1.0;  // -1: no window before
+  bool quiet = false;
   bool failed = false;
   int moving = 0;  // steps in a row above the rest thresholds
   double last_motion = std::numeric_limits<double>::infinity();
@@ -254,9 +264,30 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
     const bool dying = rest && (fastest <= last_motion || fastest <= kNegligibleMotion);
     last_motion = fastest;
     dying_steps = dying ? dying_steps + 1 : 0;
+    // A large structure at rest jitters (the solver's noise: in a 100-block
+    // cube every step is at rest, yet no six in a row slow down), so a full
+    // check of a balanced structure also counts the motion as died out when
+    // two windows of rest_steps steps at rest in a row each peak no higher
+    // than the window before. A tip or a slide that starts slowly speeds up:
+    // each window peaks higher than the last (after a jolt, the second).
+    if (full && balanced && step > min_steps) {
+      if (!rest) {
+        rest_run = calmer_windows = 0;
+        window_peak = 0.0;
+        last_window_peak = -1.0;
+      } else {
+        window_peak = std::max(window_peak, fastest);
+        if (++rest_run % settings_.rest_steps == 0) {
+          calmer_windows = last_window_peak >= 0.0 && window_peak <= last_window_peak ? calmer_windows + 1 : 0;
+          last_window_peak = window_peak;
+          window_peak = 0.0;
+          quiet = calmer_windows >= 2;
+        }
+      }
+    }
     // stop early once motion has died out (never while a part is out of
     // tolerance: then the check runs on to name every part that falls)
-    if (early_stop && !failed && step >= min_steps && dying_steps >= settings_.rest_steps) break;
+    if (early_stop && !failed && step >= min_steps && (dying_steps >= settings_.rest_steps || quiet)) break;
   }
   result.simulated_s = scene.time();
   // still moving: above the rest thresholds for the last rest_steps steps

@@ -29,7 +29,7 @@ struct StabilitySettings {
   int rest_steps{6};           ///< consecutive steps at rest and slowing down before an early stop
   double fasten_strength{2000.0};  ///< N a fastened joint carries before it breaks
   double contact_gap{0.002};   ///< m: parts whose bounding boxes are this close touch
-  bool early_stop{true};       ///< local checks only: a full check always runs `settle`
+  bool early_stop{true};       ///< stop when motion dies out (full checks: only where statics balances)
   int record_every{0};         ///< steps between recorded poses of the moving parts (0: none)
   bool screen{true};           ///< the static screen decides when a placement needs the full check
   double drift_factor{3.0};    ///< a full check's motion under this many tolerances, at rest, in equilibrium: drift
@@ -117,10 +117,13 @@ class Structure {
   /// The local check of Place for an already placed part.
   CheckResult CheckLocal(PartIndex v);
   /// Every placed part dynamic: the full check (end of a build, on request).
+  /// It runs the whole settle time unless the static screen finds the
+  /// structure balanced; then it stops once the motion has died out.
   CheckResult CheckAll();
   /// Every part of `dynamic` moves, the placed parts touching them are fixed;
-  /// `full` selects the full check's solver and settle time.
-  CheckResult CheckParts(std::span<const PartIndex> dynamic, bool full);
+  /// `full` selects the full check's solver; a local check, or a full one of a
+  /// structure the static screen found `balanced`, stops once motion dies out.
+  CheckResult CheckParts(std::span<const PartIndex> dynamic, bool full, bool balanced);
 
   bool placed(PartIndex v) const { return placed_[v]; }
   /// Parts whose bounding boxes touch v's (all parts, placed or not).

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include "models/geometry.h"
 #include "models/load.h"
+#include "worlds/generators/scenes.h"
 
 namespace cobuild::engine {
 namespace {
@@ -253,6 +255,55 @@ TEST(Stability, AFullCheckTellsDriftFromAFall) {
       EXPECT_TRUE(r.drifted.empty());
     }
   }
+}
+
+// A full check of a structure the static screen finds balanced stops once
+// the motion has died out, though a large stack at rest jitters and never
+// slows down six steps in a row: the 5 x 5 x 4 cube comes to rest within a
+// fraction of the settle time, as stable as after the whole of it (screen
+// off: no certificate, the whole settle time).
+TEST(Stability, AFullCheckOfABalancedStructureStopsOnceItsMotionDiesOut) {
+  models::World world;
+  world.blueprint = std::make_shared<models::Blueprint>(models::Blueprint::Build(worlds::StackGrid(5, 5, 4)));
+  world.site = models::DefaultSite(*world.blueprint);
+  world.depot = models::DefaultDepot(world.site);
+  for (const bool screen : {true, false}) {
+    StabilitySettings settings = StabilitySettings::FromWorld(world.physics);
+    settings.screen = screen;
+    Structure s(world, settings);
+    for (PartIndex v = 0; v < world.blueprint->size(); ++v) s.Add(v);
+    const CheckResult r = s.CheckAll();
+    EXPECT_TRUE(r.stable) << r.Describe(*world.blueprint);
+    EXPECT_EQ(r.dynamic_parts, 100);
+    if (screen) {
+      EXPECT_LT(r.simulated_s, 0.5 * settings.settle);
+    } else {
+      EXPECT_NEAR(r.simulated_s, settings.settle, 1e-9);
+    }
+  }
+}
+
+// The screen reads a rotated part as its bounding box, so it finds a rod
+// standing 5 degrees off the vertical on one edge balanced (its centre of
+// mass is over its box's footprint). Bullet tips it over, slowly at first
+// (about 1.3 rad/s^2: at rest for the first 0.04 s): the early stop of the
+// balanced full check must not take that for rest.
+TEST(Stability, ABalancedFullCheckDoesNotTakeASlowTipForRest) {
+  // corners of the 0.1 x 0.1 x 1 m rod reach 0.5 cos 5 + 0.05 sin 5 below its centre
+  const models::World world = Blueprint(
+      "types:\n  rod: {box: [0.1, 0.1, 1.0], mass: 1.0}\n"
+      "parts:\n  - {id: r, type: rod, at: [0, 0, 0.502456], rot: [0, 5, 0]}\n");
+  const std::vector<Eigen::AlignedBox3d> bounds = models::PartBounds(*world.blueprint);
+  EquilibriumScreen screen(*world.blueprint, bounds, {});
+  screen.Add(0, {}, false);
+  ASSERT_TRUE(screen.Feasible());
+  Structure s(world, StabilitySettings::FromWorld(world.physics));
+  s.Add(0);
+  const CheckResult r = s.CheckAll();
+  EXPECT_FALSE(r.stable) << "stopped at t = " << r.simulated_s << " s";
+  ASSERT_EQ(r.moved.size(), 1u);
+  EXPECT_GT(r.moved[0].turned_deg, 1.0);
+  EXPECT_GT(r.moved[0].t_s, 0.1) << r.Describe(*world.blueprint);
 }
 
 }  // namespace
