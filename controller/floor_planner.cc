@@ -52,9 +52,14 @@ void ForEachStep(int at, int nx, int ny, double cell, const Open& open, const Vi
   }
 }
 
-Eigen::Vector2d Turned(const Eigen::Vector2d& v, double heading) {
-  const double c = std::cos(heading), s = std::sin(heading);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+// A heading as its (cos, sin), worked out once for the many offsets turned by it.
+Eigen::Vector2d HeadingOf(double heading) { return {std::cos(heading), std::sin(heading)}; }
+
+// An offset from a robot in the frame of the load it carries at `heading`
+// (HeadingOf): turned by minus the heading.
+Eigen::Vector2d IntoLoadFrame(const Eigen::Vector2d& v, const Eigen::Vector2d& heading) {
+  const double c = heading.x(), s = heading.y();
+  return {c * v.x() + s * v.y(), -s * v.x() + c * v.y()};
 }
 
 }  // namespace
@@ -98,8 +103,17 @@ FloorPlanner::FloorPlanner(const models::World& world, PlannerSettings settings)
 
 void FloorPlanner::SetPlaced(std::span<const char> placed) {
   if (placed_.size() == placed.size() && std::equal(placed.begin(), placed.end(), placed_.begin())) return;
+  if (placed_.size() != placed.size()) {
+    static_grids_.clear();
+  } else {
+    // the grids built so far follow the parts that came and went
+    for (std::size_t v = 0; v < placed.size(); ++v) {
+      if (static_cast<bool>(placed[v]) == static_cast<bool>(placed_[v]) || !InTheWayOfRobots(bounds_[v])) continue;
+      for (StaticLayer& layer : static_grids_) MarkFootprint(layer, Footprint(bounds_[v]), placed[v] ? 1 : -1);
+    }
+  }
   placed_.assign(placed.begin(), placed.end());
-  static_grids_.clear();
+  lattice_static_.clear();  // the lattice's free states were tested among the parts placed before
   Rebuild();
 }
 
@@ -127,29 +141,35 @@ Eigen::Vector2d FloorPlanner::Centre(int x, int y) const {
   return origin_ + settings_.cell * Eigen::Vector2d(x + 0.5, y + 0.5);
 }
 
-const std::vector<char>& FloorPlanner::StaticGrid(double radius) const {
-  for (const auto& [r, grid] : static_grids_) {
-    if (std::abs(r - radius) < 1e-9) return grid;
-  }
-  std::vector<char> grid(static_cast<std::size_t>(nx_) * ny_, 0);
-  const double r = radius + settings_.clearance;
-  auto mark_box = [&](const Eigen::AlignedBox2d& box) {
-    const int x0 = std::max(0, static_cast<int>(std::floor((box.min().x() - r - origin_.x()) / settings_.cell)));
-    const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((box.max().x() + r - origin_.x()) / settings_.cell)));
-    const int y0 = std::max(0, static_cast<int>(std::floor((box.min().y() - r - origin_.y()) / settings_.cell)));
-    const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((box.max().y() + r - origin_.y()) / settings_.cell)));
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
-        if (BoxDistance(box, Centre(x, y)) <= r) grid[Index(x, y)] = 1;
-      }
+void FloorPlanner::MarkFootprint(StaticLayer& layer, const Eigen::AlignedBox2d& box, int delta) const {
+  const double r = layer.radius + settings_.clearance;
+  const int x0 = std::max(0, static_cast<int>(std::floor((box.min().x() - r - origin_.x()) / settings_.cell)));
+  const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((box.max().x() + r - origin_.x()) / settings_.cell)));
+  const int y0 = std::max(0, static_cast<int>(std::floor((box.min().y() - r - origin_.y()) / settings_.cell)));
+  const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((box.max().y() + r - origin_.y()) / settings_.cell)));
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      if (BoxDistance(box, Centre(x, y)) > r) continue;
+      const int i = Index(x, y);
+      layer.count[i] = static_cast<std::uint16_t>(layer.count[i] + delta);
+      layer.grid[i] = layer.count[i] > 0 ? 1 : 0;
     }
-  };
-  for (const auto& wall : walls_) mark_box(wall);
-  for (std::size_t v = 0; v < placed_.size(); ++v) {
-    if (placed_[v] && InTheWayOfRobots(bounds_[v])) mark_box(Footprint(bounds_[v]));
   }
-  static_grids_.emplace_back(radius, std::move(grid));
-  return static_grids_.back().second;
+}
+
+const std::vector<char>& FloorPlanner::StaticGrid(double radius) const {
+  for (const StaticLayer& layer : static_grids_) {
+    if (std::abs(layer.radius - radius) < 1e-9) return layer.grid;
+  }
+  StaticLayer& layer = static_grids_.emplace_back();
+  layer.radius = radius;
+  layer.count.assign(static_cast<std::size_t>(nx_) * ny_, 0);
+  layer.grid.assign(layer.count.size(), 0);
+  for (const auto& wall : walls_) MarkFootprint(layer, wall, 1);
+  for (std::size_t v = 0; v < placed_.size(); ++v) {
+    if (placed_[v] && InTheWayOfRobots(bounds_[v])) MarkFootprint(layer, Footprint(bounds_[v]), 1);
+  }
+  return layer.grid;
 }
 
 bool FloorPlanner::ParkedClear(const Eigen::Vector2d& p, double radius) const {
@@ -214,28 +234,42 @@ bool FloorPlanner::AnyStandingSpot(const std::vector<char>& cells, const Eigen::
 }
 
 std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const {
+  // 0 open, 1 reached, 2 blocked (by the grid, or within reach of `extra`)
+  std::vector<char> state(blocked_.size());
+  for (std::size_t i = 0; i < state.size(); ++i) state[i] = blocked_[i] ? 2 : 0;
   const double r = settings_.radius + settings_.clearance;
-  auto open = [&](int x, int y) { return !blocked_[Index(x, y)] && BoxDistance(extra, Centre(x, y)) > r; };
+  // the cells under `extra` grown by r (none when it is off the grid, as kNoExtraObstacle)
+  auto cell = [&](double v, int axis, int n) {
+    return static_cast<int>(std::clamp(std::floor((v - origin_[axis]) / settings_.cell), -1.0, static_cast<double>(n)));
+  };
+  const int x0 = std::max(0, cell(extra.min().x() - r, 0, nx_)), x1 = std::min(nx_ - 1, cell(extra.max().x() + r, 0, nx_));
+  const int y0 = std::max(0, cell(extra.min().y() - r, 1, ny_)), y1 = std::min(ny_ - 1, cell(extra.max().y() + r, 1, ny_));
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      if (BoxDistance(extra, Centre(x, y)) <= r) state[Index(x, y)] = 2;
+    }
+  }
   std::vector<char> seen(blocked_.size(), 0);
-  const int sx = std::clamp(static_cast<int>(std::floor((from.x() - origin_.x()) / settings_.cell)), 0, nx_ - 1);
-  const int sy = std::clamp(static_cast<int>(std::floor((from.y() - origin_.y()) / settings_.cell)), 0, ny_ - 1);
-  if (!open(sx, sy)) return seen;
+  const int sx = std::clamp(CellOf(from.x(), 0), 0, nx_ - 1);
+  const int sy = std::clamp(CellOf(from.y(), 1), 0, ny_ - 1);
+  if (state[Index(sx, sy)] != 0) return seen;
   std::vector<int> stack{Index(sx, sy)};
-  seen[Index(sx, sy)] = 1;
+  state[Index(sx, sy)] = 1;
+  auto visit = [&](int q) {
+    if (state[q] == 0) {
+      state[q] = 1;
+      stack.push_back(q);
+    }
+  };
   while (!stack.empty()) {
     const int at = stack.back();
     stack.pop_back();
+    seen[at] = 1;
     const int x = at % nx_, y = at / nx_;
-    const int nbr[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-    for (const auto& d : nbr) {
-      const int qx = x + d[0], qy = y + d[1];
-      if (qx < 0 || qy < 0 || qx >= nx_ || qy >= ny_) continue;
-      const int q = Index(qx, qy);
-      if (!seen[q] && open(qx, qy)) {
-        seen[q] = 1;
-        stack.push_back(q);
-      }
-    }
+    if (x + 1 < nx_) visit(at + 1);
+    if (x > 0) visit(at - 1);
+    if (y + 1 < ny_) visit(at + nx_);
+    if (y > 0) visit(at - nx_);
   }
   return seen;
 }
@@ -395,20 +429,21 @@ std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const E
   return Shortcut(from, cells, [&](const Eigen::Vector2d& p) { return Free(p); });
 }
 
-bool FloorPlanner::LoadCellTouched(const Eigen::Vector2d& offset, double heading, const Eigen::Vector2d& load) const {
+bool FloorPlanner::LoadCellTouched(const Eigen::Vector2d& offset, const Eigen::Vector2d& heading,
+                                   const Eigen::Vector2d& load) const {
   // the cell (its centre at `offset` from the robot) meets the load when its
   // centre is within half a cell diagonal of the load's rectangle; an
   // obstacle in that cell is then within the grid's clearance of the centre
-  const Eigen::Vector2d u = Turned(offset, -heading);
   const Eigen::AlignedBox2d rect(-0.5 * load, 0.5 * load);
-  return BoxDistance(rect, u) <= std::sqrt(0.5) * settings_.cell;
+  return BoxDistance(rect, IntoLoadFrame(offset, heading)) <= std::sqrt(0.5) * settings_.cell;
 }
 
 bool FloorPlanner::LoadParkedClear(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const {
   const Eigen::AlignedBox2d rect(-0.5 * load, 0.5 * load);
   const double d = world_->robots.radius + settings_.clearance;
+  const Eigen::Vector2d h = HeadingOf(heading);
   return std::all_of(parked_.begin(), parked_.end(),
-                     [&](const Eigen::Vector2d& q) { return BoxDistance(rect, Turned(q - p, -heading)) > d; });
+                     [&](const Eigen::Vector2d& q) { return BoxDistance(rect, IntoLoadFrame(q - p, h)) > d; });
 }
 
 bool FloorPlanner::FreeCarrying(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const {
@@ -418,11 +453,12 @@ bool FloorPlanner::FreeCarrying(const Eigen::Vector2d& p, double heading, const 
   const double reach = 0.5 * load.norm() + settings_.cell;
   const int x0 = CellOf(p.x() - reach, 0), x1 = CellOf(p.x() + reach, 0);
   const int y0 = CellOf(p.y() - reach, 1), y1 = CellOf(p.y() + reach, 1);
+  const Eigen::Vector2d h = HeadingOf(heading);
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const bool outside = x < 0 || y < 0 || x >= nx_ || y >= ny_;
       const Eigen::Vector2d c = origin_ + settings_.cell * Eigen::Vector2d(x + 0.5, y + 0.5);
-      if ((outside || raw[Index(x, y)]) && LoadCellTouched(c - p, heading, load)) return false;
+      if ((outside || raw[Index(x, y)]) && LoadCellTouched(c - p, h, load)) return false;
     }
   }
   return LoadParkedClear(p, heading, load);
@@ -470,9 +506,10 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   const int span = static_cast<int>(std::ceil((0.5 * load.norm() + settings_.cell) / settings_.cell));
   std::vector<std::vector<std::pair<int, int>>> stamps(static_cast<std::size_t>(K * S));
   for (int j = 0; j < K * S; ++j) {
+    const Eigen::Vector2d h = HeadingOf(j * step / S);
     for (int dy = -span; dy <= span; ++dy) {
       for (int dx = -span; dx <= span; ++dx) {
-        if (LoadCellTouched(settings_.cell * Eigen::Vector2d(dx, dy), j * step / S, load)) stamps[j].push_back({dx, dy});
+        if (LoadCellTouched(settings_.cell * Eigen::Vector2d(dx, dy), h, load)) stamps[j].push_back({dx, dy});
       }
     }
   }

@@ -143,6 +143,14 @@ class FloorPlanner {
   bool CanReach(const Eigen::Vector2d& spot, const Eigen::Vector2d& target, double reach) const;
 
  private:
+  // The obstacles grown by one radius: per cell how many cover it (walls and
+  // placed parts; SetPlaced adds and takes away the parts that changed), and
+  // whether any does.
+  struct StaticLayer {
+    double radius{0.0};
+    std::vector<std::uint16_t> count;
+    std::vector<char> grid;
+  };
   void Rebuild();
   int Index(int x, int y) const { return y * nx_ + x; }
   Eigen::Vector2d Centre(int x, int y) const;
@@ -152,10 +160,12 @@ class FloorPlanner {
   // The obstacles grown by `radius` (walls and placed parts, no robots),
   // built when first asked for after a change of the placed parts.
   const std::vector<char>& StaticGrid(double radius) const;
+  // Counts a footprint in (delta 1) or out (-1) of a layer's cells within its radius.
+  void MarkFootprint(StaticLayer& layer, const Eigen::AlignedBox2d& box, int delta) const;
   bool ParkedClear(const Eigen::Vector2d& p, double radius) const;
   // Whether the grid cell whose centre is `offset` from a robot meets its
-  // load at this heading; whether the load is clear of the parked robots.
-  bool LoadCellTouched(const Eigen::Vector2d& offset, double heading, const Eigen::Vector2d& load) const;
+  // load at this heading (cos, sin); whether the load is clear of the parked robots.
+  bool LoadCellTouched(const Eigen::Vector2d& offset, const Eigen::Vector2d& heading, const Eigen::Vector2d& load) const;
   bool LoadParkedClear(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const;
   int CellOf(double v, int axis) const;
   // The shortest 8-connected way over free cells (no corner cutting) from
@@ -182,7 +192,7 @@ class FloorPlanner {
   std::vector<Eigen::Vector2d> parked_;  // SetParked's, then the fixed ones
   std::vector<Eigen::Vector2d> fixed_;
   std::vector<char> blocked_;
-  mutable std::deque<std::pair<double, std::vector<char>>> static_grids_;  // by radius (references stay valid)
+  mutable std::deque<StaticLayer> static_grids_;  // by radius (references stay valid)
   // The lattice's states (cell * kHeadings + heading), reused between plans:
   // a state belongs to the current plan when its stamp is the plan's.
   struct LatticeState {
@@ -194,7 +204,8 @@ class FloorPlanner {
   mutable std::uint32_t lattice_stamp_{0};
   // Per state, whether the load fits there and turns on to the next heading
   // among the walls and placed parts (kTested/kFree/kTurnTested/kTurnFree
-  // bits), for the load `lattice_load_`: kept while the placed parts stay.
+  // bits), for the load `lattice_load_`: kept while the placed parts stay
+  // (SetPlaced drops it).
   mutable std::vector<std::uint8_t> lattice_static_;
   mutable Eigen::Vector2d lattice_load_{Eigen::Vector2d::Zero()};
 };

@@ -441,9 +441,13 @@ bool GroundTeam::StepWithin(RobotId robot, const Eigen::Vector2d& to, double wit
 std::optional<RobotId> GroundTeam::WouldShutIn(const Eigen::AlignedBox2d& foot, int placer, bool idle_too) {
   ScopedTimer timed(times_.paths_s);
   planner_.SetParked({});
-  const std::vector<char> before = planner_.ConnectedCells(map_.depot, kNoExtraObstacle);
   const std::vector<char> after = planner_.ConnectedCells(map_.depot, foot);
-  auto trapped = [&](const Eigen::Vector2d& p) { return planner_.InCells(before, p) && !planner_.InCells(after, p); };
+  std::vector<char> before;  // the floor open to the depot now: only when a robot is off `after`
+  auto trapped = [&](const Eigen::Vector2d& p) {
+    if (planner_.InCells(after, p)) return false;
+    if (before.empty()) before = planner_.ConnectedCells(map_.depot, kNoExtraObstacle);
+    return planner_.InCells(before, p);
+  };
   for (int k = 0; k < na(); ++k) {
     if (k != placer && !lost_a_[k] && (idle_too || A(k).working) && trapped(A(k).position)) return Assembler(k);
   }

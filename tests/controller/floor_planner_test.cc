@@ -109,5 +109,45 @@ TEST(FloorPlanner, ACorridorNarrowerThanTheLoadIsClosedToIt) {
   EXPECT_FALSE(planner.PlanCarrying(w.depot, 0.0, LoadExtent(w.blueprint->type_of(0)), {2.5, 0.0}, w.robots.reach));
 }
 
+// The lattice keeps which of its states leave the load clear of the placed
+// parts; a part placed since is in the way of the next plan. A crate in the
+// corridor, against one wall, leaves room for a robot but not for
+// a plank 0.4 m wide. (The lattice once kept those states across
+// placements: the plank went on through the corridor the crate had closed.)
+TEST(FloorPlanner, ALatticePlanSeesThePartsPlacedSinceTheLastOne) {
+  const models::World w = models::LoadWorldText(R"(name: corridor
+blueprint:
+  types:
+    plank: {box: [1.0, 0.4, 0.05], mass: 2.0}
+    crate: {box: [0.1, 0.1, 0.1], mass: 1.0}
+  parts:
+    - {id: plank, type: plank, at: [2.5, 0, 0.025], rot: [0, 0, 90]}
+    - {id: crate, type: crate, at: [0, 0.21, 0.05]}
+site: {min: [1.3, -1.3], max: [3.7, 1.3]}
+depot: [-3, 0]
+robots: {assembly: 1, delivery: 1, radius: 0.1, reach: 0.6}
+walls:
+  - {box: [2.0, 0.1, 0.6], at: [0, 0.35, 0.3]}
+  - {box: [2.0, 0.1, 0.6], at: [0, -0.35, 0.3]}
+  - {box: [0.1, 1.2, 0.6], at: [1.05, 0.9, 0.3]}
+  - {box: [0.1, 1.2, 0.6], at: [1.05, -0.9, 0.3]}
+  - {box: [3.0, 0.1, 0.6], at: [2.5, 1.55, 0.3]}
+  - {box: [3.0, 0.1, 0.6], at: [2.5, -1.55, 0.3]}
+  - {box: [0.1, 3.2, 0.6], at: [4.05, 0, 0.3]}
+)",
+                                                "corridor.yaml", ".");
+  const Eigen::Vector2d plank = LoadExtent(w.blueprint->type_of(0));
+  FloorPlanner planner(w);
+  ASSERT_TRUE(planner.PlanCarrying(w.depot, M_PI / 2, plank, {2.5, 0.0}, w.robots.reach).has_value());
+  std::vector<char> placed(w.blueprint->size(), 0);
+  placed[1] = 1;  // the crate in the corridor
+  planner.SetPlaced(placed);
+  EXPECT_TRUE(planner.Plan(w.depot, {2.5, 0.0}, w.robots.reach).has_value());
+  EXPECT_FALSE(planner.PlanCarrying(w.depot, M_PI / 2, plank, {2.5, 0.0}, w.robots.reach).has_value());
+  placed[1] = 0;  // and taken away again: open
+  planner.SetPlaced(placed);
+  EXPECT_TRUE(planner.PlanCarrying(w.depot, M_PI / 2, plank, {2.5, 0.0}, w.robots.reach).has_value());
+}
+
 }  // namespace
 }  // namespace cobuild::controller
