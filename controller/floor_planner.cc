@@ -105,16 +105,34 @@ void FloorPlanner::SetPlaced(std::span<const char> placed) {
   if (placed_.size() == placed.size() && std::equal(placed.begin(), placed.end(), placed_.begin())) return;
   if (placed_.size() != placed.size()) {
     static_grids_.clear();
+    lattice_static_.clear();
   } else {
-    // the grids built so far follow the parts that came and went
+    // the grids built so far follow the parts that came and went, and the
+    // lattice forgets what it found about the states near them
     for (std::size_t v = 0; v < placed.size(); ++v) {
       if (static_cast<bool>(placed[v]) == static_cast<bool>(placed_[v]) || !InTheWayOfRobots(bounds_[v])) continue;
       for (StaticLayer& layer : static_grids_) MarkFootprint(layer, Footprint(bounds_[v]), placed[v] ? 1 : -1);
+      ForgetLatticeNear(Footprint(bounds_[v]));
     }
   }
   placed_.assign(placed.begin(), placed.end());
-  lattice_static_.clear();  // the lattice's free states were tested among the parts placed before
   Rebuild();
+}
+
+void FloorPlanner::ForgetLatticeNear(const Eigen::AlignedBox2d& box) const {
+  for (auto& [load, flags] : lattice_static_) {
+    // a state's load meets the cells within its half diagonal and a cell of
+    // the robot's (PlanLattice's stamps), and the box marks the cells within
+    // the clearance of it: a cell more to spare for the cells' own extent
+    const double grow = settings_.clearance + 0.5 * load.norm() + 3 * settings_.cell;
+    const int x0 = std::max(0, CellOf(box.min().x() - grow, 0)), x1 = std::min(nx_ - 1, CellOf(box.max().x() + grow, 0));
+    const int y0 = std::max(0, CellOf(box.min().y() - grow, 1)), y1 = std::min(ny_ - 1, CellOf(box.max().y() + grow, 1));
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        std::fill_n(flags.begin() + static_cast<std::ptrdiff_t>(Index(x, y)) * kHeadings, kHeadings, 0);
+      }
+    }
+  }
 }
 
 void FloorPlanner::SetParked(std::vector<Eigen::Vector2d> robots) {
@@ -347,16 +365,24 @@ bool FloorPlanner::IsGoal(int at, const Eigen::Vector2d& target, double reach, c
   return keep_clear == nullptr || BoxDistance(*keep_clear, c) > settings_.radius + settings_.clearance;
 }
 
-std::vector<int> FloorPlanner::Search(int start, const std::function<bool(int)>& blocked,
-                                      const std::function<bool(int)>& is_goal, const Eigen::Vector2d& target,
-                                      double reach) const {
+template <class BlockedFn, class GoalFn>
+std::vector<int> FloorPlanner::Search(int start, const BlockedFn& blocked, const GoalFn& is_goal,
+                                      const Eigen::Vector2d& target, double reach) const {
   auto heuristic = [&](int at) { return std::max(0.0, (Centre(at % nx_, at / nx_) - target).norm() - reach); };
   const std::size_t n = static_cast<std::size_t>(nx_) * ny_;
-  std::vector<double> cost(n, std::numeric_limits<double>::infinity());
-  std::vector<int> parent(n, -1);
+  // the cells' costs and parents, reused between searches: a cell's are
+  // this search's when its stamp is
+  if (search_.size() != n) search_.assign(n, {});
+  if (++search_stamp_ == 0) {  // the stamps wrapped round: forget them all
+    search_.assign(n, {});
+    search_stamp_ = 1;
+  }
+  auto cost = [&](int at) {
+    return search_[at].stamp == search_stamp_ ? search_[at].cost : std::numeric_limits<double>::infinity();
+  };
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  cost[start] = 0.0;
+  search_[start] = {search_stamp_, 0.0, -1};
   open.push({heuristic(start), start});
   int goal = -1;
   while (!open.empty()) {
@@ -364,28 +390,27 @@ std::vector<int> FloorPlanner::Search(int start, const std::function<bool(int)>&
     const double f = open.top().first;
     const int at = open.top().second;
     open.pop();
-    if (f > cost[at] + heuristic(at) + 1e-12) continue;  // stale
+    if (f > cost(at) + heuristic(at) + 1e-12) continue;  // stale
     if (is_goal(at)) {
       goal = at;
       break;
     }
     ForEachStep(at, nx_, ny_, settings_.cell, [&](int q) { return !blocked(q); }, [&](int q, double step) {
-      const double c = cost[at] + step;
-      if (c < cost[q]) {
-        cost[q] = c;
-        parent[q] = at;
+      const double c = cost(at) + step;
+      if (c < cost(q)) {
+        search_[q] = {search_stamp_, c, at};
         open.push({c + heuristic(q), q});
       }
     });
   }
   std::vector<int> cells;
-  for (int at = goal; at >= 0; at = parent[at]) cells.push_back(at);
+  for (int at = goal; at >= 0; at = search_[at].parent) cells.push_back(at);
   std::reverse(cells.begin(), cells.end());
   return cells;
 }
 
-FloorPath FloorPlanner::Shortcut(const Eigen::Vector2d& from, const std::vector<int>& cells,
-                                 const std::function<bool(const Eigen::Vector2d&)>& free) const {
+template <class FreeFn>
+FloorPath FloorPlanner::Shortcut(const Eigen::Vector2d& from, const std::vector<int>& cells, const FreeFn& free) const {
   std::vector<Eigen::Vector2d> points{from};
   for (int at : cells) points.push_back(Centre(at % nx_, at / nx_));
   // keep a waypoint only where the straight line to the next would leave free cells
@@ -441,9 +466,15 @@ bool FloorPlanner::LoadCellTouched(const Eigen::Vector2d& offset, const Eigen::V
 bool FloorPlanner::LoadParkedClear(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const {
   const Eigen::AlignedBox2d rect(-0.5 * load, 0.5 * load);
   const double d = world_->robots.radius + settings_.clearance;
-  const Eigen::Vector2d h = HeadingOf(heading);
-  return std::all_of(parked_.begin(), parked_.end(),
-                     [&](const Eigen::Vector2d& q) { return BoxDistance(rect, IntoLoadFrame(q - p, h)) > d; });
+  // a robot farther than the load's half diagonal and d is clear of it at
+  // any heading (1 nm spare for rounding): the turned test only for the near ones
+  const double far = 0.5 * load.norm() + d + 1e-9;
+  std::optional<Eigen::Vector2d> h;
+  return std::all_of(parked_.begin(), parked_.end(), [&](const Eigen::Vector2d& q) {
+    if ((q - p).squaredNorm() > far * far) return true;
+    if (!h) h = HeadingOf(heading);
+    return BoxDistance(rect, IntoLoadFrame(q - p, *h)) > d;
+  });
 }
 
 bool FloorPlanner::FreeCarrying(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const {
@@ -526,36 +557,15 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     return true;
   };
   const std::size_t states = static_cast<std::size_t>(nx_) * ny_ * K;
-  if (lattice_static_.size() != states || lattice_load_ != load) {
-    lattice_static_.assign(states, 0);
-    lattice_load_ = load;
-  }
+  auto cached = std::find_if(lattice_static_.begin(), lattice_static_.end(),
+                             [&](const auto& entry) { return entry.first == load; });
+  if (cached == lattice_static_.end()) cached = lattice_static_.insert(cached, {load, std::vector<std::uint8_t>(states, 0)});
+  std::vector<std::uint8_t>& flags = cached->second;
   enum : std::uint8_t { kTested = 1, kFree = 2, kTurnTested = 4, kTurnFree = 8 };
   auto static_free = [&](int at, int k) {
-    std::uint8_t& f = lattice_static_[static_cast<std::size_t>(at) * K + k];
+    std::uint8_t& f = flags[static_cast<std::size_t>(at) * K + k];
     if (!(f & kTested)) f = static_cast<std::uint8_t>(f | kTested | (clear(at, k * S) ? kFree : 0));
     return (f & kFree) != 0;
-  };
-  // the robots: parked ones stand in the way of the body and the load
-  auto free_state = [&](int at, int k) {
-    return static_free(at, k) && !blocked_[at] && LoadParkedClear(Centre(at % nx_, at / nx_), k * step, load);
-  };
-  // a turn of one lattice step at cell `at`, from k towards k + dk
-  auto turn_free = [&](int at, int k, int dk) {
-    const int lower = dk > 0 ? k : (k + K - 1) % K;  // the turn from `lower` to lower + 1
-    std::uint8_t& f = lattice_static_[static_cast<std::size_t>(at) * K + lower];
-    if (!(f & kTurnTested)) {
-      bool ok = true;
-      for (int m = 1; m < S && ok; ++m) ok = clear(at, lower * S + m);
-      f = static_cast<std::uint8_t>(f | kTurnTested | (ok ? kTurnFree : 0));
-    }
-    if (!(f & kTurnFree) || !free_state(at, (k + dk + K) % K)) return false;
-    if (parked_.empty()) return true;
-    const Eigen::Vector2d c = Centre(at % nx_, at / nx_);
-    for (int m = 1; m < S; ++m) {
-      if (!LoadParkedClear(c, (lower * S + m) * step / S, load)) return false;
-    }
-    return true;
   };
   if (lattice_.size() != states) lattice_.assign(states, {});
   if (++lattice_stamp_ == 0) {
@@ -566,6 +576,35 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     LatticeState& st = lattice_[static_cast<std::size_t>(s)];
     if (st.stamp != lattice_stamp_) st = {lattice_stamp_, std::numeric_limits<float>::infinity(), -1};
     return st;
+  };
+  // the robots: parked ones stand in the way of the body and the load (they
+  // stand still while a plan is made: each state is tested once a plan)
+  auto free_state = [&](int at, int k) {
+    LatticeState& st = state(static_cast<std::int64_t>(at) * K + k);
+    if (st.free == 0) {
+      st.free = static_free(at, k) && !blocked_[at] && LoadParkedClear(Centre(at % nx_, at / nx_), k * step, load) ? 1 : 2;
+    }
+    return st.free == 1;
+  };
+  // a turn of one lattice step at cell `at`, from k towards k + dk
+  auto turn_free = [&](int at, int k, int dk) {
+    const int lower = dk > 0 ? k : (k + K - 1) % K;  // the turn from `lower` to lower + 1
+    std::uint8_t& f = flags[static_cast<std::size_t>(at) * K + lower];
+    if (!(f & kTurnTested)) {
+      bool ok = true;
+      for (int m = 1; m < S && ok; ++m) ok = clear(at, lower * S + m);
+      f = static_cast<std::uint8_t>(f | kTurnTested | (ok ? kTurnFree : 0));
+    }
+    if (!(f & kTurnFree) || !free_state(at, (k + dk + K) % K)) return false;
+    if (parked_.empty()) return true;
+    LatticeState& st = state(static_cast<std::int64_t>(at) * K + lower);
+    if (st.turn == 0) {
+      const Eigen::Vector2d c = Centre(at % nx_, at / nx_);
+      bool ok = true;
+      for (int m = 1; m < S && ok; ++m) ok = LoadParkedClear(c, (lower * S + m) * step / S, load);
+      st.turn = ok ? 1 : 2;
+    }
+    return st.turn == 1;
   };
   const double turn_cost = step * world_->robots.speed / (world_->robots.turn_rate * M_PI / 180.0);  // m of driving
   int sx = CellOf(from.x(), 0), sy = CellOf(from.y(), 1);

@@ -162,6 +162,9 @@ class FloorPlanner {
   const std::vector<char>& StaticGrid(double radius) const;
   // Counts a footprint in (delta 1) or out (-1) of a layer's cells within its radius.
   void MarkFootprint(StaticLayer& layer, const Eigen::AlignedBox2d& box, int delta) const;
+  // Drops what the lattice found about the states whose load a part with
+  // this footprint, come or gone, may meet.
+  void ForgetLatticeNear(const Eigen::AlignedBox2d& box) const;
   bool ParkedClear(const Eigen::Vector2d& p, double radius) const;
   // Whether the grid cell whose centre is `offset` from a robot meets its
   // load at this heading (cos, sin); whether the load is clear of the parked robots.
@@ -170,12 +173,14 @@ class FloorPlanner {
   int CellOf(double v, int axis) const;
   // The shortest 8-connected way over free cells (no corner cutting) from
   // `start` to a goal cell, as cell indices, start first; empty when none.
-  std::vector<int> Search(int start, const std::function<bool(int)>& blocked, const std::function<bool(int)>& is_goal,
-                          const Eigen::Vector2d& target, double reach) const;
+  // blocked(cell) and is_goal(cell) say which cells are free and which end it.
+  template <class BlockedFn, class GoalFn>
+  std::vector<int> Search(int start, const BlockedFn& blocked, const GoalFn& is_goal, const Eigen::Vector2d& target,
+                          double reach) const;
   // The waypoints of `cells` (from `from`) after shortcuts along which
   // `free` holds at every sample.
-  FloorPath Shortcut(const Eigen::Vector2d& from, const std::vector<int>& cells,
-                     const std::function<bool(const Eigen::Vector2d&)>& free) const;
+  template <class FreeFn>
+  FloorPath Shortcut(const Eigen::Vector2d& from, const std::vector<int>& cells, const FreeFn& free) const;
   bool IsGoal(int at, const Eigen::Vector2d& target, double reach, const Eigen::AlignedBox2d* keep_clear,
               const std::vector<char>* goal_cells) const;
   std::optional<FloorPath> PlanLattice(const Eigen::Vector2d& from, double heading, const Eigen::Vector2d& load,
@@ -199,15 +204,25 @@ class FloorPlanner {
     std::uint32_t stamp{0};
     float cost{0.0f};
     std::int32_t parent{-1};
+    std::uint8_t free{0};  // 0 not tested in this plan, 1 free, 2 not
+    std::uint8_t turn{0};  // the same for its load turning on to the next heading past the parked robots
   };
   mutable std::vector<LatticeState> lattice_;
   mutable std::uint32_t lattice_stamp_{0};
-  // Per state, whether the load fits there and turns on to the next heading
-  // among the walls and placed parts (kTested/kFree/kTurnTested/kTurnFree
-  // bits), for the load `lattice_load_`: kept while the placed parts stay
-  // (SetPlaced drops it).
-  mutable std::vector<std::uint8_t> lattice_static_;
-  mutable Eigen::Vector2d lattice_load_{Eigen::Vector2d::Zero()};
+  // Search's cells (cost and parent), reused between searches: a cell is
+  // the current search's when its stamp is.
+  struct SearchCell {
+    std::uint32_t stamp{0};
+    double cost{0.0};
+    std::int32_t parent{-1};
+  };
+  mutable std::vector<SearchCell> search_;
+  mutable std::uint32_t search_stamp_{0};
+  // Per load extent (LoadExtent) and state, whether the load fits there and
+  // turns on to the next heading among the walls and placed parts
+  // (kTested/kFree/kTurnTested/kTurnFree bits): kept while the placed parts
+  // stay (SetPlaced drops them near the parts that changed).
+  mutable std::vector<std::pair<Eigen::Vector2d, std::vector<std::uint8_t>>> lattice_static_;
 };
 
 }  // namespace cobuild::controller
