@@ -39,6 +39,8 @@ timed() {  # NAME COMMAND...: runs it, recording its wall time in OUT/times.txt
 # Fig. 4's layout: the solid box filling the end of the hallway (built from
 # the back), its reachability derived for ground robots
 "$cobuild" generate solid-box --size 5 --layers 4 --hallway-width 1.0 --output "$out/solid_box_fill.yaml"
+# the same for the empty box: the shipped one's 6 x 6 x 4 blocks filling the hallway's end
+"$cobuild" generate empty-box --size 6 --layers 4 --hallway-width 1.2 --output "$out/empty_box_fill.yaml"
 
 stamp "III-C: partitions"
 : > "$out/partition.jsonl"
@@ -75,12 +77,11 @@ timed board_box "$cobuild" sweep worlds/board_box.yaml --assembly 2 --delivery 2
   --out "$out/board_box" -j "$jobs"
 
 stamp "V: the full matrix, 1-5 x 1-5 robots, $matrix_runs runs each, three worlds"
-# the solid box as in Fig. 4; the empty box with lanes round it (filling the
-# hallway, its back wall is out of every robot's reach: the generator refuses it)
+# both boxes as in Fig. 4, filling the end of the hallway, and the airplane
 for w in solid_box empty_box airplane; do
   [ "$matrix_runs" -gt 0 ] || break  # MATRIX_RUNS=0: no matrix
-  world=worlds/$w.yaml
-  [ "$w" = solid_box ] && world=$out/solid_box_fill.yaml
+  world=$out/${w}_fill.yaml
+  [ "$w" = airplane ] && world=worlds/airplane.yaml
   timed "matrix_$w" "$cobuild" sweep "$world" --assembly 1-5 --delivery 1-5 --runs "$matrix_runs" --seed 1 \
     --out "$out/matrix_$w" -j "$jobs"
 done

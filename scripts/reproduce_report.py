@@ -221,6 +221,13 @@ def main():
         w(f"| {layout} | {f['avail_ratio']} ({f['avail_p']}) | {f['thr_ratio']} ({f['thr_p']}) | "
           f"{f['span_ratio']} ({f['span_p']}) |")
     w("")
+    # the file's part order: the same box with its parts listed in another order
+    def ratio(key, o):
+        a, b = f5["fill"][key][o], f5["shuffled"][key][o]
+        return f"{sum(b) / len(b) / (sum(a) / len(a)):.3f} (p {p_value(a, b)})" if a and b else "n/a"
+    w("The part order of the file, shuffled against as generated (mean availability, makespan): "
+      + "; ".join(f"{o} {ratio('avail', o)}, {ratio('span', o)}" for o in ("mass", "uniform")) + ".")
+    w("")
     early = {layout: availability_early(out, layout) for layout, _ in layouts}
     w("Over the first half of each run (where the curves differ most): mean availability "
       + "; ".join(f"{layout} mass {mean_sd(early[layout]['mass'])}, uniform {mean_sd(early[layout]['uniform'])} "
@@ -313,7 +320,7 @@ def main():
     w("| --- | --- | --- | --- | --- |")
     failures = []
     total_wall = 0
-    for name, label in (("solid_box", "solid box, Fig. 4 layout"), ("empty_box", "empty box (shipped)"),
+    for name, label in (("solid_box", "solid box, Fig. 4 layout"), ("empty_box", "empty box, Fig. 4 layout"),
                         ("airplane", "airplane")):
         r = rows(os.path.join(out, f"matrix_{name}"))
         okn = sum(1 for x in r if x["status"] == "ok")
@@ -327,22 +334,25 @@ def main():
     w(f"Whole matrix: {total_wall} s ({total_wall / 3600:.2f} h) with `-j {a.jobs}` on this machine, "
       f"{a.matrix_runs} runs a combination.")
     if a.matrix_runs < 50 and total_wall > 0:
-        w(f"The paper's 50 runs a combination would take about {total_wall * 50 / a.matrix_runs / 3600:.1f} h at "
-          "that rate (not run): over the 2 hours the experiments issue asks for; the airplane's runs are most of it.")
+        estimate = total_wall * 50 / a.matrix_runs
+        verdict = "within" if estimate <= 7200 else "over"
+        w(f"The paper's 50 runs a combination would take about {estimate / 3600:.2f} h at that rate "
+          f"(an extrapolation, not run): {verdict} the 2 hours the experiments issue asks for.")
     w("")
     if failures:
         w("Runs that did not complete, each with the command that reproduces it:")
         w("")
         for name, x in failures[:40]:
-            world = "worlds/airplane.yaml" if name == "airplane" else (
-                "worlds/empty_box.yaml" if name == "empty_box" else "solid_box_fill.yaml")
+            world = "worlds/airplane.yaml" if name == "airplane" else f"{name}_fill.yaml"
             w(f"- {name} {x['assembly']} + {x['delivery']}, seed {x['seed']} ({x['ordering']}): {x['status']}, "
               f"{x['placed']}/{x['parts']} placed, {x['violations']} violations: "
               f"`cobuild run {world} --assembly {x['assembly']} --delivery {x['delivery']} --seed {x['seed']}`")
         if len(failures) > 40:
             w(f"- ... and {len(failures) - 40} more (`runs.csv` of each matrix directory)")
         w("")
-    w(f"Command: `cobuild sweep WORLD --assembly 1-5 --delivery 1-5 --runs {a.matrix_runs} --seed 1 --out DIR -j {a.jobs}`.")
+    w(f"Command: `cobuild sweep WORLD --assembly 1-5 --delivery 1-5 --runs {a.matrix_runs} --seed 1 --out DIR -j {a.jobs}`; "
+      "the boxes: `cobuild generate solid-box --size 5 --layers 4 --hallway-width 1.0 --output solid_box_fill.yaml`, "
+      "`cobuild generate empty-box --size 6 --layers 4 --hallway-width 1.2 --output empty_box_fill.yaml`.")
     w("")
     text = "\n".join(L) + "\n"
     analysis = os.path.join(os.path.dirname(os.path.abspath(__file__)), "reproduction_analysis.md")
