@@ -559,7 +559,15 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   const std::size_t states = static_cast<std::size_t>(nx_) * ny_ * K;
   auto cached = std::find_if(lattice_static_.begin(), lattice_static_.end(),
                              [&](const auto& entry) { return entry.first == load; });
-  if (cached == lattice_static_.end()) cached = lattice_static_.insert(cached, {load, std::vector<std::uint8_t>(states, 0)});
+  if (cached == lattice_static_.end()) {
+    // a few loads at a time (a byte per state each): the one used longest ago goes first
+    constexpr std::size_t kLoadsKept = 8;
+    if (lattice_static_.size() >= kLoadsKept) lattice_static_.erase(lattice_static_.begin());
+    cached = lattice_static_.insert(lattice_static_.end(), {load, std::vector<std::uint8_t>(states, 0)});
+  } else if (cached + 1 != lattice_static_.end()) {
+    std::rotate(cached, cached + 1, lattice_static_.end());  // the most recent last
+    cached = lattice_static_.end() - 1;
+  }
   std::vector<std::uint8_t>& flags = cached->second;
   enum : std::uint8_t { kTested = 1, kFree = 2, kTurnTested = 4, kTurnFree = 8 };
   auto static_free = [&](int at, int k) {

@@ -221,7 +221,8 @@ class FloorPlanner {
   // Per load extent (LoadExtent) and state, whether the load fits there and
   // turns on to the next heading among the walls and placed parts
   // (kTested/kFree/kTurnTested/kTurnFree bits): kept while the placed parts
-  // stay (SetPlaced drops them near the parts that changed).
+  // stay (SetPlaced drops them near the parts that changed), for the 8 loads
+  // planned with last, the most recent last.
   mutable std::vector<std::pair<Eigen::Vector2d, std::vector<std::uint8_t>>> lattice_static_;
 };
 
