@@ -125,10 +125,9 @@ void FloorPlanner::ForgetLatticeNear(const Eigen::AlignedBox2d& box) const {
     // the robot's (PlanLattice's stamps), and the box marks the cells within
     // the clearance of it: a cell more to spare for the cells' own extent
     const double grow = settings_.clearance + 0.5 * load.norm() + 3 * settings_.cell;
-    const int x0 = std::max(0, CellOf(box.min().x() - grow, 0)), x1 = std::min(nx_ - 1, CellOf(box.max().x() + grow, 0));
-    const int y0 = std::max(0, CellOf(box.min().y() - grow, 1)), y1 = std::min(ny_ - 1, CellOf(box.max().y() + grow, 1));
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
+    const CellSpan span = CellsNear(box, grow);
+    for (int y = span.y0; y <= span.y1; ++y) {
+      for (int x = span.x0; x <= span.x1; ++x) {
         std::fill_n(flags.begin() + static_cast<std::ptrdiff_t>(Index(x, y)) * kHeadings, kHeadings, 0);
       }
     }
@@ -161,12 +160,9 @@ Eigen::Vector2d FloorPlanner::Centre(int x, int y) const {
 
 void FloorPlanner::MarkFootprint(StaticLayer& layer, const Eigen::AlignedBox2d& box, int delta) const {
   const double r = layer.radius + settings_.clearance;
-  const int x0 = std::max(0, static_cast<int>(std::floor((box.min().x() - r - origin_.x()) / settings_.cell)));
-  const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((box.max().x() + r - origin_.x()) / settings_.cell)));
-  const int y0 = std::max(0, static_cast<int>(std::floor((box.min().y() - r - origin_.y()) / settings_.cell)));
-  const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((box.max().y() + r - origin_.y()) / settings_.cell)));
-  for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
+  const CellSpan span = CellsNear(box, r);
+  for (int y = span.y0; y <= span.y1; ++y) {
+    for (int x = span.x0; x <= span.x1; ++x) {
       if (BoxDistance(box, Centre(x, y)) > r) continue;
       const int i = Index(x, y);
       layer.count[i] = static_cast<std::uint16_t>(layer.count[i] + delta);
@@ -199,15 +195,23 @@ int FloorPlanner::CellOf(double v, int axis) const {
   return static_cast<int>(std::floor((v - origin_[axis]) / settings_.cell));
 }
 
+FloorPlanner::CellSpan FloorPlanner::CellsNear(const Eigen::AlignedBox2d& box, double grow) const {
+  // clamped before the cast: a box far off the grid (kNoExtraObstacle) spans no cell
+  auto cell = [&](double v, int axis, int n) {
+    return static_cast<int>(std::clamp(std::floor((v - origin_[axis]) / settings_.cell), -1.0, static_cast<double>(n)));
+  };
+  return {std::max(0, cell(box.min().x() - grow, 0, nx_)), std::min(nx_ - 1, cell(box.max().x() + grow, 0, nx_)),
+          std::max(0, cell(box.min().y() - grow, 1, ny_)), std::min(ny_ - 1, cell(box.max().y() + grow, 1, ny_))};
+}
+
 void FloorPlanner::Rebuild() {
   blocked_ = StaticGrid(settings_.radius);
   // parked robots: discs of the robot radius, grown by this radius
   const double r = settings_.radius + world_->robots.radius + settings_.clearance;
   for (const auto& p : parked_) {
-    const int x0 = std::max(0, CellOf(p.x() - r, 0)), x1 = std::min(nx_ - 1, CellOf(p.x() + r, 0));
-    const int y0 = std::max(0, CellOf(p.y() - r, 1)), y1 = std::min(ny_ - 1, CellOf(p.y() + r, 1));
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
+    const CellSpan span = CellsNear(Eigen::AlignedBox2d(p, p), r);
+    for (int y = span.y0; y <= span.y1; ++y) {
+      for (int x = span.x0; x <= span.x1; ++x) {
         if ((Centre(x, y) - p).squaredNorm() <= r * r) blocked_[Index(x, y)] = 1;
       }
     }
@@ -256,40 +260,33 @@ std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, cons
   std::vector<char> state(blocked_.size());
   for (std::size_t i = 0; i < state.size(); ++i) state[i] = blocked_[i] ? 2 : 0;
   const double r = settings_.radius + settings_.clearance;
-  // the cells under `extra` grown by r (none when it is off the grid, as kNoExtraObstacle)
-  auto cell = [&](double v, int axis, int n) {
-    return static_cast<int>(std::clamp(std::floor((v - origin_[axis]) / settings_.cell), -1.0, static_cast<double>(n)));
-  };
-  const int x0 = std::max(0, cell(extra.min().x() - r, 0, nx_)), x1 = std::min(nx_ - 1, cell(extra.max().x() + r, 0, nx_));
-  const int y0 = std::max(0, cell(extra.min().y() - r, 1, ny_)), y1 = std::min(ny_ - 1, cell(extra.max().y() + r, 1, ny_));
-  for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
+  const CellSpan span = CellsNear(extra, r);
+  for (int y = span.y0; y <= span.y1; ++y) {
+    for (int x = span.x0; x <= span.x1; ++x) {
       if (BoxDistance(extra, Centre(x, y)) <= r) state[Index(x, y)] = 2;
     }
   }
-  std::vector<char> seen(blocked_.size(), 0);
   const int sx = std::clamp(CellOf(from.x(), 0), 0, nx_ - 1);
   const int sy = std::clamp(CellOf(from.y(), 1), 0, ny_ - 1);
-  if (state[Index(sx, sy)] != 0) return seen;
-  std::vector<int> stack{Index(sx, sy)};
-  state[Index(sx, sy)] = 1;
+  std::vector<int> stack;
   auto visit = [&](int q) {
     if (state[q] == 0) {
       state[q] = 1;
       stack.push_back(q);
     }
   };
+  visit(Index(sx, sy));
   while (!stack.empty()) {
     const int at = stack.back();
     stack.pop_back();
-    seen[at] = 1;
     const int x = at % nx_, y = at / nx_;
     if (x + 1 < nx_) visit(at + 1);
     if (x > 0) visit(at - 1);
     if (y + 1 < ny_) visit(at + nx_);
     if (y > 0) visit(at - nx_);
   }
-  return seen;
+  for (char& c : state) c = c == 1 ? 1 : 0;  // the reached cells
+  return state;
 }
 
 std::vector<std::vector<Eigen::Vector2d>> FloorPlanner::RegionsOutside(const std::vector<char>& cells) const {

@@ -171,6 +171,12 @@ class FloorPlanner {
   bool LoadCellTouched(const Eigen::Vector2d& offset, const Eigen::Vector2d& heading, const Eigen::Vector2d& load) const;
   bool LoadParkedClear(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const;
   int CellOf(double v, int axis) const;
+  // The grid cells (inclusive index ranges, clamped to the grid) whose
+  // centres may lie within `grow` of `box`; empty ranges when none does.
+  struct CellSpan {
+    int x0, x1, y0, y1;
+  };
+  CellSpan CellsNear(const Eigen::AlignedBox2d& box, double grow) const;
   // The shortest 8-connected way over free cells (no corner cutting) from
   // `start` to a goal cell, as cell indices, start first; empty when none.
   // blocked(cell) and is_goal(cell) say which cells are free and which end it.
