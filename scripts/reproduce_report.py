@@ -15,7 +15,8 @@ import shutil
 import statistics
 import sys
 
-from scipy.stats import mannwhitneyu
+import numpy
+from scipy.stats import chi2, mannwhitneyu
 
 
 def rows(directory):
@@ -122,9 +123,38 @@ def rebalance_messages(out):
     return worst, per_robot
 
 
+def counts(x):
+    return [int(n) for n in x["placed_per_robot"].split("/")]
+
+
 def spread(x):
-    counts = [int(n) for n in x["placed_per_robot"].split("/")]
-    return (max(counts) - min(counts)) / statistics.mean(counts)
+    c = counts(x)
+    return (max(c) - min(c)) / statistics.mean(c)
+
+
+def random_deal(runs):
+    """Pearson's chi-squared of the parts per robot against parts dealt to the
+    robots uniformly at random (Alg. 3): (chi2, degrees of freedom, p, side).
+    Two-sided: p is small for splits more uneven (side "uneven", the upper
+    tail) or more even ("even", the lower tail) than chance."""
+    stat, df = 0.0, 0
+    for x in runs:
+        c = counts(x)
+        if len(c) < 2:
+            continue
+        e = sum(c) / len(c)
+        stat += sum((n - e) ** 2 / e for n in c)
+        df += len(c) - 1
+    if not df:
+        return stat, df, float("nan"), ""
+    upper, lower = chi2.sf(stat, df), chi2.cdf(stat, df)
+    return stat, df, min(1.0, 2 * min(upper, lower)), "uneven" if upper < lower else "even"
+
+
+def dealt_spreads(parts, robots, draws=100000, seed=1):
+    """Spreads (max - min) / mean of parts dealt to robots uniformly at random."""
+    c = numpy.random.default_rng(seed).multinomial(parts, [1 / robots] * robots, size=draws)
+    return (c.max(axis=1) - c.min(axis=1)) / c.mean(axis=1)
 
 
 def main():
@@ -275,9 +305,30 @@ def main():
         within = sum(1 for s in spreads if s <= 0.06)
         w(f"Spread over {len(spreads)} complete runs: mean {100 * statistics.mean(spreads):.1f} %, "
           f"median {100 * statistics.median(spreads):.1f} %, worst {100 * max(spreads):.1f} %; "
-          f"{within} of {len(spreads)} within the paper's 6 %. cobuild's hull vertex swap balances the partitions' "
-          "demanding mass (the sum of φ over a robot's sites), not their part counts, and each delivery robot "
-          "serves an assembly robot chosen at random (Alg. 3); the count spread was not analysed further.")
+          f"{within} of {len(spreads)} within the paper's 6 %.")
+        w("")
+        ok = [x for x in ap_rows if x["status"] == "ok"]
+        parts = sum(counts(ok[0]))
+        paper = (234 - 220) / (686 / 3)
+        model = dealt_spreads(parts, len(counts(ok[0])))
+        deal = random_deal(ok)
+        matrix = [x for x in rows(os.path.join(out, "matrix_airplane")) if x["status"] == "ok" and int(x["assembly"]) > 1]
+        w("Why: an assembly robot places the parts delivered to it, and each delivery robot chooses the assembly "
+          "robot it serves uniformly at random (Alg. 3), whatever the partition balances (the demanding mass of the "
+          "robots' sites, not their part counts). The counts are then those of parts dealt to the robots at random: "
+          f"for {parts} parts and {len(counts(ok[0]))} robots such a deal ({len(model)} draws) has a spread of "
+          f"mean {100 * model.mean():.1f} %, median {100 * numpy.median(model):.1f} %, and one within the paper's "
+          f"{100 * paper:.1f} % in {100 * (model <= paper).mean():.0f} % of runs. The paper reports one run.")
+        tests = [deal + ("these seeds",)]
+        if matrix:
+            tests.append(random_deal(matrix) + (f"the full matrix's {len(matrix)} complete airplane runs with 2-5 "
+                                                "assembly robots",))
+        differ = sorted({t[3] for t in tests if t[2] < 0.05})
+        verdict = ("agree with the random deal" if not differ else
+                   "differ from the random deal (" + " and ".join(f"more {side} than chance" for side in differ) + ")")
+        w(f"cobuild's counts {verdict} at the 5 % level: Pearson's χ² against it "
+          + " and ".join(f"{t[0]:.1f} on {t[1]} degrees of freedom (two-sided p = {t[2]:.2g}) over {t[4]}"
+                         for t in tests) + ".")
     w("")
     w(f"Command: `cobuild sweep worlds/airplane.yaml --assembly 3 --delivery 2 --seeds 1-{a.airplane_seeds} --out DIR -j {a.jobs}`.")
     w("")

@@ -87,6 +87,9 @@ add_test(NAME cli.sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep.sh ${cli} 
   ${PROJECT_SOURCE_DIR}/scripts ${CMAKE_CURRENT_BINARY_DIR}/sweep)
 add_test(NAME cli.plot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot.sh ${cli} ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep
   ${CMAKE_CURRENT_BINARY_DIR}/plot)
+# docs/REPRODUCTION.md's statistics (scripts/reproduce_report.py; scipy of the system's python)
+add_test(NAME scripts.reproduce_report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/reproduce_report_test.py
+  ${PROJECT_SOURCE_DIR}/scripts ${CMAKE_CURRENT_BINARY_DIR}/reproduce_report)
 # baselines of run and validate: strict and completion-only, tolerances, bad files
 add_test(NAME cli.baseline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/baseline.sh ${cli} ${PROJECT_SOURCE_DIR}/worlds
   ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/baseline)

@@ -253,15 +253,15 @@ TeamFigures PaperTeam::Figures(const RobotWorld& io) const {
 // for a part with φ > 0 (its site must have an owner to be delivered). The
 // partition's choices do not depend on the scale (SPEC §5: ΔH's sign).
 double PaperTeam::PartitionMass(double log2) const {  // of a part whose φ is 2^log2
-                                if (!std::isfinite(log2)) return 0.0;
-                                return std::max(std::exp2(log2 - ref_log2_), std::numeric_limits<double>::min());
-                                }
-                                
-                                // Σ PartitionMass over each site's parts, as (site, mass) for the sites
-                                // whose parts' φ changed since the last call (DemandingMass::TakeChanges);
-                                // every site, against a new reference, when every φ changed or a changed φ
-                                // left 2^±900 of the reference. The list stands until the next call.
-                                const std::vector<std::pair<int, double>>& PaperTeam::SiteMasses() {
+  if (!std::isfinite(log2)) return 0.0;
+  return std::max(std::exp2(log2 - ref_log2_), std::numeric_limits<double>::min());
+}
+
+// Σ PartitionMass over each site's parts, as (site, mass) for the sites
+// whose parts' φ changed since the last call (DemandingMass::TakeChanges);
+// every site, against a new reference, when every φ changed or a changed φ
+// left 2^±900 of the reference. The list stands until the next call.
+const std::vector<std::pair<int, double>>& PaperTeam::SiteMasses() {
   ScopedTimer ordering(times_.ordering_s);
   bool all = false;
   const std::vector<PartIndex>& changed = mass_.TakeChanges(&all);
