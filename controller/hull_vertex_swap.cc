@@ -481,9 +481,9 @@ class PartitionAgent {
         RefuseSwap(c.site, c.give, nb, nullptr);
         continue;
       }
-      std::vector<int> grown = geometry_.HullWith(my_rest, c.site);
-      const std::vector<int> their_grown = geometry_.HullWith(their_rest, c.give);  // from their hull: the donor re-checks
-      if (geometry_.HullsMeet(grown, their_grown)) {
+      // the two grown hulls (theirs from their hull: the donor re-checks), as
+      // point sets: my new hull's vertices are found only for the request
+      if (geometry_.HullsMeet(geometry_.GrownHullPoints(my_rest, c.site), geometry_.GrownHullPoints(their_rest, c.give))) {
         RefuseSwap(c.site, c.give, nb, nullptr);
         continue;
       }
@@ -496,7 +496,7 @@ class PartitionAgent {
         RefuseSwap(c.site, c.give, nb, &neighbours_[static_cast<std::size_t>(k)]);
         continue;
       }
-      return Request{id_, nb.from, c.site, m_self, std::move(grown), c.give,
+      return Request{id_, nb.from, c.site, m_self, geometry_.HullWith(my_rest, c.site), c.give,
                      sites_[c.site].mass - sites_[c.give].mass};
     }
     return std::nullopt;

@@ -345,7 +345,25 @@ std::vector<int> PartitionGeometry::HullWithout(const std::vector<int>& hull, in
     // degenerate (collinear) hull, which Hull() keeps as its two end points
     return n >= 3 ? hull : everything_else();
   }
-  if (!planar_ || n < 3) return everything_else();
+  if (!planar_) {
+    // a site within touching distance of the other vertices' hull lies
+    // within it of every larger set's hull, so it is no vertex of the rest
+    std::vector<int> candidates;
+    candidates.reserve(sites.size());
+    for (int s : hull) {
+      if (s != site) candidates.push_back(s);
+    }
+    const std::size_t others = candidates.size();
+    const std::span<const int> other_vertices(candidates.data(), others);
+    std::vector<int> outside;
+    for (int s : sites) {
+      if (s == site || std::binary_search(hull.begin(), hull.end(), s)) continue;  // a 3-D hull is ascending
+      if (PointDistance(points_[s], other_vertices) > kTouch3d) outside.push_back(s);
+    }
+    candidates.insert(candidates.end(), outside.begin(), outside.end());
+    return Hull(candidates);
+  }
+  if (n < 3) return everything_else();
   const std::size_t k = static_cast<std::size_t>(at - hull.begin());
   const int prev = hull[(k + n - 1) % n], next = hull[(k + 1) % n];
   const Grid& a = grid_[prev];
@@ -453,6 +471,17 @@ std::vector<int> PartitionGeometry::Hull(std::span<const int> sites) const {
   // (farther than kTouch3d). One that stands out of all the others by more
   // than that along its direction from their centroid is (it is extreme
   // there): GJK only for the rest
+  // a point listed twice, or two at the same place, count once (the lowest
+  // index), as in the plane: else each would lie on the hull of the others
+  std::sort(pts.begin(), pts.end(), [&](int a, int b) {
+    const Eigen::Vector3d& p = points_[a];
+    const Eigen::Vector3d& q = points_[b];
+    if (p.x() != q.x()) return p.x() < q.x();
+    if (p.y() != q.y()) return p.y() < q.y();
+    if (p.z() != q.z()) return p.z() < q.z();
+    return a < b;
+  });
+  pts.erase(std::unique(pts.begin(), pts.end(), [&](int a, int b) { return points_[a] == points_[b]; }), pts.end());
   std::sort(pts.begin(), pts.end());
   if (pts.size() <= 2) return pts;
   std::vector<int> out;
@@ -527,9 +556,21 @@ std::vector<int> PartitionGeometry::HullWith(const std::vector<int>& hull, int s
   return out;
 }
 
+std::vector<int> PartitionGeometry::GrownHullPoints(const std::vector<int>& hull, int site) const {
+  if (planar_) return HullWith(hull, site);
+  std::vector<int> points;
+  points.reserve(hull.size() + 1);
+  const auto at = std::lower_bound(hull.begin(), hull.end(), site);
+  points.insert(points.end(), hull.begin(), at);
+  if (at == hull.end() || *at != site) points.push_back(site);
+  points.insert(points.end(), at, hull.end());
+  return points;
+}
+
 std::vector<int> PartitionGeometry::HullCap(const std::vector<int>& hull, int site) const {
   const std::size_t n = hull.size();
-  if (!planar_ || n < 3) return HullWith(hull, site);
+  if (!planar_) return GrownHullPoints(hull, site);
+  if (n < 3) return HullWith(hull, site);
   const Grid& p = grid_[site];
   EdgeFlags visible(n);
   std::size_t seen = 0;

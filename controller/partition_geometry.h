@@ -31,19 +31,29 @@ class PartitionGeometry {
   /// O(|hull|) insertion, with the same result as Hull().
   std::vector<int> HullWith(const std::vector<int>& hull, int site) const;
 
+  /// A vertex list whose convex hull is that of HullWith(hull, site), for the
+  /// tests that take one (HullsMeet, Intersect, Distance): in the plane
+  /// HullWith itself (HullsMeet wants the polygon); in 3-D the hull's
+  /// vertices and the site, ascending, without finding which of them stay
+  /// vertices (GJK takes any point set and meets the same hull).
+  std::vector<int> GrownHullPoints(const std::vector<int>& hull, int site) const;
+
   /// What HullWith(hull, site) adds to the hull, within its hull: the
   /// triangle of the site and the two ends of the chain of edges it sees
   /// (empty when the site is inside). A
   /// hull disjoint from another stays so after the growth iff this cap does:
   /// a small polygon to test instead of the whole grown hull. Outside the
-  /// plane, and for hulls of fewer than 3 vertices, the whole grown hull.
+  /// plane the whole grown hull (GrownHullPoints), for hulls of fewer than 3
+  /// vertices HullWith.
   std::vector<int> HullCap(const std::vector<int>& hull, int site) const;
 
   /// Hull(sites \ {site}) for `hull` = Hull(sites), where `sites` is ascending
   /// and `member` tells membership of it: the same result as Hull(). In the
   /// plane only the sites in the triangle that the removed vertex spans with
   /// its two neighbours can become vertices, and a grid over all sites finds
-  /// them, so a large partition is not sorted again.
+  /// them, so a large partition is not sorted again. In 3-D only the sites
+  /// outside the hull of the other vertices can (one point test each), and
+  /// the hull is found among those and the other vertices.
   std::vector<int> HullWithout(const std::vector<int>& hull, int site, std::span<const int> sites,
                                const std::vector<char>& member) const;
 

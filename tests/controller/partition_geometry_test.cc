@@ -238,6 +238,70 @@ TEST(PartitionGeometry, HullWithoutEqualsHull) {
   }
 }
 
+// 3-D (the cone space): half the points on a coarse grid (coplanar and
+// collinear runs, where the touching tolerance decides), half anywhere.
+std::vector<Eigen::Vector3d> Points3d(std::mt19937& rng, int n) {
+  std::uniform_real_distribution<double> u(0, 4);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+    pts.push_back(i % 2 ? Eigen::Vector3d(p.array().round()) : p);
+  }
+  return pts;
+}
+
+TEST(PartitionGeometry, HullWithoutEqualsHullIn3d) {
+  std::mt19937 rng(21);
+  const PartitionGeometry g(Points3d(rng, 300), false);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<int> set;
+    for (int k = 0; k < 2 + trial % 40; ++k) set.push_back(static_cast<int>(rng() % g.size()));
+    std::sort(set.begin(), set.end());
+    set.erase(std::unique(set.begin(), set.end()), set.end());
+    std::vector<char> member(g.size(), 0);
+    for (int s : set) member[static_cast<std::size_t>(s)] = 1;
+    const std::vector<int> hull = g.Hull(set);
+    const int gone = trial % 3 == 0 ? set[rng() % set.size()] : hull[rng() % hull.size()];
+    std::vector<int> rest;
+    for (int s : set) {
+      if (s != gone) rest.push_back(s);
+    }
+    ASSERT_EQ(g.HullWithout(hull, gone, set, member), g.Hull(rest)) << trial;
+  }
+}
+
+// GrownHullPoints is the grown hull's point set: its hull is HullWith's,
+// and it meets what HullWith meets (in the plane it is HullWith).
+TEST(PartitionGeometry, GrownHullPointsSpanTheGrownHull) {
+  std::mt19937 rng(23);
+  const PartitionGeometry g(Points3d(rng, 300), false);
+  // the points within 1.2 of a random one: hulls near each other
+  auto cluster = [&] {
+    const Eigen::Vector3d c = g.point(static_cast<int>(rng() % g.size()));
+    std::vector<int> set;
+    for (int s = 0; s < static_cast<int>(g.size()); ++s) {
+      if ((g.point(s) - c).norm() < 1.2) set.push_back(s);
+    }
+    return g.Hull(set);
+  };
+  int meets = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::vector<int> h = cluster(), x = cluster();
+    const int site = static_cast<int>(rng() % g.size());
+    const std::vector<int> points = g.GrownHullPoints(h, site);
+    ASSERT_TRUE(std::is_sorted(points.begin(), points.end()));
+    ASSERT_EQ(g.Hull(points), g.HullWith(h, site)) << trial;
+    const bool grown_meets = g.HullsMeet(g.HullWith(h, site), x);
+    ASSERT_EQ(g.HullsMeet(points, x), grown_meets) << trial;
+    meets += grown_meets;
+  }
+  EXPECT_GT(meets, 30);
+  EXPECT_LT(meets, 270);
+  RandomHulls plane(29, 200);
+  const std::vector<int> h = plane.Cluster(2.0);
+  EXPECT_EQ(plane.g.GrownHullPoints(h, 7), plane.g.HullWith(h, 7));
+}
+
 TEST(PartitionGeometry, HullsMeetAgreesWithTheSeparatingAxisTest) {
   // HullsMeet walks both hulls at once (rotating calipers); Intersect on the
   // same polygon listed clockwise cannot, and projects on every edge's axis
