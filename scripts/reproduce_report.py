@@ -123,6 +123,15 @@ def rebalance_messages(out):
     return worst, per_robot
 
 
+def stuck_reasons(directory, index):
+    """The assembly robots' "stuck:" lines of a run's summary, as a clause."""
+    path = os.path.join(directory, "runs", f"{int(index):06d}", "summary.txt")
+    if not os.path.exists(path):
+        return ""
+    lines = [line.strip()[len("stuck: "):] for line in open(path) if line.strip().startswith("stuck: a")]
+    return "; the assembly robots: " + "; ".join(f"{line}" for line in lines) if lines else ""
+
+
 def counts(x):
     return [int(n) for n in x["placed_per_robot"].split("/")]
 
@@ -384,6 +393,9 @@ def main():
     w("")
     w(f"Whole matrix: {total_wall} s ({total_wall / 3600:.2f} h) with `-j {a.jobs}` on this machine, "
       f"{a.matrix_runs} runs a combination.")
+    if a.matrix_runs >= 50 and total_wall > 0:
+        w(f"Measured at the paper's scale: {'within' if total_wall <= 7200 else 'over'} the 2 hours the "
+          "experiments issue asks for.")
     if a.matrix_runs < 50 and total_wall > 0:
         estimate = total_wall * 50 / a.matrix_runs
         verdict = "within" if estimate <= 7200 else "over"
@@ -397,7 +409,8 @@ def main():
             world = "worlds/airplane.yaml" if name == "airplane" else f"{name}_fill.yaml"
             w(f"- {name} {x['assembly']} + {x['delivery']}, seed {x['seed']} ({x['ordering']}): {x['status']}, "
               f"{x['placed']}/{x['parts']} placed, {x['violations']} violations: "
-              f"`cobuild run {world} --assembly {x['assembly']} --delivery {x['delivery']} --seed {x['seed']}`")
+              f"`cobuild run {world} --assembly {x['assembly']} --delivery {x['delivery']} --seed {x['seed']}`"
+              + stuck_reasons(os.path.join(out, f"matrix_{name}"), x["index"]))
         if len(failures) > 40:
             w(f"- ... and {len(failures) - 40} more (`runs.csv` of each matrix directory)")
         w("")
