@@ -205,6 +205,29 @@ TEST(PartitionGeometry, DistanceIn3dDoesNotDependOnTheVertexOrder) {
   }
 }
 
+// `size` random sites (ascending, without repeats), their membership flags
+// and hull, a site to remove (a hull vertex, the usual case, or any member
+// every third trial) and the sites without it: for HullWithout against Hull.
+struct Removal {
+  std::vector<int> set, hull, rest;
+  std::vector<char> member;
+  int gone{-1};
+};
+Removal RandomRemoval(const PartitionGeometry& g, std::mt19937& rng, int size, int trial) {
+  Removal r;
+  for (int k = 0; k < size; ++k) r.set.push_back(static_cast<int>(rng() % g.size()));
+  std::sort(r.set.begin(), r.set.end());
+  r.set.erase(std::unique(r.set.begin(), r.set.end()), r.set.end());
+  r.member.assign(g.size(), 0);
+  for (int s : r.set) r.member[static_cast<std::size_t>(s)] = 1;
+  r.hull = g.Hull(r.set);
+  r.gone = trial % 3 == 0 ? r.set[rng() % r.set.size()] : r.hull[rng() % r.hull.size()];
+  for (int s : r.set) {
+    if (s != r.gone) r.rest.push_back(s);
+  }
+  return r;
+}
+
 TEST(PartitionGeometry, HullWithoutEqualsHull) {
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(0, 10);
@@ -221,20 +244,8 @@ TEST(PartitionGeometry, HullWithoutEqualsHull) {
     return c;
   };
   for (int trial = 0; trial < 400; ++trial) {
-    std::vector<int> set;
-    for (int k = 0; k < 1 + trial % 60; ++k) set.push_back(static_cast<int>(rng() % pts.size()));
-    std::sort(set.begin(), set.end());
-    set.erase(std::unique(set.begin(), set.end()), set.end());
-    std::vector<char> member(pts.size(), 0);
-    for (int s : set) member[static_cast<std::size_t>(s)] = 1;
-    const std::vector<int> hull = g.Hull(set);
-    // remove a hull vertex (the usual case) or any member
-    const int gone = trial % 3 == 0 ? set[rng() % set.size()] : hull[rng() % hull.size()];
-    std::vector<int> rest;
-    for (int s : set) {
-      if (s != gone) rest.push_back(s);
-    }
-    ASSERT_EQ(coords(g.HullWithout(hull, gone, set, member)), coords(g.Hull(rest))) << trial;
+    const Removal r = RandomRemoval(g, rng, 1 + trial % 60, trial);
+    ASSERT_EQ(coords(g.HullWithout(r.hull, r.gone, r.set, r.member)), coords(g.Hull(r.rest))) << trial;
   }
 }
 
@@ -254,19 +265,8 @@ TEST(PartitionGeometry, HullWithoutEqualsHullIn3d) {
   std::mt19937 rng(21);
   const PartitionGeometry g(Points3d(rng, 300), false);
   for (int trial = 0; trial < 200; ++trial) {
-    std::vector<int> set;
-    for (int k = 0; k < 2 + trial % 40; ++k) set.push_back(static_cast<int>(rng() % g.size()));
-    std::sort(set.begin(), set.end());
-    set.erase(std::unique(set.begin(), set.end()), set.end());
-    std::vector<char> member(g.size(), 0);
-    for (int s : set) member[static_cast<std::size_t>(s)] = 1;
-    const std::vector<int> hull = g.Hull(set);
-    const int gone = trial % 3 == 0 ? set[rng() % set.size()] : hull[rng() % hull.size()];
-    std::vector<int> rest;
-    for (int s : set) {
-      if (s != gone) rest.push_back(s);
-    }
-    ASSERT_EQ(g.HullWithout(hull, gone, set, member), g.Hull(rest)) << trial;
+    const Removal r = RandomRemoval(g, rng, 2 + trial % 40, trial);
+    ASSERT_EQ(g.HullWithout(r.hull, r.gone, r.set, r.member), g.Hull(r.rest)) << trial;
   }
 }
 
