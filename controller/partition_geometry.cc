@@ -467,11 +467,7 @@ std::vector<int> PartitionGeometry::Hull(std::span<const int> sites) const {
     hull.resize(k - 1);
     return hull;  // all collinear: the two end points
   }
-  // 3-D: a site is a vertex when it lies outside the hull of the others
-  // (farther than kTouch3d). One that stands out of all the others by more
-  // than that along its direction from their centroid is (it is extreme
-  // there): GJK only for the rest
-  // a point listed twice, or two at the same place, count once (the lowest
+  // 3-D. A point listed twice, or two at the same place, count once (the lowest
   // index), as in the plane: else each would lie on the hull of the others
   std::sort(pts.begin(), pts.end(), [&](int a, int b) {
     const Eigen::Vector3d& p = points_[a];
@@ -484,6 +480,10 @@ std::vector<int> PartitionGeometry::Hull(std::span<const int> sites) const {
   pts.erase(std::unique(pts.begin(), pts.end(), [&](int a, int b) { return points_[a] == points_[b]; }), pts.end());
   std::sort(pts.begin(), pts.end());
   if (pts.size() <= 2) return pts;
+  // A site is a vertex when it lies outside the hull of the others
+  // (farther than kTouch3d). One that stands out of all the others by more
+  // than that along its direction from their centroid is (it is extreme
+  // there): GJK only for the rest
   std::vector<int> out;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (int p : pts) centroid += points_[p];
