@@ -128,8 +128,9 @@ def stuck_reasons(directory, index):
     path = os.path.join(directory, "runs", f"{int(index):06d}", "summary.txt")
     if not os.path.exists(path):
         return ""
-    lines = [line.strip()[len("stuck: "):] for line in open(path) if line.strip().startswith("stuck: a")]
-    return "; the assembly robots: " + "; ".join(f"{line}" for line in lines) if lines else ""
+    stripped = (line.strip() for line in open(path))
+    lines = [line[len("stuck: "):] for line in stripped if line.startswith("stuck: a")]
+    return "; the assembly robots: " + "; ".join(lines) if lines else ""
 
 
 def counts(x):
@@ -317,15 +318,15 @@ def main():
           f"{within} of {len(spreads)} within the paper's 6 %.")
         w("")
         ok = [x for x in ap_rows if x["status"] == "ok"]
-        parts = sum(counts(ok[0]))
+        parts, robots = sum(counts(ok[0])), len(counts(ok[0]))
         paper = (234 - 220) / (686 / 3)
-        model = dealt_spreads(parts, len(counts(ok[0])))
+        model = dealt_spreads(parts, robots)
         deal = random_deal(ok)
         matrix = [x for x in rows(os.path.join(out, "matrix_airplane")) if x["status"] == "ok" and int(x["assembly"]) > 1]
         w("Why: an assembly robot places the parts delivered to it, and each delivery robot chooses the assembly "
           "robot it serves uniformly at random (Alg. 3), whatever the partition balances (the demanding mass of the "
           "robots' sites, not their part counts). The counts are then those of parts dealt to the robots at random: "
-          f"for {parts} parts and {len(counts(ok[0]))} robots such a deal ({len(model)} draws) has a spread of "
+          f"for {parts} parts and {robots} robots such a deal ({len(model)} draws) has a spread of "
           f"mean {100 * model.mean():.1f} %, median {100 * numpy.median(model):.1f} %, and one within the paper's "
           f"{100 * paper:.1f} % in {100 * (model <= paper).mean():.0f} % of runs. The paper reports one run.")
         tests = [deal + ("these seeds",)]
@@ -393,14 +394,15 @@ def main():
     w("")
     w(f"Whole matrix: {total_wall} s ({total_wall / 3600:.2f} h) with `-j {a.jobs}` on this machine, "
       f"{a.matrix_runs} runs a combination.")
-    if a.matrix_runs >= 50 and total_wall > 0:
-        w(f"Measured at the paper's scale: {'within' if total_wall <= 7200 else 'over'} the 2 hours the "
-          "experiments issue asks for.")
-    if a.matrix_runs < 50 and total_wall > 0:
-        estimate = total_wall * 50 / a.matrix_runs
-        verdict = "within" if estimate <= 7200 else "over"
-        w(f"The paper's 50 runs a combination would take about {estimate / 3600:.2f} h at that rate "
-          f"(an extrapolation, not run): {verdict} the 2 hours the experiments issue asks for.")
+    if total_wall > 0:
+        measured = a.matrix_runs >= 50
+        at_scale = total_wall if measured else total_wall * 50 / a.matrix_runs
+        verdict = f"{'within' if at_scale <= 7200 else 'over'} the 2 hours the experiments issue asks for."
+        if measured:
+            w(f"Measured at the paper's scale: {verdict}")
+        else:
+            w(f"The paper's 50 runs a combination would take about {at_scale / 3600:.2f} h at that rate "
+              f"(an extrapolation, not run): {verdict}")
     w("")
     if failures:
         w("Runs that did not complete, each with the command that reproduces it:")
