@@ -116,14 +116,15 @@ print(f"| 10^4 parts without physics ≥ 5·10^5 placements/s | {rate} placement
       f"partitioning {shares[0]} s, ordering {shares[1]} s, the rest {shares[2]} s | {'yes' if rate >= 500000 else 'no'} |")
 PY
 
-# the frame pipeline
-"$bench_dir/render_bench" 60 > "$tmp/render.txt"
-python3 - "$tmp/render.txt" <<'PY'
-import re, sys
-text = open(sys.argv[1]).read()
-overlapped = float(re.search(r"frame dump, encoding overlapped \| ([\d.]+)", text).group(1))
-serial = float(re.search(r"frame dump, serial \| ([\d.]+)", text).group(1))
-print(f"| frames 1280 x 720, render + PNG overlapped ≥ 60 frames/s | {overlapped:.1f} frames/s | serial {serial:.1f} frames/s | "
-      f"{'yes' if overlapped >= 60 else 'no'} |")
+# the frame pipeline (median of RUNS runs of 60 frames)
+for k in $(seq "$runs"); do "$bench_dir/render_bench" 60 > "$tmp/render$k.txt"; done
+python3 - "$runs" "$tmp"/render*.txt <<'PY'
+import re, statistics, sys
+texts = [open(f).read() for f in sys.argv[2:]]
+def median(label):
+    return statistics.median(float(re.search(label + r" \| ([\d.]+)", t).group(1)) for t in texts)
+overlapped, serial = median("frame dump, encoding overlapped"), median("frame dump, serial")
+print(f"| frames 1280 x 720, render + PNG overlapped ≥ 60 frames/s | {overlapped:.1f} frames/s (median of {sys.argv[1]}) | "
+      f"serial {serial:.1f} frames/s | {'yes' if overlapped >= 60 else 'no'} |")
 PY
 echo "| the paper's full matrix with physics within 2 h at -j 2 | not run here: \`bash scripts/reproduce.sh\` | - | - |"

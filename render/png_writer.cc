@@ -21,6 +21,14 @@ struct PngRead {
   ~PngRead() { png_destroy_read_struct(&png, &info, nullptr); }
 };
 
+// Whether every pixel of `image` has alpha 255.
+bool Opaque(const Image& image) {
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) {
+    if (image.rgba[i] != 255) return false;
+  }
+  return true;
+}
+
 // Encodes `image` as PNG into `out`.
 bool Encode(const Image& image, int compression, std::string& out) {
   PngWrite w;
@@ -39,9 +47,12 @@ bool Encode(const Image& image, int compression, std::string& out) {
   // frames are photographs of shaded geometry: the Sub filter alone is much
   // faster than adaptive filtering and nearly as small
   png_set_filter(w.png, 0, compression <= 3 ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
+  const bool opaque = Opaque(image);
   png_set_IHDR(w.png, w.info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-               PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+               opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(w.png, w.info);
+  if (opaque) png_set_filler(w.png, 0, PNG_FILLER_AFTER);  // rows stay RGBA in memory; the filler byte is not written
   for (int y = 0; y < image.height; ++y) png_write_row(w.png, const_cast<png_bytep>(image.at(0, y)));
   png_write_end(w.png, nullptr);
   return true;

@@ -5,6 +5,7 @@
 #include <GL/glext.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -364,11 +365,25 @@ struct Renderer::Impl {
             Make(PartModel(type, at, bp.part(r.carrying).rotation), {0.92f, 0.92f, 0.90f}, 1.0f));
       }
     }
-    Draw(box, boxes);
+    // opaque geometry nearest first and the floor last, so the depth test rejects hidden
+    // fragments before they are shaded (the picture is the same in any order)
+    const Eigen::Vector3f eye = cam.eye.cast<float>();
+    auto nearest_first = [&eye](std::vector<Instance>& list) {
+      auto depth = [&eye](const Instance& i) {
+        return (Eigen::Vector3f(i.model[12], i.model[13], i.model[14]) - eye).squaredNorm();
+      };
+      std::sort(list.begin(), list.end(), [&depth](const Instance& a, const Instance& b) { return depth(a) < depth(b); });
+    };
+    for (std::size_t t = 0; t < type_shapes.size(); ++t) {
+      nearest_first(solid[t]);
+      Draw(type_shapes[t], solid[t]);
+    }
     Draw(cylinder, robots);
-    for (std::size_t t = 0; t < type_shapes.size(); ++t) Draw(type_shapes[t], solid[t]);
+    Draw(box, boxes);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // colour blends over what is behind; alpha stays 1 (the frame is an opaque picture,
+    // not a layer: a ghost must not make the PNG see-through)
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
     for (std::size_t t = 0; t < type_shapes.size(); ++t) Draw(type_shapes[t], ghost[t]);
     glDepthMask(GL_TRUE);

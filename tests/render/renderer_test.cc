@@ -167,6 +167,37 @@ TEST(Renderer, FrameShowsWhatIsPlacedAndNothingElse) {
   EXPECT_GT(shades.size(), 8u);
 }
 
+// A frame is an opaque picture, ghosts included (they blend their colour, not the
+// frame's alpha), and its PNG is RGB; an image with transparency keeps its alpha.
+TEST(Renderer, FramesAreOpaqueAndTheirPngIsRgb) {
+  const models::World world = Tower();
+  Renderer renderer(world, Small(world));
+  const Image frame = renderer.Render(TowerMidBuild());  // b2 and p1 are ghosts
+  int translucent = 0;
+  for (std::size_t i = 3; i < frame.rgba.size(); i += 4) translucent += frame.rgba[i] != 255;
+  EXPECT_EQ(translucent, 0);
+  auto color_type = [](const std::string& path) {  // byte 25 of a PNG: IHDR's colour type
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    unsigned char header[26] = {0};
+    const std::size_t n = f ? std::fread(header, 1, sizeof header, f) : 0;
+    if (f) std::fclose(f);
+    return n == sizeof header ? int(header[25]) : -1;
+  };
+  std::string error;
+  const std::string opaque = testing::TempDir() + "/opaque.png", clear = testing::TempDir() + "/clear.png";
+  ASSERT_TRUE(WritePng(opaque, frame, 1, &error)) << error;
+  EXPECT_EQ(color_type(opaque), 2);  // RGB
+  Image back;
+  ASSERT_TRUE(ReadPng(opaque, &back, &error)) << error;
+  EXPECT_EQ(back.rgba, frame.rgba);
+  Image see_through = frame;
+  see_through.rgba[3] = 7;
+  ASSERT_TRUE(WritePng(clear, see_through, 1, &error)) << error;
+  EXPECT_EQ(color_type(clear), 6);  // RGBA
+  ASSERT_TRUE(ReadPng(clear, &back, &error)) << error;
+  EXPECT_EQ(back.rgba, see_through.rgba);
+}
+
 TEST(Renderer, OverlayWritesText) {
   Image image{64, 16, std::vector<std::uint8_t>(64 * 16 * 4, 255)};
   DrawText(image, 1, 1, "t = 1.5", 1, {0, 0, 0});
