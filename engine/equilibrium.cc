@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <utility>
 
@@ -74,11 +75,14 @@ void EquilibriumScreen::Clear() {
   force_.clear();
   columns_of_.assign(bp_->size(), {});
   under_.assign(bp_->size(), {});
+  supports_.assign(bp_->size(), {});
   added_.assign(bp_->size(), 0);
   pending_.clear();
+  unfastened_ = false;
   joint_columns_.clear();
   balanced_ = true;
   blocks_ = 0;
+  carried_down_ = 0;
 }
 
 void EquilibriumScreen::Add(models::PartIndex v, std::span<const models::PartIndex> neighbours, bool fastened) {
@@ -99,7 +103,11 @@ void EquilibriumScreen::Add(models::PartIndex v, std::span<const models::PartInd
   // a joint also pulls and shears, up to its strength shared by the corners
   auto face = [&](const Face& f, models::PartIndex on, models::PartIndex from, double mu, bool joint) {
     std::vector<int> joint_cols;
-    for (const Eigen::Vector3d& p : f.corners) {
+    Support support;
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d& p = f.corners[k];
+      support.corner[k] = p.head<2>();
+      support.column[k] = static_cast<int>(columns_.size());
       for (const Eigen::Vector3d& t : {f.t1, Eigen::Vector3d(-f.t1), f.t2, Eigen::Vector3d(-f.t2)}) {
         column(f.normal + mu * t, p, on, from, 0.0);
       }
@@ -110,6 +118,11 @@ void EquilibriumScreen::Add(models::PartIndex v, std::span<const models::PartInd
       }
     }
     if (joint) joint_columns_[std::minmax(on, from)] = std::move(joint_cols);
+    if (std::abs(f.normal.z()) > 0.5) {  // a horizontal face: the upper part rests on the lower
+      const bool on_is_upper = f.normal.z() > 0.0;
+      support.lower = on_is_upper ? from : on;
+      supports_[on_is_upper ? on : from].push_back(support);
+    }
   };
 
   const Eigen::AlignedBox3d& box = bounds_[v];
@@ -135,6 +148,99 @@ void EquilibriumScreen::Unfasten(models::PartIndex a, models::PartIndex b) {
   // the two parts carry what the joint did some other way
   pending_.push_back(a);
   pending_.push_back(b);
+  unfastened_ = true;
+}
+
+bool EquilibriumScreen::Spread(const std::vector<Support>& supports, const Eigen::Vector2d& q,
+                               std::vector<std::pair<const Support*, int>>& corners, std::vector<double>& weights) {
+  constexpr double kEps = 1e-12;
+  corners.clear();
+  weights.clear();
+  for (const Support& s : supports) {  // corners 0..3: x low/high by bit 0, y by bit 1
+    const Eigen::Vector2d lo = s.corner[0], hi = s.corner[3];
+    if (((hi - lo).array() <= kEps).any()) continue;  // no area: not a face to spread over
+    if ((q.array() < lo.array() - kEps).any() || (q.array() > hi.array() + kEps).any()) continue;
+    const Eigen::Vector2d a = ((q - lo).array() / (hi - lo).array()).cwiseMax(0.0).cwiseMin(1.0);
+    for (int k = 0; k < 4; ++k) {
+      corners.push_back({&s, k});
+      weights.push_back(((k & 1) ? a.x() : 1.0 - a.x()) * ((k & 2) ? a.y() : 1.0 - a.y()));
+    }
+    return true;
+  }
+  std::vector<std::pair<const Support*, int>> all;
+  for (const Support& s : supports) {
+    for (int k = 0; k < 4; ++k) all.push_back({&s, k});
+  }
+  if (all.size() > 48) return false;  // a search too wide to be worth it: the programmes decide
+  auto at = [&all](std::size_t i) { return all[i].first->corner[all[i].second]; };
+  auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+  double best = -kEps;
+  std::array<std::size_t, 3> chosen{};
+  std::array<double, 3> chosen_w{};
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    for (std::size_t j = i + 1; j < all.size(); ++j) {
+      for (std::size_t l = j + 1; l < all.size(); ++l) {
+        const Eigen::Vector2d pi = at(i), pj = at(j), pl = at(l);
+        const double d = cross(pj - pi, pl - pi);
+        if (std::abs(d) < kEps) continue;
+        const double wj = cross(q - pi, pl - pi) / d, wl = cross(pj - pi, q - pi) / d, wi = 1.0 - wj - wl;
+        const double least = std::min({wi, wj, wl});
+        if (least > best) {
+          best = least;
+          chosen = {i, j, l};
+          chosen_w = {wi, wj, wl};
+        }
+      }
+    }
+  }
+  if (best == -kEps) return false;
+  for (int k = 0; k < 3; ++k) {
+    corners.push_back(all[chosen[k]]);
+    weights.push_back(std::max(0.0, chosen_w[k]));
+  }
+  return true;
+}
+
+bool EquilibriumScreen::CarryDown() {
+  // the vertical load each block bears, with its first moments; highest
+  // block first (a block rests only on lower ones, so its load is complete
+  // when its turn comes)
+  struct Load {
+    double force{0.0}, x{0.0}, y{0.0};
+  };
+  std::map<std::pair<double, models::PartIndex>, Load> bearing;
+  auto bear = [&](models::PartIndex b, double f, const Eigen::Vector2d& at) {
+    Load& load = bearing[{-bounds_[b].center().z(), b}];
+    load.force += f;
+    load.x += f * at.x();
+    load.y += f * at.y();
+  };
+  for (models::PartIndex v : pending_) {
+    bear(v, bp_->type_of(v).mass * kGravity, bp_->part(v).position.head<2>());
+  }
+  std::vector<std::pair<int, double>> pushes;  // column, force added
+  std::vector<std::pair<const Support*, int>> corners;
+  std::vector<double> weights;
+  while (!bearing.empty()) {
+    const auto [key, load] = *bearing.begin();
+    bearing.erase(bearing.begin());
+    const models::PartIndex b = key.second;
+    if (load.force <= 0.0) continue;
+    if (!Spread(supports_[b], Eigen::Vector2d(load.x, load.y) / load.force, corners, weights)) return false;
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+      const double f = load.force * weights[k];
+      if (f <= 0.0) continue;
+      const auto& [support, corner] = corners[k];
+      // the two columns along t1 and -t1, half each: the sum pushes along the normal
+      pushes.push_back({support->column[corner], 0.5 * f});
+      pushes.push_back({support->column[corner] + 1, 0.5 * f});
+      if (support->lower < 0) continue;  // the ground
+      if (bounds_[support->lower].center().z() >= -key.first) return false;  // not below: no order to carry it in
+      bear(support->lower, f, support->corner[corner]);
+    }
+  }
+  for (const auto& [c, f] : pushes) force_[c] += f;
+  return true;
 }
 
 bool EquilibriumScreen::Solve(const std::vector<models::PartIndex>& blocks, bool whole) {
@@ -237,6 +343,11 @@ bool EquilibriumScreen::Solve(const std::vector<models::PartIndex>& blocks, bool
 
 bool EquilibriumScreen::Feasible() {
   if (pending_.empty()) return balanced_;
+  if (balanced_ && settings_.load_path && !unfastened_ && CarryDown()) {
+    pending_.clear();
+    ++carried_down_;
+    return true;
+  }
   if (balanced_) {
     // the new parts and what they rest on, down to the ground; when those
     // cannot carry them, also the parts touching those (the load may go
@@ -269,6 +380,7 @@ bool EquilibriumScreen::Feasible() {
       }
       if (Solve(set, false)) {
         pending_.clear();
+        unfastened_ = false;
         return true;
       }
     }
@@ -279,6 +391,7 @@ bool EquilibriumScreen::Feasible() {
   }
   balanced_ = Solve(all, true);
   pending_.clear();
+  unfastened_ = false;
   return balanced_;
 }
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "models/geometry.h"
 #include "models/load.h"
 
@@ -24,8 +26,8 @@ models::World Parts(const std::vector<std::string>& parts) {
 // Adds the parts in index order; each rests on the parts listed for it.
 class Screen {
  public:
-  explicit Screen(const models::World& world)
-      : world_(world), bounds_(models::PartBounds(*world.blueprint)), screen_(*world.blueprint, bounds_, {}) {}
+  explicit Screen(const models::World& world, EquilibriumScreen::Settings settings = {})
+      : world_(world), bounds_(models::PartBounds(*world.blueprint)), screen_(*world.blueprint, bounds_, settings) {}
   bool Add(models::PartIndex v, std::vector<models::PartIndex> on, bool fastened = false) {
     screen_.Add(v, on, fastened);
     return screen_.Feasible();
@@ -66,6 +68,61 @@ TEST(Equilibrium, TheLeaningTowerTipsAtItsSeventhBlock) {
   Screen s(world);
   EXPECT_TRUE(s.Add(0, {}));
   for (int k = 1; k < 20; ++k) EXPECT_EQ(s.Add(k, {k - 1}), k < 6) << "with block " << k + 1;
+  // The vertical load path carries block k's weight straight down from its
+  // centre (x = 0.03 k); the face of block j on block j - 1 spans x up to
+  // 0.03 (j - 1) + 0.1, so it holds that line while 0.03 k <= 0.03 (j - 1) + 0.1
+  // for every j >= 1: k <= 3. Blocks 0-3 are carried down; 4 and 5 need the
+  // programme to shift the older forces; from block 7 on there is no balance
+  // to extend.
+  EXPECT_EQ(s.screen().carried_down(), 4);
+}
+
+// The load path is a shortcut to the programmes' verdict, never another
+// verdict: random brick walls (running bond, random offsets and gaps) and
+// offset stacks, each part's verdict with and without it.
+TEST(Equilibrium, TheLoadPathGivesTheProgrammesVerdicts) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int carried = 0, verdicts = 0, unbalanced = 0;
+  for (int wall = 0; wall < 60; ++wall) {
+    std::vector<std::string> parts;
+    std::vector<std::vector<models::PartIndex>> on;
+    const int courses = 2 + static_cast<int>(rng() % 5), bricks = 1 + static_cast<int>(rng() % 4);
+    for (int c = 0; c < courses; ++c) {
+      const double shift = (c % 2 ? 0.1 : 0.0) + 0.04 * u(rng);
+      for (int b = 0; b < bricks; ++b) {
+        const int id = static_cast<int>(parts.size());
+        parts.push_back("{id: w" + std::to_string(id) + ", type: block, at: [" + std::to_string(0.2 * b + shift) +
+                        ", " + std::to_string(0.02 * u(rng)) + ", " + std::to_string(0.05 + 0.1 * c) + "]}");
+        on.emplace_back();
+        if (c > 0) {
+          for (int k = id - bricks - b; k < id - b; ++k) on.back().push_back(k);  // the course below
+        }
+      }
+    }
+    const models::World world = Parts(parts);
+    EquilibriumScreen::Settings without;
+    without.load_path = false;
+    Screen fast(world), exact(world, without);
+    const std::vector<Eigen::AlignedBox3d> bounds = models::PartBounds(*world.blueprint);
+    for (models::PartIndex v = 0; v < static_cast<models::PartIndex>(parts.size()); ++v) {
+      // the neighbours a face joins to v: the bricks below that overlap it over an area
+      std::vector<models::PartIndex> touching;
+      for (models::PartIndex w : on[v]) {
+        const Eigen::Vector2d overlap = bounds[v].max().head<2>().cwiseMin(bounds[w].max().head<2>()) -
+                                        bounds[v].min().head<2>().cwiseMax(bounds[w].min().head<2>());
+        if (overlap.minCoeff() > 1e-6) touching.push_back(w);
+      }
+      const bool a = fast.Add(v, touching), b = exact.Add(v, touching);
+      EXPECT_EQ(a, b) << "wall " << wall << ", part " << v;
+      ++verdicts;
+      unbalanced += !b;
+    }
+    carried += fast.screen().carried_down();
+    EXPECT_EQ(exact.screen().carried_down(), 0);
+  }
+  EXPECT_GT(carried, verdicts / 2);  // the shortcut is taken, mostly
+  EXPECT_GT(unbalanced, 0);          // and the walls include ones that fall
 }
 
 // A bridge stands on two posts; on one post (at its end) it does not; a
