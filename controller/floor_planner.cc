@@ -365,38 +365,56 @@ bool FloorPlanner::IsGoal(int at, const Eigen::Vector2d& target, double reach, c
 template <class BlockedFn, class GoalFn>
 std::vector<int> FloorPlanner::Search(int start, const BlockedFn& blocked, const GoalFn& is_goal,
                                       const Eigen::Vector2d& target, double reach) const {
-  auto heuristic = [&](int at) { return std::max(0.0, (Centre(at % nx_, at / nx_) - target).norm() - reach); };
   const std::size_t n = static_cast<std::size_t>(nx_) * ny_;
-  // the cells' costs and parents, reused between searches: a cell's are
-  // this search's when its stamp is
+  // the cells' costs, heuristics and parents, reused between searches: a
+  // cell's are this search's when its stamp is
   if (search_.size() != n) search_.assign(n, {});
   if (++search_stamp_ == 0) {  // the stamps wrapped round: forget them all
     search_.assign(n, {});
     search_stamp_ = 1;
   }
-  auto cost = [&](int at) {
-    return search_[at].stamp == search_stamp_ ? search_[at].cost : std::numeric_limits<double>::infinity();
+  // a cell of this search: on first sight, cost infinite and its heuristic
+  // (the distance left beyond reach) worked out once
+  auto cell = [&](int at) -> SearchCell& {
+    SearchCell& c = search_[at];
+    if (c.stamp != search_stamp_) {
+      c = {search_stamp_, std::numeric_limits<double>::infinity(),
+           std::max(0.0, (Centre(at % nx_, at / nx_) - target).norm() - reach), -1};
+    }
+    return c;
   };
+  // the open cells by (cost + heuristic, index): a total order, so the
+  // search pops the same cells in the same order whatever the heap's layout
   using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  search_[start] = {search_stamp_, 0.0, -1};
-  open.push({heuristic(start), start});
+  auto later = [](const Item& a, const Item& b) { return a.first > b.first || (a.first == b.first && a.second > b.second); };
+  open_.clear();
+  auto push = [&](double f, int at) {
+    open_.push_back({f, at});
+    std::push_heap(open_.begin(), open_.end(), later);
+  };
+  SearchCell& first = cell(start);
+  first.cost = 0.0;
+  push(first.h, start);
   int goal = -1;
-  while (!open.empty()) {
-    // plain variables, not a structured binding: the lambdas below use them
-    const double f = open.top().first;
-    const int at = open.top().second;
-    open.pop();
-    if (f > cost(at) + heuristic(at) + 1e-12) continue;  // stale
+  while (!open_.empty()) {
+    std::pop_heap(open_.begin(), open_.end(), later);
+    const Item top = open_.back();
+    open_.pop_back();
+    const int at = top.second;
+    const SearchCell& here = search_[at];
+    if (top.first > here.cost + here.h + 1e-12) continue;  // stale
     if (is_goal(at)) {
       goal = at;
       break;
     }
+    const double base = here.cost;
     ForEachStep(at, nx_, ny_, settings_.cell, [&](int q) { return !blocked(q); }, [&](int q, double step) {
-      const double c = cost(at) + step;
-      if (c < cost(q)) {
-        search_[q] = {search_stamp_, c, at};
-        open.push({c + heuristic(q), q});
+      const double c = base + step;
+      SearchCell& next = cell(q);
+      if (c < next.cost) {
+        next.cost = c;
+        next.parent = at;
+        push(c + next.h, q);
       }
     });
   }
@@ -431,24 +449,34 @@ FloorPath FloorPlanner::Shortcut(const Eigen::Vector2d& from, const std::vector<
   return path;
 }
 
-std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const Eigen::Vector2d& target,
-                                            double reach, const Eigen::AlignedBox2d* keep_clear,
-                                            const std::vector<char>* goal_cells) const {
+std::vector<int> FloorPlanner::PlanCells(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach,
+                                         const Eigen::AlignedBox2d* keep_clear,
+                                         const std::vector<char>* goal_cells) const {
   int sx = std::clamp(CellOf(from.x(), 0), 0, nx_ - 1), sy = std::clamp(CellOf(from.y(), 1), 0, ny_ - 1);
   if (blocked_[Index(sx, sy)]) {
     // the robot stands where its footprint (with a load, say) does not quite
     // fit: it may shuffle a few centimetres to the nearest free cell, no more
     constexpr double kShuffle = 0.1;  // m
     const auto start = NearestFree(from, kShuffle);
-    if (!start) return std::nullopt;
+    if (!start) return {};
     sx = std::clamp(CellOf(start->x(), 0), 0, nx_ - 1);
     sy = std::clamp(CellOf(start->y(), 1), 0, ny_ - 1);
   }
-  const std::vector<int> cells = Search(
+  return Search(
       Index(sx, sy), [&](int q) { return blocked_[q] != 0; },
       [&](int at) { return IsGoal(at, target, reach, keep_clear, goal_cells); }, target, reach);
+}
+
+std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const Eigen::Vector2d& target,
+                                            double reach, const Eigen::AlignedBox2d* keep_clear,
+                                            const std::vector<char>* goal_cells) const {
+  const std::vector<int> cells = PlanCells(from, target, reach, keep_clear, goal_cells);
   if (cells.empty()) return std::nullopt;
   return Shortcut(from, cells, [&](const Eigen::Vector2d& p) { return Free(p); });
+}
+
+bool FloorPlanner::Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach) const {
+  return !PlanCells(from, target, reach, nullptr, nullptr).empty();
 }
 
 bool FloorPlanner::LoadCellTouched(const Eigen::Vector2d& offset, const Eigen::Vector2d& heading,
@@ -516,7 +544,7 @@ std::optional<FloorPath> FloorPlanner::PlanCarrying(const Eigen::Vector2d& from,
     }
   }
   // no way for its body alone: none with the load either
-  if (!Plan(from, target, reach, keep_clear, goal_cells)) return std::nullopt;
+  if (PlanCells(from, target, reach, keep_clear, goal_cells).empty()) return std::nullopt;
   return PlanLattice(from, heading, load, target, reach, keep_clear, goal_cells);
 }
 

@@ -106,9 +106,7 @@ class FloorPlanner {
   /// Whether p lies in one of `cells` (from ConnectedCells).
   bool InCells(const std::vector<char>& cells, const Eigen::Vector2d& p) const;
   /// Whether any robot at `from` can drive to within `reach` of `target`.
-  bool Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach) const {
-    return Plan(from, target, reach).has_value();
-  }
+  bool Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach) const;
   /// Plan for a robot of this planner's radius carrying a load of `load`
   /// extent (LoadExtent), starting at `heading`: a path in SE(2) that keeps
   /// the robot and its load clear of every obstacle. First as a disc that
@@ -177,6 +175,10 @@ class FloorPlanner {
     int x0, x1, y0, y1;
   };
   CellSpan CellsNear(const Eigen::AlignedBox2d& box, double grow) const;
+  // Plan's grid cells, from the start cell (the nearest free one when the
+  // robot stands on a blocked cell) to a goal cell; none when there is no way.
+  std::vector<int> PlanCells(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach,
+                             const Eigen::AlignedBox2d* keep_clear, const std::vector<char>* goal_cells) const;
   // The shortest 8-connected way over free cells (no corner cutting) from
   // `start` to a goal cell, as cell indices, start first; empty when none.
   // blocked(cell) and is_goal(cell) say which cells are free and which end it.
@@ -220,9 +222,11 @@ class FloorPlanner {
   struct SearchCell {
     std::uint32_t stamp{0};
     double cost{0.0};
+    double h{0.0};  // the heuristic: the distance to the target less the reach, at least 0
     std::int32_t parent{-1};
   };
   mutable std::vector<SearchCell> search_;
+  mutable std::vector<std::pair<double, int>> open_;  // Search's heap, its storage reused
   mutable std::uint32_t search_stamp_{0};
   // Per load extent (LoadExtent) and state, whether the load fits there and
   // turns on to the next heading among the walls and placed parts
