@@ -147,7 +147,10 @@ void FloorPlanner::SetFixed(std::vector<Eigen::Vector2d> robots) {
 }
 
 bool FloorPlanner::CanReach(const Eigen::Vector2d& spot, const Eigen::Vector2d& target, double reach) const {
-  return (spot - target).norm() <= reach && InSight(spot, target);
+  // far beyond reach (a margin for the square's rounding): no square root
+  const double d2 = (spot - target).squaredNorm();
+  if (d2 > reach * reach * (1.0 + 1e-9) + 1e-300) return false;
+  return std::sqrt(d2) <= reach && InSight(spot, target);
 }
 
 bool FloorPlanner::InSight(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
@@ -513,8 +516,9 @@ bool FloorPlanner::FreeCarrying(const Eigen::Vector2d& p, double heading, const 
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const bool outside = x < 0 || y < 0 || x >= nx_ || y >= ny_;
+      if (!outside && !raw[Index(x, y)]) continue;  // a free cell: nothing for the load to meet
       const Eigen::Vector2d c = origin_ + settings_.cell * Eigen::Vector2d(x + 0.5, y + 0.5);
-      if ((outside || raw[Index(x, y)]) && LoadCellTouched(c - p, h, load)) return false;
+      if (LoadCellTouched(c - p, h, load)) return false;
     }
   }
   return LoadParkedClear(p, heading, load);
