@@ -172,11 +172,28 @@ void FloorPlanner::MarkFootprint(StaticLayer& layer, const Eigen::AlignedBox2d& 
       layer.grid[i] = layer.count[i] > 0 ? 1 : 0;
     }
   }
+  layer.sums_stale = true;
 }
 
-const std::vector<char>& FloorPlanner::StaticGrid(double radius) const {
+bool FloorPlanner::AnyObstacle(const StaticLayer& layer, int x0, int x1, int y0, int y1) const {
+  const int w = nx_ + 1;
+  if (layer.sums_stale) {
+    layer.sums.assign(static_cast<std::size_t>(w) * (ny_ + 1), 0);
+    for (int y = 0; y < ny_; ++y) {
+      for (int x = 0; x < nx_; ++x) {
+        layer.sums[(y + 1) * w + x + 1] = layer.grid[Index(x, y)] + layer.sums[y * w + x + 1] +
+                                          layer.sums[(y + 1) * w + x] - layer.sums[y * w + x];
+      }
+    }
+    layer.sums_stale = false;
+  }
+  const auto& t = layer.sums;
+  return t[(y1 + 1) * w + x1 + 1] - t[y0 * w + x1 + 1] - t[(y1 + 1) * w + x0] + t[y0 * w + x0] > 0;
+}
+
+const FloorPlanner::StaticLayer& FloorPlanner::Layer(double radius) const {
   for (const StaticLayer& layer : static_grids_) {
-    if (std::abs(layer.radius - radius) < 1e-9) return layer.grid;
+    if (std::abs(layer.radius - radius) < 1e-9) return layer;
   }
   StaticLayer& layer = static_grids_.emplace_back();
   layer.radius = radius;
@@ -186,7 +203,7 @@ const std::vector<char>& FloorPlanner::StaticGrid(double radius) const {
   for (std::size_t v = 0; v < placed_.size(); ++v) {
     if (placed_[v] && InTheWayOfRobots(bounds_[v])) MarkFootprint(layer, Footprint(bounds_[v]), 1);
   }
-  return layer.grid;
+  return layer;
 }
 
 bool FloorPlanner::ParkedClear(const Eigen::Vector2d& p, double radius) const {
@@ -508,10 +525,14 @@ bool FloorPlanner::LoadParkedClear(const Eigen::Vector2d& p, double heading, con
 bool FloorPlanner::FreeCarrying(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const {
   if (!Free(p)) return false;
   if (EnclosingRadius(settings_.radius, load) <= settings_.radius) return true;
-  const std::vector<char>& raw = StaticGrid(0.0);
+  const StaticLayer& layer = Layer(0.0);
+  const std::vector<char>& raw = layer.grid;
   const double reach = 0.5 * load.norm() + settings_.cell;
   const int x0 = CellOf(p.x() - reach, 0), x1 = CellOf(p.x() + reach, 0);
   const int y0 = CellOf(p.y() - reach, 1), y1 = CellOf(p.y() + reach, 1);
+  // no obstacle near: nothing for the load to meet but the parked robots
+  const bool inside = x0 >= 0 && y0 >= 0 && x1 < nx_ && y1 < ny_;
+  if (inside && !AnyObstacle(layer, x0, x1, y0, y1)) return LoadParkedClear(p, heading, load);
   const Eigen::Vector2d h = HeadingOf(heading);
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {

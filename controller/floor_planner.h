@@ -148,6 +148,10 @@ class FloorPlanner {
     double radius{0.0};
     std::vector<std::uint16_t> count;
     std::vector<char> grid;
+    // the obstacle cells' summed-area table ((nx + 1) x (ny + 1)), worked
+    // out again when first asked for after the grid changed
+    mutable std::vector<std::int32_t> sums;
+    mutable bool sums_stale{true};
   };
   void Rebuild();
   int Index(int x, int y) const { return y * nx_ + x; }
@@ -157,7 +161,10 @@ class FloorPlanner {
 
   // The obstacles grown by `radius` (walls and placed parts, no robots),
   // built when first asked for after a change of the placed parts.
-  const std::vector<char>& StaticGrid(double radius) const;
+  const std::vector<char>& StaticGrid(double radius) const { return Layer(radius).grid; }
+  const StaticLayer& Layer(double radius) const;
+  // Whether any cell of x0..x1 by y0..y1 (inside the grid) is an obstacle of `layer`.
+  bool AnyObstacle(const StaticLayer& layer, int x0, int x1, int y0, int y1) const;
   // Counts a footprint in (delta 1) or out (-1) of a layer's cells within its radius.
   void MarkFootprint(StaticLayer& layer, const Eigen::AlignedBox2d& box, int delta) const;
   // Drops what the lattice found about the states whose load a part with

@@ -79,6 +79,29 @@ TEST(FloorPlanner, PlacedPartsAndParkedRobotsAreObstacles) {
 }
 
 
+// Where a carried load fits follows the placed parts, both ways: a robot
+// carrying a crate (0.4 m, larger than its body) beside the spot of another
+// fits there until that crate is placed, and again once it is taken away.
+TEST(FloorPlanner, WhereALoadFitsFollowsThePlacedParts) {
+  const models::World w = Room("", "    - {id: crate, type: crate, at: [3, 0, 0.2]}\n");
+  FloorPlanner planner(w);
+  // 0.23 m from the crate's side: the body (0.15 m and 0.04 m clearance) fits, the load does not
+  const Eigen::Vector2d load = LoadExtent(w.blueprint->type_of(1)), beside(3.0, 0.43), far(1.5, 0.0);
+  std::vector<char> placed(w.blueprint->size(), 0);
+  EXPECT_TRUE(planner.FreeCarrying(beside, 0.0, load));
+  EXPECT_TRUE(planner.FreeCarrying(beside, M_PI / 4, load));
+  placed[1] = 1;
+  planner.SetPlaced(placed);
+  EXPECT_TRUE(planner.Free(beside));  // the robot's body still fits there
+  EXPECT_FALSE(planner.FreeCarrying(beside, 0.0, load));
+  EXPECT_FALSE(planner.FreeCarrying(beside, M_PI / 4, load));
+  EXPECT_TRUE(planner.FreeCarrying(far, 0.0, load));
+  placed[1] = 0;
+  planner.SetPlaced(placed);
+  EXPECT_TRUE(planner.FreeCarrying(beside, 0.0, load));
+  EXPECT_TRUE(planner.FreeCarrying(beside, M_PI / 4, load));
+}
+
 // A long load goes through a corridor narrower than its length lengthwise;
 // a disc round it (the old model of a loaded robot) does not fit at all.
 TEST(FloorPlanner, ALongLoadGoesThroughACorridorLengthwise) {
