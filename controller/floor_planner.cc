@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <tuple>
 
 #include "models/geometry.h"
@@ -39,16 +38,20 @@ template <class Open, class Visit>
 void ForEachStep(int at, int nx, int ny, double cell, const Open& open, const Visit& visit) {
   const int x = at % nx, y = at / nx;
   const double diagonal = std::sqrt(2.0) * cell;
-  for (int dy = -1; dy <= 1; ++dy) {
-    for (int dx = -1; dx <= 1; ++dx) {
-      if (dx == 0 && dy == 0) continue;
-      const int qx = x + dx, qy = y + dy;
-      if (qx < 0 || qy < 0 || qx >= nx || qy >= ny) continue;
-      const int q = qy * nx + qx;
-      if (!open(q)) continue;
-      if (dx != 0 && dy != 0 && (!open(y * nx + qx) || !open(qy * nx + x))) continue;
-      visit(q, dx != 0 && dy != 0 ? diagonal : cell);
-    }
+  // the four sides, each asked once: a diagonal step needs both sides it passes open
+  const bool left = x > 0 && open(at - 1), right = x + 1 < nx && open(at + 1);
+  const bool below = y > 0 && open(at - nx), above = y + 1 < ny && open(at + nx);
+  if (below) {
+    if (left && open(at - nx - 1)) visit(at - nx - 1, diagonal);
+    visit(at - nx, cell);
+    if (right && open(at - nx + 1)) visit(at - nx + 1, diagonal);
+  }
+  if (left) visit(at - 1, cell);
+  if (right) visit(at + 1, cell);
+  if (above) {
+    if (left && open(at + nx - 1)) visit(at + nx - 1, diagonal);
+    visit(at + nx, cell);
+    if (right && open(at + nx + 1)) visit(at + nx + 1, diagonal);
   }
 }
 
@@ -278,7 +281,7 @@ bool FloorPlanner::AnyStandingSpot(const std::vector<char>& cells, const Eigen::
 std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const {
   // 0 open, 1 reached, 2 blocked (by the grid, or within reach of `extra`)
   std::vector<char> state(blocked_.size());
-  for (std::size_t i = 0; i < state.size(); ++i) state[i] = blocked_[i] ? 2 : 0;
+  std::transform(blocked_.begin(), blocked_.end(), state.begin(), [](char b) { return static_cast<char>((b != 0) * 2); });
   const double r = settings_.radius + settings_.clearance;
   const CellSpan span = CellsNear(extra, r);
   for (int y = span.y0; y <= span.y1; ++y) {
@@ -288,22 +291,28 @@ std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, cons
   }
   const int sx = std::clamp(CellOf(from.x(), 0), 0, nx_ - 1);
   const int sy = std::clamp(CellOf(from.y(), 1), 0, ny_ - 1);
-  std::vector<int> stack;
-  auto visit = [&](int q) {
-    if (state[q] == 0) {
-      state[q] = 1;
-      stack.push_back(q);
-    }
-  };
-  visit(Index(sx, sy));
+  // 4-connected, a row's open stretch at a time: fill it, then seed each
+  // open stretch beside it in the rows above and below
+  const int n = static_cast<int>(state.size());
+  std::vector<int> stack{Index(sx, sy)};
   while (!stack.empty()) {
     const int at = stack.back();
     stack.pop_back();
-    const int x = at % nx_, y = at / nx_;
-    if (x + 1 < nx_) visit(at + 1);
-    if (x > 0) visit(at - 1);
-    if (y + 1 < ny_) visit(at + nx_);
-    if (y > 0) visit(at - nx_);
+    if (state[at] != 0) continue;
+    const int row = at - at % nx_;
+    int lo = at, hi = at;
+    while (lo > row && state[lo - 1] == 0) --lo;
+    while (hi + 1 < row + nx_ && state[hi + 1] == 0) ++hi;
+    std::fill(state.begin() + lo, state.begin() + hi + 1, 1);
+    for (const int other : {row - nx_, row + nx_}) {
+      if (other < 0 || other >= n) continue;
+      bool in_stretch = false;
+      for (int q = lo - row + other; q <= hi - row + other; ++q) {
+        const bool open = state[q] == 0;
+        if (open && !in_stretch) stack.push_back(q);
+        in_stretch = open;
+      }
+    }
   }
   for (char& c : state) c = c == 1 ? 1 : 0;  // the reached cells
   return state;
@@ -628,6 +637,7 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   if (lattice_.size() != states) lattice_.assign(states, {});
   if (++lattice_stamp_ == 0) {
     std::fill(lattice_.begin(), lattice_.end(), LatticeState{});
+    lattice_h_.clear();
     lattice_stamp_ = 1;
   }
   auto state = [&](std::int64_t s) -> LatticeState& {
@@ -676,11 +686,25 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     sy = CellOf(start->y(), 1);
   }
   const int start_cell = Index(sx, sy);
+  // the open states by (cost + heuristic, index), as in Search
   using Item = std::pair<double, std::int64_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  auto later = [](const Item& a, const Item& b) { return a.first > b.first || (a.first == b.first && a.second > b.second); };
+  std::vector<Item>& open = lattice_open_;
+  open.clear();
+  auto push = [&](double f, std::int64_t s) {
+    open.push_back({f, s});
+    std::push_heap(open.begin(), open.end(), later);
+  };
+  // the distance left beyond reach, by cell (the same at every heading): worked out once a plan
+  if (lattice_h_.size() != static_cast<std::size_t>(nx_) * ny_) lattice_h_.assign(static_cast<std::size_t>(nx_) * ny_, {});
   auto heuristic = [&](std::int64_t s) {
     const int at = static_cast<int>(s / K);
-    return std::max(0.0, (Centre(at % nx_, at / nx_) - target).norm() - reach);
+    auto& [stamp, h] = lattice_h_[static_cast<std::size_t>(at)];
+    if (stamp != lattice_stamp_) {
+      stamp = lattice_stamp_;
+      h = std::max(0.0, (Centre(at % nx_, at / nx_) - target).norm() - reach);
+    }
+    return h;
   };
   // the start: the lattice heading nearest its own, and, turning in place
   // from there, the others
@@ -695,13 +719,14 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     const std::int64_t s = static_cast<std::int64_t>(start_cell) * K + k;
     const double c = std::abs(LoadTurn(heading, k * step)) / step * turn_cost;
     state(s).cost = static_cast<float>(c);
-    open.push({c + heuristic(s), s});
+    push(c + heuristic(s), s);
   }
   std::int64_t goal = -1;
   while (!open.empty()) {
-    const double f = open.top().first;
-    const std::int64_t s = open.top().second;  // not a structured binding: a lambda below uses it
-    open.pop();
+    std::pop_heap(open.begin(), open.end(), later);
+    const double f = open.back().first;
+    const std::int64_t s = open.back().second;  // not a structured binding: a lambda below uses it
+    open.pop_back();
     const double g = state(s).cost;
     if (f > g + heuristic(s) + 1e-6) continue;  // stale
     const int at = static_cast<int>(s / K), k = static_cast<int>(s % K);
@@ -715,7 +740,7 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
       if (st.cost <= cf) return;
       st.cost = cf;
       st.parent = static_cast<std::int32_t>(s);
-      open.push({c + heuristic(q), q});
+      push(c + heuristic(q), q);
     };
     for (int dk : {-1, 1}) {
       if (turn_free(at, k, dk)) relax(static_cast<std::int64_t>(at) * K + (k + dk + K) % K, g + turn_cost);

@@ -223,6 +223,7 @@ class FloorPlanner {
     std::uint8_t turn{0};  // the same for its load turning on to the next heading past the parked robots
   };
   mutable std::vector<LatticeState> lattice_;
+  mutable std::vector<std::pair<std::uint32_t, double>> lattice_h_;  // by cell: the plan's stamp, its heuristic
   mutable std::uint32_t lattice_stamp_{0};
   // Search's cells (cost and parent), reused between searches: a cell is
   // the current search's when its stamp is.
@@ -234,6 +235,7 @@ class FloorPlanner {
   };
   mutable std::vector<SearchCell> search_;
   mutable std::vector<std::pair<double, int>> open_;  // Search's heap, its storage reused
+  mutable std::vector<std::pair<double, std::int64_t>> lattice_open_;  // PlanLattice's
   mutable std::uint32_t search_stamp_{0};
   // Per load extent (LoadExtent) and state, whether the load fits there and
   // turns on to the next heading among the walls and placed parts
