@@ -1015,7 +1015,9 @@ void GroundTeam::AssemblyPlaced(int i) {
     ClearFootprint(v, i);
     const Eigen::AlignedBox3d box = part_bounds_[v];
     if (InTheWayOfRobots(box)) {
-      if (const auto shut = WouldShutIn(models::Footprint(box), i, true)) {
+      // the placer too: its spot, chosen when it set off, may have been cut
+      // off since by parts put down on the way (it then places from elsewhere)
+      if (const auto shut = WouldShutIn(models::Footprint(box), -1, true)) {
         // one did not get out: v waits (the floor rules never shut a robot in)
         io_->HoldOn(Assembler(i));
         assembly_[i].Receive(v);
