@@ -436,8 +436,8 @@ bool GroundTeam::StepWithin(RobotId robot, const Eigen::Vector2d& to, double wit
 // The robot that placing a part with this footprint would cut off from the
 // depot: an assembly robot at work (idle robots and delivery robots are sent
 // out of the way first: ClearFootprint), or, with `idle_too`, any robot
-// other than the placer (after they were sent out: one that did not get out
-// keeps the part from going down).
+// (after they were sent out: one that did not get out keeps the part from
+// going down). The assembly robot `placer` is not counted (-1: none is).
 std::optional<RobotId> GroundTeam::WouldShutIn(const Eigen::AlignedBox2d& foot, int placer, bool idle_too) {
   ScopedTimer timed(times_.paths_s);
   planner_.SetParked({});
