@@ -87,9 +87,9 @@ void ExpectTheFilledHallwayBuilt(int size, int layers, int assembly = 5, int del
 // A placer's own spot is checked at the put-down like every other robot's:
 // chosen when it set off, it may have been cut off since by parts put down
 // on the way. In this run (the full matrix's one stuck solid box) a3 put
-// b2_3_0 down from the box's far corner, which two placements during its
-// drive had left with that part's place as the only way out: it shut itself
-// in, on the place of b4_3_0, and the build stalled at 68 of 100 parts.
+// b2_3_0 down from the box's far corner, whose only way out was by then that
+// part's place: it shut itself in, on the place of b4_3_0, and the build
+// stalled at 68 of 100 parts.
 TEST(Run, APlacerDoesNotShutItselfIn) { ExpectTheFilledHallwayBuilt(5, 4, 5, 5, 108507491); }
 
 // A box three blocks wide in a hallway 0.6 m wide (one robot wide, nobody
