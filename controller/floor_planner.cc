@@ -31,6 +31,36 @@ bool SegmentCrosses(const Eigen::AlignedBox2d& box, const Eigen::Vector2d& a, co
   return true;
 }
 
+// The open list of a best-first search: (f, index) pairs popped smallest
+// first, ties by index (a total order, so the same items pop in the same
+// order whatever the heap's layout), in a vector whose storage outlives
+// the search.
+template <class Index>
+class OpenList {
+ public:
+  using Item = std::pair<double, Index>;
+  explicit OpenList(std::vector<Item>& storage) : items_(storage) { items_.clear(); }
+  bool empty() const { return items_.empty(); }
+  void push(double f, Index at) {
+    items_.push_back({f, at});
+    std::push_heap(items_.begin(), items_.end(), Later{});
+  }
+  Item pop() {
+    std::pop_heap(items_.begin(), items_.end(), Later{});
+    const Item top = items_.back();
+    items_.pop_back();
+    return top;
+  }
+
+ private:
+  struct Later {  // a type, not a function pointer: the heap's comparisons inline
+    bool operator()(const Item& a, const Item& b) const {
+      return a.first > b.first || (a.first == b.first && a.second > b.second);
+    }
+  };
+  std::vector<Item>& items_;
+};
+
 // The 8 grid neighbours of cell `at` (nx cells a row) that `open` accepts,
 // with no corner cut between two it does not, each with the length of the
 // step to it: visit(q, length).
@@ -391,6 +421,10 @@ bool FloorPlanner::IsGoal(int at, const Eigen::Vector2d& target, double reach, c
   return keep_clear == nullptr || BoxDistance(*keep_clear, c) > settings_.radius + settings_.clearance;
 }
 
+double FloorPlanner::DistanceBeyond(int at, const Eigen::Vector2d& target, double reach) const {
+  return std::max(0.0, (Centre(at % nx_, at / nx_) - target).norm() - reach);
+}
+
 template <class BlockedFn, class GoalFn>
 std::vector<int> FloorPlanner::Search(int start, const BlockedFn& blocked, const GoalFn& is_goal,
                                       const Eigen::Vector2d& target, double reach) const {
@@ -407,28 +441,18 @@ std::vector<int> FloorPlanner::Search(int start, const BlockedFn& blocked, const
   auto cell = [&](int at) -> SearchCell& {
     SearchCell& c = search_[at];
     if (c.stamp != search_stamp_) {
-      c = {search_stamp_, std::numeric_limits<double>::infinity(),
-           std::max(0.0, (Centre(at % nx_, at / nx_) - target).norm() - reach), -1};
+      c = {search_stamp_, std::numeric_limits<double>::infinity(), DistanceBeyond(at, target, reach), -1};
     }
     return c;
   };
-  // the open cells by (cost + heuristic, index): a total order, so the
-  // search pops the same cells in the same order whatever the heap's layout
-  using Item = std::pair<double, int>;
-  auto later = [](const Item& a, const Item& b) { return a.first > b.first || (a.first == b.first && a.second > b.second); };
-  open_.clear();
-  auto push = [&](double f, int at) {
-    open_.push_back({f, at});
-    std::push_heap(open_.begin(), open_.end(), later);
-  };
+  // the open cells by (cost + heuristic, index)
+  OpenList<int> open(open_);
   SearchCell& first = cell(start);
   first.cost = 0.0;
-  push(first.h, start);
+  open.push(first.h, start);
   int goal = -1;
-  while (!open_.empty()) {
-    std::pop_heap(open_.begin(), open_.end(), later);
-    const Item top = open_.back();
-    open_.pop_back();
+  while (!open.empty()) {
+    const auto top = open.pop();
     const int at = top.second;
     const SearchCell& here = search_[at];
     if (top.first > here.cost + here.h + 1e-12) continue;  // stale
@@ -443,7 +467,7 @@ std::vector<int> FloorPlanner::Search(int start, const BlockedFn& blocked, const
       if (c < next.cost) {
         next.cost = c;
         next.parent = at;
-        push(c + next.h, q);
+        open.push(c + next.h, q);
       }
     });
   }
@@ -687,22 +711,15 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   }
   const int start_cell = Index(sx, sy);
   // the open states by (cost + heuristic, index), as in Search
-  using Item = std::pair<double, std::int64_t>;
-  auto later = [](const Item& a, const Item& b) { return a.first > b.first || (a.first == b.first && a.second > b.second); };
-  std::vector<Item>& open = lattice_open_;
-  open.clear();
-  auto push = [&](double f, std::int64_t s) {
-    open.push_back({f, s});
-    std::push_heap(open.begin(), open.end(), later);
-  };
-  // the distance left beyond reach, by cell (the same at every heading): worked out once a plan
+  OpenList<std::int64_t> open(lattice_open_);
+  // the heuristic by cell (the same at every heading): worked out once a plan
   if (lattice_h_.size() != static_cast<std::size_t>(nx_) * ny_) lattice_h_.assign(static_cast<std::size_t>(nx_) * ny_, {});
   auto heuristic = [&](std::int64_t s) {
     const int at = static_cast<int>(s / K);
     auto& [stamp, h] = lattice_h_[static_cast<std::size_t>(at)];
     if (stamp != lattice_stamp_) {
       stamp = lattice_stamp_;
-      h = std::max(0.0, (Centre(at % nx_, at / nx_) - target).norm() - reach);
+      h = DistanceBeyond(at, target, reach);
     }
     return h;
   };
@@ -719,14 +736,13 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     const std::int64_t s = static_cast<std::int64_t>(start_cell) * K + k;
     const double c = std::abs(LoadTurn(heading, k * step)) / step * turn_cost;
     state(s).cost = static_cast<float>(c);
-    push(c + heuristic(s), s);
+    open.push(c + heuristic(s), s);
   }
   std::int64_t goal = -1;
   while (!open.empty()) {
-    std::pop_heap(open.begin(), open.end(), later);
-    const double f = open.back().first;
-    const std::int64_t s = open.back().second;  // not a structured binding: a lambda below uses it
-    open.pop_back();
+    const auto top = open.pop();
+    const double f = top.first;
+    const std::int64_t s = top.second;  // not a structured binding: a lambda below uses it
     const double g = state(s).cost;
     if (f > g + heuristic(s) + 1e-6) continue;  // stale
     const int at = static_cast<int>(s / K), k = static_cast<int>(s % K);
@@ -740,7 +756,7 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
       if (st.cost <= cf) return;
       st.cost = cf;
       st.parent = static_cast<std::int32_t>(s);
-      push(c + heuristic(q), q);
+      open.push(c + heuristic(q), q);
     };
     for (int dk : {-1, 1}) {
       if (turn_free(at, k, dk)) relax(static_cast<std::int64_t>(at) * K + (k + dk + K) % K, g + turn_cost);

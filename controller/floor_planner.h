@@ -196,6 +196,8 @@ class FloorPlanner {
   // `free` holds at every sample.
   template <class FreeFn>
   FloorPath Shortcut(const Eigen::Vector2d& from, const std::vector<int>& cells, const FreeFn& free) const;
+  // The searches' heuristic: how much farther than `reach` cell `at`'s centre is from `target` (at least 0).
+  double DistanceBeyond(int at, const Eigen::Vector2d& target, double reach) const;
   bool IsGoal(int at, const Eigen::Vector2d& target, double reach, const Eigen::AlignedBox2d* keep_clear,
               const std::vector<char>* goal_cells) const;
   std::optional<FloorPath> PlanLattice(const Eigen::Vector2d& from, double heading, const Eigen::Vector2d& load,
