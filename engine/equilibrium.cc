@@ -74,7 +74,6 @@ void EquilibriumScreen::Clear() {
   columns_.clear();
   force_.clear();
   columns_of_.assign(bp_->size(), {});
-  under_.assign(bp_->size(), {});
   supports_.assign(bp_->size(), {});
   added_.assign(bp_->size(), 0);
   pending_.clear();
@@ -131,8 +130,6 @@ void EquilibriumScreen::Add(models::PartIndex v, std::span<const models::PartInd
   for (const models::PartIndex u : neighbours) {
     if (!added_[u]) continue;
     const Face f = FaceBetween(bounds_[u], box);
-    if (f.normal.z() > 0.5) under_[v].push_back(u);
-    if (f.normal.z() < -0.5) under_[u].push_back(v);
     face(f, v, u, mu_v * bp_->type_of(u).friction, fastened);
   }
 }
@@ -360,7 +357,9 @@ bool EquilibriumScreen::Feasible() {
     };
     auto down_to_the_ground = [&](std::size_t from) {
       for (std::size_t k = from; k < set.size(); ++k) {
-        for (models::PartIndex u : under_[set[k]]) take(u);
+        for (const Support& s : supports_[set[k]]) {
+          if (s.lower >= 0) take(s.lower);
+        }
       }
     };
     for (models::PartIndex v : pending_) take(v);

@@ -111,8 +111,7 @@ class EquilibriumScreen {
   std::vector<Column> columns_;
   std::vector<double> force_;                    // by column: the last equilibrium's
   std::vector<std::vector<int>> columns_of_;     // by part
-  std::vector<std::vector<models::PartIndex>> under_;  // by part: the added parts it rests on
-  std::vector<std::vector<Support>> supports_;   // by part: the faces it rests on
+  std::vector<std::vector<Support>> supports_;   // by part: the faces it rests on (on the ground or on added parts)
   bool unfastened_{false};                       // a joint broke since the last equilibrium
   std::vector<char> added_;
   std::vector<models::PartIndex> pending_;       // added since the last equilibrium
