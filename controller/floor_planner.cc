@@ -168,8 +168,9 @@ void FloorPlanner::ForgetLatticeNear(const Eigen::AlignedBox2d& box) const {
 }
 
 void FloorPlanner::SetParked(std::vector<Eigen::Vector2d> robots) {
+  robots.insert(robots.end(), fixed_.begin(), fixed_.end());
+  if (robots == parked_) return;  // the same floor
   parked_ = std::move(robots);
-  parked_.insert(parked_.end(), fixed_.begin(), fixed_.end());
   Rebuild();
 }
 
@@ -258,6 +259,7 @@ FloorPlanner::CellSpan FloorPlanner::CellsNear(const Eigen::AlignedBox2d& box, d
 }
 
 void FloorPlanner::Rebuild() {
+  ++floor_version_;
   blocked_ = StaticGrid(settings_.radius);
   // parked robots: discs of the robot radius, grown by this radius
   const double r = settings_.radius + world_->robots.radius + settings_.clearance;
@@ -346,6 +348,13 @@ std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, cons
   }
   for (char& c : state) c = c == 1 ? 1 : 0;  // the reached cells
   return state;
+}
+
+const std::vector<char>& FloorPlanner::ConnectedCellsNow(const Eigen::Vector2d& from) const {
+  if (connected_.version != floor_version_ || connected_.from != from) {
+    connected_ = {floor_version_, from, ConnectedCells(from, kNoExtraObstacle)};
+  }
+  return connected_.cells;
 }
 
 std::vector<std::vector<Eigen::Vector2d>> FloorPlanner::RegionsOutside(const std::vector<char>& cells) const {
@@ -502,21 +511,27 @@ FloorPath FloorPlanner::Shortcut(const Eigen::Vector2d& from, const std::vector<
   return path;
 }
 
-std::vector<int> FloorPlanner::PlanCells(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach,
-                                         const Eigen::AlignedBox2d* keep_clear,
-                                         const std::vector<char>* goal_cells) const {
+std::optional<int> FloorPlanner::StartCell(const Eigen::Vector2d& from) const {
   int sx = std::clamp(CellOf(from.x(), 0), 0, nx_ - 1), sy = std::clamp(CellOf(from.y(), 1), 0, ny_ - 1);
   if (blocked_[Index(sx, sy)]) {
     // the robot stands where its footprint (with a load, say) does not quite
     // fit: it may shuffle a few centimetres to the nearest free cell, no more
     constexpr double kShuffle = 0.1;  // m
     const auto start = NearestFree(from, kShuffle);
-    if (!start) return {};
+    if (!start) return std::nullopt;
     sx = std::clamp(CellOf(start->x(), 0), 0, nx_ - 1);
     sy = std::clamp(CellOf(start->y(), 1), 0, ny_ - 1);
   }
+  return Index(sx, sy);
+}
+
+std::vector<int> FloorPlanner::PlanCells(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach,
+                                         const Eigen::AlignedBox2d* keep_clear,
+                                         const std::vector<char>* goal_cells) const {
+  const std::optional<int> start = StartCell(from);
+  if (!start) return {};
   return Search(
-      Index(sx, sy), [&](int q) { return blocked_[q] != 0; },
+      *start, [&](int q) { return blocked_[q] != 0; },
       [&](int at) { return IsGoal(at, target, reach, keep_clear, goal_cells); }, target, reach);
 }
 
@@ -529,7 +544,21 @@ std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const E
 }
 
 bool FloorPlanner::Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach) const {
-  return !PlanCells(from, target, reach, nullptr, nullptr).empty();
+  const std::optional<int> start = StartCell(from);
+  if (!start) return false;
+  // the search finds a way iff a goal cell is connected to the start (a
+  // diagonal step needs both sides it passes free: 4-connected regions): the
+  // target's own cell, when it is a goal, is asked of the cells connected to
+  // it, kept while the floor stays; else the search decides
+  const int tx = CellOf(target.x(), 0), ty = CellOf(target.y(), 1);
+  if (tx >= 0 && ty >= 0 && tx < nx_ && ty < ny_ && IsGoal(Index(tx, ty), target, reach, nullptr, nullptr) &&
+      ConnectedCellsNow(target)[*start]) {
+    return true;
+  }
+  return !Search(
+              *start, [&](int q) { return blocked_[q] != 0; },
+              [&](int at) { return IsGoal(at, target, reach, nullptr, nullptr); }, target, reach)
+              .empty();
 }
 
 bool FloorPlanner::LoadCellTouched(const Eigen::Vector2d& offset, const Eigen::Vector2d& heading,

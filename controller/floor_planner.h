@@ -89,6 +89,9 @@ class FloorPlanner {
   /// be placed) is an obstacle too; for Plan's `goal_cells`, so that a robot
   /// never places a part from where the part then shuts it in.
   std::vector<char> ConnectedCells(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const;
+  /// ConnectedCells(from, kNoExtraObstacle), kept until the floor changes
+  /// (SetPlaced, SetParked, SetFixed) or another `from` is asked.
+  const std::vector<char>& ConnectedCellsNow(const Eigen::Vector2d& from) const;
   /// Whether some free grid point among `cells` (from ConnectedCells) is
   /// within `reach` of `target` and keeps the footprint clear of `keep_clear`
   /// when given: whether a robot that can get to `cells` can place a part at
@@ -154,6 +157,9 @@ class FloorPlanner {
     mutable bool sums_stale{true};
   };
   void Rebuild();
+  // The cell a robot at `from` starts a search from: its own, or when that
+  // is blocked the nearest free one a short shuffle away; none when none is.
+  std::optional<int> StartCell(const Eigen::Vector2d& from) const;
   int Index(int x, int y) const { return y * nx_ + x; }
   Eigen::Vector2d Centre(int x, int y) const;
   /// Whether no wall stands between a and b.
@@ -214,6 +220,14 @@ class FloorPlanner {
   std::vector<Eigen::Vector2d> parked_;  // SetParked's, then the fixed ones
   std::vector<Eigen::Vector2d> fixed_;
   std::vector<char> blocked_;
+  std::uint64_t floor_version_{0};  // changes whenever blocked_ is rebuilt
+  // ConnectedCellsNow's answer for `from` at floor_version_ `version`
+  struct Connected {
+    std::uint64_t version{~std::uint64_t{0}};
+    Eigen::Vector2d from{Eigen::Vector2d::Zero()};
+    std::vector<char> cells;
+  };
+  mutable Connected connected_;
   mutable std::deque<StaticLayer> static_grids_;  // by radius (references stay valid)
   // The lattice's states (cell * kHeadings + heading), reused between plans:
   // a state belongs to the current plan when its stamp is the plan's.

@@ -442,11 +442,11 @@ std::optional<RobotId> GroundTeam::WouldShutIn(const Eigen::AlignedBox2d& foot, 
   ScopedTimer timed(times_.paths_s);
   planner_.SetParked({});
   const std::vector<char> after = planner_.ConnectedCells(map_.depot, foot);
-  std::vector<char> before;  // the floor open to the depot now: only when a robot is off `after`
+  const std::vector<char>* before = nullptr;  // the floor open to the depot now: only when a robot is off `after`
   auto trapped = [&](const Eigen::Vector2d& p) {
     if (planner_.InCells(after, p)) return false;
-    if (before.empty()) before = planner_.ConnectedCells(map_.depot, kNoExtraObstacle);
-    return planner_.InCells(before, p);
+    if (before == nullptr) before = &planner_.ConnectedCellsNow(map_.depot);
+    return planner_.InCells(*before, p);
   };
   for (int k = 0; k < na(); ++k) {
     if (k != placer && !lost_a_[k] && (idle_too || A(k).working) && trapped(A(k).position)) return Assembler(k);
@@ -612,7 +612,7 @@ void GroundTeam::ClearFootprint(PartIndex v, int placer) {
 std::vector<char> GroundTeam::FloorReachableNow() {
   loaded_planner_.SetPlaced(placed_);
   loaded_planner_.SetParked({});
-  return loaded_planner_.ConnectedCells(map_.depot, kNoExtraObstacle);
+  return loaded_planner_.ConnectedCellsNow(map_.depot);
 }
 
 // An idle assembly robot standing where a robot is going moves to the

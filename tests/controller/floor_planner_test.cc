@@ -4,6 +4,7 @@
 
 #include "models/load.h"
 #include "test_worlds.h"
+#include "worlds/generators/shipped.h"
 
 namespace cobuild::controller {
 namespace {
@@ -78,6 +79,42 @@ TEST(FloorPlanner, PlacedPartsAndParkedRobotsAreObstacles) {
   EXPECT_FALSE(planner.Reachable(w.depot, {5.5, 0}, w.robots.reach));
 }
 
+// Whether a robot can reach the depot, as the cells connected to the depot
+// (kept while the floor stays) tell it, is what a search to it finds, while
+// the floor closes: the empty box's bottom layer goes down block by block
+// (its door last) with robots parked inside, in the doorway and outside,
+// asked from spots all over the floor before and after each block.
+TEST(FloorPlanner, ReachableAnswersAsTheSearchWhileTheFloorCloses) {
+  const std::optional<worlds::GeneratedWorld> generated =
+      worlds::GenerateWorld("empty-box", {.size = 6, .layers = 1, .hallway_width = 1.2});
+  ASSERT_TRUE(generated.has_value());
+  const models::World w = models::LoadWorldText(generated->yaml, "box.yaml", ".");
+  FloorPlanner planner(w);
+  std::vector<char> placed(w.blueprint->size(), 0);
+  std::vector<Eigen::Vector2d> spots;
+  for (double x = -3.3; x < 1.2; x += 0.13) {
+    for (double y = 0.05; y < 1.2; y += 0.11) spots.emplace_back(x, y);
+  }
+  int reachable = 0, not_reachable = 0;
+  auto ask = [&](const char* when) {
+    for (const Eigen::Vector2d& p : spots) {
+      const bool search = planner.Plan(p, w.depot, 1.0).has_value();
+      EXPECT_EQ(planner.Reachable(p, w.depot, 1.0), search) << when << " from " << p.transpose();
+      (search ? reachable : not_reachable) += 1;
+    }
+  };
+  const std::vector<std::vector<Eigen::Vector2d>> parked{{}, {{0.6, 0.6}}, {{-0.2, 0.3}, {0.6, 0.6}}, {{-1.5, 0.6}}};
+  for (models::PartIndex v = w.blueprint->size() - 1; v >= 0; --v) {  // the door (the first parts) last
+    placed[v] = 1;
+    planner.SetPlaced(placed);
+    planner.SetParked(parked[v % parked.size()]);
+    ask(w.blueprint->part(v).id.c_str());
+  }
+  // both answers came up, and the closed box's inside is cut off
+  EXPECT_GT(reachable, 1000);
+  EXPECT_GT(not_reachable, 100);
+  EXPECT_FALSE(planner.Reachable({0.6, 0.6}, w.depot, 1.0));
+}
 
 // Where a carried load fits follows the placed parts, both ways: a robot
 // carrying a crate (0.4 m, larger than its body) beside the spot of another
