@@ -71,6 +71,7 @@ struct Message {
 struct RobotState {
   Eigen::Vector2d position{Eigen::Vector2d::Zero()};     ///< m; for a robot at work, its working spot
   bool moving{false};                                    ///< on a drive (its destination reserved)
+  bool stepping{false};  ///< on a step (a short drive out of another's way: `position` is where it ends) not yet done
   Eigen::Vector2d destination{Eigen::Vector2d::Zero()};  ///< where the drive ends, when moving
   double heading{0.0};                                   ///< rad, where it faces at Spot (its load turns with it)
   bool working{false};                                   ///< an assembly robot driving to place and placing, a delivery robot loading

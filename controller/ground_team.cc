@@ -347,6 +347,11 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
                      : planner_.Plan(from, target, within, keep_clear, goals);
   };
   std::vector<Eigen::Vector2d> parked = Parked(except_assembly, except_delivery);
+  // a delivery robot going to meet its assembly robot goes round it (and
+  // stops beside it): that one stays where it is, for the meeting
+  int met = except_delivery >= 0 ? delivery_[except_delivery].assembler : -1;
+  if (met >= 0 && (A(met).position - target).norm() > within) met = -1;
+  if (met >= 0) parked.push_back(A(met).position);
   planner_.SetParked(parked);
   // where to end up: preferably where the finished structure still leaves a
   // way to the depot (no later placement can shut a robot in there); else,
@@ -366,6 +371,31 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
   const double footprint = load >= 0 ? EnclosingRadius(map_.robots.radius, extent) : map_.robots.radius;
   if (!path && ClearTheWay([&] { return plan(goals); }, footprint, except_assembly, except_delivery)) {
     parked = Parked(except_assembly, except_delivery);  // where they stand now
+    if (met >= 0) parked.push_back(A(met).position);
+    planner_.SetParked(parked);
+    path = plan(goals);
+  }
+  // a robot that others stand close round (two loaded robots side by side
+  // by the depot, say) goes past them, away from them
+  if (!path) path = PlanPastNeighbours([&] { return plan(goals); }, from, footprint, parked);
+  // idle assembly robots do not block a way: the one where it ends steps
+  // aside, the others on it step off it (PushOff, each by a drive of its own);
+  // one that cannot is gone round, the way planned again with it parked
+  for (int round = 0; path; ++round) {
+    StepAside(path->points.back(), footprint, except_assembly);
+    if (!IdleOnTheWay(*path, footprint, driver, met).empty()) {
+      PushChain chain;
+      if (met >= 0) chain.robots.push_back(Assembler(met));  // it stays: the driver meets it there
+      chain.robots.push_back(driver);
+      PushOff(*path, footprint, chain, na() + nd());
+    }
+    const std::vector<int> staying = IdleOnTheWay(*path, footprint, driver, met);
+    if (staying.empty()) break;
+    if (round == na()) {
+      path.reset();
+      break;
+    }
+    for (int i : staying) parked.push_back(A(i).position);
     planner_.SetParked(parked);
     path = plan(goals);
   }
@@ -379,7 +409,6 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
                              : "no way on the floor even with no other robot on it (walls and placed parts close it)";
     return std::nullopt;
   }
-  StepAside(path->points.back(), footprint, except_assembly);
   return path;
 }
 
@@ -406,31 +435,41 @@ bool GroundTeam::StepWithin(RobotId robot, const Eigen::Vector2d& to, double wit
   // clear of every other robot; when they stand too close round it for
   // that, clear of those further off, and never closer to a near one than
   // it starts nor within two bodies of it
-  std::vector<Eigen::Vector2d> others = robot.team == Team::kDelivery ? Everyone(-1, robot.index) : Everyone(robot.index, -1);
+  const std::vector<Eigen::Vector2d> others = robot.team == Team::kDelivery ? Everyone(-1, robot.index) : Everyone(robot.index, -1);
   planner_.SetParked(others);
   std::optional<FloorPath> path = plan();
-  if (!path) {
-    const double near = 2.0 * map_.robots.radius + 2.0 * PlannerSettings{}.clearance + PlannerSettings{}.cell;
-    std::vector<Eigen::Vector2d> close;
-    for (const Eigen::Vector2d& q : others) {
-      if ((q - from).norm() < near) close.push_back(q);
-    }
-    std::erase_if(others, [&](const Eigen::Vector2d& q) { return (q - from).norm() < near; });
-    planner_.SetParked(others);
-    path = plan();
-    const double touch = 2.0 * map_.robots.radius + 0.01;
-    for (const Eigen::Vector2d& q : close) {
-      if (!path) break;
-      const double d = DistanceToWay(q, *path).distance;
-      if (d < touch && d < (q - from).norm() - 1e-9) path.reset();
-    }
-  }
+  if (!path) path = PlanPastNeighbours(plan, from, Footprint(robot), others);
   if (!path || path->points.size() < 2 || !io_->Step(robot, *path).done) return false;
   // an assembly robot sent off the lasting floor comes back when it can (LeaveClosingFloor)
   if (robot.team == Team::kAssembly && !lasting_loaded_.empty() && !loaded_planner_.InCells(lasting_loaded_, Spot(s))) {
     RetryLater(robot.index);
   }
   return true;
+}
+
+// When the robots parked round `from` stand too close for any way at all (a
+// robot with this footprint radius starting there overlaps their planning
+// discs): a way clear of the others that never comes closer to a near one
+// than it starts, nor within touching of it; none when there is none.
+std::optional<FloorPath> GroundTeam::PlanPastNeighbours(const std::function<std::optional<FloorPath>()>& plan,
+                                                        const Eigen::Vector2d& from, double footprint,
+                                                        std::vector<Eigen::Vector2d> parked) {
+  const double near = footprint + map_.robots.radius + 2.0 * PlannerSettings{}.clearance + PlannerSettings{}.cell;
+  std::vector<Eigen::Vector2d> close;
+  for (const Eigen::Vector2d& q : parked) {
+    if ((q - from).norm() < near) close.push_back(q);
+  }
+  if (close.empty()) return std::nullopt;
+  std::erase_if(parked, [&](const Eigen::Vector2d& q) { return (q - from).norm() < near; });
+  planner_.SetParked(parked);
+  std::optional<FloorPath> path = plan();
+  const double touch = footprint + map_.robots.radius + 0.01;
+  for (const Eigen::Vector2d& q : close) {
+    if (!path) break;
+    const double d = DistanceToWay(q, *path).distance;
+    if (d < touch && d < (q - from).norm() - 1e-9) path.reset();
+  }
+  return path;
 }
 
 // The robot that placing a part with this footprint would cut off from the
@@ -573,34 +612,55 @@ void GroundTeam::ClearFootprint(PartIndex v, int placer) {
   // a delivery robot on its way stops short of the part instead
   for (int j = 0; j < nd(); ++j) move(Deliverer(j), -1, j);
   // a robot the part would shut in (a door closing behind it) leaves first,
-  // for the depot side
-  planner_.SetParked({});
-  planner_.SetPlaced(placed_);
+  // for the depot side; whether it got out
   auto evacuate = [&](RobotId robot, int except_a, int except_d) {
     const Eigen::Vector2d position = Spot(io_->robot(robot));
-    if ((position - at).norm() > sensing || planner_.Reachable(position, map_.depot, 1.0)) return;
+    if ((position - at).norm() > sensing) return false;
+    // the floor with v down and no robot on it (set again for each robot:
+    // a drive out leaves the others parked on the planner)
+    planner_.SetParked({});
+    planner_.SetPlaced(placed_);
+    if (planner_.Reachable(position, map_.depot, 1.0)) return false;
     placed_[v] = was;
     planner_.SetPlaced(placed_);
     const auto out = planner_.Plan(position, map_.depot, 1.0);
     placed_[v] = 1;
     planner_.SetPlaced(placed_);
-    if (!out) return;
+    if (!out) return false;
     // a free spot there, clear of every other robot
     loaded_planner_.SetPlaced(placed_);
     loaded_planner_.SetParked(Everyone(except_a, except_d));
-    if (const auto spot = loaded_planner_.NearestFree(out->points.back(), 1.5, Lasting(), &out->points.back())) {
-      // the drive out, before v is down
-      placed_[v] = was;
-      planner_.SetPlaced(placed_);
-      if (StepTo(robot, *spot) && robot.team == Team::kAssembly && *spot != position) Announce(robot.index);
-      placed_[v] = 1;
-      planner_.SetPlaced(placed_);
+    const auto spot = loaded_planner_.NearestFree(out->points.back(), 1.5, Lasting(), &out->points.back());
+    if (!spot) return false;
+    // the drive out, before v is down; robots at rest in its way move off it
+    // first when they block it (PushOff)
+    placed_[v] = was;
+    planner_.SetPlaced(placed_);
+    bool left = StepTo(robot, *spot);
+    if (!left) {
+      planner_.SetParked(StayingPut());
+      if (const auto way = planner_.Plan(position, *spot, 0.75 * PlannerSettings{}.cell)) {
+        PushChain chain;
+        chain.robots.push_back(robot);
+        PushOff(*way, Footprint(robot), chain, na() + nd());
+        left = StepTo(robot, *spot);
+      }
     }
+    if (left && robot.team == Team::kAssembly && *spot != position) Announce(robot.index);
+    placed_[v] = 1;
+    planner_.SetPlaced(placed_);
+    return left;
   };
-  for (int k = 0; k < na(); ++k) {
-    if (k != placer && !A(k).working) evacuate(Assembler(k), k, -1);
+  // one robot's way out may pass where another one to be sent out stands:
+  // again while any got out (one that did is out for good: at most a round a robot)
+  for (int round = 0, robots = na() + nd(); round < robots; ++round) {
+    bool any = false;
+    for (int k = 0; k < na(); ++k) {
+      if (k != placer && !A(k).working) any |= evacuate(Assembler(k), k, -1);
+    }
+    for (int j = 0; j < nd(); ++j) any |= evacuate(Deliverer(j), -1, j);
+    if (!any) break;
   }
-  for (int j = 0; j < nd(); ++j) evacuate(Deliverer(j), -1, j);
   placed_[v] = was;
   planner_.SetPlaced(placed_);  // v is not down until PutDown says so
   loaded_planner_.SetPlaced(placed_);
@@ -715,13 +775,11 @@ std::vector<Eigen::Vector2d> GroundTeam::StayingPut() const {
 // already, is asked.
 void GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chain, int depth) {
   const RobotId asker = chain.robots.back();
-  const double touch = footprint + loaded_planner_.radius() + 0.01;
-  const double clear = footprint + loaded_planner_.radius() + 0.05;
   std::vector<std::pair<double, RobotId>> in_the_way;  // how far along the way, who
   auto consider = [&](RobotId r) {
     if (!Movable(r) || std::find(chain.robots.begin(), chain.robots.end(), r) != chain.robots.end()) return;
     const AlongWay w = DistanceToWay(Spot(io_->robot(r)), way);
-    if (w.distance < touch) in_the_way.push_back({w.arc, r});
+    if (w.distance < footprint + Footprint(r) + 0.01) in_the_way.push_back({w.arc, r});
   };
   for (int i = 0; i < na(); ++i) consider(Assembler(i));
   for (int j = 0; j < nd(); ++j) consider(Deliverer(j));
@@ -730,13 +788,16 @@ void GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chai
     return x.first > y.first || (x.first == y.first && Order(x.second) < Order(y.second));
   });
   chain.ways.push_back(way);
-  const auto off_every_way = [&](const Eigen::Vector2d& q) {
-    return std::all_of(chain.ways.begin(), chain.ways.end(),
-                       [&](const FloorPath& w) { return DistanceToWay(q, w).distance >= clear; });
-  };
+  chain.footprints.push_back(footprint);
   for (const auto& [arc, r] : in_the_way) {
     const RobotState& s = io_->robot(r);
     const Eigen::Vector2d from = Spot(s);
+    const auto off_every_way = [&, own = Footprint(r)](const Eigen::Vector2d& q) {
+      for (std::size_t k = 0; k < chain.ways.size(); ++k) {
+        if (DistanceToWay(q, chain.ways[k]).distance < chain.footprints[k] + own + 0.05) return false;
+      }
+      return true;
+    };
     if (std::find(chain.robots.begin(), chain.robots.end(), r) != chain.robots.end()) continue;  // moved already
     chain.robots.push_back(r);
     loaded_planner_.SetParked(r.team == Team::kDelivery ? Everyone(-1, r.index) : Everyone(r.index, -1));
@@ -759,6 +820,25 @@ void GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chai
     if (StepTo(r, *spot) && r.team == Team::kAssembly) Announce(r.index);  // where to find it now
   }
   chain.ways.pop_back();
+  chain.footprints.pop_back();
+}
+
+// The radius of a robot's floor footprint: its body, and the load it carries.
+double GroundTeam::Footprint(RobotId r) const {
+  const PartIndex load = r.team == Team::kDelivery ? io_->robot(r).carrying : -1;
+  return load >= 0 ? EnclosingRadius(map_.robots.radius, LoadExtent(bp_.type_of(load))) : map_.robots.radius;
+}
+
+// The idle assembly robots (not at work, not lost, not `met`: the one the
+// driver goes to meet) whose bodies the way, with this footprint radius,
+// runs into, by index.
+std::vector<int> GroundTeam::IdleOnTheWay(const FloorPath& way, double footprint, RobotId driver, int met) const {
+  std::vector<int> out;
+  for (int i = 0; i < na(); ++i) {
+    if (Assembler(i) == driver || i == met || !Movable(Assembler(i))) continue;
+    if (DistanceToWay(A(i).position, way).distance < footprint + map_.robots.radius + 0.01) out.push_back(i);
+  }
+  return out;
 }
 
 // An assembly robot that cannot drive off because delivery robots wait
@@ -811,7 +891,8 @@ void GroundTeam::StepBackOntoLastingFloor(int i) {
     out = planner_.Plan(position, position, 4.0, nullptr, &lasting_loaded_);
     if (out) {
       StepAside(out->points.back(), planner_.radius(), i);
-      PushChain chain{{}, {Assembler(i)}};
+      PushChain chain;
+      chain.robots.push_back(Assembler(i));
       PushOff(*out, planner_.radius(), chain, na() + nd());
     }
   }
@@ -903,6 +984,12 @@ void GroundTeam::DeliveryHandOver(int j) {
     // the assembly robot moved while we loaded: follow it
     d.next = Step::kLoaded;  // drive again, to where it is now
     return io_->WakeAt(Deliverer(j), io_->now());
+  }
+  if (A(d.assembler).stepping || D(j).stepping) {
+    // one of the two is stepping out of another's way: hand over once it stands
+    blocked_d_[j] = "waits for " + RobotName(A(d.assembler).stepping ? Assembler(d.assembler) : Deliverer(j)) + " to finish a step";
+    d.next = Step::kLoaded;
+    return io_->WakeAt(Deliverer(j), io_->now() + kRetry);
   }
   const Outcome given = io_->HandOver(Deliverer(j), Assembler(d.assembler));
   if (!given) {

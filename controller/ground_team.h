@@ -163,9 +163,15 @@ class GroundTeam : public Controller {
   // the robots making way for one another, and the ways they keep off (PushOff)
   struct PushChain {
     std::vector<FloorPath> ways;
-    std::vector<RobotId> robots;  // the first asker, then each robot asked
+    std::vector<RobotId> robots;     // the first asker, then each robot asked
+    std::vector<double> footprints;  // of the robots driving the ways
   };
   void PushOff(const FloorPath& way, double footprint, PushChain& chain, int depth);
+  double Footprint(RobotId r) const;
+  std::optional<FloorPath> PlanPastNeighbours(const std::function<std::optional<FloorPath>()>& plan,
+                                              const Eigen::Vector2d& from, double footprint,
+                                              std::vector<Eigen::Vector2d> parked);
+  std::vector<int> IdleOnTheWay(const FloorPath& way, double footprint, RobotId driver, int met) const;
   void StepBackOntoLastingFloor(int i);
   void LeaveClosingFloor(int i);
   void RetryLater(int i);

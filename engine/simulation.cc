@@ -154,7 +154,7 @@ class Simulation final : public controller::RobotWorld {
     if (const auto why = Idle(b)) return Refuse(r, "drive", *why);
     if (const auto why = BadPath(path, b.state.position)) return Refuse(r, "drive", *why);
     if (options_.physics) {
-      if (const auto hit = referee_.CheckDrive(placed_, AtRest(r), path, b.state.carrying, b.state.heading)) {
+      if (const auto hit = referee_.CheckDrive(placed_, OtherRobots(r), path, b.state.carrying, b.state.heading)) {
         return Refuse(r, "drive", *hit);
       }
     }
@@ -179,7 +179,7 @@ class Simulation final : public controller::RobotWorld {
     const Eigen::Vector2d from = b.state.moving ? b.state.destination : b.state.position;
     if (const auto why = BadPath(path, from)) return Refuse(r, "step", *why);
     if (options_.physics) {
-      if (const auto hit = referee_.CheckDrive(placed_, AtRest(r), path, b.state.carrying, b.state.heading)) {
+      if (const auto hit = referee_.CheckDrive(placed_, OtherRobots(r), path, b.state.carrying, b.state.heading)) {
         return Refuse(r, "step", *hit);
       }
     }
@@ -193,6 +193,7 @@ class Simulation final : public controller::RobotWorld {
     }
     Log(LogKind::kStep, r, r.team == Team::kDelivery ? b.state.carrying : -1, b.state.position);
     b.state.position = path.points.back();
+    b.state.stepping = true;
     b.busy_until = Start(b) + t;
     Schedule(b.busy_until, Event::Kind::kStepDone, r);
     return {};
@@ -245,7 +246,7 @@ class Simulation final : public controller::RobotWorld {
                                  : (spot - target).norm() <= world_.robots.reach + 1e-9;
     if (!in_reach) return Refuse(r, action, "the part is out of reach from where the path ends");
     if (options_.physics) {
-      if (const auto hit = referee_.CheckDrive(placed_, AtRest(r), path, part, b.state.heading)) return Refuse(r, action, *hit);
+      if (const auto hit = referee_.CheckDrive(placed_, OtherRobots(r), path, part, b.state.heading)) return Refuse(r, action, *hit);
     }
     b.held.erase(held);
     b.doing = Body::Doing::kPlacing;
@@ -436,19 +437,18 @@ class Simulation final : public controller::RobotWorld {
     return Outcome::Refused(why);
   }
 
-  // The robots a drive of `driver` must not touch: assembly robots at work
-  // or lost, and delivery robots at rest or where a moving one's drive ends
-  // (idle assembly robots yield: they step aside when a robot comes).
-  std::vector<Eigen::Vector2d> AtRest(RobotId driver) const {
+  // The robots a drive of `driver` must not touch: every other one, where it
+  // stands or, on its way, where its drive ends (an idle robot in the way
+  // has to step aside first, by a drive of its own: nobody passes through
+  // a robot).
+  std::vector<Eigen::Vector2d> OtherRobots(RobotId driver) const {
     std::vector<Eigen::Vector2d> out;
+    auto add = [&](const RobotState& s) { out.push_back(s.moving ? s.destination : s.position); };
     for (int i = 0; i < report_.assembly; ++i) {
-      const Body& a = assembly_[i];
-      if (!(driver == controller::Assembler(i)) && (a.state.working || a.lost)) out.push_back(a.state.position);
+      if (!(driver == controller::Assembler(i))) add(assembly_[i].state);
     }
     for (int j = 0; j < report_.delivery; ++j) {
-      if (driver == controller::Deliverer(j)) continue;
-      const RobotState& s = delivery_[j].state;
-      out.push_back(s.moving ? s.destination : s.position);
+      if (!(driver == controller::Deliverer(j))) add(delivery_[j].state);
     }
     return out;
   }
@@ -592,6 +592,7 @@ class Simulation final : public controller::RobotWorld {
     if (e.kind == Event::Kind::kMessage) return controller_->Hear(e.robot, in_flight_[e.payload].second, *this);
     if (e.kind == Event::Kind::kTimer) return controller_->Woken(e.robot, controller::Wake::kTimer, *this);
     if (e.kind == Event::Kind::kStepDone) {
+      b.state.stepping = b.busy_until > now_;  // a later step of its own is still on
       return Log(LogKind::kMove, e.robot, e.robot.team == Team::kDelivery ? b.state.carrying : -1, b.state.position);
     }
     if (e.seq != b.done_seq) return;  // a step on the way moved the end later

@@ -92,6 +92,16 @@ void ExpectTheFilledHallwayBuilt(int size, int layers, int assembly = 5, int del
 // stalled at 68 of 100 parts.
 TEST(Run, APlacerDoesNotShutItselfIn) { ExpectTheFilledHallwayBuilt(5, 4, 5, 5, 108507491); }
 
+// The full matrix's two stuck empty boxes (stalled at 64 and 61 of 80):
+// idle assembly robots stood inside the box when its door was to go down,
+// two of them 0.14 m apart (bodies 0.24 m wide: a drive went through idle
+// robots then), and none could get out past the others. Built now that no
+// drive passes through a robot and idle robots step off a drive's way.
+TEST(Run, RobotsShutInBehindAClosingDoorAllGetOut) {
+  ExpectTheFilledHallwayBuilt(6, 4, 4, 4, 1407593497, "empty-box");
+  ExpectTheFilledHallwayBuilt(6, 4, 1, 3, 928656245, "empty-box");
+}
+
 // A box three blocks wide in a hallway 0.6 m wide (one robot wide, nobody
 // passes anybody): a robot that placed a part at the back gets out past the
 // queue waiting at the box's mouth, which backs out of the lane, each one a
@@ -415,6 +425,60 @@ TEST(Run, StepsAsideAreTimedAndSwept) {
   EXPECT_EQ(step->position, Stepper::from);
   EXPECT_NEAR(arrived->t, 0.5 / world.robots.speed, 1e-9);  // 0.5 m at 0.5 m/s
   EXPECT_EQ(arrived->position, Stepper::to);
+}
+
+// A controller whose robot a0 steps straight through where a1 stands idle,
+// then past a1 with room to spare.
+class Crowder final : public controller::Controller {
+ public:
+  void Start(controller::RobotWorld& io) override { io.WakeAt(controller::Assembler(0), 0.0); }
+  void Woken(controller::RobotId robot, controller::Wake, controller::RobotWorld& io) override {
+    if (woken++ > 0) {
+      stepping_later = io.robot(robot).stepping;
+      return;
+    }
+    const Eigen::Vector2d from = io.robot(robot).position, idle = io.robot(controller::Assembler(1)).position;
+    const Eigen::Vector2d beyond = idle + 0.5 * (idle - from).normalized();
+    through = io.Step(robot, {{from, beyond}, (beyond - from).norm(), {}});
+    // a sideways offset of four radii: clear of a1's body by two radii
+    const Eigen::Vector2d side = idle + 4.0 * io.map().robots.radius * Eigen::Vector2d(-(idle - from).y(), (idle - from).x()).normalized();
+    past = io.Step(robot, {{from, side}, (side - from).norm(), {}});
+    stepping_then = io.robot(robot).stepping;
+    io.WakeAt(robot, 5.0);  // its step (under 2 m at 0.5 m/s) is done by then
+  }
+  void Hear(controller::RobotId, const controller::Message&, controller::RobotWorld&) override {}
+  void Tick(controller::RobotWorld&) override {}
+  std::vector<controller::RobotStatus> Stuck(const controller::RobotWorld&) const override { return {}; }
+  controller::TeamFigures Figures(const controller::RobotWorld&) const override { return {}; }
+  controller::TeamTimes times() const override { return {}; }
+
+  static inline int woken = 0;
+  static inline controller::Outcome through, past;
+  static inline bool stepping_then = false, stepping_later = true;
+};
+
+// Nobody passes through a robot: an idle assembly robot is in the way of a
+// drive like any other robot (it has to step aside first, by a drive of its
+// own), so the engine refuses a step through it. A robot on a step is seen
+// stepping until the step is done.
+TEST(Run, NoRobotDrivesThroughAnIdleOne) {
+  controller::RegisterController("test-crowder", [](const models::World&) { return std::make_unique<Crowder>(); });
+  const models::World world = testing_worlds::Room("");
+  RunOptions options;
+  options.controller = "test-crowder";
+  options.assembly = 2;
+  options.delivery = 1;
+  options.stall_limit_s = 10.0;
+  const RunReport r = RunConstruction(world, options);
+  EXPECT_FALSE(Crowder::through.done);
+  EXPECT_NE(Crowder::through.why.find("path_collision"), std::string::npos) << Crowder::through.why;
+  EXPECT_TRUE(Crowder::past.done) << Crowder::past.why;
+  // the others see it stepping until its step is done
+  EXPECT_TRUE(Crowder::stepping_then);
+  EXPECT_FALSE(Crowder::stepping_later);
+  ASSERT_EQ(r.refused.size(), 1u);
+  EXPECT_EQ(r.refused[0].robot, "a0");
+  EXPECT_EQ(r.refused[0].action, "step");
 }
 
 TEST(Run, AnUnknownControllerIsABadInput) {
