@@ -322,11 +322,22 @@ TEST(Run, ValidateAndRunAgreeOnAHallwayTooNarrowForALoadedRobot) {
   EXPECT_TRUE(r.violations.empty()) << RunReportJson(r);  // nothing impossible was done
 }
 
-// A controller that asks for the impossible: a drive straight through the
-// walls, a placement of a part it does not hold.
-class Teleporter final : public controller::Controller {
+// A scripted test controller: robot a0 acts when woken at the start; it
+// hears nothing, has no ticks and reports nothing of its own.
+class ScriptedController : public controller::Controller {
  public:
   void Start(controller::RobotWorld& io) override { io.WakeAt(controller::Assembler(0), 0.0); }
+  void Hear(controller::RobotId, const controller::Message&, controller::RobotWorld&) override {}
+  void Tick(controller::RobotWorld&) override {}
+  std::vector<controller::RobotStatus> Stuck(const controller::RobotWorld&) const override { return {}; }
+  controller::TeamFigures Figures(const controller::RobotWorld&) const override { return {}; }
+  controller::TeamTimes times() const override { return {}; }
+};
+
+// A controller that asks for the impossible: a drive straight through the
+// walls, a placement of a part it does not hold.
+class Teleporter final : public ScriptedController {
+ public:
   void Woken(controller::RobotId robot, controller::Wake, controller::RobotWorld& io) override {
     const Eigen::Vector2d from = io.robot(robot).position;
     const Eigen::Vector2d boxed = io.map().blueprint->part(2).position.head<2>();
@@ -336,13 +347,9 @@ class Teleporter final : public controller::Controller {
     position_after = io.robot(robot).position;
     start = from;
   }
-  void Hear(controller::RobotId, const controller::Message&, controller::RobotWorld&) override {}
-  void Tick(controller::RobotWorld&) override {}
   std::vector<controller::RobotStatus> Stuck(const controller::RobotWorld&) const override {
     return {{controller::Assembler(0), "place boxed", "its drives are refused"}};
   }
-  controller::TeamFigures Figures(const controller::RobotWorld&) const override { return {}; }
-  controller::TeamTimes times() const override { return {}; }
 
   static inline controller::Outcome drive, place;
   static inline Eigen::Vector2d start, position_after;
@@ -374,9 +381,8 @@ TEST(Run, TheEngineRefusesAnImpossibleDrive) {
 
 // A controller whose one robot steps aside twice: half a metre towards the
 // room's middle, then through the wall.
-class Stepper final : public controller::Controller {
+class Stepper final : public ScriptedController {
  public:
-  void Start(controller::RobotWorld& io) override { io.WakeAt(controller::Assembler(0), 0.0); }
   void Woken(controller::RobotId robot, controller::Wake, controller::RobotWorld& io) override {
     if (woken++ > 0) return;
     from = io.robot(robot).position;
@@ -385,11 +391,6 @@ class Stepper final : public controller::Controller {
     const Eigen::Vector2d beyond(to.x(), 1.5);  // the wall is at y = 1.05
     second = io.Step(robot, {{to, beyond}, (beyond - to).norm(), {}});
   }
-  void Hear(controller::RobotId, const controller::Message&, controller::RobotWorld&) override {}
-  void Tick(controller::RobotWorld&) override {}
-  std::vector<controller::RobotStatus> Stuck(const controller::RobotWorld&) const override { return {}; }
-  controller::TeamFigures Figures(const controller::RobotWorld&) const override { return {}; }
-  controller::TeamTimes times() const override { return {}; }
 
   static inline int woken = 0;
   static inline controller::Outcome first, second;
@@ -429,9 +430,8 @@ TEST(Run, StepsAsideAreTimedAndSwept) {
 
 // A controller whose robot a0 steps straight through where a1 stands idle,
 // then past a1 with room to spare.
-class Crowder final : public controller::Controller {
+class Crowder final : public ScriptedController {
  public:
-  void Start(controller::RobotWorld& io) override { io.WakeAt(controller::Assembler(0), 0.0); }
   void Woken(controller::RobotId robot, controller::Wake, controller::RobotWorld& io) override {
     if (woken++ > 0) {
       stepping_later = io.robot(robot).stepping;
@@ -446,11 +446,6 @@ class Crowder final : public controller::Controller {
     stepping_then = io.robot(robot).stepping;
     io.WakeAt(robot, 5.0);  // its step (under 2 m at 0.5 m/s) is done by then
   }
-  void Hear(controller::RobotId, const controller::Message&, controller::RobotWorld&) override {}
-  void Tick(controller::RobotWorld&) override {}
-  std::vector<controller::RobotStatus> Stuck(const controller::RobotWorld&) const override { return {}; }
-  controller::TeamFigures Figures(const controller::RobotWorld&) const override { return {}; }
-  controller::TeamTimes times() const override { return {}; }
 
   static inline int woken = 0;
   static inline controller::Outcome through, past;
