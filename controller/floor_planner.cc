@@ -555,10 +555,7 @@ bool FloorPlanner::Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d&
       ConnectedCellsNow(target)[*start]) {
     return true;
   }
-  return !Search(
-              *start, [&](int q) { return blocked_[q] != 0; },
-              [&](int at) { return IsGoal(at, target, reach, nullptr, nullptr); }, target, reach)
-              .empty();
+  return !PlanCells(from, target, reach, nullptr, nullptr).empty();
 }
 
 bool FloorPlanner::LoadCellTouched(const Eigen::Vector2d& offset, const Eigen::Vector2d& heading,
