@@ -148,7 +148,7 @@ int WriteFailureMovies(const models::World& world, const std::vector<engine::Uns
   settings.height = 540;
   render::Renderer renderer(world, settings);
   const models::Blueprint& bp = *world.blueprint;
-  const std::vector<Eigen::AlignedBox3d> bounds = models::PartBounds(bp);
+  const std::vector<Eigen::AlignedBox3d>& bounds = models::PartBounds(bp);
   const bool movie = render::FfmpegAvailable();
   int clips = 0;
   for (const engine::UnstableCheck& check : checks) {

@@ -81,7 +81,7 @@ void AddClosingFloor(const models::World& world, const std::vector<Eigen::Aligne
 
 DerivedAccess DeriveAccess(const models::World& world) {
   const models::Blueprint& bp = *world.blueprint;
-  const std::vector<Eigen::AlignedBox3d> bounds = models::PartBounds(bp);
+  const std::vector<Eigen::AlignedBox3d>& bounds = models::PartBounds(bp);
   const double reach = world.robots.reach;
   DerivedAccess out;
   out.access_from.assign(static_cast<std::size_t>(bp.size()), {});

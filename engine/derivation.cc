@@ -35,7 +35,7 @@ std::string Number(double x) {
 
 Derivation DeriveGraphs(const models::World& world) {
   const models::Blueprint& bp = *world.blueprint;
-  const std::vector<Eigen::AlignedBox3d> bounds = models::PartBounds(bp);
+  const std::vector<Eigen::AlignedBox3d>& bounds = models::PartBounds(bp);
   Derivation d;
   d.needs.assign(static_cast<std::size_t>(bp.size()), {});
   // bottom up: every parent comes before its child (Gp stays acyclic)
@@ -132,7 +132,7 @@ std::string DerivedBlueprintYaml(const models::Blueprint& bp, const Derivation& 
 
 std::string DerivationDiff(const models::World& world, const Derivation& derived) {
   const models::Blueprint& bp = *world.blueprint;
-  const std::vector<Eigen::AlignedBox3d> bounds = models::PartBounds(bp);
+  const std::vector<Eigen::AlignedBox3d>& bounds = models::PartBounds(bp);
   std::size_t gp = 0, gr = 0, entries = 0, hand_entries = 0;
   for (PartIndex v = 0; v < bp.size(); ++v) {
     gp += derived.needs[v].size();

@@ -275,7 +275,7 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
   if (report.unreachable.empty()) {
     controller::DemandingMass mass(bp, {world.controller.ordering, world.controller.gamma});
     controller::FloorPlanner loaded(world, {.radius = controller::LoadedRadius(world)});
-    const std::vector<Eigen::AlignedBox3d> bounds = models::PartBounds(bp);
+    const std::vector<Eigen::AlignedBox3d>& bounds = models::PartBounds(bp);
     std::vector<char> placed(bp.size(), 0);
     auto keep_clear = [&](PartIndex v, Eigen::AlignedBox2d* foot) -> const Eigen::AlignedBox2d* {
       *foot = models::Footprint(bounds[v]);

@@ -248,6 +248,16 @@ Blueprint Blueprint::Build(BlueprintSpec spec) {
     bound = std::max({bound, bp.gp_children_[v].size(), bp.gr_accessors_[v].size()});
   }
   bp.candidate_bound_ = static_cast<int>(bound);
+  // the parts' bounding boxes at their targets: every planner and check asks for them
+  bp.part_bounds_.reserve(bp.parts_.size());
+  for (PartIndex v = 0; v < n; ++v) {
+    const Eigen::AlignedBox3d local = ShapeBounds(bp.type_of(v).shape);
+    Eigen::AlignedBox3d box;
+    for (int corner = 0; corner < 8; ++corner) {
+      box.extend(bp.parts_[v].position + bp.parts_[v].rotation * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+    }
+    bp.part_bounds_.push_back(box);
+  }
   return bp;
 }
 

@@ -162,6 +162,8 @@ class Blueprint {
   /// c of SPEC §4: the largest candidate-set size, max over v of
   /// max(|Gp children of v|, |Accessors(v)|), at least 1.
   int candidate_bound() const { return candidate_bound_; }
+  /// The world-frame bounding box of every part at its target pose (PartBounds).
+  const std::vector<Eigen::AlignedBox3d>& part_bounds() const { return part_bounds_; }
 
  private:
   std::string name_;
@@ -171,6 +173,7 @@ class Blueprint {
   Adjacency gp_children_;
   Adjacency gr_accessors_;
   int candidate_bound_{1};
+  std::vector<Eigen::AlignedBox3d> part_bounds_;
 };
 
 }  // namespace cobuild::models

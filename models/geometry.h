@@ -9,8 +9,9 @@
 
 namespace cobuild::models {
 
-/// The world-frame bounding boxes of every part at its target pose.
-std::vector<Eigen::AlignedBox3d> PartBounds(const Blueprint& blueprint);
+/// The world-frame bounding boxes of every part at its target pose (worked
+/// out once, when the blueprint is built).
+const std::vector<Eigen::AlignedBox3d>& PartBounds(const Blueprint& blueprint);
 /// A wall's world-frame bounding box.
 Eigen::AlignedBox3d WallBounds(const Wall& wall);
 /// The floor footprint of a box (its x-y extent).

@@ -104,7 +104,7 @@ TEST(Equilibrium, TheLoadPathGivesTheProgrammesVerdicts) {
     EquilibriumScreen::Settings without;
     without.load_path = false;
     Screen fast(world), exact(world, without);
-    const std::vector<Eigen::AlignedBox3d> bounds = models::PartBounds(*world.blueprint);
+    const std::vector<Eigen::AlignedBox3d>& bounds = models::PartBounds(*world.blueprint);
     for (models::PartIndex v = 0; v < static_cast<models::PartIndex>(parts.size()); ++v) {
       // the neighbours a face joins to v: the bricks below that overlap it over an area
       std::vector<models::PartIndex> touching;

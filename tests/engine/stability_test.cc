@@ -293,7 +293,7 @@ TEST(Stability, ABalancedFullCheckDoesNotTakeASlowTipForRest) {
   const models::World world = Blueprint(
       "types:\n  rod: {box: [0.1, 0.1, 1.0], mass: 1.0}\n"
       "parts:\n  - {id: r, type: rod, at: [0, 0, 0.502456], rot: [0, 5, 0]}\n");
-  const std::vector<Eigen::AlignedBox3d> bounds = models::PartBounds(*world.blueprint);
+  const std::vector<Eigen::AlignedBox3d>& bounds = models::PartBounds(*world.blueprint);
   EquilibriumScreen screen(*world.blueprint, bounds, {});
   screen.Add(0, {}, false);
   ASSERT_TRUE(screen.Feasible());
