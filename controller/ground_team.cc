@@ -438,7 +438,7 @@ bool GroundTeam::StepWithin(RobotId robot, const Eigen::Vector2d& to, double wit
   const std::vector<Eigen::Vector2d> others = robot.team == Team::kDelivery ? Everyone(-1, robot.index) : Everyone(robot.index, -1);
   planner_.SetParked(others);
   std::optional<FloorPath> path = plan();
-  if (!path) path = PlanPastNeighbours(plan, from, Footprint(robot), others);
+  if (!path) path = PlanPastNeighbours(plan, from, FootprintRadius(robot), others);
   if (!path || path->points.size() < 2 || !io_->Step(robot, *path).done) return false;
   // an assembly robot sent off the lasting floor comes back when it can (LeaveClosingFloor)
   if (robot.team == Team::kAssembly && !lasting_loaded_.empty() && !loaded_planner_.InCells(lasting_loaded_, Spot(s))) {
@@ -642,7 +642,7 @@ void GroundTeam::ClearFootprint(PartIndex v, int placer) {
       if (const auto way = planner_.Plan(position, *spot, 0.75 * PlannerSettings{}.cell)) {
         PushChain chain;
         chain.robots.push_back(robot);
-        PushOff(*way, Footprint(robot), chain, na() + nd());
+        PushOff(*way, FootprintRadius(robot), chain, na() + nd());
         left = StepTo(robot, *spot);
       }
     }
@@ -779,7 +779,7 @@ void GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chai
   auto consider = [&](RobotId r) {
     if (!Movable(r) || std::find(chain.robots.begin(), chain.robots.end(), r) != chain.robots.end()) return;
     const AlongWay w = DistanceToWay(Spot(io_->robot(r)), way);
-    if (w.distance < footprint + Footprint(r) + 0.01) in_the_way.push_back({w.arc, r});
+    if (w.distance < footprint + FootprintRadius(r) + 0.01) in_the_way.push_back({w.arc, r});
   };
   for (int i = 0; i < na(); ++i) consider(Assembler(i));
   for (int j = 0; j < nd(); ++j) consider(Deliverer(j));
@@ -792,14 +792,14 @@ void GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chai
   for (const auto& [arc, r] : in_the_way) {
     const RobotState& s = io_->robot(r);
     const Eigen::Vector2d from = Spot(s);
-    const auto off_every_way = [&, own = Footprint(r)](const Eigen::Vector2d& q) {
+    if (std::find(chain.robots.begin(), chain.robots.end(), r) != chain.robots.end()) continue;  // moved already
+    chain.robots.push_back(r);
+    const auto off_every_way = [&, own = FootprintRadius(r)](const Eigen::Vector2d& q) {
       for (std::size_t k = 0; k < chain.ways.size(); ++k) {
         if (DistanceToWay(q, chain.ways[k]).distance < chain.footprints[k] + own + 0.05) return false;
       }
       return true;
     };
-    if (std::find(chain.robots.begin(), chain.robots.end(), r) != chain.robots.end()) continue;  // moved already
-    chain.robots.push_back(r);
     loaded_planner_.SetParked(r.team == Team::kDelivery ? Everyone(-1, r.index) : Everyone(r.index, -1));
     const auto spot = loaded_planner_.NearestFree(from, 3.0, Lasting(), &from, off_every_way);
     // its own step, past the robots that stay put; those at rest on it go first
@@ -824,7 +824,7 @@ void GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chai
 }
 
 // The radius of a robot's floor footprint: its body, and the load it carries.
-double GroundTeam::Footprint(RobotId r) const {
+double GroundTeam::FootprintRadius(RobotId r) const {
   const PartIndex load = r.team == Team::kDelivery ? io_->robot(r).carrying : -1;
   return load >= 0 ? EnclosingRadius(map_.robots.radius, LoadExtent(bp_.type_of(load))) : map_.robots.radius;
 }

@@ -167,7 +167,7 @@ class GroundTeam : public Controller {
     std::vector<double> footprints;  // of the robots driving the ways
   };
   void PushOff(const FloorPath& way, double footprint, PushChain& chain, int depth);
-  double Footprint(RobotId r) const;
+  double FootprintRadius(RobotId r) const;
   std::optional<FloorPath> PlanPastNeighbours(const std::function<std::optional<FloorPath>()>& plan,
                                               const Eigen::Vector2d& from, double footprint,
                                               std::vector<Eigen::Vector2d> parked);
