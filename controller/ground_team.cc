@@ -503,20 +503,31 @@ std::optional<RobotId> GroundTeam::WouldShutIn(const Eigen::AlignedBox2d& foot, 
 // not whether a loaded robot can get there or fits there (a board's place
 // between two laid boards is too narrow for a robot carrying one; the back
 // of a box that fills a hallway's end is cut off by its front): so v waits
-// until that part is placed.
+// until that part is placed. A part has a spot when the disc round the
+// widest load gets there (it fits wherever any loaded robot does, at any
+// heading) or, failing that, a robot carrying that part does at the
+// lattice's headings, as a delivery plans (a long part goes lengthwise
+// through a gap the disc does not pass).
 bool GroundTeam::WouldShutOut(PartIndex v) {
   ScopedTimer timed(times_.paths_s);
-  const Eigen::AlignedBox3d vb = part_bounds_[v];
+  const Eigen::AlignedBox2d vfoot = models::Footprint(part_bounds_[v]);
   // the parts other robots are putting down now count as down (here only):
   // two placements that each leave a spot may together leave none
   const std::vector<PartIndex> going_down = PartsGoingDown(-1);
   for (PartIndex u : going_down) placed_[u] = 1;
   const std::vector<char> before = FloorReachableNow();
-  const std::vector<char> after = loaded_planner_.ConnectedCells(map_.depot, models::Footprint(vb));
+  const std::vector<char> after = loaded_planner_.ConnectedCells(map_.depot, vfoot);
+  planner_.SetPlaced(placed_);
+  planner_.SetParked({});
+  const std::vector<char> body_after = planner_.ConnectedCells(map_.depot, vfoot);
+  const std::vector<char>& body_before = planner_.ConnectedCellsNow(map_.depot);
   // only a part within reach of floor that v's placement cuts off can lose
-  // its last standing spot: beside v, or a whole region behind it
+  // its last standing spot: beside v, or a whole region behind it (floor
+  // the disc or the body loses: a loaded robot fits somewhere between the two)
   std::vector<char> lost(before.size());
-  for (std::size_t c = 0; c < before.size(); ++c) lost[c] = before[c] && !after[c];
+  for (std::size_t c = 0; c < before.size(); ++c) {
+    lost[c] = (before[c] && !after[c]) || (body_before[c] && !body_after[c]);
+  }
   const Eigen::AlignedBox2d cut = loaded_planner_.CellBounds(lost);
   bool shut_out = false;
   for (PartIndex u = 0; u < bp_.size() && !shut_out && !cut.isEmpty(); ++u) {
@@ -525,12 +536,34 @@ bool GroundTeam::WouldShutOut(PartIndex v) {
     const Eigen::AlignedBox2d ufoot = models::Footprint(ub);
     const Eigen::AlignedBox2d* keep = InTheWayOfRobots(ub) ? &ufoot : nullptr;
     const Eigen::Vector2d target = bp_.part(u).position.head<2>();
-    shut_out = loaded_planner_.AnyStandingSpot(before, target, map_.robots.reach, keep) &&
-               !loaded_planner_.AnyStandingSpot(after, target, map_.robots.reach, keep);
+    if (loaded_planner_.AnyStandingSpot(after, target, map_.robots.reach, keep)) continue;
+    if (CarriedThere(u, keep, v)) continue;
+    shut_out = loaded_planner_.AnyStandingSpot(before, target, map_.robots.reach, keep) || CarriedThere(u, keep, -1);
   }
   for (PartIndex u : going_down) placed_[u] = 0;
   loaded_planner_.SetPlaced(placed_);  // without the parts going down
+  planner_.SetPlaced(placed_);
   return shut_out;
+}
+
+// Whether a robot carrying u from the depot gets to a spot where it can put
+// u down, with `also` placed too when it is a part, at the lattice's
+// headings, the robots left out (WouldShutOut's precise test; placed_ holds
+// the parts counted as down). A part in the robots' way (`keep`, its
+// footprint) is put down from where the robot, its body clear of it, still
+// has a way back to the depot once it is down, as PlanDrive asks.
+bool GroundTeam::CarriedThere(PartIndex u, const Eigen::AlignedBox2d* keep, PartIndex also) {
+  std::vector<char> placed = placed_;
+  if (also >= 0) placed[also] = 1;
+  planner_.SetPlaced(placed);
+  planner_.SetParked({});
+  std::vector<char> way_back;
+  if (keep != nullptr) way_back = planner_.ConnectedCells(map_.depot, *keep);
+  const Eigen::Vector2d target = bp_.part(u).position.head<2>();
+  return planner_
+      .PlanCarrying(map_.depot, 0.0, LoadExtent(bp_.type_of(u)), target, map_.robots.reach, keep,
+                    keep != nullptr ? &way_back : nullptr)
+      .has_value();
 }
 
 // The parts the assembly robots other than `except` are putting down now

@@ -150,6 +150,7 @@ class GroundTeam : public Controller {
                                      const Eigen::AlignedBox2d* keep_clear, std::string* why);
   std::optional<RobotId> WouldShutIn(const Eigen::AlignedBox2d& foot, int placer, bool idle_too);
   bool WouldShutOut(PartIndex v);
+  bool CarriedThere(PartIndex u, const Eigen::AlignedBox2d* keep, PartIndex also);
   std::vector<PartIndex> PartsGoingDown(int except) const;
   bool ShutInByWorkInProgress(const Eigen::Vector2d& spot, int i);
   void ClearFootprint(PartIndex v, int placer);

@@ -533,5 +533,25 @@ TEST(Run, ALongPartGoesThroughACorridorLengthwiseOrHonestlyNot) {
               RunSummary(built).c_str(), RunSummary(stuck).c_str(), ValidationSummary(v).c_str());
 }
 
+// tests/data/worlds/plank_in_a_corridor.yaml: with the blocks at x = 0.4
+// down, the disc that holds the plank at any heading passes nowhere, but the
+// plank carried lengthwise does. Stuck at 3 of 6 parts when the floor rules
+// judged a part's way by that disc only (the near block "would shut a
+// placeable part out" for ever); built for every seed and team now.
+TEST(Run, APartIsShutOutOnlyWhenNoHeadingGetsItThere) {
+  const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/plank_in_a_corridor.yaml");
+  for (const auto& [a, d] : {std::pair{3, 3}, std::pair{1, 1}, std::pair{2, 3}}) {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      RunOptions options;
+      options.assembly = a;
+      options.delivery = d;
+      options.seed = seed;
+      const RunReport r = RunConstruction(world, options);
+      EXPECT_TRUE(r.ok()) << a << "+" << d << " seed " << seed << ": " << RunSummary(r);
+      ExpectOrderObeysTheRules(world, r);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cobuild::engine
