@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "models/geometry.h"
 
 namespace cobuild::models {
 namespace {
@@ -53,6 +56,100 @@ std::vector<PartIndex> FindCycle(const std::vector<Part>& parts, const Adjacency
     }
   }
   return {};
+}
+
+// Two solid parts cannot fill the same space: box parts that overlap at
+// their targets by more than BlueprintLimits::kMaxOverlap are an error, named
+// at the later one (of the pair that comes first in the file). The bounding boxes are hashed into cubic cells of the
+// parts' median size (a pair is tested in the first cell the two share),
+// boxes wider than 4 cells against every box; pairs whose bounding boxes
+// overlap are tested on the boxes' separating axes. Cylinders and meshes are
+// not checked (their bounding boxes overlap where they do not).
+void CheckNoOverlaps(const std::vector<Part>& parts, const std::vector<PartType>& types,
+                     const std::vector<Eigen::AlignedBox3d>& bounds) {
+  constexpr double tol = BlueprintLimits::kMaxOverlap;
+  std::vector<PartIndex> boxes;
+  std::vector<double> sizes;
+  for (PartIndex v = 0; v < static_cast<PartIndex>(parts.size()); ++v) {
+    if (!std::holds_alternative<Box>(types[parts[v].type].shape)) continue;
+    boxes.push_back(v);
+    sizes.push_back(bounds[v].sizes().maxCoeff());
+  }
+  if (boxes.size() < 2) return;
+  std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+  const double h = std::max(sizes[sizes.size() / 2], 0.01);
+  // a box's cells: its bounding box shrunk by the tolerance (boxes that only touch share none)
+  auto cells = [&](PartIndex v) {
+    const Eigen::Vector3d lo = ((bounds[v].min().array() + tol) / h).floor().matrix();
+    const Eigen::Vector3d hi = ((bounds[v].max().array() - tol) / h).floor().matrix();
+    return std::pair{lo.cast<std::int64_t>().eval(), hi.cwiseMax(lo).cast<std::int64_t>().eval()};
+  };
+  // a cell's hash (two cells with one hash only cost a few more pair tests)
+  auto key = [](const Eigen::Matrix<std::int64_t, 3, 1>& c) {
+    return (static_cast<std::uint64_t>(c.x()) * 0x9E3779B97F4A7C15ull) ^
+           (static_cast<std::uint64_t>(c.y()) * 0xC2B2AE3D27D4EB4Full) ^
+           (static_cast<std::uint64_t>(c.z()) * 0x165667B19E3779F9ull);
+  };
+  auto oriented = [&](PartIndex v) {
+    return OrientedBox{parts[v].position, parts[v].rotation.toRotationMatrix(),
+                       0.5 * std::get<Box>(types[parts[v].type].shape).extents};
+  };
+  // the overlapping pair named: the one whose later part comes first in the file
+  struct Found {
+    PartIndex later{std::numeric_limits<PartIndex>::max()}, earlier{0};
+    double depth{0.0};
+  } found;
+  auto test = [&](PartIndex v, PartIndex w) {
+    const Eigen::Array3d shared =
+        bounds[v].max().cwiseMin(bounds[w].max()).array() - bounds[v].min().cwiseMax(bounds[w].min()).array();
+    if ((shared <= tol).any()) return;
+    const PartIndex later = std::max(v, w), earlier = std::min(v, w);
+    if (std::pair{later, earlier} >= std::pair{found.later, found.earlier}) return;
+    const double depth = BoxPenetration(oriented(v), oriented(w));
+    if (depth > tol) found = {later, earlier, depth};
+  };
+  std::vector<std::pair<std::uint64_t, PartIndex>> in_cells;
+  std::vector<PartIndex> wide;
+  std::vector<char> is_wide(parts.size(), 0);
+  for (PartIndex v : boxes) {
+    const auto [lo, hi] = cells(v);
+    if (((hi - lo).array() >= 4).any()) {
+      wide.push_back(v);
+      is_wide[v] = 1;
+      continue;
+    }
+    for (std::int64_t x = lo.x(); x <= hi.x(); ++x) {
+      for (std::int64_t y = lo.y(); y <= hi.y(); ++y) {
+        for (std::int64_t z = lo.z(); z <= hi.z(); ++z) in_cells.push_back({key({x, y, z}), v});
+      }
+    }
+  }
+  std::sort(in_cells.begin(), in_cells.end());
+  for (std::size_t i = 0; i < in_cells.size();) {
+    std::size_t j = i;
+    while (j < in_cells.size() && in_cells[j].first == in_cells[i].first) ++j;
+    for (std::size_t a = i; a < j; ++a) {
+      for (std::size_t b = a + 1; b < j; ++b) {
+        const PartIndex v = in_cells[a].second, w = in_cells[b].second;
+        // the first cell both are in, so that a pair is tested once
+        const auto [lv, hv] = cells(v);
+        const auto [lw, hw] = cells(w);
+        if (key(lv.cwiseMax(lw)) == in_cells[i].first) test(v, w);
+      }
+    }
+    i = j;
+  }
+  for (PartIndex v : wide) {
+    for (PartIndex w : boxes) {
+      if (!is_wide[w] || w > v) test(v, w);  // two wide ones once
+    }
+  }
+  if (found.later == std::numeric_limits<PartIndex>::max()) return;
+  const Part& later = parts[found.later];
+  const Part& earlier = parts[found.earlier];
+  const std::string line = earlier.where.line > 0 ? " (line " + std::to_string(earlier.where.line) + ")" : "";
+  throw InputError(later.where, "part '" + later.id + "' overlaps part '" + earlier.id + "'" + line + " by " +
+                                    Readable(found.depth) + " m at their targets: two parts cannot fill the same space");
 }
 
 void CheckExtent(double value, const SourceLocation& where, const std::string& what) {
@@ -258,6 +355,7 @@ Blueprint Blueprint::Build(BlueprintSpec spec) {
     }
     bp.part_bounds_.push_back(box);
   }
+  CheckNoOverlaps(bp.parts_, bp.types_, bp.part_bounds_);
   return bp;
 }
 

@@ -110,6 +110,9 @@ struct BlueprintLimits {
   /// m, a part's longest side in x or y: robots carry every part, and the
   /// planners sweep its footprint over the floor
   static constexpr double kMaxLoadLength = 10.0;
+  /// m, how deep two box parts may overlap at their targets (rounding, a
+  /// deliberate press fit); deeper, they cannot both be there
+  static constexpr double kMaxOverlap = 1.0e-3;
 };
 
 /// Compressed adjacency lists (CSR): row v lists the neighbours of v.

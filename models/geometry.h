@@ -27,4 +27,16 @@ inline double BoxDistance(const Eigen::AlignedBox2d& box, const Eigen::Vector2d&
   return BoxGap(box, Eigen::AlignedBox2d(p, p)).norm();
 }
 
+/// A box at a pose: its centre, its axes (the columns of `axes`) and its
+/// half extents along them.
+struct OrientedBox {
+  Eigen::Vector3d centre;
+  Eigen::Matrix3d axes;
+  Eigen::Vector3d half;
+};
+/// How deep two boxes overlap: the smallest overlap of their projections on
+/// the 15 separating axes (each box's face normals and the cross products of
+/// their edges), m; 0 or less when they are apart or only touch.
+double BoxPenetration(const OrientedBox& a, const OrientedBox& b);
+
 }  // namespace cobuild::models

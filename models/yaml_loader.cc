@@ -9,6 +9,7 @@
 #include <numbers>
 #include <optional>
 
+#include "models/geometry.h"
 #include "models/load.h"
 #include "models/mesh_loader.h"
 #include "models/yaml_tree.h"
@@ -479,6 +480,31 @@ Wall ReadWall(const Reader& r, const YNode& node) {
   return wall;
 }
 
+// A part cannot stand inside a wall: a box part that overlaps a wall at its
+// target by more than BlueprintLimits::kMaxOverlap is an error, named at the
+// part (as two overlapping parts are, Blueprint::Build).
+void CheckPartsClearOfWalls(const World& world, const std::vector<SourceLocation>& walls_at) {
+  const Blueprint& bp = *world.blueprint;
+  constexpr double tol = BlueprintLimits::kMaxOverlap;
+  for (std::size_t k = 0; k < world.walls.size(); ++k) {
+    const Wall& wall = world.walls[k];
+    const Eigen::AlignedBox3d wb = WallBounds(wall);
+    const OrientedBox w{wall.position, wall.rotation.toRotationMatrix(), 0.5 * wall.extents};
+    for (PartIndex v = 0; v < bp.size(); ++v) {
+      const auto* box = std::get_if<Box>(&bp.type_of(v).shape);
+      const Eigen::AlignedBox3d& pb = bp.part_bounds()[v];
+      if (box == nullptr || (pb.max().cwiseMin(wb.max()) - pb.min().cwiseMax(wb.min())).minCoeff() <= tol) continue;
+      const Part& part = bp.part(v);
+      const double depth = BoxPenetration({part.position, part.rotation.toRotationMatrix(), 0.5 * box->extents}, w);
+      if (depth <= tol) continue;
+      const int line = k < walls_at.size() ? walls_at[k].line : 0;
+      throw InputError(part.where, "part '" + part.id + "' overlaps wall " + std::to_string(k + 1) +
+                                       (line > 0 ? " (line " + std::to_string(line) + ")" : "") + " by " + Readable(depth) +
+                                       " m at its target: a part cannot stand inside a wall");
+    }
+  }
+}
+
 // Where to point at when the floor is too large and no site was given: the
 // part farthest from the parts' centre.
 SourceLocation FarthestPart(const Blueprint& bp) {
@@ -498,6 +524,7 @@ World ReadWorld(const Reader& r, const YNode& root, const fs::path& base_dir) {
   world.name = fs::path(r.file()).stem().string();
   bool has_site = false, has_depot = false;
   SourceLocation site_at;
+  std::vector<SourceLocation> walls_at;
   r.ForEach(root, Described("world"),
             {"format_version", "name", "blueprint", "seed", "site", "depot", "walls", "robots", "controller",
              "physics", "faults"},
@@ -540,7 +567,10 @@ World ReadWorld(const Reader& r, const YNode& root, const fs::path& base_dir) {
                 world.depot = r.Vec2(value, {"depot"});
               } else if (key == "walls") {
                 r.ExpectSeq(value, {"walls"});
-                for (std::size_t i = 0; i < value.items.size(); ++i) world.walls.push_back(ReadWall(r, r.Item(value, i)));
+                for (std::size_t i = 0; i < value.items.size(); ++i) {
+                  world.walls.push_back(ReadWall(r, r.Item(value, i)));
+                  walls_at.push_back(r.At(r.Item(value, i)));
+                }
               } else if (key == "robots") {
                 ReadRobots(r, value, world.robots);
               } else if (key == "controller") {
@@ -555,6 +585,7 @@ World ReadWorld(const Reader& r, const YNode& root, const fs::path& base_dir) {
   if (!has_site) world.site = DefaultSite(*world.blueprint);
   if (!has_depot) world.depot = DefaultDepot(world.site);
   CheckFloorLimits(world, has_site ? site_at : FarthestPart(*world.blueprint));
+  CheckPartsClearOfWalls(world, walls_at);
   return world;
 }
 

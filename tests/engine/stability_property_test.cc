@@ -5,8 +5,10 @@
 // every placement both ways. The Bullet world for real.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
+#include <vector>
 
 #include "engine/stability.h"
 #include "engine/validation.h"
@@ -55,12 +57,13 @@ std::string RandomStructure(std::mt19937_64& rng, int kind) {
   double pier_mass = 20.0;
   auto loads_on_plank = [&](double plank_x, double top) {
     const int n = static_cast<int>(rng() % 4);
-    double last = -1e9;
+    std::vector<double> laid;
     for (int k = 0; k < n; ++k) {
       const double x = plank_x + 0.4 * u(rng);
-      if (std::abs(x - last) < 0.21) continue;  // side by side, not overlapping
+      // side by side, overlapping none laid before
+      if (std::any_of(laid.begin(), laid.end(), [&](double other) { return std::abs(x - other) < 0.21; })) continue;
       boxes.push_back(Block(x, 0, top + 0.05));
-      last = x;
+      laid.push_back(x);
     }
   };
   if (kind == 0) {

@@ -300,7 +300,7 @@ blueprint:
 robots: {assembly: 5, speed: 0.25}
 controller: {ordering: uniform, gamma: -1}
 walls:
-  - {box: [6, 0.1, 1.0], at: [3, -0.05, 0.5]}
+  - {box: [6, 0.1, 1.0], at: [3, -0.55, 0.5]}
 )",
                                 "w.yaml", kData);
   EXPECT_EQ(w.robots.assembly, 5);
@@ -379,6 +379,28 @@ TEST(WorldErrors, BadFaults) {
   }
 }
 
+// A part cannot stand inside a wall; one that touches it, or a wall turned
+// away from it, is fine.
+TEST(WorldErrors, APartInsideAWall) {
+  const std::string bp =
+      "blueprint:\n  types: {t: {box: [1, 1, 1], mass: 1}}\n  parts:\n    - {id: a, type: t, at: [0, 0, 0.5]}\n"
+      "    - {id: b, type: t, at: [3, 0, 0.5]}\n";
+  try {
+    LoadWorldText(bp + "walls:\n  - {box: [0.1, 4, 1], at: [-0.55, 0, 0.5]}\n  - {box: [0.2, 4, 1], at: [3.4, 0, 0.5]}\n",
+                  "w.yaml", kData);
+    ADD_FAILURE() << "accepted a part inside a wall";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 5) << e.what();
+    EXPECT_EQ(e.where().column, 7) << e.what();
+    EXPECT_NE(std::string(e.what()).find("part 'b' overlaps wall 2 (line 8) by 0.2 m at its target"), std::string::npos)
+        << e.what();
+  }
+  // touching (a), and a wall turned 45 degrees whose edge stays clear of b's corner
+  EXPECT_NO_THROW(LoadWorldText(
+      bp + "walls:\n  - {box: [0.1, 4, 1], at: [-0.55, 0, 0.5]}\n  - {box: [0.2, 4, 1], at: [4.2, 0.8, 0.5], rot: [0, 0, 45]}\n",
+      "w.yaml", kData));
+}
+
 // The fast path (one flow-style line per part) and yaml-cpp give equal blueprints.
 TEST(BlueprintLoad, FastPathEqualsYamlCpp) {
   const std::string fast = R"(format_version: 1
@@ -390,7 +412,7 @@ parts:
   - {id: a, type: t, at: [0, -1.5e-1, +2], entry: true, access_from: []}
 
   - {id: b, type: t, at: [1, 0, 0.5], rot: [0, 0, 45], needs: [a], access_from: [a]}   # trailing
-  - {id: c.1, type: t, at: [2, 0, 0.5], quat: [1, 0, 0, 1], needs: [a, b], access_from: [b, a], fasten: true}
+  - {id: c.1, type: t, at: [2.5, 0, 0.5], quat: [1, 0, 0, 1], needs: [a, b], access_from: [b, a], fasten: true}
 )";
   std::string slow = fast;
   slow.replace(slow.find("\nparts:\n"), 8, "\nparts:  \n");  // not the fast path's line
@@ -441,6 +463,49 @@ TEST(BlueprintLoad, FastPathFallsBack) {
   EXPECT_EQ(bp.size(), 3);
   EXPECT_EQ(bp.part(1).id, "b");
   EXPECT_EQ(bp.part(2).where.line, 5);
+}
+
+// Two solid parts cannot fill the same space: box parts overlapping at
+// their targets are named at the later one, with how deep they overlap.
+TEST(BlueprintErrors, OverlappingParts) {
+  const std::string types = "types: {t: {box: [1, 1, 1], mass: 1}, plank: {box: [2, 0.2, 0.1], mass: 1}}\nparts:\n";
+  // 0.3 m side by side
+  ExpectError(types + "  - {id: a, type: t, at: [0, 0, 0.5]}\n  - {id: b, type: t, at: [0.7, 0, 0.5]}\n", 4, 5,
+              "part 'b' overlaps part 'a' (line 3) by 0.3 m at their targets");
+  // one inside the other, among others that touch
+  ExpectError(types + "  - {id: a, type: t, at: [0, 0, 0.5]}\n  - {id: b, type: t, at: [1, 0, 0.5]}\n"
+                      "  - {id: c, type: plank, at: [1, 0, 0.5]}\n",
+              5, 5, "part 'c' overlaps part 'a' (line 3) by 0.5 m");
+  // a plank turned 45 degrees whose end enters a block's corner
+  ExpectError(types + "  - {id: a, type: t, at: [0, 0, 0.5]}\n  - {id: p, type: plank, at: [1.2, 1.2, 0.5], rot: [0, 0, 45]}\n",
+              4, 5, "part 'p' overlaps part 'a'");
+  // a wide part (many cells of the parts' median size) meets a small one
+  std::string row = types;
+  for (int i = 0; i < 8; ++i) row += "  - {id: s" + std::to_string(i) + ", type: t, at: [" + std::to_string(i) + ", 0, 0.5]}\n";
+  row += "  - {id: long, type: t, at: [20, 0, 0.5]}\n";
+  ExpectError(types.substr(0, types.find("plank")) + "long: {box: [9, 1, 0.2], mass: 1}, " +
+                  types.substr(types.find("plank")) + row.substr(types.size()) + "  - {id: slab, type: long, at: [3.5, 0, 1.05]}\n",
+              12, 5, "part 'slab' overlaps part 's0' (line 3) by 0.05 m");
+}
+
+TEST(BlueprintLoad, PartsThatTouchOrPressFitAreNoOverlap) {
+  const std::string types = "types: {t: {box: [1, 1, 1], mass: 1}, plank: {box: [2, 0.2, 0.1], mass: 1}}\nparts:\n";
+  // a stack and a row that touch face to face, rounding off by 1e-16
+  EXPECT_EQ(Load(types + "  - {id: a, type: t, at: [0, 0, 0.5]}\n  - {id: b, type: t, at: [0, 0, 1.5]}\n"
+                         "  - {id: c, type: t, at: [1.0000000000000002, 0, 0.5]}\n  - {id: d, type: t, at: [0.3, 0, 2.5]}\n")
+                .size(),
+            4);
+  // pressed 0.5 mm into each other (within the 1 mm allowed)
+  EXPECT_EQ(Load(types + "  - {id: a, type: t, at: [0, 0, 0.5]}\n  - {id: b, type: t, at: [0.9995, 0, 0.5]}\n").size(), 2);
+  // a plank turned 45 degrees beside a block: their bounding boxes overlap, they do not
+  EXPECT_EQ(Load(types + "  - {id: a, type: t, at: [0, 0, 0.5]}\n  - {id: p, type: plank, at: [1.3, 1.3, 0.5], rot: [0, 0, 45]}\n")
+                .size(),
+            2);
+  // cylinders are not checked: their bounding boxes overlap where they need not
+  EXPECT_EQ(Load("types: {c: {cylinder: {radius: 0.5, length: 1}, mass: 1}, t: {box: [1, 1, 1], mass: 1}}\nparts:\n"
+                 "  - {id: a, type: c, at: [0, 0, 0.5]}\n  - {id: b, type: t, at: [0.8, 0.8, 0.5]}\n")
+                .size(),
+            2);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace cobuild::worlds {
 namespace {
@@ -100,11 +101,14 @@ models::BlueprintSpec Spiral(int n) {
   models::BlueprintSpec spec;
   spec.name = "spiral-" + std::to_string(n);
   spec.types.push_back(Block("tile", 0.3));
-  // walk a square spiral inward: legs of length side, side, side-2, side-2, ...
+  // walk a square of side x side cells inward, turning left where the next
+  // cell is outside the square or already walked: each cell once
   int side = 1;
   while (side * side < n) ++side;
-  int x = 0, y = 0, dir = 0, leg = side - 1, walked = 0, legs_at_length = 1;
+  std::vector<char> walked(static_cast<std::size_t>(side) * side, 0);
+  int x = 0, y = 0, dir = 0;
   const int dx[4] = {1, 0, -1, 0}, dy[4] = {0, 1, 0, -1};
+  auto open = [&](int cx, int cy) { return cx >= 0 && cy >= 0 && cx < side && cy < side && !walked[cy * side + cx]; };
   for (int i = 0; i < n; ++i) {
     models::PartSpec p;
     p.id = "s" + std::to_string(i);
@@ -115,14 +119,8 @@ models::BlueprintSpec Spiral(int n) {
     if (i > 0) Access(p, "s" + std::to_string(i - 1));
     if (i + 1 < n) Access(p, "s" + std::to_string(i + 1));
     spec.parts.push_back(std::move(p));
-    if (++walked == leg) {
-      walked = 0;
-      dir = (dir + 1) % 4;
-      if (++legs_at_length == 2) {
-        legs_at_length = 0;
-        leg = std::max(1, leg - 1);
-      }
-    }
+    walked[y * side + x] = 1;
+    if (!open(x + dx[dir], y + dy[dir])) dir = (dir + 1) % 4;
     x += dx[dir];
     y += dy[dir];
   }
