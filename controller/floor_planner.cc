@@ -595,8 +595,10 @@ bool FloorPlanner::FreeCarrying(const Eigen::Vector2d& p, double heading, const 
   const Eigen::Vector2d h = HeadingOf(heading);
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
+      // a free cell, or one off the grid (it covers every wall and part with
+      // a metre to spare: nothing stands beyond it): nothing for the load to meet
       const bool outside = x < 0 || y < 0 || x >= nx_ || y >= ny_;
-      if (!outside && !raw[Index(x, y)]) continue;  // a free cell: nothing for the load to meet
+      if (outside || !raw[Index(x, y)]) continue;
       const Eigen::Vector2d c = origin_ + settings_.cell * Eigen::Vector2d(x + 0.5, y + 0.5);
       if (LoadCellTouched(c - p, h, load)) return false;
     }
@@ -661,7 +663,8 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     const int x = at % nx_, y = at / nx_;
     for (const auto& [dx, dy] : stamps[j]) {
       const int qx = x + dx, qy = y + dy;
-      if (qx < 0 || qy < 0 || qx >= nx_ || qy >= ny_ || raw[Index(qx, qy)]) return false;
+      const bool outside = qx < 0 || qy < 0 || qx >= nx_ || qy >= ny_;  // nothing stands off the grid
+      if (!outside && raw[Index(qx, qy)]) return false;
     }
     return true;
   };
@@ -749,21 +752,33 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     }
     return h;
   };
-  // the start: the lattice heading nearest its own, and, turning in place
-  // from there, the others
-  const int k0 = ((static_cast<int>(std::lround(std::remainder(heading, M_PI) / step)) % K) + K) % K;
-  if (!free_state(start_cell, k0)) {
-    bool any = false;
-    for (int k = 0; k < K && !any; ++k) any = free_state(start_cell, k);
-    if (!any) return std::nullopt;  // its load fits there at no heading
-  }
+  // shortcuts and the turn at the start: the straight move from one pose to the
+  // other, turning evenly on the way, is free at every sample
+  auto move_free = [&](const std::pair<Eigen::Vector2d, double>& a, const std::pair<Eigen::Vector2d, double>& b) {
+    const double turn = LoadTurn(a.second, b.second);
+    const double sweep = (b.first - a.first).norm() + std::abs(turn) * 0.5 * load.norm();
+    const int n = std::max(1, static_cast<int>(std::ceil(sweep / (0.25 * settings_.cell))));
+    for (int m = 1; m <= n; ++m) {
+      const double t = static_cast<double>(m) / n;
+      if (!FreeCarrying(a.first + t * (b.first - a.first), a.second + t * turn, load)) return false;
+    }
+    return true;
+  };
+  // the start: on to its cell's centre at its own heading (a few
+  // centimetres at most), then the lattice headings it turns to in place
+  // there with its load meeting nothing on the way; the others, turning
+  // from there as the search does
+  const Eigen::Vector2d start_centre = Centre(start_cell % nx_, start_cell / nx_);
+  bool any_start = false;
   for (int k = 0; k < K; ++k) {
-    if (!free_state(start_cell, k)) continue;
+    if (!free_state(start_cell, k) || !move_free({start_centre, heading}, {start_centre, k * step})) continue;
     const std::int64_t s = static_cast<std::int64_t>(start_cell) * K + k;
     const double c = std::abs(LoadTurn(heading, k * step)) / step * turn_cost;
     state(s).cost = static_cast<float>(c);
     open.push(c + heuristic(s), s);
+    any_start = true;
   }
+  if (!any_start) return std::nullopt;  // its load turns to no lattice heading there
   std::int64_t goal = -1;
   while (!open.empty()) {
     const auto top = open.pop();
@@ -796,20 +811,10 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     const int at = static_cast<int>(s / K);
     poses.push_back({Centre(at % nx_, at / nx_), static_cast<double>(s % K) * step});
   }
+  if (std::abs(LoadTurn(heading, poses.back().second)) > 1e-9) poses.push_back({poses.back().first, heading});  // the turn at the start
   poses.push_back({from, heading});
   std::reverse(poses.begin(), poses.end());
-  // shortcuts: from each kept pose, as far along as the straight move (turning
-  // evenly on the way) stays free at every sample
-  auto move_free = [&](const std::pair<Eigen::Vector2d, double>& a, const std::pair<Eigen::Vector2d, double>& b) {
-    const double turn = LoadTurn(a.second, b.second);
-    const double sweep = (b.first - a.first).norm() + std::abs(turn) * 0.5 * load.norm();
-    const int n = std::max(1, static_cast<int>(std::ceil(sweep / (0.25 * settings_.cell))));
-    for (int m = 1; m <= n; ++m) {
-      const double t = static_cast<double>(m) / n;
-      if (!FreeCarrying(a.first + t * (b.first - a.first), a.second + t * turn, load)) return false;
-    }
-    return true;
-  };
+  // shortcuts: from each kept pose, as far along as the straight move stays free
   FloorPath path;
   path.points.push_back(poses.front().first);
   path.headings.push_back(poses.front().second);

@@ -986,8 +986,64 @@ void GroundTeam::DeliveryToDepot(int j) {
   }
 }
 
+// The turn in place (its spot twice) that brings `robot` to the lattice
+// heading nearest its own at which it holds `part` clear of the walls and
+// placed parts, as the engine checks when a part is loaded or taken (a load
+// passes over robots); an empty path when it holds it so as it stands; none
+// when no heading does there.
+std::optional<FloorPath> GroundTeam::TurnToHold(RobotId robot, PartIndex part) {
+  const RobotState& s = io_->robot(robot);
+  const Eigen::Vector2d at = Spot(s);
+  const Eigen::Vector2d load = LoadExtent(bp_.type_of(part));
+  ScopedTimer timed(times_.paths_s);
+  planner_.SetPlaced(placed_);
+  planner_.SetParked({});
+  if (planner_.FreeCarrying(at, s.heading, load)) return FloorPath{};
+  std::optional<FloorPath> best;
+  double smallest = M_PI;
+  for (int k = 0; k < FloorPlanner::kHeadings; ++k) {
+    const double turn = LoadTurn(s.heading, k * M_PI / FloorPlanner::kHeadings);
+    if (std::abs(turn) < smallest && planner_.FreeCarrying(at, s.heading + turn, load)) {
+      smallest = std::abs(turn);
+      best = FloorPath{{at, at}, 0.0, {s.heading, s.heading + turn}};
+    }
+  }
+  return best;
+}
+
+// The free spot nearest `near` (within `search`) where some lattice heading
+// holds `part` clear of the walls and placed parts (TurnToHold's test).
+std::optional<Eigen::Vector2d> GroundTeam::SpotToHold(const Eigen::Vector2d& near, double search, PartIndex part) {
+  const Eigen::Vector2d load = LoadExtent(bp_.type_of(part));
+  ScopedTimer timed(times_.paths_s);
+  planner_.SetPlaced(placed_);
+  planner_.SetParked({});
+  return planner_.NearestFree(near, search, nullptr, nullptr, [&](const Eigen::Vector2d& p) {
+    for (int k = 0; k < FloorPlanner::kHeadings; ++k) {
+      if (planner_.FreeCarrying(p, k * M_PI / FloorPlanner::kHeadings, load)) return true;
+    }
+    return false;
+  });
+}
+
 void GroundTeam::DeliveryAtDepot(int j) {
   DeliveryRobot& d = delivery_[j];
+  if (physics_) {
+    // it loads the part at a heading where the part, held, meets nothing:
+    // it turns first, or goes where near the depot some heading does
+    const std::optional<FloorPath> turn = TurnToHold(Deliverer(j), d.part);
+    if (!turn || !turn->points.empty()) {
+      d.next = Step::kAtDepot;
+      if (turn && io_->Drive(Deliverer(j), *turn)) return;  // woken when it has turned
+      const auto spot = SpotToHold(map_.depot, 0.5 - PlannerSettings{}.cell, d.part);
+      if (!spot || (*spot - D(j).position).norm() < 1e-6 ||
+          !StartDrive(j, *spot, 0.75 * PlannerSettings{}.cell, -1, Step::kAtDepot)) {
+        blocked_d_[j] = "no spot by the depot where " + bp_.part(d.part).id + ", held, meets nothing";
+        io_->WakeAt(Deliverer(j), io_->now() + kRetry);
+      }
+      return;
+    }
+  }
   const Outcome loaded = io_->Load(Deliverer(j), d.part);
   if (!loaded) {
     blocked_d_[j] = "the world refused the load: " + loaded.why;
@@ -1023,6 +1079,27 @@ void GroundTeam::DeliveryHandOver(int j) {
     blocked_d_[j] = "waits for " + RobotName(A(d.assembler).stepping ? Assembler(d.assembler) : Deliverer(j)) + " to finish a step";
     d.next = Step::kLoaded;
     return io_->WakeAt(Deliverer(j), io_->now() + kRetry);
+  }
+  if (physics_) {
+    // the assembly robot takes the part at its own heading: it turns to one
+    // where the part, held, meets nothing
+    const std::optional<FloorPath> turn = TurnToHold(Assembler(d.assembler), d.part);
+    if (!turn || !turn->points.empty()) {
+      if (A(d.assembler).working) {  // placing another part: it turns once done
+        blocked_d_[j] = "waits for " + RobotName(Assembler(d.assembler)) + " to finish its work to take " + bp_.part(d.part).id;
+        d.next = Step::kLoaded;
+        return io_->WakeAt(Deliverer(j), io_->now() + kRetry);
+      }
+      const bool turning = turn && io_->Step(Assembler(d.assembler), *turn);
+      blocked_d_[j] = turning ? "waits for " + RobotName(Assembler(d.assembler)) + " to turn to take " + bp_.part(d.part).id
+                              : RobotName(Assembler(d.assembler)) + " cannot take " + bp_.part(d.part).id +
+                                    " where it stands: at no heading does the part, held, meet nothing";
+      if (!turning) {
+        if (const auto spot = SpotToHold(A(d.assembler).position, 1.0, d.part)) StepTo(Assembler(d.assembler), *spot);
+      }
+      d.next = Step::kLoaded;
+      return io_->WakeAt(Deliverer(j), io_->now() + kRetry);
+    }
   }
   const Outcome given = io_->HandOver(Deliverer(j), Assembler(d.assembler));
   if (!given) {

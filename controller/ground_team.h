@@ -150,6 +150,8 @@ class GroundTeam : public Controller {
                                      const Eigen::AlignedBox2d* keep_clear, std::string* why);
   std::optional<RobotId> WouldShutIn(const Eigen::AlignedBox2d& foot, int placer, bool idle_too);
   bool WouldShutOut(PartIndex v);
+  std::optional<FloorPath> TurnToHold(RobotId robot, PartIndex part);
+  std::optional<Eigen::Vector2d> SpotToHold(const Eigen::Vector2d& near, double search, PartIndex part);
   bool CarriedThere(PartIndex u, const Eigen::AlignedBox2d* keep, PartIndex also);
   std::vector<PartIndex> PartsGoingDown(int except) const;
   bool ShutInByWorkInProgress(const Eigen::Vector2d& spot, int i);

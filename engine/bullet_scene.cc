@@ -276,10 +276,10 @@ double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vec
   };
   if (length < 1e-9) {
     // a turn in place: the body does not move; the load is tested where it
-    // stands at each sample
-    if (!load || std::abs(turn) < 1e-12) return 1.0;
+    // stands at each sample (no turn: where it stands)
+    if (!load) return 1.0;
     const double corner = 0.5 * load_extents.head<2>().norm();
-    const int samples = std::max(1, static_cast<int>(std::ceil(std::abs(turn) * corner / 0.005)));
+    const int samples = std::abs(turn) < 1e-12 ? 0 : std::max(1, static_cast<int>(std::ceil(std::abs(turn) * corner / 0.005)));
     btCollisionObject probe;
     probe.setCollisionShape(&*load);
     struct Touch : btCollisionWorld::ContactResultCallback {
@@ -297,7 +297,7 @@ double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vec
       }
     };
     for (int k = 0; k <= samples; ++k) {
-      probe.setWorldTransform(pose(from, load_z, from_heading + turn * k / samples));
+      probe.setWorldTransform(pose(from, load_z, samples == 0 ? from_heading : from_heading + turn * k / samples));
       Touch touch;
       touch.ground = ground;
       impl_->world.contactTest(&probe, touch);

@@ -94,7 +94,8 @@ class BulletScene {
   /// floor from `from` to `to` (x, y), turning evenly from `from_heading` to
   /// `to_heading` (rad), against every body and wall of the scene with zero
   /// allowed penetration; a turn in place is checked at samples no more than
-  /// 5 mm of the load's corner apart. Returns the fraction of the way it
+  /// 5 mm of the load's corner apart, a load standing still (from = to, no
+  /// turn) where it stands. Returns the fraction of the way it
   /// gets before the first hit (1 = clear) and, when `hit_point` is given and
   /// something is hit, where.
   double SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double from_heading, double to_heading,

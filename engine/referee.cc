@@ -38,6 +38,22 @@ std::optional<std::string> Referee::CheckDrive(std::span<const char> placed, std
   return std::string(where);
 }
 
+std::optional<std::string> Referee::CheckHold(std::span<const char> placed, const Eigen::Vector2d& at,
+                                              models::PartIndex load, double heading) {
+  if (!physics_) return std::nullopt;
+  const auto start = Clock::now();
+  const Eigen::Vector3d load_extents = models::ShapeBounds(bp_.type_of(load).shape).sizes();
+  const controller::FloorPath still{{at, at}, 0.0, {heading, heading}};  // a load standing still is tested where it is
+  Eigen::Vector3d hit = Eigen::Vector3d::Zero();
+  const bool meets = drive_checker_->FirstCollidingSegment(placed, {}, still, load_extents, heading, &hit) >= 0;
+  paths_s_ += Since(start);
+  if (!meets) return std::nullopt;
+  char where[160];
+  std::snprintf(where, sizeof where, "held at its heading, %s would meet something at (%.3f, %.3f, %.3f)",
+                bp_.part(load).id.c_str(), hit.x(), hit.y(), hit.z());
+  return std::string(where);
+}
+
 void Referee::PartDown(models::PartIndex v, std::span<const char> placed, double t) {
   for (models::PartIndex u : bp_.GpParents(v)) {
     if (!placed[u]) Violate("order_gp", v, t, "placed before its Gp parent " + bp_.part(u).id);

@@ -33,6 +33,10 @@ class Referee {
   /// starts (its load turns with it).
   std::optional<std::string> CheckDrive(std::span<const char> placed, std::span<const Eigen::Vector2d> parked,
                                         const controller::FloorPath& path, models::PartIndex load, double heading = 0.0);
+  /// Why a robot at `at` with this heading cannot hold part `load` (the part
+  /// would meet a wall or a placed part there), or nothing when it can.
+  std::optional<std::string> CheckHold(std::span<const char> placed, const Eigen::Vector2d& at,
+                                       models::PartIndex load, double heading);
   /// Part v goes down at t (`placed` without v): order_gp, shut_in, unstable.
   void PartDown(models::PartIndex v, std::span<const char> placed, double t);
   /// The end of a run that placed something: final_unstable.

@@ -208,6 +208,9 @@ class Simulation final : public controller::RobotWorld {
     if (b.state.carrying >= 0) return Refuse(r, action, "it carries " + PartName(b.state.carrying) + " already");
     if ((b.state.position - world_.depot).norm() > kDepotReach + 1e-9) return Refuse(r, action, "it is not at the depot");
     if (placed_[part] || InUse(part)) return Refuse(r, action, "the part is placed or on its way already");
+    if (options_.physics) {
+      if (const auto hit = referee_.CheckHold(placed_, b.state.position, part, b.state.heading)) return Refuse(r, action, *hit);
+    }
     b.doing = Body::Doing::kLoading;
     b.state.working = true;
     b.loading = part;
@@ -226,6 +229,12 @@ class Simulation final : public controller::RobotWorld {
     if (a.lost) return Refuse(from, action, controller::RobotName(to) + " is lost: it takes nothing");
     if (d.busy_until > now_ || a.busy_until > now_) return Refuse(from, action, "a robot is still stepping aside");
     if ((a.state.position - d.state.position).norm() > handover_reach_) return Refuse(from, action, "too far apart");
+    if (options_.physics) {
+      // the assembly robot holds it at its own heading
+      if (const auto hit = referee_.CheckHold(placed_, a.state.position, d.state.carrying, a.state.heading)) {
+        return Refuse(from, action, controller::RobotName(to) + " cannot take it: " + *hit);
+      }
+    }
     Log(LogKind::kHandover, from, d.state.carrying, d.state.position);
     a.held.push_back(d.state.carrying);
     d.state.carrying = -1;
@@ -266,6 +275,11 @@ class Simulation final : public controller::RobotWorld {
     if (const auto on = options_.physics ? RobotUnder(v) : std::nullopt) {  // off: no floor is modelled
       b.held.push_back(v);  // it still holds the part, at its working spot
       return Refuse(r, "put down " + PartName(v), "a robot stands where it goes: " + controller::RobotName(*on));
+    }
+    if (const auto load = options_.physics ? LoadInTheWay(v) : std::nullopt) {
+      b.held.push_back(v);
+      return Refuse(r, "put down " + PartName(v), "it would meet " + PartName(load->second) + ", which " +
+                                                     controller::RobotName(load->first) + " holds");
     }
     referee_.PartDown(v, placed_, now_);
     placed_[v] = 1;
@@ -401,6 +415,33 @@ class Simulation final : public controller::RobotWorld {
           if (models::BoxDistance(foot, p) < world_.robots.radius) {
             return RobotId{t == 0 ? Team::kAssembly : Team::kDelivery, static_cast<int>(k)};
           }
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
+  // A robot and the part it holds (a delivery robot's load, an assembly
+  // robot's parts, at its heading) that part v, once down, would meet, if any.
+  std::optional<std::pair<RobotId, PartIndex>> LoadInTheWay(PartIndex v) {
+    const Eigen::AlignedBox2d foot = models::Footprint(part_bounds_[v]);
+    std::vector<char> with_v(placed_.begin(), placed_.end());
+    with_v[v] = 1;
+    auto meets = [&](const Body& b, PartIndex load) {
+      const double near = 0.5 * models::ShapeBounds(bp_.type_of(load).shape).sizes().head<2>().norm() + 0.01;
+      for (const Eigen::Vector2d& p : {b.state.position, b.state.moving ? b.state.destination : b.state.position}) {
+        if (models::BoxDistance(foot, p) <= near && referee_.CheckHold(with_v, p, load, b.state.heading)) return true;
+      }
+      return false;
+    };
+    for (int t = 0; t < 2; ++t) {
+      const std::vector<Body>& team = t == 0 ? assembly_ : delivery_;
+      for (std::size_t k = 0; k < team.size(); ++k) {
+        const RobotId robot{t == 0 ? Team::kAssembly : Team::kDelivery, static_cast<int>(k)};
+        std::vector<PartIndex> loads = team[k].held;
+        if (team[k].state.carrying >= 0) loads.push_back(team[k].state.carrying);
+        for (PartIndex load : loads) {
+          if (load != v && meets(team[k], load)) return std::pair{robot, load};
         }
       }
     }

@@ -209,5 +209,47 @@ walls:
   EXPECT_TRUE(planner.PlanCarrying(w.depot, M_PI / 2, plank, {2.5, 0.0}, w.robots.reach).has_value());
 }
 
+// A robot starts with a 1 m rail along x between four posts that its rail
+// meets at 45 degrees: it cannot turn the rail where it stands. To carry it
+// lengthwise down a corridor along y it first drives out from between the
+// posts (once, a lattice plan began at any heading free at its start, and
+// the turn there went through the posts). Every move of the plan is free.
+TEST(FloorPlanner, ALoadTurnsOnlyWhereItHasRoom) {
+  const models::World w = models::LoadWorldText(R"(name: posts
+blueprint:
+  types: {rail: {box: [1.0, 0.1, 0.05], mass: 1.0}}
+  parts: [{id: rail, type: rail, at: [1.2, -1.2, 0.025]}]
+site: {min: [-1.5, -1.5], max: [1.5, 3.5]}
+depot: [0, 0]
+robots: {assembly: 1, delivery: 1, radius: 0.1, reach: 0.3}
+walls:
+  - {box: [0.1, 0.1, 0.6], at: [0.4, 0.4, 0.3]}
+  - {box: [0.1, 0.1, 0.6], at: [-0.4, 0.4, 0.3]}
+  - {box: [0.1, 0.1, 0.6], at: [0.4, -0.4, 0.3]}
+  - {box: [0.1, 0.1, 0.6], at: [-0.4, -0.4, 0.3]}
+  - {box: [0.1, 1.8, 0.6], at: [0.3, 2.1, 0.3]}
+  - {box: [0.1, 1.8, 0.6], at: [-0.3, 2.1, 0.3]}
+)",
+                                                "posts.yaml", ".");
+  const Eigen::Vector2d rail = LoadExtent(w.blueprint->type_of(0));
+  FloorPlanner planner(w);
+  ASSERT_TRUE(planner.FreeCarrying({0, 0}, 0.0, rail));
+  EXPECT_FALSE(planner.FreeCarrying({0, 0}, M_PI / 4, rail));
+  const auto path = planner.PlanCarrying({0, 0}, 0.0, rail, {0, 2.5}, w.robots.reach);
+  ASSERT_TRUE(path.has_value());
+  ASSERT_EQ(path->headings.size(), path->points.size());
+  EXPECT_NEAR(path->headings.front(), 0.0, 1e-12);
+  for (std::size_t k = 1; k < path->points.size(); ++k) {
+    const Eigen::Vector2d a = path->points[k - 1], b = path->points[k];
+    const double turn = LoadTurn(path->headings[k - 1], path->headings[k]);
+    for (int m = 0; m <= 200; ++m) {
+      const double t = m / 200.0;
+      ASSERT_TRUE(planner.FreeCarrying(a + t * (b - a), path->headings[k - 1] + t * turn, rail))
+          << "move " << k << " at " << t;
+    }
+  }
+  EXPECT_GT(path->points.back().y(), 2.1);  // in the corridor
+}
+
 }  // namespace
 }  // namespace cobuild::controller

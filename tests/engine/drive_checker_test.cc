@@ -43,5 +43,18 @@ TEST(PathSweep, ASweepThroughAPlacedPartIsCaught) {
   EXPECT_EQ(FirstCollidingSegment(shelf, none, {}, straight, {0.2, 0.2, 0.2}), 0);
 }
 
+// A load standing still (a path of one pose twice, no turn) is tested where
+// it stands: a 1 m part held lengthwise into a wall is caught, held across
+// it is clear; turning from across to lengthwise hits the wall on the way.
+TEST(PathSweep, ALoadStandingInAWallIsCaught) {
+  const models::World w = Room("  - {box: [0.1, 1.4, 1], at: [3, -0.3, 0.5]}\n");
+  const std::vector<char> placed(w.blueprint->size(), 0);
+  const Eigen::Vector2d at(2.6, -0.3);
+  const Eigen::Vector3d plank(1.0, 0.2, 0.05);
+  EXPECT_EQ(FirstCollidingSegment(w, placed, {}, FloorPath{{at, at}, 0.0, {0.0, 0.0}}, plank), 0);
+  EXPECT_EQ(FirstCollidingSegment(w, placed, {}, FloorPath{{at, at}, 0.0, {M_PI / 2, M_PI / 2}}, plank), -1);
+  EXPECT_EQ(FirstCollidingSegment(w, placed, {}, FloorPath{{at, at}, 0.0, {M_PI / 2, 0.0}}, plank), 0);
+}
+
 }  // namespace
 }  // namespace cobuild::engine

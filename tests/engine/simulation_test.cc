@@ -533,6 +533,82 @@ TEST(Run, ALongPartGoesThroughACorridorLengthwiseOrHonestlyNot) {
               RunSummary(built).c_str(), RunSummary(stuck).c_str(), ValidationSummary(v).c_str());
 }
 
+// A controller whose delivery robot loads a 1.6 m rail at the depot with
+// its heading along the rail, into the wall behind it, then turns across
+// and loads it again.
+class Loader final : public ScriptedController {
+ public:
+  void Start(controller::RobotWorld& io) override { io.WakeAt(controller::Deliverer(0), 0.0); }
+  void Woken(controller::RobotId robot, controller::Wake, controller::RobotWorld& io) override {
+    const Eigen::Vector2d at = io.robot(robot).position;
+    if (woken++ == 0) {
+      into_the_wall = io.Load(robot, 0);
+      turned = io.Drive(robot, {{at, at}, 0.0, {io.robot(robot).heading, M_PI / 2}});
+    } else if (woken == 2) {
+      across = io.Load(robot, 0);
+    }
+  }
+
+  static inline int woken = 0;
+  static inline controller::Outcome into_the_wall, turned, across;
+};
+
+// A part is loaded, and taken, only where the robot holds it clear of the
+// walls and the placed parts at its heading.
+TEST(Run, APartIsLoadedOnlyWhereItFitsHeld) {
+  controller::RegisterController("test-loader", [](const models::World&) { return std::make_unique<Loader>(); });
+  const models::World world = models::LoadWorldText(R"(blueprint:
+  types: {rail: {box: [1.6, 0.1, 0.05], mass: 1.0}}
+  parts: [{id: rail, type: rail, at: [3, 0, 0.025]}]
+site: {min: [0, -1], max: [6, 1]}
+depot: [0.4, 0]
+robots: {assembly: 1, delivery: 1, radius: 0.15, reach: 0.5}
+walls:
+  - {box: [6, 0.1, 1], at: [3, -1.05, 0.5]}
+  - {box: [6, 0.1, 1], at: [3, 1.05, 0.5]}
+  - {box: [0.1, 2.2, 1], at: [-0.05, 0, 0.5]}
+)",
+                                                    "rail.yaml", ".");
+  RunOptions options;
+  options.controller = "test-loader";
+  options.stall_limit_s = 20.0;
+  const RunReport r = RunConstruction(world, options);
+  EXPECT_FALSE(Loader::into_the_wall.done);
+  EXPECT_NE(Loader::into_the_wall.why.find("held at its heading, rail would meet something"), std::string::npos)
+      << Loader::into_the_wall.why;
+  EXPECT_TRUE(Loader::turned.done) << Loader::turned.why;
+  EXPECT_TRUE(Loader::across.done) << Loader::across.why;
+  ASSERT_EQ(r.refused.size(), 1u);
+  EXPECT_EQ(r.refused[0].action, "load rail");
+}
+
+// tests/data/worlds/pergola.yaml: cross beams 1.2 m long carried through a
+// corridor 1.8 m wide and down a lane 0.8 m wide. Stuck before: robots
+// loaded a cross beam into the corridor's wall (the engine did not check a
+// load held still) and then found no way; a lattice plan turned the load at
+// its start without looking; a post went down into a beam a delivery robot
+// held. Each team and seed here stopped stuck or refused hundreds of actions.
+TEST(Run, LongLoadsAreHeldClearOfWallsAndParts) {
+  const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/pergola.yaml");
+  struct Case {
+    int a, d;
+    std::uint64_t seed;
+    const char* controller;
+  };
+  for (const Case& c : {Case{3, 3, 1, "paper"}, Case{3, 3, 3, "paper"}, Case{2, 4, 2119201619, "paper"},
+                        Case{3, 4, 2119201619, "centralized"}}) {
+    RunOptions options;
+    options.assembly = c.a;
+    options.delivery = c.d;
+    options.seed = c.seed;
+    options.controller = c.controller;
+    const RunReport r = RunConstruction(world, options);
+    EXPECT_TRUE(r.ok()) << c.controller << " " << c.a << "+" << c.d << " seed " << c.seed << ": " << RunSummary(r);
+    EXPECT_LE(r.refusals, 5) << RunSummary(r);
+    ExpectOrderObeysTheRules(world, r);
+  }
+}
+
 // tests/data/worlds/plank_in_a_corridor.yaml: with the blocks at x = 0.4
 // down, the disc that holds the plank at any heading passes nowhere, but the
 // plank carried lengthwise does. Stuck at 3 of 6 parts when the floor rules
