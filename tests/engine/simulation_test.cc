@@ -582,6 +582,63 @@ walls:
   EXPECT_EQ(r.refused[0].action, "load rail");
 }
 
+// A controller that has a0 put a post down into a rail d0 holds: d0 brings
+// a0 the post, fetches the rail and stops with the rail held across the
+// post's place; then a0 places the post from the other side.
+class IntoALoad final : public ScriptedController {
+ public:
+  void Start(controller::RobotWorld& io) override { io.WakeAt(controller::Deliverer(0), 0.0); }
+  void Woken(controller::RobotId robot, controller::Wake, controller::RobotWorld& io) override {
+    if (robot.team != controller::Team::kDelivery) return;  // a0's placement is done: the engine puts it down
+    const controller::RobotId a0 = controller::Assembler(0);
+    const Eigen::Vector2d at = io.robot(robot).position, a = io.robot(a0).position;
+    auto drive = [&](const Eigen::Vector2d& to, std::vector<double> headings = {}) {
+      return io.Drive(robot, {{at, to}, (to - at).norm(), std::move(headings)}).done;
+    };
+    switch (step++) {
+      case 0: ok &= io.Load(robot, 0).done; break;                              // the post
+      case 1: ok &= drive(a + Eigen::Vector2d(0.0, 0.4)); break;                 // to a0
+      case 2: ok &= io.HandOver(robot, a0).done && drive(io.map().depot); break;  // and back
+      case 3: ok &= io.Load(robot, 1).done; break;                              // the rail
+      case 4: ok &= drive({2.0, 0.4}, {0.0, M_PI / 2}); break;                  // across the post's place
+      case 5: {
+        const Eigen::Vector2d spot(2.0, -0.45);
+        place = io.Place(a0, 0, {{a, {a.x(), -1.5}, {2.0, -1.5}, spot}, 0.0, {}});
+        break;
+      }
+      default: break;
+    }
+  }
+
+  static inline int step = 0;
+  static inline bool ok = true;
+  static inline controller::Outcome place;
+};
+
+// No part goes down into a part a robot holds: the engine refuses the put
+// down, as it refuses one where a robot stands.
+TEST(Run, NoPartGoesDownIntoAHeldOne) {
+  controller::RegisterController("test-into-a-load", [](const models::World&) { return std::make_unique<IntoALoad>(); });
+  const models::World world = models::LoadWorldText(R"(blueprint:
+  types: {post: {box: [0.2, 0.2, 0.4], mass: 1.0}, rail: {box: [1.6, 0.1, 0.05], mass: 1.0}}
+  parts: [{id: post, type: post, at: [2, 0, 0.2]}, {id: rail, type: rail, at: [4, 1, 0.025]}]
+site: {min: [0, -2], max: [6, 2]}
+depot: [1, 0]
+robots: {assembly: 1, delivery: 1, radius: 0.15, reach: 0.5}
+)",
+                                                    "into.yaml", ".");
+  RunOptions options;
+  options.controller = "test-into-a-load";
+  options.stall_limit_s = 60.0;
+  const RunReport r = RunConstruction(world, options);
+  EXPECT_TRUE(IntoALoad::ok);
+  EXPECT_TRUE(IntoALoad::place.done) << IntoALoad::place.why;
+  ASSERT_EQ(r.refused.size(), 1u) << RunReportJson(r);
+  EXPECT_EQ(r.refused[0].action, "put down post");
+  EXPECT_EQ(r.refused[0].why, "it would meet rail, which d0 holds");
+  EXPECT_EQ(r.placed, 0);
+}
+
 // tests/data/worlds/pergola.yaml: cross beams 1.2 m long carried through a
 // corridor 1.8 m wide and down a lane 0.8 m wide. Stuck before: robots
 // loaded a cross beam into the corridor's wall (the engine did not check a
