@@ -50,7 +50,7 @@ std::string CheckResult::Describe(const models::Blueprint& blueprint) const {
   if (still_moving) out += std::string(out.empty() ? "" : "; ") + "motion had not died out";
   if (gave_way >= 0) {
     out += "; first to give way: " + blueprint.part(gave_way).id + " (it rested on ";
-    if (gave_way_on.empty()) out += "the ground";
+    if (gave_way_on.empty()) out += gave_way_rest.empty() ? "the ground" : gave_way_rest;
     for (std::size_t k = 0; k < gave_way_on.size(); ++k) out += (k ? ", " : "") + blueprint.part(gave_way_on[k]).id;
     out += ")";
   }
@@ -337,9 +337,27 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
         result.gave_way_on.push_back(u);
       }
     }
+    if (result.gave_way_on.empty()) result.gave_way_rest = WhatIsUnder(result.gave_way);
   }
   result.stable = result.moved.empty() && !result.still_moving;
   return result;
+}
+
+// What part v stands on when no placed part holds it up: the ground (its
+// bottom within 5 mm of the floor), a wall (a wall's top within 5 mm of its
+// bottom, under its footprint), or nothing.
+std::string Structure::WhatIsUnder(PartIndex v) const {
+  constexpr double kTouch = 0.005;  // m
+  const Eigen::AlignedBox3d& box = bounds_[v];
+  if (box.min().z() <= kTouch) return "the ground";
+  for (const models::Wall& wall : world_->walls) {
+    const Eigen::AlignedBox3d wb = models::WallBounds(wall);
+    const Eigen::AlignedBox2d shared = models::Footprint(wb).intersection(models::Footprint(box));
+    if (!shared.isEmpty() && (shared.sizes().array() > 0.0).all() && std::abs(wb.max().z() - box.min().z()) <= kTouch) {
+      return "a wall";
+    }
+  }
+  return "nothing: no part or wall is under it";
 }
 
 CheckResult RecordCheck(const models::World& world, const UnstableCheck& check) {

@@ -73,9 +73,12 @@ struct CheckResult {
   std::vector<PartMotion> drifted;
   ScreenVerdict screen{ScreenVerdict::kOff};
   /// the lowest part that moved (its support gave way first) and the placed
-  /// parts it rests on that held (none: the ground); -1 when none moved
+  /// parts it rests on that held; -1 when none moved
   PartIndex gave_way{-1};
   std::vector<PartIndex> gave_way_on;
+  /// when it rests on no placed part: what is under it ("the ground", "a
+  /// wall", or "nothing: no part or wall is under it")
+  std::string gave_way_rest;
   std::vector<std::pair<PartIndex, PartIndex>> broken_joints;
   double simulated_s{0.0};
   int dynamic_parts{0};
@@ -129,6 +132,8 @@ class Structure {
   /// Parts whose bounding boxes touch v's (all parts, placed or not).
   std::span<const PartIndex> Touching(PartIndex v) const { return touching_[v]; }
   const models::World& world() const { return *world_; }
+  /// What part v stands on when no placed part holds it up (CheckResult::gave_way_rest).
+  std::string WhatIsUnder(PartIndex v) const;
 
  private:
   struct Joint {

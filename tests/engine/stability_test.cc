@@ -306,5 +306,30 @@ TEST(Stability, ABalancedFullCheckDoesNotTakeASlowTipForRest) {
   EXPECT_GT(r.moved[0].t_s, 0.1) << r.Describe(*world.blueprint);
 }
 
+// What a part that gave way stood on, said as it is: a deck across two
+// walls stands on them; one too short for the gap between them falls with
+// nothing under it; a tower's first block stands on the ground.
+TEST(Stability, WhatAFallenPartRestedOnIsNamed) {
+  auto deck = [](double length) {
+    return models::LoadWorldText(
+        "blueprint:\n  types: {deck: {box: [" + std::to_string(length) +
+            ", 0.3, 0.05], mass: 2.0}}\n  parts: [{id: deck, type: deck, at: [0, 0, 0.425]}]\n"
+            "walls:\n  - {box: [0.2, 1.2, 0.4], at: [-0.5, 0, 0.2]}\n  - {box: [0.2, 1.2, 0.4], at: [0.5, 0, 0.2]}\n",
+        "deck.yaml", ".");
+  };
+  const models::World across = deck(1.2);
+  EXPECT_TRUE(Structure(across, StabilitySettings::FromWorld(across.physics)).Place(0).stable);
+  const models::World short_deck = deck(0.7);
+  const CheckResult fell = Structure(short_deck, StabilitySettings::FromWorld(short_deck.physics)).Place(0);
+  EXPECT_FALSE(fell.stable);
+  EXPECT_NE(fell.Describe(*short_deck.blueprint).find("first to give way: deck (it rested on nothing: no part or wall is under it)"),
+            std::string::npos)
+      << fell.Describe(*short_deck.blueprint);
+  Structure on_walls(across, StabilitySettings::FromWorld(across.physics));
+  EXPECT_EQ(on_walls.WhatIsUnder(0), "a wall");
+  const models::World tower = Blueprint(OffsetTower(2, 0.0));
+  EXPECT_EQ(Structure(tower, StabilitySettings::FromWorld(tower.physics)).WhatIsUnder(0), "the ground");
+}
+
 }  // namespace
 }  // namespace cobuild::engine
