@@ -96,6 +96,7 @@ add_test(NAME cli.baseline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/baseline.sh $
 # a concave mesh, simulated as its convex pieces (engine/convex_decomposition.h)
 cli_test(validate_cradle 0 "^ok$" validate ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/cradle.yaml)
 cli_test(validate_missing_file 2 "nothere.yaml: error: no such file" validate ${bad}/nothere.yaml)
+cli_test(validate_overlapping_parts 2 "overlap.yaml:12:5: error: part 'b1' overlaps part 'b0' \\(line 11\\) by 0.1 m at their targets" validate ${bad}/overlap.yaml)
 cli_test(validate_unknown_key 2 "unknown_key.yaml:6:5: error: unknown key 'colour'" validate ${bad}/unknown_key.yaml)
 # hostile inputs: memory within limits (under a 2 GiB cap), meshes that lie, YAML
 add_test(NAME cli.hostile_sizes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh ${cli} ${bad})
