@@ -767,11 +767,15 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   // the start: on to its cell's centre at its own heading (a few
   // centimetres at most), then the lattice headings it turns to in place
   // there with its load meeting nothing on the way; the others, turning
-  // from there as the search does
+  // from there as the search does. A load that already stands within the
+  // grid's clearance of something (a part put down beside it since) turns
+  // to any heading free there: the engine's sweep of the turn decides.
   const Eigen::Vector2d start_centre = Centre(start_cell % nx_, start_cell / nx_);
+  const bool start_clear = FreeCarrying(start_centre, heading, load);
   bool any_start = false;
   for (int k = 0; k < K; ++k) {
-    if (!free_state(start_cell, k) || !move_free({start_centre, heading}, {start_centre, k * step})) continue;
+    if (!free_state(start_cell, k)) continue;
+    if (start_clear && !move_free({start_centre, heading}, {start_centre, k * step})) continue;
     const std::int64_t s = static_cast<std::int64_t>(start_cell) * K + k;
     const double c = std::abs(LoadTurn(heading, k * step)) / step * turn_cost;
     state(s).cost = static_cast<float>(c);

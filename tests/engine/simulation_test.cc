@@ -639,6 +639,24 @@ robots: {assembly: 1, delivery: 1, radius: 0.15, reach: 0.5}
   EXPECT_EQ(r.placed, 0);
 }
 
+// A solid box ten blocks wide in its default hallway, one assembly robot:
+// parts put down beside it leave its load within the planner's clearance of
+// them, where no turn of it looks free; it still sets off (the engine's
+// sweep of the turn decides), where it once found no way and stopped at 88
+// of 100 parts.
+TEST(Run, ALoadStandingCloseToAPartStillSetsOff) {
+  const std::optional<worlds::GeneratedWorld> generated = worlds::GenerateWorld("solid-box", {.size = 10, .layers = 1});
+  ASSERT_TRUE(generated.has_value());
+  const models::World world = models::LoadWorldText(generated->yaml, "box.yaml", kSource);
+  RunOptions options;
+  options.assembly = 1;
+  options.delivery = 4;
+  options.seed = 4;
+  const RunReport r = RunConstruction(world, options);
+  EXPECT_TRUE(r.ok()) << RunSummary(r);
+  ExpectOrderObeysTheRules(world, r);
+}
+
 // tests/data/worlds/pergola.yaml: cross beams 1.2 m long carried through a
 // corridor 1.8 m wide and down a lane 0.8 m wide. Stuck before: robots
 // loaded a cross beam into the corridor's wall (the engine did not check a
