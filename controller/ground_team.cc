@@ -1038,7 +1038,7 @@ void GroundTeam::DeliveryAtDepot(int j) {
       const auto spot = SpotToHold(map_.depot, 0.5 - PlannerSettings{}.cell, d.part);
       if (!spot || (*spot - D(j).position).norm() < 1e-6 ||
           !StartDrive(j, *spot, 0.75 * PlannerSettings{}.cell, -1, Step::kAtDepot)) {
-        blocked_d_[j] = "no spot by the depot where " + bp_.part(d.part).id + ", held, meets nothing";
+        blocked_d_[j] = "no spot by the depot where a heading holds " + bp_.part(d.part).id + " clear of the walls and placed parts";
         io_->WakeAt(Deliverer(j), io_->now() + kRetry);
       }
       return;
@@ -1091,9 +1091,11 @@ void GroundTeam::DeliveryHandOver(int j) {
         return io_->WakeAt(Deliverer(j), io_->now() + kRetry);
       }
       const bool turning = turn && io_->Step(Assembler(d.assembler), *turn);
-      blocked_d_[j] = turning ? "waits for " + RobotName(Assembler(d.assembler)) + " to turn to take " + bp_.part(d.part).id
-                              : RobotName(Assembler(d.assembler)) + " cannot take " + bp_.part(d.part).id +
-                                    " where it stands: at no heading does the part, held, meet nothing";
+      const std::string taker = RobotName(Assembler(d.assembler));
+      blocked_d_[j] = turning ? "waits for " + taker + " to turn to take " + bp_.part(d.part).id
+                      : turn  ? "the world refused " + taker + "'s turn to take " + bp_.part(d.part).id
+                              : taker + " cannot take " + bp_.part(d.part).id +
+                                    " where it stands: no heading holds it clear of the walls and placed parts";
       if (!turning) {
         if (const auto spot = SpotToHold(A(d.assembler).position, 1.0, d.part)) StepTo(Assembler(d.assembler), *spot);
       }

@@ -421,8 +421,9 @@ class Simulation final : public controller::RobotWorld {
     return std::nullopt;
   }
 
-  // A robot and the part it holds (a delivery robot's load, an assembly
-  // robot's parts, at its heading) that part v, once down, would meet, if any.
+  // A delivery robot and the load it carries (at its heading) that part v,
+  // once down, would meet, if any. An assembly robot's parts are stowed as
+  // its sweeps have them: only the one it places is carried out with it.
   std::optional<std::pair<RobotId, PartIndex>> LoadInTheWay(PartIndex v) {
     const Eigen::AlignedBox2d foot = models::Footprint(part_bounds_[v]);
     std::vector<char> with_v(placed_.begin(), placed_.end());
@@ -434,16 +435,9 @@ class Simulation final : public controller::RobotWorld {
       }
       return false;
     };
-    for (int t = 0; t < 2; ++t) {
-      const std::vector<Body>& team = t == 0 ? assembly_ : delivery_;
-      for (std::size_t k = 0; k < team.size(); ++k) {
-        const RobotId robot{t == 0 ? Team::kAssembly : Team::kDelivery, static_cast<int>(k)};
-        std::vector<PartIndex> loads = team[k].held;
-        if (team[k].state.carrying >= 0) loads.push_back(team[k].state.carrying);
-        for (PartIndex load : loads) {
-          if (load != v && meets(team[k], load)) return std::pair{robot, load};
-        }
-      }
+    for (std::size_t k = 0; k < delivery_.size(); ++k) {
+      const PartIndex load = delivery_[k].state.carrying;
+      if (load >= 0 && load != v && meets(delivery_[k], load)) return std::pair{controller::Deliverer(static_cast<int>(k)), load};
     }
     return std::nullopt;
   }

@@ -615,7 +615,7 @@ class IntoALoad final : public ScriptedController {
   static inline controller::Outcome place;
 };
 
-// No part goes down into a part a robot holds: the engine refuses the put
+// No part goes down into a load a delivery robot carries: the engine refuses the put
 // down, as it refuses one where a robot stands.
 TEST(Run, NoPartGoesDownIntoAHeldOne) {
   controller::RegisterController("test-into-a-load", [](const models::World&) { return std::make_unique<IntoALoad>(); });

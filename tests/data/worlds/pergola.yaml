@@ -5,7 +5,7 @@
 # rows and two of 0.3 m beside them; a robot carrying a cross beam fits the
 # lane only with the beam along it, and turns it only where there is room.
 # A part is loaded, and taken, at a heading where it meets nothing, and no
-# part goes down into a part a robot holds.
+# part goes down into a load a delivery robot carries.
 format_version: 1
 name: pergola
 site: {min: [-0.3, -0.3], max: [3.9, 1.3]}
