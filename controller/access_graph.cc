@@ -58,11 +58,7 @@ void AddClosingFloor(const models::World& world, const std::vector<Eigen::Aligne
       const Eigen::Vector2d at = bp.part(u).position.head<2>();
       const Eigen::Vector2d load = LoadExtent(bp.type_of(u));
       const bool reached = std::any_of(region.begin(), region.end(), [&](const Eigen::Vector2d& c) {
-        if (!built.CanReach(c, at, world.robots.reach)) return false;
-        for (int k = 0; k < FloorPlanner::kHeadings; ++k) {
-          if (built.FreeCarrying(c, k * M_PI / FloorPlanner::kHeadings, load)) return true;
-        }
-        return false;
+        return built.CanReach(c, at, world.robots.reach) && built.FreeCarryingAtSomeHeading(c, load);
       });
       if (!reached) continue;
       for (PartIndex w : doors) {
@@ -119,11 +115,7 @@ DerivedAccess DeriveAccess(const models::World& world) {
         if (it == buckets.end()) continue;
         for (PartIndex w : it->second) {
           if (w == u || !planner.CanReach(spot[w], at, reach)) continue;
-          bool fits = false;
-          for (int k = 0; k < FloorPlanner::kHeadings && !fits; ++k) {
-            fits = planner.FreeCarrying(spot[w], k * M_PI / FloorPlanner::kHeadings, load);
-          }
-          if (fits) out.access_from[u].push_back(w);
+          if (planner.FreeCarryingAtSomeHeading(spot[w], load)) out.access_from[u].push_back(w);
         }
       }
     }

@@ -606,6 +606,13 @@ bool FloorPlanner::FreeCarrying(const Eigen::Vector2d& p, double heading, const 
   return LoadParkedClear(p, heading, load);
 }
 
+bool FloorPlanner::FreeCarryingAtSomeHeading(const Eigen::Vector2d& p, const Eigen::Vector2d& load) const {
+  for (int k = 0; k < kHeadings; ++k) {
+    if (FreeCarrying(p, k * M_PI / kHeadings, load)) return true;
+  }
+  return false;
+}
+
 std::optional<FloorPath> FloorPlanner::PlanCarrying(const Eigen::Vector2d& from, double heading,
                                                     const Eigen::Vector2d& load, const Eigen::Vector2d& target,
                                                     double reach, const Eigen::AlignedBox2d* keep_clear,

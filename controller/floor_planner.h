@@ -125,6 +125,8 @@ class FloorPlanner {
   /// Whether a robot at p with this heading and load is clear of every
   /// obstacle (the lattice's test).
   bool FreeCarrying(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const;
+  /// Whether FreeCarrying holds at p at some heading of the lattice.
+  bool FreeCarryingAtSomeHeading(const Eigen::Vector2d& p, const Eigen::Vector2d& load) const;
   /// Headings of the lattice over pi (a load's footprint repeats after pi).
   static constexpr int kHeadings = 8;
   /// The free grid point nearest p within `search` metres (p itself when

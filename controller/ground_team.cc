@@ -1018,12 +1018,8 @@ std::optional<Eigen::Vector2d> GroundTeam::SpotToHold(const Eigen::Vector2d& nea
   ScopedTimer timed(times_.paths_s);
   planner_.SetPlaced(placed_);
   planner_.SetParked({});
-  return planner_.NearestFree(near, search, nullptr, nullptr, [&](const Eigen::Vector2d& p) {
-    for (int k = 0; k < FloorPlanner::kHeadings; ++k) {
-      if (planner_.FreeCarrying(p, k * M_PI / FloorPlanner::kHeadings, load)) return true;
-    }
-    return false;
-  });
+  return planner_.NearestFree(near, search, nullptr, nullptr,
+                              [&](const Eigen::Vector2d& p) { return planner_.FreeCarryingAtSomeHeading(p, load); });
 }
 
 void GroundTeam::DeliveryAtDepot(int j) {
