@@ -108,16 +108,20 @@ int main(int argc, char** argv) {
               nm / ls, disagree, static_cast<unsigned long long>(hash));
   std::printf("screen/no screen: %.2fx; full checks the screen asked for: %d; verdict hash without the screen %016llx\n",
               lm / um, whole, static_cast<unsigned long long>(unscreened_hash));
-  std::printf("local checks, medians: %.0f steps, %.0f dynamic and %.0f fixed parts\n", Median(local_steps),
-              Median(local_dynamic), Median(local_fixed));
+  std::printf("local checks, medians: %.0f steps, %.0f dynamic and %.0f fixed parts; decided by the quick solver "
+              "(%d iterations) %d, checked again (%d iterations) %d\n",
+              Median(local_steps), Median(local_dynamic), Median(local_fixed), local_settings.quick_iterations,
+              local.quick_verdicts(), local_settings.local_scene.solver_iterations, local.rechecked());
 
   // random offset stacks (3-14 blocks of 0.2 x 0.2 x 0.1 m, each up to 5 cm
-  // off the one below), placed bottom up, both checks in turn
+  // off the one below), placed bottom up, both checks in turn; and, untimed,
+  // the local checks without the quick solver (every check at the local
+  // solver's iterations), whose verdicts the quick solver must not change
   {
     std::mt19937_64 rng(18);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     std::vector<double> with_ms, without_ms;
-    int differ = 0, placements = 0;
+    int differ = 0, placements = 0, quick_differ = 0, quick = 0, rechecked = 0;
     for (int k = 0; k < 200; ++k) {
       std::string text = "blueprint:\n  types:\n    b: {box: [0.2, 0.2, 0.1], mass: 1.0}\n  parts:\n";
       const int blocks = 3 + static_cast<int>(rng() % 12);
@@ -132,7 +136,9 @@ int main(int argc, char** argv) {
       const models::World stack = models::LoadWorldText(text, "stack.yaml", ".");
       engine::StabilitySettings on = engine::StabilitySettings::FromWorld(stack.physics), off = on;
       off.screen = false;
-      engine::Structure screened(stack, on), plain(stack, off);
+      engine::StabilitySettings accurate_only = on;
+      accurate_only.quick_iterations = 0;
+      engine::Structure screened(stack, on), plain(stack, off), accurate(stack, accurate_only);
       for (models::PartIndex v = 0; v < stack.blueprint->size(); ++v) {
         bool a = true, b = true;
         auto time = [&](engine::Structure& s, std::vector<double>& ms, bool& stable) {
@@ -149,12 +155,18 @@ int main(int argc, char** argv) {
         }
         ++placements;
         differ += a != b;
+        quick_differ += accurate.Place(v).stable != a;
         if (!a || !b) break;  // the rest would stand on a fallen stack
       }
+      quick += screened.quick_verdicts();
+      rechecked += screened.rechecked();
     }
     std::printf("random offset stacks: %d placements; median ms/placement with the screen %.3f, without %.3f "
                 "(%.2fx); verdicts that differ %d\n",
                 placements, Median(with_ms), Median(without_ms), Median(with_ms) / Median(without_ms), differ);
+    std::printf("random offset stacks, local checks decided by the quick solver %d, checked again %d; verdicts that "
+                "differ from the local solver's alone %d\n",
+                quick, rechecked, quick_differ);
   }
 
   // a convex sweep in a 10^4-part world

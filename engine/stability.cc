@@ -184,7 +184,37 @@ CheckResult Structure::CheckAll() {
 }
 
 CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool full, bool balanced) {
-  const SceneSettings& solver = full ? settings_.scene : settings_.local_scene;
+  std::vector<std::size_t> broken;
+  if (!full && settings_.quick_iterations > 0 && settings_.quick_iterations < settings_.local_scene.solver_iterations) {
+    SceneSettings quick = settings_.local_scene;
+    quick.solver_iterations = settings_.quick_iterations;
+    CheckResult result = Simulate(dynamic_parts, full, balanced, quick, broken);
+    // the quick verdict stands when nothing moved out of tolerance and the
+    // motion died out before the settle time (not jitter that never settles)
+    const bool died_out = result.simulated_s + 0.5 * quick.dt < settings_.settle;
+    if (result.stable && died_out && broken.empty()) {
+      ++quick_verdicts_;
+      return result;
+    }
+    ++rechecked_;
+    broken.clear();
+  }
+  CheckResult result = Simulate(dynamic_parts, full, balanced, full ? settings_.scene : settings_.local_scene, broken);
+  Commit(broken, result);
+  return result;
+}
+
+void Structure::Commit(const std::vector<std::size_t>& broken, CheckResult& result) {
+  for (std::size_t k : broken) {
+    Joint& j = joints_[k];
+    j.broken = true;
+    screen_->Unfasten(j.a, j.b);
+    result.broken_joints.push_back({j.a, j.b});
+  }
+}
+
+CheckResult Structure::Simulate(std::span<const PartIndex> dynamic_parts, bool full, bool balanced,
+                                const SceneSettings& solver, std::vector<std::size_t>& broken) const {
   const bool early_stop = settings_.early_stop && (!full || balanced);
   const models::Blueprint& bp = *world_->blueprint;
   CheckResult result;
@@ -303,12 +333,7 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
   }
   result.pose_hash = hash;
   for (std::size_t s = 0; s < joint_of_scene.size(); ++s) {
-    if (!scene.JointIntact(static_cast<int>(s))) {
-      Joint& j = joints_[joint_of_scene[s]];
-      j.broken = true;
-      screen_->Unfasten(j.a, j.b);
-      result.broken_joints.push_back({j.a, j.b});
-    }
+    if (!scene.JointIntact(static_cast<int>(s))) broken.push_back(joint_of_scene[s]);
   }
   for (PartIndex v = 0; v < static_cast<PartIndex>(placed_.size()); ++v) {
     if (out_of_tolerance[v]) result.moved.push_back(worst[v]);
@@ -317,7 +342,7 @@ CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool
   // died out, where statics finds equilibrium, is the solver creeping
   const auto placed_count = std::count(placed_.begin(), placed_.end(), true);
   const bool whole = full && static_cast<std::ptrdiff_t>(dynamic_parts.size()) == placed_count;
-  if (whole && settings_.screen && !result.moved.empty() && !result.still_moving && result.broken_joints.empty()) {
+  if (whole && settings_.screen && !result.moved.empty() && !result.still_moving && broken.empty()) {
     const bool small = std::all_of(result.moved.begin(), result.moved.end(), [&](const PartMotion& m) {
       return m.moved_m <= settings_.drift_factor * settings_.tol_position &&
              m.turned_deg <= settings_.drift_factor * settings_.tol_angle_deg;

@@ -35,6 +35,12 @@ struct StabilitySettings {
   double drift_factor{3.0};    ///< a full check's motion under this many tolerances, at rest, in equilibrium: drift
   SceneSettings scene;         ///< the full check's solver
   SceneSettings local_scene;   ///< the local checks' solver (small sets: fewer iterations)
+  /// A local check runs first with this many solver iterations (0: never);
+  /// only a stable verdict whose motion died out before `settle`, with no
+  /// joint broken, stands. Fewer iterations hold contacts more softly, so
+  /// they move parts more, not less: anything else is checked again with
+  /// local_scene's iterations, whose verdict stands.
+  int quick_iterations{30};
 
   static StabilitySettings FromWorld(const models::PhysicsConfig& physics);
 };
@@ -127,6 +133,9 @@ class Structure {
   /// `full` selects the full check's solver; a local check, or a full one of a
   /// structure the static screen found `balanced`, stops once motion dies out.
   CheckResult CheckParts(std::span<const PartIndex> dynamic, bool full, bool balanced);
+  /// Local checks decided by the quick solver, and those checked again.
+  int quick_verdicts() const { return quick_verdicts_; }
+  int rechecked() const { return rechecked_; }
 
   bool placed(PartIndex v) const { return placed_[v]; }
   /// Parts whose bounding boxes touch v's (all parts, placed or not).
@@ -140,6 +149,12 @@ class Structure {
     PartIndex a, b;
     bool broken{false};
   };
+  // One simulation of CheckParts with this solver; it changes nothing of the
+  // structure: the joints that broke (indices into joints_) are for Commit.
+  CheckResult Simulate(std::span<const PartIndex> dynamic, bool full, bool balanced, const SceneSettings& solver,
+                       std::vector<std::size_t>& broken) const;
+  // Marks those joints broken (in the screen too) and names them in `result`.
+  void Commit(const std::vector<std::size_t>& broken, CheckResult& result);
   const models::World* world_;
   StabilitySettings settings_;
   std::vector<bool> placed_;
@@ -151,6 +166,7 @@ class Structure {
   std::unique_ptr<EquilibriumScreen> screen_;
   bool screen_suspended_{false};
   std::unique_ptr<ScenePools> pools_;  // the checks' contacts, one check after another
+  int quick_verdicts_{0}, rechecked_{0};
 };
 
 /// Runs `check` again with every step's poses recorded (checks are

@@ -193,6 +193,55 @@ TEST(Stability, SlowTipIsNotTakenForRest) {
   EXPECT_LT(ok.simulated_s, 0.25);
 }
 
+// A local check runs first with the quick solver (fewer iterations); only a
+// stable verdict that settled in time, no joint broken, stands: every other
+// verdict is the local solver's own. On a tower that leans over, a plank
+// that tips slowly and one that stands, an overloaded joint and a seesaw
+// weighed at both ends (which 20 and 40 iterations alone let jitter on), the
+// verdicts, the parts named and the joints broken are the local solver's alone.
+TEST(Stability, TheQuickSolverDecidesOnlyVerdictsThatStand) {
+  const std::string seesaw =
+      "types:\n  pivot: {box: [0.1, 0.1, 0.2], mass: 5.0}\n  plank: {box: [1.0, 0.1, 0.04], mass: 0.5}\n"
+      "  weight: {box: [0.1, 0.1, 0.1], mass: 2.0}\nparts:\n  - {id: pivot, type: pivot, at: [0, 0, 0.1]}\n"
+      "  - {id: plank, type: plank, at: [0, 0, 0.22], needs: [pivot]}\n"
+      "  - {id: wr, type: weight, at: [0.45, 0, 0.29], needs: [plank]}\n"
+      "  - {id: wl, type: weight, at: [-0.45, 0, 0.29], needs: [plank]}\n";
+  const std::vector<models::World> worlds{Blueprint(LeaningTower(12, 0.03)), Plank(0.012), Plank(0.009),
+                                          Blueprint(Cantilever(true, 200.0)), Blueprint(seesaw)};
+  int quick = 0, rechecked = 0, unstable = 0;
+  for (const models::World& world : worlds) {
+    StabilitySettings accurate_only = StabilitySettings::FromWorld(world.physics);
+    ASSERT_GT(accurate_only.quick_iterations, 0);
+    ASSERT_LT(accurate_only.quick_iterations, accurate_only.local_scene.solver_iterations);
+    accurate_only.quick_iterations = 0;
+    Structure two_tier(world, StabilitySettings::FromWorld(world.physics)), reference(world, accurate_only);
+    for (PartIndex v = 0; v < world.blueprint->size(); ++v) {
+      // the seesaw with both weights: checked at wl with wr already placed
+      if (world.blueprint->size() == 4 && v == 2) {
+        two_tier.Add(v);
+        reference.Add(v);
+        continue;
+      }
+      const int rechecked_before = two_tier.rechecked();
+      const CheckResult a = two_tier.Place(v), b = reference.Place(v);
+      const std::string what = world.blueprint->part(v).id + ": " + a.Describe(*world.blueprint);
+      EXPECT_EQ(a.stable, b.stable) << what;
+      EXPECT_EQ(a.Describe(*world.blueprint), b.Describe(*world.blueprint)) << what;
+      EXPECT_EQ(a.broken_joints, b.broken_joints) << what;
+      if (!a.stable) {
+        ++unstable;
+        EXPECT_EQ(two_tier.rechecked(), rechecked_before + 1) << what;  // never the quick solver's verdict
+      }
+    }
+    EXPECT_EQ(reference.quick_verdicts() + reference.rechecked(), 0);
+    quick += two_tier.quick_verdicts();
+    rechecked += two_tier.rechecked();
+  }
+  EXPECT_GE(rechecked, unstable);
+  EXPECT_GT(unstable, 2);
+  EXPECT_GT(quick, 5) << "quick " << quick << ", checked again " << rechecked << ", unstable " << unstable;
+}
+
 // Issue #18's tower: 0.2 m blocks, 0.1 m high, each 3 cm further along. By
 // statics the 7th block tips it (engine/equilibrium_test.cc): the first
 // block's top face gives way, six blocks above the placed one, out of the
