@@ -68,13 +68,15 @@ std::vector<PartIndex> FindCycle(const std::vector<Part>& parts, const Adjacency
 void CheckNoOverlaps(const std::vector<Part>& parts, const std::vector<PartType>& types,
                      const std::vector<Eigen::AlignedBox3d>& bounds) {
   constexpr double tol = BlueprintLimits::kMaxOverlap;
+  // the parts with an inner box (boxes and cylinders; meshes are not tested)
   std::vector<PartIndex> boxes;
   std::vector<double> sizes;
   for (PartIndex v = 0; v < static_cast<PartIndex>(parts.size()); ++v) {
-    if (!std::holds_alternative<Box>(types[parts[v].type].shape)) continue;
+    if (std::holds_alternative<TriangleMesh>(types[parts[v].type].shape)) continue;
     boxes.push_back(v);
     sizes.push_back(bounds[v].sizes().maxCoeff());
   }
+  auto inner = [&](PartIndex v) { return *InnerBox(types[parts[v].type], parts[v].position, parts[v].rotation); };
   if (boxes.size() < 2) return;
   std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
   const double h = std::max(sizes[sizes.size() / 2], 0.01);
@@ -90,10 +92,6 @@ void CheckNoOverlaps(const std::vector<Part>& parts, const std::vector<PartType>
            (static_cast<std::uint64_t>(c.y()) * 0xC2B2AE3D27D4EB4Full) ^
            (static_cast<std::uint64_t>(c.z()) * 0x165667B19E3779F9ull);
   };
-  auto oriented = [&](PartIndex v) {
-    return OrientedBox{parts[v].position, parts[v].rotation.toRotationMatrix(),
-                       0.5 * std::get<Box>(types[parts[v].type].shape).extents};
-  };
   // the overlapping pair named: the one whose later part comes first in the file
   struct Found {
     PartIndex later{std::numeric_limits<PartIndex>::max()}, earlier{0};
@@ -105,7 +103,7 @@ void CheckNoOverlaps(const std::vector<Part>& parts, const std::vector<PartType>
     if ((shared <= tol).any()) return;
     const PartIndex later = std::max(v, w), earlier = std::min(v, w);
     if (std::pair{later, earlier} >= std::pair{found.later, found.earlier}) return;
-    const double depth = BoxPenetration(oriented(v), oriented(w));
+    const double depth = BoxPenetration(inner(v), inner(w));
     if (depth > tol) found = {later, earlier, depth};
   };
   std::vector<std::pair<std::uint64_t, PartIndex>> in_cells;
@@ -148,8 +146,11 @@ void CheckNoOverlaps(const std::vector<Part>& parts, const std::vector<PartType>
   const Part& later = parts[found.later];
   const Part& earlier = parts[found.earlier];
   const std::string line = earlier.where.line > 0 ? " (line " + std::to_string(earlier.where.line) + ")" : "";
+  // a cylinder's inner box is smaller than it: the overlap is at least that deep
+  const bool exact = std::holds_alternative<Box>(types[later.type].shape) && std::holds_alternative<Box>(types[earlier.type].shape);
   throw InputError(later.where, "part '" + later.id + "' overlaps part '" + earlier.id + "'" + line + " by " +
-                                    Readable(found.depth) + " m at their targets: two parts cannot fill the same space");
+                                    (exact ? "" : "at least ") + Readable(found.depth) +
+                                    " m at their targets: two parts cannot fill the same space");
 }
 
 void CheckExtent(double value, const SourceLocation& where, const std::string& what) {

@@ -36,4 +36,14 @@ double BoxPenetration(const OrientedBox& a, const OrientedBox& b) {
   return depth;
 }
 
+std::optional<OrientedBox> InnerBox(const PartType& type, const Eigen::Vector3d& position,
+                                    const Eigen::Quaterniond& rotation) {
+  if (const auto* box = std::get_if<Box>(&type.shape)) return OrientedBox{position, rotation.toRotationMatrix(), 0.5 * box->extents};
+  if (const auto* cylinder = std::get_if<Cylinder>(&type.shape)) {
+    const double side = cylinder->radius / std::sqrt(2.0);  // half the inscribed square's side
+    return OrientedBox{position, rotation.toRotationMatrix(), {side, side, 0.5 * cylinder->length}};
+  }
+  return std::nullopt;
+}
+
 }  // namespace cobuild::models

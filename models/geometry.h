@@ -3,6 +3,7 @@
 // shared by the planners, the checks and the controllers.
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <vector>
 
 #include "models/world.h"
@@ -38,5 +39,10 @@ struct OrientedBox {
 /// the 15 separating axes (each box's face normals and the cross products of
 /// their edges), m; 0 or less when they are apart or only touch.
 double BoxPenetration(const OrientedBox& a, const OrientedBox& b);
+/// A box inside a part type's solid at a pose: a box part's own box; for a
+/// cylinder (its axis along the part's z), the square prism inscribed in it;
+/// none for a mesh. Two solids overlap at least as deep as their inner boxes.
+std::optional<OrientedBox> InnerBox(const PartType& type, const Eigen::Vector3d& position,
+                                    const Eigen::Quaterniond& rotation);
 
 }  // namespace cobuild::models

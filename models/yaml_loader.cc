@@ -491,15 +491,18 @@ void CheckPartsClearOfWalls(const World& world, const std::vector<SourceLocation
     const Eigen::AlignedBox3d wb = WallBounds(wall);
     const OrientedBox w{wall.position, wall.rotation.toRotationMatrix(), 0.5 * wall.extents};
     for (PartIndex v = 0; v < bp.size(); ++v) {
-      const auto* box = std::get_if<Box>(&bp.type_of(v).shape);
       const Eigen::AlignedBox3d& pb = bp.part_bounds()[v];
-      if (box == nullptr || (pb.max().cwiseMin(wb.max()) - pb.min().cwiseMax(wb.min())).minCoeff() <= tol) continue;
+      if ((pb.max().cwiseMin(wb.max()) - pb.min().cwiseMax(wb.min())).minCoeff() <= tol) continue;
       const Part& part = bp.part(v);
-      const double depth = BoxPenetration({part.position, part.rotation.toRotationMatrix(), 0.5 * box->extents}, w);
+      const std::optional<OrientedBox> inner = InnerBox(bp.type_of(v), part.position, part.rotation);
+      if (!inner) continue;  // meshes are not tested
+      const double depth = BoxPenetration(*inner, w);
       if (depth <= tol) continue;
       const int line = k < walls_at.size() ? walls_at[k].line : 0;
+      const bool exact = std::holds_alternative<Box>(bp.type_of(v).shape);  // a cylinder's inner box is smaller
       throw InputError(part.where, "part '" + part.id + "' overlaps wall " + std::to_string(k + 1) +
-                                       (line > 0 ? " (line " + std::to_string(line) + ")" : "") + " by " + Readable(depth) +
+                                       (line > 0 ? " (line " + std::to_string(line) + ")" : "") + " by " +
+                                       (exact ? "" : "at least ") + Readable(depth) +
                                        " m at its target: a part cannot stand inside a wall");
     }
   }

@@ -395,6 +395,15 @@ TEST(WorldErrors, APartInsideAWall) {
     EXPECT_NE(std::string(e.what()).find("part 'b' overlaps wall 2 (line 8) by 0.2 m at its target"), std::string::npos)
         << e.what();
   }
+  // a column half inside a wall
+  try {
+    LoadWorldText("blueprint:\n  types: {c: {cylinder: {radius: 0.5, length: 1}, mass: 1}}\n  parts:\n"
+                  "    - {id: col, type: c, at: [0, 0, 0.5]}\nwalls:\n  - {box: [0.2, 4, 1], at: [0.3, 0, 0.5]}\n",
+                  "w.yaml", kData);
+    ADD_FAILURE() << "accepted a column inside a wall";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("part 'col' overlaps wall 1 (line 6) by at least"), std::string::npos) << e.what();
+  }
   // touching (a), and a wall turned 45 degrees whose edge stays clear of b's corner
   EXPECT_NO_THROW(LoadWorldText(
       bp + "walls:\n  - {box: [0.1, 4, 1], at: [-0.55, 0, 0.5]}\n  - {box: [0.2, 4, 1], at: [4.2, 0.8, 0.5], rot: [0, 0, 45]}\n",
@@ -486,6 +495,14 @@ TEST(BlueprintErrors, OverlappingParts) {
   ExpectError(types.substr(0, types.find("plank")) + "long: {box: [9, 1, 0.2], mass: 1}, " +
                   types.substr(types.find("plank")) + row.substr(types.size()) + "  - {id: slab, type: long, at: [3.5, 0, 1.05]}\n",
               12, 5, "part 'slab' overlaps part 's0' (line 3) by 0.05 m");
+  // cylinders: a block's corner 0.42 m from a column's axis (radius 0.5), two
+  // columns in one place; how deep is measured to the square inscribed in
+  // the column, so it is a lower bound
+  const std::string columns = "types: {c: {cylinder: {radius: 0.5, length: 1}, mass: 1}, t: {box: [1, 1, 1], mass: 1}}\nparts:\n";
+  ExpectError(columns + "  - {id: a, type: c, at: [0, 0, 0.5]}\n  - {id: b, type: t, at: [0.8, 0.8, 0.5]}\n", 4, 5,
+              "part 'b' overlaps part 'a' (line 3) by at least 0.0535534 m at their targets");
+  ExpectError(columns + "  - {id: a, type: c, at: [0, 0, 0.5]}\n  - {id: b, type: c, at: [0.2, 0, 0.5], rot: [0, 0, 30]}\n",
+              4, 5, "part 'b' overlaps part 'a' (line 3) by at least");
 }
 
 TEST(BlueprintLoad, PartsThatTouchOrPressFitAreNoOverlap) {
@@ -501,11 +518,13 @@ TEST(BlueprintLoad, PartsThatTouchOrPressFitAreNoOverlap) {
   EXPECT_EQ(Load(types + "  - {id: a, type: t, at: [0, 0, 0.5]}\n  - {id: p, type: plank, at: [1.3, 1.3, 0.5], rot: [0, 0, 45]}\n")
                 .size(),
             2);
-  // cylinders are not checked: their bounding boxes overlap where they need not
+  // a cylinder (tested by the square inscribed in it) beside a block's corner
+  // 0.57 m from its axis, two cylinders side by side, one on a block
   EXPECT_EQ(Load("types: {c: {cylinder: {radius: 0.5, length: 1}, mass: 1}, t: {box: [1, 1, 1], mass: 1}}\nparts:\n"
-                 "  - {id: a, type: c, at: [0, 0, 0.5]}\n  - {id: b, type: t, at: [0.8, 0.8, 0.5]}\n")
+                 "  - {id: a, type: c, at: [0, 0, 0.5]}\n  - {id: b, type: t, at: [0.9, 0.9, 0.5]}\n"
+                 "  - {id: c, type: c, at: [-1, 0, 0.5], rot: [0, 0, 45]}\n  - {id: d, type: c, at: [0.9, 0.9, 1.5]}\n")
                 .size(),
-            2);
+            4);
 }
 
 }  // namespace
