@@ -704,5 +704,27 @@ TEST(Run, APartIsShutOutOnlyWhenNoHeadingGetsItThere) {
   }
 }
 
+// tests/data/worlds/colonnade.yaml: cylinder columns carried, placed and
+// checked (Bullet's cylinder shape), beams resting on their tops.
+TEST(Run, CylinderColumnsCarryBeams) {
+  const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/colonnade.yaml");
+  struct Case {
+    int a, d;
+    std::uint64_t seed;
+    const char* controller;
+  };
+  for (const Case& c : {Case{1, 1, 1, "paper"}, Case{3, 2, 2, "paper"}, Case{2, 3, 3, "centralized"}}) {
+    RunOptions options;
+    options.assembly = c.a;
+    options.delivery = c.d;
+    options.seed = c.seed;
+    options.controller = c.controller;
+    const RunReport r = RunConstruction(world, options);
+    EXPECT_TRUE(r.ok()) << c.controller << " " << c.a << "+" << c.d << " seed " << c.seed << ": " << RunSummary(r);
+    EXPECT_EQ(r.placed, world.blueprint->size()) << RunSummary(r);
+    ExpectOrderObeysTheRules(world, r);
+  }
+}
+
 }  // namespace
 }  // namespace cobuild::engine

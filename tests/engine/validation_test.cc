@@ -66,6 +66,26 @@ TEST(PhysicalValidation, UnrelatedNeedIsSuperfluous) {
   EXPECT_EQ(r.superfluous[0].to, "far");
 }
 
+// Cylinder columns: a beam whose ends rest on two column tops, declared to
+// need only one of them, is named, with the other column as the fix.
+TEST(PhysicalValidation, ABeamOnOneColumnNamesTheOther) {
+  const char* columns = "types:\n"
+                        "  column: {cylinder: {radius: 0.08, length: 0.8}, mass: 6.0}\n"
+                        "  beam: {box: [1.0, 0.16, 0.12], mass: 4.0}\n"
+                        "parts:\n"
+                        "  - {id: c0, type: column, at: [0, 0, 0.4]}\n"
+                        "  - {id: c1, type: column, at: [1, 0, 0.4]}\n";
+  const ValidationReport both = Validate(std::string(columns) + "  - {id: b, type: beam, at: [0.5, 0, 0.86], needs: [c0, c1]}\n");
+  EXPECT_TRUE(both.ok);
+  EXPECT_TRUE(both.missing.empty());
+  const ValidationReport one = Validate(std::string(columns) + "  - {id: b, type: beam, at: [0.5, 0, 0.86], needs: [c0]}\n");
+  EXPECT_FALSE(one.ok);
+  ASSERT_EQ(one.missing.size(), 1u);
+  EXPECT_EQ(one.missing[0].part, "b");
+  EXPECT_NE(one.missing[0].detail.find("stable once any of these is placed too: c1"), std::string::npos)
+      << one.missing[0].detail;
+}
+
 TEST(PhysicalValidation, SeesawTipsInSomeOrders) {
   // a plank balanced on a pivot, a weight for each end: whichever weight comes first tips it
   const ValidationReport r = Validate("types:\n"
