@@ -185,7 +185,9 @@ CheckResult Structure::CheckAll() {
 
 CheckResult Structure::CheckParts(std::span<const PartIndex> dynamic_parts, bool full, bool balanced) {
   std::vector<std::size_t> broken;
-  if (!full && settings_.quick_iterations > 0 && settings_.quick_iterations < settings_.local_scene.solver_iterations) {
+  // (without the early stop every check runs the settle time: no quick verdict could stand)
+  if (!full && settings_.early_stop && settings_.quick_iterations > 0 &&
+      settings_.quick_iterations < settings_.local_scene.solver_iterations) {
     SceneSettings quick = settings_.local_scene;
     quick.solver_iterations = settings_.quick_iterations;
     CheckResult result = Simulate(dynamic_parts, full, balanced, quick, broken);

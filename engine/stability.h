@@ -35,7 +35,7 @@ struct StabilitySettings {
   double drift_factor{3.0};    ///< a full check's motion under this many tolerances, at rest, in equilibrium: drift
   SceneSettings scene;         ///< the full check's solver
   SceneSettings local_scene;   ///< the local checks' solver (small sets: fewer iterations)
-  /// A local check runs first with this many solver iterations (0: never);
+  /// A local check with the early stop runs first with this many solver iterations (0: never);
   /// only a stable verdict whose motion died out before `settle`, with no
   /// joint broken, stands. Fewer iterations hold contacts more softly, so
   /// they move parts more, not less: anything else is checked again with
