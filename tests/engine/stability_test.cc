@@ -197,7 +197,7 @@ TEST(Stability, SlowTipIsNotTakenForRest) {
 // stable verdict that settled in time, no joint broken, stands: every other
 // verdict is the local solver's own. On a tower that leans over, a plank
 // that tips slowly and one that stands, an overloaded joint and a seesaw
-// weighed at both ends (which 20 and 40 iterations alone let jitter on), the
+// weighed at both ends (which 20, 30 or 40 iterations alone let jitter on), the
 // verdicts, the parts named and the joints broken are the local solver's alone.
 TEST(Stability, TheQuickSolverDecidesOnlyVerdictsThatStand) {
   const std::string seesaw =
