@@ -657,6 +657,28 @@ TEST(Run, ALoadStandingCloseToAPartStillSetsOff) {
   ExpectOrderObeysTheRules(world, r);
 }
 
+// A team, a seed and a controller to build a world with.
+struct Team {
+  int a, d;
+  std::uint64_t seed;
+  const char* controller{"paper"};
+};
+
+// Builds `world` with the team, expects it complete without violations and
+// its order to obey the rules; the report for further checks.
+RunReport ExpectBuilt(const models::World& world, const Team& team) {
+  RunOptions options;
+  options.assembly = team.a;
+  options.delivery = team.d;
+  options.seed = team.seed;
+  options.controller = team.controller;
+  RunReport r = RunConstruction(world, options);
+  EXPECT_TRUE(r.ok()) << team.controller << " " << team.a << "+" << team.d << " seed " << team.seed << ": "
+                      << RunSummary(r);
+  ExpectOrderObeysTheRules(world, r);
+  return r;
+}
+
 // tests/data/worlds/pergola.yaml: cross beams 1.2 m long carried through a
 // corridor 1.8 m wide and down a lane 0.8 m wide. Stuck before: robots
 // loaded a cross beam into the corridor's wall (the engine did not check a
@@ -665,22 +687,9 @@ TEST(Run, ALoadStandingCloseToAPartStillSetsOff) {
 // held. Each team and seed here stopped stuck or refused hundreds of actions.
 TEST(Run, LongLoadsAreHeldClearOfWallsAndParts) {
   const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/pergola.yaml");
-  struct Case {
-    int a, d;
-    std::uint64_t seed;
-    const char* controller;
-  };
-  for (const Case& c : {Case{3, 3, 1, "paper"}, Case{3, 3, 3, "paper"}, Case{2, 4, 2119201619, "paper"},
-                        Case{3, 4, 2119201619, "centralized"}}) {
-    RunOptions options;
-    options.assembly = c.a;
-    options.delivery = c.d;
-    options.seed = c.seed;
-    options.controller = c.controller;
-    const RunReport r = RunConstruction(world, options);
-    EXPECT_TRUE(r.ok()) << c.controller << " " << c.a << "+" << c.d << " seed " << c.seed << ": " << RunSummary(r);
+  for (const Team& team : {Team{3, 3, 1}, Team{3, 3, 3}, Team{2, 4, 2119201619}, Team{3, 4, 2119201619, "centralized"}}) {
+    const RunReport r = ExpectBuilt(world, team);
     EXPECT_LE(r.refusals, 5) << RunSummary(r);
-    ExpectOrderObeysTheRules(world, r);
   }
 }
 
@@ -692,15 +701,7 @@ TEST(Run, LongLoadsAreHeldClearOfWallsAndParts) {
 TEST(Run, APartIsShutOutOnlyWhenNoHeadingGetsItThere) {
   const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/plank_in_a_corridor.yaml");
   for (const auto& [a, d] : {std::pair{3, 3}, std::pair{1, 1}, std::pair{2, 3}}) {
-    for (std::uint64_t seed : {1u, 2u, 3u}) {
-      RunOptions options;
-      options.assembly = a;
-      options.delivery = d;
-      options.seed = seed;
-      const RunReport r = RunConstruction(world, options);
-      EXPECT_TRUE(r.ok()) << a << "+" << d << " seed " << seed << ": " << RunSummary(r);
-      ExpectOrderObeysTheRules(world, r);
-    }
+    for (std::uint64_t seed : {1u, 2u, 3u}) ExpectBuilt(world, {a, d, seed});
   }
 }
 
@@ -708,21 +709,9 @@ TEST(Run, APartIsShutOutOnlyWhenNoHeadingGetsItThere) {
 // checked (Bullet's cylinder shape), beams resting on their tops.
 TEST(Run, CylinderColumnsCarryBeams) {
   const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/colonnade.yaml");
-  struct Case {
-    int a, d;
-    std::uint64_t seed;
-    const char* controller;
-  };
-  for (const Case& c : {Case{1, 1, 1, "paper"}, Case{3, 2, 2, "paper"}, Case{2, 3, 3, "centralized"}}) {
-    RunOptions options;
-    options.assembly = c.a;
-    options.delivery = c.d;
-    options.seed = c.seed;
-    options.controller = c.controller;
-    const RunReport r = RunConstruction(world, options);
-    EXPECT_TRUE(r.ok()) << c.controller << " " << c.a << "+" << c.d << " seed " << c.seed << ": " << RunSummary(r);
+  for (const Team& team : {Team{1, 1, 1}, Team{3, 2, 2}, Team{2, 3, 3, "centralized"}}) {
+    const RunReport r = ExpectBuilt(world, team);
     EXPECT_EQ(r.placed, world.blueprint->size()) << RunSummary(r);
-    ExpectOrderObeysTheRules(world, r);
   }
 }
 
