@@ -323,8 +323,20 @@ class PartitionAgent {
     ++version_;
     mass_changes_ = -1;
   }
-  void Hear(const Hello& hello) { neighbours_.push_back(hello); }
-  void ForgetNeighbours() { neighbours_.clear(); }
+  void Hear(const Hello& hello) {
+    if (static_cast<std::size_t>(hello.from) >= heard_at_.size()) heard_at_.resize(hello.from + 1, -1);
+    heard_at_[hello.from] = static_cast<int>(neighbours_.size());
+    neighbours_.push_back(hello);
+  }
+  void ForgetNeighbours() {
+    for (const Hello& nb : neighbours_) heard_at_[nb.from] = -1;
+    neighbours_.clear();
+  }
+  /// What robot `robot` said this round, or null when it was not heard.
+  const Hello* Heard(int robot) const {
+    if (robot < 0 || static_cast<std::size_t>(robot) >= heard_at_.size() || heard_at_[robot] < 0) return nullptr;
+    return &neighbours_[static_cast<std::size_t>(heard_at_[robot])];
+  }
 
   // Algorithm 2 lines 4-8: the stealable neighbour hull site with the largest
   // positive ΔH, if any. Candidates are tried in order of ΔH, so the
@@ -345,12 +357,8 @@ class PartitionAgent {
 
   std::optional<Request> Search(bool pair_swaps) {
     const double m_self = Mass();
-    struct Candidate {
-      double gain;
-      int donor;  // index into neighbours_
-      int site;
-    };
-    std::vector<Candidate> candidates;
+    std::vector<Candidate>& candidates = candidates_;  // kept between rounds: no allocations
+    candidates.clear();
     // a partition grows locally: a site further than `reach` from the hull is
     // not a candidate (its box is nearer than the hull: a cheap first test);
     // an empty robot (its sites all done) takes its first site anywhere in
@@ -372,22 +380,27 @@ class PartitionAgent {
         }
       }
     }
+    if (refusals_losses_ != losses_) {
+      refusals_.Clear();  // none of them stands any more
+      refusals_losses_ = losses_;
+    }
+    // the refusals that still stand go first (each site is one candidate,
+    // so the order they are dropped in changes nothing)
+    std::erase_if(candidates, [&](const Candidate& c) {
+      const Refusal* r = refusals_.Find(static_cast<std::uint64_t>(c.site));
+      return r && StillRefused(*r, neighbours_[c.donor].from);
+    });
     // best first (a heap: most rounds stop at one of the first few)
     const auto worse = [](const Candidate& a, const Candidate& b) {
       return a.gain != b.gain ? a.gain < b.gain : a.site > b.site;
     };
     std::make_heap(candidates.begin(), candidates.end(), worse);
-    if (refusals_losses_ != losses_) {
-      refusals_.Clear();  // none of them stands any more
-      refusals_losses_ = losses_;
-    }
     while (!candidates.empty()) {
       std::pop_heap(candidates.begin(), candidates.end(), worse);
       const Candidate c = candidates.back();
       candidates.pop_back();
       const Hello& nb = neighbours_[c.donor];
-      if (const Refusal* r = refusals_.Find(static_cast<std::uint64_t>(c.site)); r && StillRefused(*r, nb.from)) continue;
-      if (!hull_.empty() && Reach(c.site, hull_) > reach) {
+      if (!hull_.empty() && !WithinReach(c.site, hull_, reach)) {
         refusals_.Put(static_cast<std::uint64_t>(c.site), {-1, 0, 0, false, version_});
         continue;
       }
@@ -413,15 +426,13 @@ class PartitionAgent {
   // hull sites w for one of its hull sites v, when that evens our masses
   // (0 < φ(v) − φ(w) < M_j − M_i) and keeps every known hull disjoint.
   std::optional<Request> ProposeSwap(double m_self) {
-    struct Candidate {
-      double gain;
-      int donor, site, give;
-    };
-    std::vector<Candidate> candidates;
+    std::vector<SwapCandidate>& candidates = swap_candidates_;
+    candidates.clear();
     // only sites facing each other can change hands without crossing a hull:
     // the few of each hull nearest the other
     constexpr std::size_t kFacing = 10;
     auto facing = [&](const std::vector<int>& from, const std::vector<int>& toward) {
+      if (from.size() <= kFacing) return from;  // all of them: no need to rank them
       std::vector<std::pair<double, int>> by_distance;
       for (int s : from) by_distance.push_back({geometry_.PointDistance(geometry_.point(s), toward), s});
       const std::size_t keep = std::min(kFacing, by_distance.size());
@@ -446,7 +457,7 @@ class PartitionAgent {
         }
       }
     }
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    std::sort(candidates.begin(), candidates.end(), [](const SwapCandidate& a, const SwapCandidate& b) {
       if (a.gain != b.gain) return a.gain > b.gain;
       return a.site != b.site ? a.site < b.site : a.give < b.give;
     });
@@ -466,10 +477,18 @@ class PartitionAgent {
     std::vector<int> their_rest;
     std::size_t tried = 0;
     for (std::size_t t = 0; t < candidates.size() && tried < kMaxTried; ++t) {
-      const Candidate& c = candidates[t];
+      const SwapCandidate& c = candidates[t];
       const Hello& nb = neighbours_[c.donor];
       if (SwapRefused(c.site, c.give, nb)) continue;
       ++tried;
+      // a quick sure refusal: the triangle of v and the two hull neighbours
+      // of w lies in my grown hull, that of w and v's two neighbours in
+      // theirs; when the triangles meet, so do the grown hulls
+      if (const auto mine = Around(hull_, c.give), theirs = Around(nb.hull(), c.site);
+          mine && theirs && geometry_.TrianglesSurelyMeet({c.site, (*mine)[0], (*mine)[1]}, {c.give, (*theirs)[0], (*theirs)[1]})) {
+        RefuseSwap(c.site, c.give, nb, nullptr);
+        continue;
+      }
       const std::vector<int>& my_rest = my_rest_without(c.give);
       // their hull's vertices without v are still a convex polygon in order
       // (the donor knows its interior sites too, and checks again)
@@ -477,7 +496,7 @@ class PartitionAgent {
       for (int s : nb.hull()) {
         if (s != c.site) their_rest.push_back(s);
       }
-      if (Reach(c.site, my_rest) > 0.5 * comm_radius_ || Reach(c.give, their_rest) > 0.5 * comm_radius_) {
+      if (!WithinReach(c.site, my_rest, 0.5 * comm_radius_) || !WithinReach(c.give, their_rest, 0.5 * comm_radius_)) {
         RefuseSwap(c.site, c.give, nb, nullptr);
         continue;
       }
@@ -584,15 +603,30 @@ class PartitionAgent {
     const SwapRefusal& r = *found;
     if (r.donor != donor.from || r.donor_version != donor.version) return false;
     if (r.blocker < 0) return true;
-    for (const Hello& nb : neighbours_) {
-      if (nb.from == r.blocker) return nb.version == r.blocker_version;
-    }
-    return false;
+    const Hello* blocker = Heard(r.blocker);
+    return blocker && blocker->version == r.blocker_version;
   }
 
-  // How far a site is from a hull (from the robot, when the hull is empty).
-  double Reach(int site, const std::vector<int>& hull) const {
-    return hull.empty() ? (geometry_.point(site) - position_).norm() : geometry_.PointDistance(geometry_.point(site), hull);
+  // The two neighbours of vertex `site` in a hull of three or more vertices.
+  static std::optional<std::array<int, 2>> Around(const std::vector<int>& hull, int site) {
+    const std::size_t n = hull.size();
+    if (n < 3) return std::nullopt;
+    const std::size_t at = static_cast<std::size_t>(std::find(hull.begin(), hull.end(), site) - hull.begin());
+    if (at == n) return std::nullopt;
+    return std::array<int, 2>{hull[(at + n - 1) % n], hull[(at + 1) % n]};
+  }
+
+  // Whether a site is within `reach` of a hull (of the robot, when the hull
+  // is empty). A hull vertex within reach (less a hair for rounding) puts
+  // the hull within it; only when none is does the distance decide.
+  bool WithinReach(int site, const std::vector<int>& hull, double reach) const {
+    const Eigen::Vector3d& p = geometry_.point(site);
+    if (hull.empty()) return (p - position_).norm() <= reach;
+    const double sure = reach * reach * (1.0 - 1e-9);
+    for (int s : hull) {
+      if ((geometry_.point(s) - p).squaredNorm() <= sure) return true;
+    }
+    return geometry_.PointDistance(p, hull) <= reach;
   }
 
   // Paper Fig. 1: a grown hull must not meet any other known hull; the
@@ -604,7 +638,7 @@ class PartitionAgent {
   // that blocked the last test is tried first: the next candidates tend to
   // lie behind the same hull (the answer is the same in any order).
   int Blocker(const std::vector<int>& grown, int donor, int v, int skip, int skip_too = -1) const {
-    std::vector<int> rest;
+    std::vector<int>& rest = blocker_rest_;
     const Box box = BoxOf(grown);
     const std::size_t n = neighbours_.size();
     const std::size_t first = last_blocker_ < n ? last_blocker_ : 0;
@@ -650,10 +684,8 @@ class PartitionAgent {
     if (r.robot < 0) return r.own == version_;
     if (r.own != losses_) return false;
     if (!r.donor && donor == r.robot) return false;  // the site went to the blocker: test it without the site
-    for (const Hello& nb : neighbours_) {
-      if (nb.from == r.robot) return r.donor ? nb.version == r.version : nb.losses == r.losses;
-    }
-    return false;
+    const Hello* blocker = Heard(r.robot);
+    return blocker && (r.donor ? blocker->version == r.version : blocker->losses == r.losses);
   }
 
   // A robot left with nothing (its sites done) drives to the nearest hull
@@ -704,6 +736,20 @@ class PartitionAgent {
   mutable double mass_{0.0};
   mutable int mass_changes_{0};  // changes since the last full sum; -1: sum again
   std::vector<Hello> neighbours_;
+  // the searches' buffers, kept between rounds
+  struct Candidate {  // a single steal
+    double gain;
+    int donor;  // index into neighbours_
+    int site;
+  };
+  struct SwapCandidate {
+    double gain;
+    int donor, site, give;
+  };
+  std::vector<Candidate> candidates_;
+  std::vector<SwapCandidate> swap_candidates_;
+  mutable std::vector<int> blocker_rest_;
+  std::vector<int> heard_at_;  // by robot: its index in neighbours_, -1 when not heard
   SiteMemo<Refusal> refusals_;  // by site
   std::uint64_t refusals_losses_{0};
   std::uint64_t losses_{0};  // sites this robot has given up (its hull may have shrunk)

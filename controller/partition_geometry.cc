@@ -584,7 +584,12 @@ std::vector<int> PartitionGeometry::HullCap(const std::vector<int>& hull, int si
   // site and the chain's two ends: that triangle is the cap's hull
   std::size_t start = 0;
   while (!(visible[start] && !visible[(start + n - 1) % n])) ++start;
-  const std::array<int, 3> cap{hull[start], site, hull[(start + seen) % n]};
+  const int end = hull[(start + seen) % n];
+  // the site lies to the right of the chain's chord, so the triangle runs
+  // counter-clockwise from the chain's start through the site (a flat one,
+  // the site in line with an edge, is left to Hull)
+  if (Cross(grid_[hull[start]], p, grid_[end]) > 0) return {hull[start], site, end};
+  const std::array<int, 3> cap{hull[start], site, end};
   return Hull(cap);
 }
 
@@ -600,6 +605,17 @@ bool PartitionGeometry::HullsMeet(std::span<const int> a, std::span<const int> b
   if (a.empty() || b.empty()) return false;
   if (planar_) return Intersect2(grid_, a, b, true, narrow_);
   return Distance(a, b) <= kTouch3d;
+}
+
+bool PartitionGeometry::TrianglesSurelyMeet(std::array<int, 3> a, std::array<int, 3> b) const {
+  if (!planar_) return false;
+  // counter-clockwise, as HullsMeet wants them; a flat one is left undecided
+  for (std::array<int, 3>* t : {&a, &b}) {
+    const auto turn = Cross(grid_[(*t)[0]], grid_[(*t)[1]], grid_[(*t)[2]]);
+    if (turn == 0) return false;
+    if (turn < 0) std::swap((*t)[1], (*t)[2]);
+  }
+  return Intersect2(grid_, a, b, true, narrow_);
 }
 
 bool PartitionGeometry::BoxesApart(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) const {

@@ -39,8 +39,8 @@ class PartitionGeometry {
   std::vector<int> GrownHullPoints(const std::vector<int>& hull, int site) const;
 
   /// What HullWith(hull, site) adds to the hull, within its hull: the
-  /// triangle of the site and the two ends of the chain of edges it sees
-  /// (empty when the site is inside). A
+  /// triangle of the site and the two ends of the chain of edges it sees,
+  /// counter-clockwise (empty when the site is inside). A
   /// hull disjoint from another stays so after the growth iff this cap does:
   /// a small polygon to test instead of the whole grown hull. Outside the
   /// plane the whole grown hull (GrownHullPoints), for hulls of fewer than 3
@@ -67,6 +67,12 @@ class PartitionGeometry {
   /// returned (or subsequences of them): counter-clockwise convex polygons in
   /// the plane, tested in O(|a| + |b|) without checking that they are.
   bool HullsMeet(std::span<const int> a, std::span<const int> b) const;
+
+  /// A sure but partial test of whether two closed triangles meet, for
+  /// ruling out growths cheaply: true only in the plane, when neither
+  /// triangle is flat and they meet (exactly, as HullsMeet); false when
+  /// they are apart or it cannot tell (3-D, a flat triangle).
+  bool TrianglesSurelyMeet(std::array<int, 3> a, std::array<int, 3> b) const;
 
   /// Whether hulls with vertices in these two boxes are certainly apart for
   /// HullsMeet (the boxes are apart by more than its rounding and touching

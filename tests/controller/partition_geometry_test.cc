@@ -333,6 +333,35 @@ TEST(PartitionGeometry, HullsMeetAgreesWithTheSeparatingAxisTest) {
   EXPECT_TRUE(sg.Intersect(std::vector<int>{0, 2, 4, 1, 3}, std::vector<int>{5}));
 }
 
+TEST(PartitionGeometry, TrianglesSurelyMeetOnlyWhenTheyMeet) {
+  // hand-made: two triangles sharing a corner meet (touching counts); apart by
+  // a hair they do not; a flat one is left undecided even when it meets
+  const PartitionGeometry t = Plane({{0, 0, 0}, {1, 0, 0}, {0, 1, 0},          // 0 1 2
+                                     {1, 0, 0}, {2, 0, 0}, {2, 1, 0},          // 3 4 5: corner 3 on 1
+                                     {1.000001, 0, 0}, {2, -1, 0}, {2, 1, 0},  // 6 7 8: 1 µm off
+                                     {-1, 0.5, 0}, {0.5, 0.5, 0}, {2, 0.5, 0}});  // 9 10 11: in line
+  EXPECT_TRUE(t.TrianglesSurelyMeet({0, 1, 2}, {3, 4, 5}));
+  EXPECT_TRUE(t.TrianglesSurelyMeet({0, 2, 1}, {5, 4, 3}));  // either orientation
+  EXPECT_FALSE(t.TrianglesSurelyMeet({0, 1, 2}, {6, 7, 8}));
+  EXPECT_FALSE(t.TrianglesSurelyMeet({0, 1, 2}, {9, 10, 11}));
+  EXPECT_FALSE(PartitionGeometry({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, false).TrianglesSurelyMeet({0, 1, 2}, {0, 1, 3}));
+  // random ones: true exactly when the hulls of the two meet
+  RandomHulls random(5, 60);
+  const PartitionGeometry& g = random.g;
+  int meets = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::array<int, 3> a, b;
+    for (int& s : a) s = static_cast<int>(random.rng() % g.size());
+    for (int& s : b) s = static_cast<int>(random.rng() % g.size());
+    const std::vector<int> ha = g.Hull(a), hb = g.Hull(b);
+    if (ha.size() < 3 || hb.size() < 3) continue;
+    const bool meet = g.HullsMeet(ha, hb);
+    ASSERT_EQ(g.TrianglesSurelyMeet(a, b), meet) << trial;
+    meets += meet;
+  }
+  EXPECT_GT(meets, 100);
+}
+
 TEST(PartitionGeometry, TheCapMeetsWhatTheGrownHullMeets) {
   // for a hull X apart from H: HullWith(H, s) meets X iff HullCap(H, s) does
   RandomHulls random(17, 400);
@@ -343,7 +372,12 @@ TEST(PartitionGeometry, TheCapMeetsWhatTheGrownHullMeets) {
     if (h.size() < 3 || x.empty() || g.HullsMeet(h, x)) continue;
     const int site = static_cast<int>(random.rng() % g.size());
     const bool grown_meets = g.HullsMeet(g.HullWith(h, site), x);
-    ASSERT_EQ(g.HullsMeet(g.HullCap(h, site), x), grown_meets) << trial;
+    std::vector<int> cap = g.HullCap(h, site);
+    ASSERT_EQ(g.HullsMeet(cap, x), grown_meets) << trial;
+    // a counter-clockwise polygon, as HullsMeet wants: Hull's own order, from any vertex
+    const std::vector<int> canonical = g.Hull(cap);
+    if (!cap.empty()) std::rotate(cap.begin(), std::find(cap.begin(), cap.end(), canonical[0]), cap.end());
+    ASSERT_EQ(cap, canonical) << trial;
     ++tested;
     meets += grown_meets;
   }
