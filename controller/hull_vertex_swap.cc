@@ -481,21 +481,17 @@ class PartitionAgent {
       const Hello& nb = neighbours_[c.donor];
       if (SwapRefused(c.site, c.give, nb)) continue;
       ++tried;
-      // a quick sure refusal: the triangle of v and the two hull neighbours
-      // of w lies in my grown hull, that of w and v's two neighbours in
-      // theirs; when the triangles meet, so do the grown hulls
-      if (const auto mine = Around(hull_, c.give), theirs = Around(nb.hull(), c.site);
-          mine && theirs && geometry_.TrianglesSurelyMeet({c.site, (*mine)[0], (*mine)[1]}, {c.give, (*theirs)[0], (*theirs)[1]})) {
-        RefuseSwap(c.site, c.give, nb, nullptr);
-        continue;
-      }
-      const std::vector<int>& my_rest = my_rest_without(c.give);
       // their hull's vertices without v are still a convex polygon in order
       // (the donor knows its interior sites too, and checks again)
       their_rest.clear();
       for (int s : nb.hull()) {
         if (s != c.site) their_rest.push_back(s);
       }
+      if (SwapSurelyMeets(c.site, c.give, nb.hull(), their_rest)) {
+        RefuseSwap(c.site, c.give, nb, nullptr);
+        continue;
+      }
+      const std::vector<int>& my_rest = my_rest_without(c.give);
       if (!WithinReach(c.site, my_rest, 0.5 * comm_radius_) || !WithinReach(c.give, their_rest, 0.5 * comm_radius_)) {
         RefuseSwap(c.site, c.give, nb, nullptr);
         continue;
@@ -605,6 +601,26 @@ class PartitionAgent {
     if (r.blocker < 0) return true;
     const Hello* blocker = Heard(r.blocker);
     return blocker && blocker->version == r.blocker_version;
+  }
+
+  // A quick sure refusal of the swap (take v, give w), before hull(P \ {w})
+  // is found: what the two grown hulls surely hold meets, so they meet. In
+  // the plane, the triangle of v and w's two hull neighbours (in my grown
+  // hull) and that of w and v's two neighbours (in theirs): exact. In 3-D, my
+  // hull's other vertices with v (in my grown hull) and their grown hull as
+  // the donor's side is tested (GJK on a subset of my side's points, so
+  // within its 1 nm touching distance).
+  bool SwapSurelyMeets(int v, int w, const std::vector<int>& their_hull, const std::vector<int>& their_rest) {
+    if (geometry_.planar()) {
+      const auto mine = Around(hull_, w), theirs = Around(their_hull, v);
+      return mine && theirs && geometry_.TrianglesSurelyMeet({v, (*mine)[0], (*mine)[1]}, {w, (*theirs)[0], (*theirs)[1]});
+    }
+    std::vector<int>& mine = swap_scratch_;
+    mine.clear();
+    for (int s : hull_) {
+      if (s != w) mine.push_back(s);
+    }
+    return !mine.empty() && geometry_.HullsMeet(geometry_.GrownHullPoints(mine, v), geometry_.GrownHullPoints(their_rest, w));
   }
 
   // The two neighbours of vertex `site` in a hull of three or more vertices.
@@ -749,6 +765,7 @@ class PartitionAgent {
   std::vector<Candidate> candidates_;
   std::vector<SwapCandidate> swap_candidates_;
   mutable std::vector<int> blocker_rest_;
+  std::vector<int> swap_scratch_;
   std::vector<int> heard_at_;  // by robot: its index in neighbours_, -1 when not heard
   SiteMemo<Refusal> refusals_;  // by site
   std::uint64_t refusals_losses_{0};
