@@ -43,7 +43,8 @@ constexpr long long kNarrowLimit = 1LL << 29;  // µm: about 537 m
 // Separating-axis test on closed convex polygons, segments and points, in
 // exact integer arithmetic. Axes: every edge normal and edge direction of both
 // (the directions cover collinear segments), and the offset between the first
-// vertices (for two points). Bounding boxes first: most pairs part there.
+// vertices (for two points). Bounding boxes first, except for two convex
+// polygons vouched for (their calipers cost about what the boxes do).
 // Whether `poly` lists a strictly convex polygon counter-clockwise (what
 // Hull() returns, and any subsequence of it): every turn is to the left, and
 // the edges turn once around, not more (a pentagram's turns are all left too):
@@ -98,6 +99,13 @@ bool EdgeOfFirstSeparates(const std::vector<Grid>& grid, std::span<const int> p,
 bool Intersect2(const std::vector<Grid>& grid, std::span<const int> a, std::span<const int> b, bool convex_ccw,
                 bool narrow) {
   if (a.empty() || b.empty()) return false;
+  // two convex polygons are apart iff an edge of one separates them
+  const auto apart_by_an_edge = [&] {
+    if (narrow) return EdgeOfFirstSeparates<long long>(grid, a, b) || EdgeOfFirstSeparates<long long>(grid, b, a);
+    return EdgeOfFirstSeparates<i128>(grid, a, b) || EdgeOfFirstSeparates<i128>(grid, b, a);
+  };
+  // polygons vouched for go straight to the calipers
+  if (convex_ccw && a.size() >= 3 && b.size() >= 3) return !apart_by_an_edge();
   auto box = [&](std::span<const int> poly) {
     std::array<long long, 4> bb{grid[poly[0]][0], grid[poly[0]][0], grid[poly[0]][1], grid[poly[0]][1]};
     for (int s : poly) {
@@ -110,11 +118,7 @@ bool Intersect2(const std::vector<Grid>& grid, std::span<const int> a, std::span
   };
   const auto ba = box(a), bb = box(b);
   if (ba[1] < bb[0] || bb[1] < ba[0] || ba[3] < bb[2] || bb[3] < ba[2]) return false;
-  if (convex_ccw ? a.size() >= 3 && b.size() >= 3 : StrictlyConvexCcw(grid, a) && StrictlyConvexCcw(grid, b)) {
-    // two convex polygons are apart iff an edge of one separates them
-    if (narrow) return !EdgeOfFirstSeparates<long long>(grid, a, b) && !EdgeOfFirstSeparates<long long>(grid, b, a);
-    return !EdgeOfFirstSeparates<i128>(grid, a, b) && !EdgeOfFirstSeparates<i128>(grid, b, a);
-  }
+  if (!convex_ccw && StrictlyConvexCcw(grid, a) && StrictlyConvexCcw(grid, b)) return !apart_by_an_edge();
   auto separated_along = [&](long long ax, long long ay) {
     if (ax == 0 && ay == 0) return false;
     auto range = [&](std::span<const int> poly) {
