@@ -94,6 +94,39 @@ TEST(HullVertexSwap, HullsStayDisjointWithLimitedRange2d) {
   }
 }
 
+// The search is kept fast by shortcuts that must change no decision (a
+// refusal memo, sure refusals of swaps by triangles, a site within reach of a
+// vertex): steps, messages and σ on fixed sets, pinned to what the search
+// without those shortcuts found (the binary of b8604f5, `cobuild partition
+// --random 300 --robots 8 --sets 6 --seed 5 --comm-radius 4 --variant V` and
+// `--random 120 --robots 4 --sets 2 --seed 5 --space cones3d --variant swap`).
+TEST(HullVertexSwap, DecisionsArePinnedOnFixedSets) {
+  struct Pinned {
+    bool planar, swaps;
+    int points, robots, sets;
+    double comm_radius;
+    int steps;          // over all sets
+    double messages;    // per robot, mean over sets
+    double sigma_mean;  // σ(M) / mean point mass
+  };
+  for (const Pinned& pin : {Pinned{true, false, 300, 8, 6, 4.0, 587, 227.77083333333334, 0.35348386112224145},
+                            Pinned{true, true, 300, 8, 6, 4.0, 632, 248.60416666666666, 0.2470514618570275},
+                            Pinned{false, true, 120, 4, 2, 1e9, 59, 68.875, 0.10750097703842834}}) {
+    ExperimentConfig config;
+    config.robots = pin.robots;
+    config.sets = pin.sets;
+    config.seed = 5;
+    config.settings.planar = pin.planar;
+    config.settings.pair_swaps = pin.swaps;
+    config.settings.comm_radius = pin.comm_radius;
+    const ExperimentResult r = RunExperiment(config, pin.points, PointDistribution::kUniform);
+    EXPECT_EQ(std::lround(r.steps_mean * pin.sets), pin.steps) << pin.planar << pin.swaps;
+    EXPECT_DOUBLE_EQ(r.messages_per_robot_mean, pin.messages) << pin.planar << pin.swaps;
+    EXPECT_NEAR(r.sigma_ratio_mean, pin.sigma_mean, 1e-12) << pin.planar << pin.swaps;
+    EXPECT_TRUE(r.invariant_held && r.all_converged);
+  }
+}
+
 TEST(HullVertexSwap, HullsStayDisjointWithLimitedRange3d) {
   ExperimentConfig config;
   config.robots = 4;
