@@ -481,17 +481,14 @@ class PartitionAgent {
       const Hello& nb = neighbours_[c.donor];
       if (SwapRefused(c.site, c.give, nb)) continue;
       ++tried;
-      // their hull's vertices without v are still a convex polygon in order
-      // (the donor knows its interior sites too, and checks again)
-      their_rest.clear();
-      for (int s : nb.hull()) {
-        if (s != c.site) their_rest.push_back(s);
-      }
-      if (SwapSurelyMeets(c.site, c.give, nb.hull(), their_rest)) {
+      if (SwapSurelyMeets(c.site, c.give, nb.hull())) {
         RefuseSwap(c.site, c.give, nb, nullptr);
         continue;
       }
       const std::vector<int>& my_rest = my_rest_without(c.give);
+      // their hull's vertices without v are still a convex polygon in order
+      // (the donor knows its interior sites too, and checks again)
+      Without(nb.hull(), c.site, their_rest);
       if (!WithinReach(c.site, my_rest, 0.5 * comm_radius_) || !WithinReach(c.give, their_rest, 0.5 * comm_radius_)) {
         RefuseSwap(c.site, c.give, nb, nullptr);
         continue;
@@ -610,17 +607,23 @@ class PartitionAgent {
   // hull's other vertices with v (in my grown hull) and their grown hull as
   // the donor's side is tested (GJK on a subset of my side's points, so
   // within its 1 nm touching distance).
-  bool SwapSurelyMeets(int v, int w, const std::vector<int>& their_hull, const std::vector<int>& their_rest) {
+  bool SwapSurelyMeets(int v, int w, const std::vector<int>& their_hull) {
     if (geometry_.planar()) {
       const auto mine = Around(hull_, w), theirs = Around(their_hull, v);
       return mine && theirs && geometry_.TrianglesSurelyMeet({v, (*mine)[0], (*mine)[1]}, {w, (*theirs)[0], (*theirs)[1]});
     }
-    std::vector<int>& mine = swap_scratch_;
-    mine.clear();
-    for (int s : hull_) {
-      if (s != w) mine.push_back(s);
+    Without(hull_, w, swap_mine_);
+    Without(their_hull, v, swap_theirs_);
+    return !swap_mine_.empty() &&
+           geometry_.HullsMeet(geometry_.GrownHullPoints(swap_mine_, v), geometry_.GrownHullPoints(swap_theirs_, w));
+  }
+
+  // `out` = `hull` without `site`, in the same order.
+  static void Without(const std::vector<int>& hull, int site, std::vector<int>& out) {
+    out.clear();
+    for (int s : hull) {
+      if (s != site) out.push_back(s);
     }
-    return !mine.empty() && geometry_.HullsMeet(geometry_.GrownHullPoints(mine, v), geometry_.GrownHullPoints(their_rest, w));
   }
 
   // The two neighbours of vertex `site` in a hull of three or more vertices.
@@ -664,10 +667,7 @@ class PartitionAgent {
       if (nb.from == skip || nb.from == skip_too || !box.Meets(nb.box)) continue;
       bool meets;
       if (nb.from == donor) {
-        rest.clear();
-        for (int s : nb.hull()) {
-          if (s != v) rest.push_back(s);
-        }
+        Without(nb.hull(), v, rest);
         meets = geometry_.HullsMeet(grown, rest);
       } else {
         meets = geometry_.HullsMeet(grown, nb.hull());
@@ -765,7 +765,7 @@ class PartitionAgent {
   std::vector<Candidate> candidates_;
   std::vector<SwapCandidate> swap_candidates_;
   mutable std::vector<int> blocker_rest_;
-  std::vector<int> swap_scratch_;
+  std::vector<int> swap_mine_, swap_theirs_;  // SwapSurelyMeets' buffers (3-D)
   std::vector<int> heard_at_;  // by robot: its index in neighbours_, -1 when not heard
   SiteMemo<Refusal> refusals_;  // by site
   std::uint64_t refusals_losses_{0};
