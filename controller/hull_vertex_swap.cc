@@ -550,9 +550,7 @@ class PartitionAgent {
   /// keep asking for a refused swap, and a robot asking gives nothing).
   void Denied(const Request& r) {
     if (r.give < 0) return;  // single steals: the paper's algorithm, unchanged
-    for (const Hello& nb : neighbours_) {
-      if (nb.from == r.to) RefuseSwap(r.site, r.give, nb, nullptr);
-    }
+    if (const Hello* donor = Heard(r.to)) RefuseSwap(r.site, r.give, *donor, nullptr);
   }
 
   /// After granting a swap: the donor's own new hull (it grows by w).
