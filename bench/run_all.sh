@@ -98,9 +98,16 @@ import json, sys
 small, big = (json.load(open(f)) for f in sys.argv[1:3])
 def per(r, k): return r["wall_shares_s"][k] / r["parts"] * 1000
 ratios = {k: per(big, k) / per(small, k) for k in ("physics", "paths")}
+# each share split: physics into the placements' checks and the final check,
+# paths into the robots' planning and the engine's sweeps of the drives
+def split(r):
+    s = {k: per(r, k) for k in ("physics", "final_check", "paths", "path_checks")}
+    return (f"physics {s['physics']:.2f} ms (placements {s['physics'] - s['final_check']:.2f}, final check "
+            f"{s['final_check']:.2f}), paths {s['paths']:.2f} ms (planning {s['paths'] - s['path_checks']:.2f}, "
+            f"sweeps {s['path_checks']:.2f})")
 print(f"| cost per part, 36 stations ≤ 1.2x 9 stations, physics and paths | "
-      f"36: physics {per(big, 'physics'):.2f} ms, paths {per(big, 'paths'):.2f} ms a part ({big['parts']} parts) | "
-      f"9: physics {per(small, 'physics'):.2f} ms, paths {per(small, 'paths'):.2f} ms ({small['parts']} parts); "
+      f"36: {split(big)} a part ({big['parts']} parts) | "
+      f"9: {split(small)} ({small['parts']} parts); "
       f"ratios {ratios['physics']:.2f}, {ratios['paths']:.2f} | {'yes' if max(ratios.values()) <= 1.2 else 'no'} |")
 PY
 

@@ -83,7 +83,9 @@ void Referee::Finish(double t) {
   if (!physics_) return;
   const auto start = Clock::now();
   const CheckResult r = structure_->CheckAll();  // one full dynamic check of the whole structure
-  physics_s_ += Since(start);
+  const double took = Since(start);
+  final_check_s_ += took;
+  physics_s_ += took;
   for (const auto& [v, at] : r.final_positions) final_positions_.emplace_back(bp_.part(v).id, at);
   if (!r.stable) {
     Violate("final_unstable", -1, t, r.Describe(bp_));

@@ -44,6 +44,8 @@ class Referee {
 
   const std::vector<Violation>& violations() const { return violations_; }
   double physics_s() const { return physics_s_; }
+  /// of physics_s, the final check's
+  double final_check_s() const { return final_check_s_; }
   double paths_s() const { return paths_s_; }
   double ordering_s() const { return ordering_s_; }
   const RunReport::Checks& checks() const { return checks_; }
@@ -62,7 +64,7 @@ class Referee {
   std::unique_ptr<DriveChecker> drive_checker_;  // physics on only
   controller::DemandingMass access_;  // the referee's own Gr state: dist through the parts not placed
   std::vector<Violation> violations_;
-  double physics_s_{0.0}, paths_s_{0.0}, ordering_s_{0.0};
+  double physics_s_{0.0}, final_check_s_{0.0}, paths_s_{0.0}, ordering_s_{0.0};
   RunReport::Checks checks_;
   std::vector<UnstableCheck> checks_unstable_;
   std::vector<std::pair<std::string, Eigen::Vector3d>> final_positions_;

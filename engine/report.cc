@@ -104,6 +104,7 @@ std::string RunReportJson(const RunReport& r) {
   json.Key("wall_shares_s").BeginObject();
   json.Key("physics").Number(r.physics_s).Key("paths").Number(r.paths_s);
   json.Key("ordering").Number(r.ordering_s).Key("partitioning").Number(r.partition_s);
+  json.Key("final_check").Number(r.final_check_s).Key("path_checks").Number(r.path_checks_s);
   json.EndObject();
   json.EndObject();
   return json.str() + "\n";

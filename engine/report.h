@@ -130,6 +130,8 @@ struct RunReport {
   double wall_s{0.0};
   bool physics{true};
   double physics_s{0.0}, paths_s{0.0}, ordering_s{0.0}, partition_s{0.0};  ///< wall time shares
+  double final_check_s{0.0};  ///< of physics_s: the final check of the whole structure
+  double path_checks_s{0.0};  ///< of paths_s: the engine's sweeps of the drives (the rest is the robots' planning)
   std::int64_t events{0};
   /// how the placements were judged (physics on): locally with the static
   /// screen finding equilibrium, by the full check when it found none, locally

@@ -131,7 +131,9 @@ class Simulation final : public controller::RobotWorld {
     report_.ordering_s += t.ordering_s + referee_.ordering_s();
     report_.partition_s += t.partition_s;
     report_.paths_s += t.paths_s + referee_.paths_s();
+    report_.path_checks_s += referee_.paths_s();
     report_.physics_s += referee_.physics_s();
+    report_.final_check_s += referee_.final_check_s();
     report_.checks = referee_.checks();
     report_.unstable_checks = referee_.unstable_checks();
     report_.final_positions = referee_.final_positions();

@@ -94,7 +94,7 @@ TEST_P(GoldenRuns, ReportHashIsUnchanged) {
   options.controller = g.controller;
   RunReport r = RunConstruction(world, options);
   EXPECT_TRUE(r.ok()) << RunSummary(r);
-  r.wall_s = r.physics_s = r.paths_s = r.ordering_s = r.partition_s = 0.0;
+  r.wall_s = r.physics_s = r.paths_s = r.ordering_s = r.partition_s = r.final_check_s = r.path_checks_s = 0.0;
   char hash[32];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(Fnv1a(RunReportJson(r))));
   if (std::getenv("COBUILD_UPDATE_GOLDENS") != nullptr) {

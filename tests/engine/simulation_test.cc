@@ -240,6 +240,24 @@ TEST(Run, SameWorldAndSeedSameReport) {
   }
 }
 
+TEST(Run, TheWallTimeSharesNest) {
+  // with physics: the final check is a share of physics, the engine's sweeps of paths
+  const models::World world = models::LoadWorldFile(kSource + "/worlds/examples/hallway_world.yaml");
+  RunOptions options;
+  options.assembly = 2;
+  options.delivery = 2;
+  const RunReport r = RunConstruction(world, options);
+  ASSERT_TRUE(r.ok()) << RunSummary(r);
+  EXPECT_GT(r.final_check_s, 0.0);
+  EXPECT_LE(r.final_check_s, r.physics_s);
+  EXPECT_GT(r.path_checks_s, 0.0);
+  EXPECT_LE(r.path_checks_s, r.paths_s);
+  EXPECT_LE(r.physics_s + r.paths_s + r.ordering_s + r.partition_s, r.wall_s);
+  const std::string json = RunReportJson(r);
+  EXPECT_NE(json.find("\"final_check\":"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"path_checks\":"), std::string::npos) << json;
+}
+
 TEST(Run, UnbuildableWorldIsADeadlock) {
   // q is reachable only from p's location, and q needs p
   const models::World world = models::LoadWorldText(R"(blueprint:
