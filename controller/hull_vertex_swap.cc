@@ -663,12 +663,15 @@ class PartitionAgent {
       const std::size_t k = (first + t) % n;
       const Hello& nb = neighbours_[k];
       if (nb.from == skip || nb.from == skip_too || !box.Meets(nb.box)) continue;
+      // in 3-D the direction the last test against this neighbour found them apart along is tried first
+      if (apart_.size() <= static_cast<std::size_t>(nb.from)) apart_.resize(nb.from + 1, Eigen::Vector3d::Zero());
+      Eigen::Vector3d* hint = &apart_[nb.from];
       bool meets;
       if (nb.from == donor) {
         Without(nb.hull(), v, rest);
-        meets = geometry_.HullsMeet(grown, rest);
+        meets = geometry_.HullsMeet(grown, rest, hint);
       } else {
-        meets = geometry_.HullsMeet(grown, nb.hull());
+        meets = geometry_.HullsMeet(grown, nb.hull(), hint);
       }
       if (meets) {
         last_blocker_ = k;
@@ -770,6 +773,7 @@ class PartitionAgent {
   std::uint64_t losses_{0};  // sites this robot has given up (its hull may have shrunk)
   std::uint64_t gains_{0};   // sites this robot has taken (its hull may have grown)
   mutable std::size_t last_blocker_{0};  // index into neighbours_
+  mutable std::vector<Eigen::Vector3d> apart_;  // by robot: where Blocker's last 3-D test found its hull apart (HullsMeet)
   std::vector<int> swap_hull_;
   // hull(P \ {rest_site_}) as Decide computed it at version rest_version_, for Remove
   int rest_site_{-1};

@@ -270,7 +270,10 @@ struct Points3 {
   }
 };
 
-double Distance3(const Points3& a, const Points3& b) {
+// The distance; `nearest`, when given, gets the nearest point x of the
+// difference a - b that GJK ended with (zero when they meet).
+double Distance3(const Points3& a, const Points3& b, Eigen::Vector3d* nearest = nullptr) {
+  if (nearest != nullptr) nearest->setZero();
   if (a.empty() || b.empty()) return kInf;
   auto support = [&](const Eigen::Vector3d& d) { return Eigen::Vector3d(a.Extreme(d, 1.0) - b.Extreme(d, -1.0)); };
   Simplex3 simplex;
@@ -290,6 +293,7 @@ double Distance3(const Points3& a, const Points3& b) {
     x = NearestOnSimplex(simplex);
     if (simplex.n == 4) return 0.0;  // the origin is inside a tetrahedron
   }
+  if (nearest != nullptr) *nearest = x;
   return x.norm();
 }
 
@@ -605,10 +609,27 @@ bool PartitionGeometry::Intersect(std::span<const int> a, std::span<const int> b
   return Distance(a, b) <= kTouch3d;
 }
 
-bool PartitionGeometry::HullsMeet(std::span<const int> a, std::span<const int> b) const {
+bool PartitionGeometry::HullsMeet(std::span<const int> a, std::span<const int> b, Eigen::Vector3d* apart) const {
   if (a.empty() || b.empty()) return false;
   if (planar_) return Intersect2(grid_, a, b, true, narrow_);
-  return Distance(a, b) <= kTouch3d;
+  if (apart == nullptr) return Distance(a, b) <= kTouch3d;
+  // the direction along which they were apart last: projections on it apart
+  // by more than the touching distance put the hulls farther apart than
+  // that, and GJK's answer (a point of their difference's hull) no nearer;
+  // a thousandth of the touching distance more (1e-12 m, far above GJK's
+  // rounding) and a relative 1e-12 of the dot products for theirs
+  const double length = apart->norm();
+  if (length > 0.0) {
+    double top_a = -kInf, bottom_b = kInf;
+    for (int s : a) top_a = std::max(top_a, points_[s].dot(*apart));
+    for (int s : b) bottom_b = std::min(bottom_b, points_[s].dot(*apart));
+    const double rounding = 1e-12 * (std::abs(top_a) + std::abs(bottom_b));
+    if (bottom_b - top_a > kTouch3d * (1.0 + 1e-3) * length + rounding) return false;
+  }
+  Eigen::Vector3d x;
+  const bool meet = Distance3({.points = &points_, .index = a}, {.points = &points_, .index = b}, &x) <= kTouch3d;
+  if (!meet) *apart = -x;  // from a's nearest point to b's
+  return meet;
 }
 
 bool PartitionGeometry::TrianglesSurelyMeet(std::array<int, 3> a, std::array<int, 3> b) const {

@@ -66,7 +66,15 @@ class PartitionGeometry {
   /// Intersect() for vertex lists that Hull(), HullWith() or HullWithout()
   /// returned (or subsequences of them): counter-clockwise convex polygons in
   /// the plane, tested in O(|a| + |b|) without checking that they are.
-  bool HullsMeet(std::span<const int> a, std::span<const int> b) const;
+  bool HullsMeet(std::span<const int> a, std::span<const int> b) const { return HullsMeet(a, b, nullptr); }
+
+  /// HullsMeet that in 3-D first tries `apart`, a direction along which two
+  /// such sets were apart before (a test's grown hull and a neighbour's hull
+  /// change by a site at a time): they are apart while their projections
+  /// on it are, by more than touching. When GJK finds them apart, `apart`
+  /// becomes the direction it found. A hint only (zero: none; ignored in the
+  /// plane): the answer is the same without it.
+  bool HullsMeet(std::span<const int> a, std::span<const int> b, Eigen::Vector3d* apart) const;
 
   /// A sure but partial test of whether two closed triangles meet, for
   /// ruling out growths cheaply: true only in the plane, when neither

@@ -270,6 +270,54 @@ TEST(PartitionGeometry, HullWithoutEqualsHullIn3d) {
   }
 }
 
+// The direction a 3-D HullsMeet found two sets apart along is a hint: kept
+// across tests of sets that change a site at a time, stale or wrong, the
+// answer is the one without it.
+TEST(PartitionGeometry, AnApartHintNeverChangesHullsMeet) {
+  // by hand: two unit cubes' corners 1 m apart along x, then touching
+  std::vector<Eigen::Vector3d> pts;
+  for (double x0 : {0.0, 2.0, 1.0}) {
+    for (int k = 0; k < 8; ++k) pts.push_back({x0 + (k & 1), static_cast<double>((k >> 1) & 1), static_cast<double>(k >> 2)});
+  }
+  const PartitionGeometry cubes(pts, false);
+  const std::vector<int> a{0, 1, 2, 3, 4, 5, 6, 7}, b{8, 9, 10, 11, 12, 13, 14, 15}, touching{16, 17, 18, 19, 20, 21, 22, 23};
+  Eigen::Vector3d apart = Eigen::Vector3d::Zero();
+  EXPECT_FALSE(cubes.HullsMeet(a, b, &apart));
+  EXPECT_NEAR(apart.normalized().x(), 1.0, 1e-9) << apart.transpose();  // from a towards b
+  EXPECT_FALSE(cubes.HullsMeet(a, b, &apart));  // decided by the hint
+  EXPECT_TRUE(cubes.HullsMeet(a, touching, &apart));  // the hint's gap is closed: GJK decides
+  Eigen::Vector3d wrong(-1.0, 0.0, 0.0);  // pointing back: no gap along it
+  EXPECT_FALSE(cubes.HullsMeet(a, b, &wrong));
+  EXPECT_NEAR(wrong.normalized().x(), 1.0, 1e-9);
+
+  // random clusters, one of them grown a site at a time, the hint kept throughout
+  std::mt19937 rng(31);
+  const PartitionGeometry g(Points3d(rng, 300), false);
+  int meets = 0, apart_count = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Eigen::Vector3d c = g.point(static_cast<int>(rng() % g.size()));
+    std::vector<int> mine, theirs;
+    for (int s = 0; s < static_cast<int>(g.size()); ++s) {
+      const double d = (g.point(s) - c).norm();
+      if (d < 0.8) mine.push_back(s);
+      else if (d > 1.6 && d < 2.4 && g.point(s).x() > c.x()) theirs.push_back(s);
+    }
+    std::vector<int> hull = g.Hull(mine);
+    const std::vector<int> other = g.Hull(theirs);
+    Eigen::Vector3d hint = Eigen::Vector3d::Zero();
+    for (int step = 0; step < 30; ++step) {
+      const int site = static_cast<int>(rng() % g.size());
+      const std::vector<int> grown = g.GrownHullPoints(hull, site);
+      const bool expected = g.HullsMeet(grown, other);
+      ASSERT_EQ(g.HullsMeet(grown, other, &hint), expected) << trial << " " << step;
+      (expected ? meets : apart_count) += 1;
+      if (step % 3 == 0) hull = g.HullWith(hull, site);  // the set changes a site at a time
+    }
+  }
+  EXPECT_GT(meets, 100);
+  EXPECT_GT(apart_count, 100);
+}
+
 // GrownHullPoints is the grown hull's point set: its hull is HullWith's,
 // and it meets what HullWith meets (in the plane it is HullWith).
 TEST(PartitionGeometry, GrownHullPointsSpanTheGrownHull) {
