@@ -259,7 +259,6 @@ FloorPlanner::CellSpan FloorPlanner::CellsNear(const Eigen::AlignedBox2d& box, d
 }
 
 void FloorPlanner::Rebuild() {
-  ++floor_version_;
   blocked_ = StaticGrid(settings_.radius);
   // parked robots: discs of the robot radius, grown by this radius
   const double r = settings_.radius + world_->robots.radius + settings_.clearance;
@@ -311,6 +310,77 @@ bool FloorPlanner::AnyStandingSpot(const std::vector<char>& cells, const Eigen::
 }
 
 std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const {
+  // The floor reached without `extra`, less the cells `extra` blocks (B),
+  // when that leaves the rest connected, as it does when the reached cells
+  // beside B are connected to each other round B within a few cells of it:
+  // a way through B from any reached cell enters and leaves it at such
+  // cells. Else (or when the robot stands in B) the whole floor is flooded.
+  const double r = settings_.radius + settings_.clearance;
+  const CellSpan span = CellsNear(extra, r);
+  if (!connected_base_.Holds(from, blocked_)) {
+    connected_base_ = {from, connected_.Holds(from, blocked_) ? connected_.cells : Flood(from, kNoExtraObstacle), blocked_};
+  }
+  std::vector<char> out = connected_base_.cells;
+  if (span.x0 > span.x1 || span.y0 > span.y1) return out;  // B is empty
+  const int sx = std::clamp(CellOf(from.x(), 0), 0, nx_ - 1), sy = std::clamp(CellOf(from.y(), 1), 0, ny_ - 1);
+  // the window: B's span and kMargin cells round it
+  constexpr int kMargin = 4;
+  const int wx0 = std::max(0, span.x0 - kMargin), wx1 = std::min(nx_ - 1, span.x1 + kMargin);
+  const int wy0 = std::max(0, span.y0 - kMargin), wy1 = std::min(ny_ - 1, span.y1 + kMargin);
+  const int ww = wx1 - wx0 + 1, wh = wy1 - wy0 + 1;
+  // per window cell: 0 open, 1 in B, 2 blocked or not reached, 3 flooded
+  std::vector<char> state(static_cast<std::size_t>(ww) * wh);
+  bool any_reached_in_b = false;
+  for (int y = wy0; y <= wy1; ++y) {
+    for (int x = wx0; x <= wx1; ++x) {
+      const int at = Index(x, y);
+      char& c = state[static_cast<std::size_t>(y - wy0) * ww + (x - wx0)];
+      const bool in_b = x >= span.x0 && x <= span.x1 && y >= span.y0 && y <= span.y1 && BoxDistance(extra, Centre(x, y)) <= r;
+      c = in_b ? 1 : out[at] ? 0 : 2;
+      if (in_b && out[at]) any_reached_in_b = true;
+      if (in_b && x == sx && y == sy) return Flood(from, extra);  // it starts in B
+    }
+  }
+  if (!any_reached_in_b) return out;  // B takes nothing from the reached floor
+  // the reached cells beside B, flooded round B within the window from the first of them
+  auto beside_b = [&](int x, int y) {
+    const auto in_b = [&](int qx, int qy) {
+      return qx >= wx0 && qx <= wx1 && qy >= wy0 && qy <= wy1 && state[static_cast<std::size_t>(qy - wy0) * ww + (qx - wx0)] == 1;
+    };
+    return in_b(x - 1, y) || in_b(x + 1, y) || in_b(x, y - 1) || in_b(x, y + 1);
+  };
+  std::vector<std::pair<int, int>> stack;
+  int beside = 0;
+  for (int y = wy0; y <= wy1; ++y) {
+    for (int x = wx0; x <= wx1; ++x) {
+      if (state[static_cast<std::size_t>(y - wy0) * ww + (x - wx0)] != 0 || !beside_b(x, y)) continue;
+      if (beside++ == 0) stack.push_back({x, y});
+    }
+  }
+  int flooded_beside = 0;
+  while (!stack.empty()) {
+    const auto [x, y] = stack.back();
+    stack.pop_back();
+    char& c = state[static_cast<std::size_t>(y - wy0) * ww + (x - wx0)];
+    if (c != 0) continue;
+    c = 3;
+    if (beside_b(x, y)) ++flooded_beside;
+    for (const auto& [qx, qy] : {std::pair{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}}) {
+      if (qx >= wx0 && qx <= wx1 && qy >= wy0 && qy <= wy1 && state[static_cast<std::size_t>(qy - wy0) * ww + (qx - wx0)] == 0) {
+        stack.push_back({qx, qy});
+      }
+    }
+  }
+  if (flooded_beside != beside) return Flood(from, extra);  // B may cut the floor: flood it all
+  for (int y = span.y0; y <= span.y1; ++y) {
+    for (int x = span.x0; x <= span.x1; ++x) {
+      if (state[static_cast<std::size_t>(y - wy0) * ww + (x - wx0)] == 1) out[Index(x, y)] = 0;
+    }
+  }
+  return out;
+}
+
+std::vector<char> FloorPlanner::Flood(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const {
   // 0 open, 1 reached, 2 blocked (by the grid, or within reach of `extra`)
   std::vector<char> state(blocked_.size());
   std::transform(blocked_.begin(), blocked_.end(), state.begin(), [](char b) { return static_cast<char>((b != 0) * 2); });
@@ -351,8 +421,8 @@ std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, cons
 }
 
 const std::vector<char>& FloorPlanner::ConnectedCellsNow(const Eigen::Vector2d& from) const {
-  if (connected_.version != floor_version_ || connected_.from != from) {
-    connected_ = {floor_version_, from, ConnectedCells(from, kNoExtraObstacle)};
+  if (!connected_.Holds(from, blocked_)) {
+    connected_ = {from, connected_base_.Holds(from, blocked_) ? connected_base_.cells : Flood(from, kNoExtraObstacle), blocked_};
   }
   return connected_.cells;
 }

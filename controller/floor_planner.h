@@ -89,8 +89,8 @@ class FloorPlanner {
   /// be placed) is an obstacle too; for Plan's `goal_cells`, so that a robot
   /// never places a part from where the part then shuts it in.
   std::vector<char> ConnectedCells(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const;
-  /// ConnectedCells(from, kNoExtraObstacle), kept until the floor changes
-  /// (SetPlaced, SetParked, SetFixed) or another `from` is asked.
+  /// ConnectedCells(from, kNoExtraObstacle), kept until another `from` is
+  /// asked on another floor (SetPlaced, SetParked and SetFixed change it).
   const std::vector<char>& ConnectedCellsNow(const Eigen::Vector2d& from) const;
   /// Whether some free grid point among `cells` (from ConnectedCells) is
   /// within `reach` of `target` and keeps the footprint clear of `keep_clear`
@@ -222,14 +222,20 @@ class FloorPlanner {
   std::vector<Eigen::Vector2d> parked_;  // SetParked's, then the fixed ones
   std::vector<Eigen::Vector2d> fixed_;
   std::vector<char> blocked_;
-  std::uint64_t floor_version_{0};  // changes whenever blocked_ is rebuilt
-  // ConnectedCellsNow's answer for `from` at floor_version_ `version`
+  // ConnectedCellsNow's answer for `from` on the grid `blocked` (the same
+  // floor: placements tried and taken back leave the grid as it was)
   struct Connected {
-    std::uint64_t version{~std::uint64_t{0}};
     Eigen::Vector2d from{Eigen::Vector2d::Zero()};
     std::vector<char> cells;
+    std::vector<char> blocked;
+    bool Holds(const Eigen::Vector2d& p, const std::vector<char>& grid) const { return from == p && blocked == grid; }
   };
   mutable Connected connected_;
+  // the same for ConnectedCells' own use (so that it never changes what
+  // ConnectedCellsNow returned to a caller)
+  mutable Connected connected_base_;
+  // ConnectedCells by a flood of the whole floor
+  std::vector<char> Flood(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const;
   mutable std::deque<StaticLayer> static_grids_;  // by radius (references stay valid)
   // The lattice's states (cell * kHeadings + heading), reused between plans:
   // a state belongs to the current plan when its stamp is the plan's.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "models/geometry.h"
 #include "models/load.h"
 #include "test_worlds.h"
 #include "worlds/generators/shipped.h"
@@ -114,6 +115,78 @@ TEST(FloorPlanner, ReachableAnswersAsTheSearchWhileTheFloorCloses) {
   EXPECT_GT(reachable, 1000);
   EXPECT_GT(not_reachable, 100);
   EXPECT_FALSE(planner.Reachable({0.6, 0.6}, w.depot, 1.0));
+}
+
+// ConnectedCells answers as a flood of the whole floor does, whether the
+// part about to go down leaves the floor in one piece (its cells taken out
+// of the floor reached now) or cuts it, as a box's walls close.
+TEST(FloorPlanner, ConnectedCellsAnswersAsAFloodOfTheWholeFloor) {
+  const std::optional<worlds::GeneratedWorld> generated =
+      worlds::GenerateWorld("empty-box", {.size = 6, .layers = 1, .hallway_width = 1.2});
+  ASSERT_TRUE(generated.has_value());
+  const models::World w = models::LoadWorldText(generated->yaml, "box.yaml", ".");
+  FloorPlanner planner(w);
+  // the grid: cell centres in index order (rows of nx), from CellsWhere
+  std::vector<Eigen::Vector2d> centres;
+  planner.CellsWhere([&](const Eigen::Vector2d& c) {
+    centres.push_back(c);
+    return false;
+  });
+  ASSERT_GT(centres.size(), 2u);
+  const int nx = static_cast<int>(std::count_if(centres.begin(), centres.end(), [&](const Eigen::Vector2d& c) {
+    return c.y() == centres.front().y();
+  }));
+  const int n = static_cast<int>(centres.size()), ny = n / nx;
+  const double cell = centres[1].x() - centres[0].x();
+  const double grow = planner.radius() + PlannerSettings{}.clearance;
+  auto reference = [&](const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) {
+    std::vector<char> open(n), reached(n, 0);
+    for (int i = 0; i < n; ++i) open[i] = planner.Free(centres[i]) && models::BoxDistance(extra, centres[i]) > grow;
+    const int sx = std::clamp(static_cast<int>(std::floor((from.x() - centres[0].x()) / cell + 0.5)), 0, nx - 1);
+    const int sy = std::clamp(static_cast<int>(std::floor((from.y() - centres[0].y()) / cell + 0.5)), 0, ny - 1);
+    std::vector<int> stack{sy * nx + sx};
+    while (!stack.empty()) {
+      const int at = stack.back();
+      stack.pop_back();
+      if (!open[at] || reached[at]) continue;
+      reached[at] = 1;
+      const int x = at % nx, y = at / nx;
+      if (x > 0) stack.push_back(at - 1);
+      if (x + 1 < nx) stack.push_back(at + 1);
+      if (y > 0) stack.push_back(at - nx);
+      if (y + 1 < ny) stack.push_back(at + nx);
+    }
+    return reached;
+  };
+  std::vector<char> placed(w.blueprint->size(), 0);
+  const std::vector<Eigen::Vector2d> froms{w.depot, {0.6, 0.6}, {-1.5, 0.6}};
+  int asked = 0, cut = 0, split = 0;
+  for (models::PartIndex v = w.blueprint->size() - 1; v >= 0; --v) {  // the door (the first parts) last
+    for (const Eigen::Vector2d& from : froms) {
+      // the next parts to go down (v's footprint among them), a far box and a wide one
+      std::vector<Eigen::AlignedBox2d> extras{kNoExtraObstacle, {Eigen::Vector2d(-3.0, -0.2), Eigen::Vector2d(1.5, 0.2)}};
+      for (models::PartIndex u = v; u >= 0 && u > v - 4; --u) extras.push_back(models::Footprint(w.blueprint->part_bounds()[u]));
+      for (const Eigen::AlignedBox2d& extra : extras) {
+        const std::vector<char> got = planner.ConnectedCells(from, extra);
+        ASSERT_EQ(got, reference(from, extra)) << "before " << w.blueprint->part(v).id << " from " << from.transpose();
+        // cells lost: under the part (B), or beyond it (the floor cut in two)
+        const std::vector<char>& now = planner.ConnectedCellsNow(from);
+        bool under = false, beyond = false;
+        for (int i = 0; i < n; ++i) {
+          if (!now[i] || got[i]) continue;
+          (models::BoxDistance(extra, centres[i]) <= grow ? under : beyond) = true;
+        }
+        cut += under && !beyond;
+        split += beyond;
+        ++asked;
+      }
+    }
+    placed[v] = 1;
+    planner.SetPlaced(placed);
+  }
+  EXPECT_GT(asked, 300);
+  EXPECT_GT(cut, 100) << cut;     // parts that take cells out of the reached floor
+  EXPECT_GT(split, 10) << split;  // parts that cut it in two
 }
 
 // Where a carried load fits follows the placed parts, both ways: a robot
