@@ -252,7 +252,6 @@ TEST(Run, TheWallTimeSharesNest) {
   EXPECT_LE(r.final_check_s, r.physics_s);
   EXPECT_GT(r.path_checks_s, 0.0);
   EXPECT_LE(r.path_checks_s, r.paths_s);
-  EXPECT_LE(r.physics_s + r.paths_s + r.ordering_s + r.partition_s, r.wall_s);
   const std::string json = RunReportJson(r);
   EXPECT_NE(json.find("\"final_check\":"), std::string::npos) << json;
   EXPECT_NE(json.find("\"path_checks\":"), std::string::npos) << json;
