@@ -330,11 +330,13 @@ std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, cons
   const int ww = wx1 - wx0 + 1, wh = wy1 - wy0 + 1;
   // per window cell: 0 open, 1 in B, 2 blocked or not reached, 3 flooded
   std::vector<char> state(static_cast<std::size_t>(ww) * wh);
+  auto in_window = [&](int x, int y) { return x >= wx0 && x <= wx1 && y >= wy0 && y <= wy1; };
+  auto cell = [&](int x, int y) -> char& { return state[static_cast<std::size_t>(y - wy0) * ww + (x - wx0)]; };
   bool any_reached_in_b = false;
   for (int y = wy0; y <= wy1; ++y) {
     for (int x = wx0; x <= wx1; ++x) {
       const int at = Index(x, y);
-      char& c = state[static_cast<std::size_t>(y - wy0) * ww + (x - wx0)];
+      char& c = cell(x, y);
       const bool in_b = x >= span.x0 && x <= span.x1 && y >= span.y0 && y <= span.y1 && BoxDistance(extra, Centre(x, y)) <= r;
       c = in_b ? 1 : out[at] ? 0 : 2;
       if (in_b && out[at]) any_reached_in_b = true;
@@ -344,16 +346,14 @@ std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, cons
   if (!any_reached_in_b) return out;  // B takes nothing from the reached floor
   // the reached cells beside B, flooded round B within the window from the first of them
   auto beside_b = [&](int x, int y) {
-    const auto in_b = [&](int qx, int qy) {
-      return qx >= wx0 && qx <= wx1 && qy >= wy0 && qy <= wy1 && state[static_cast<std::size_t>(qy - wy0) * ww + (qx - wx0)] == 1;
-    };
+    const auto in_b = [&](int qx, int qy) { return in_window(qx, qy) && cell(qx, qy) == 1; };
     return in_b(x - 1, y) || in_b(x + 1, y) || in_b(x, y - 1) || in_b(x, y + 1);
   };
   std::vector<std::pair<int, int>> stack;
   int beside = 0;
   for (int y = wy0; y <= wy1; ++y) {
     for (int x = wx0; x <= wx1; ++x) {
-      if (state[static_cast<std::size_t>(y - wy0) * ww + (x - wx0)] != 0 || !beside_b(x, y)) continue;
+      if (cell(x, y) != 0 || !beside_b(x, y)) continue;
       if (beside++ == 0) stack.push_back({x, y});
     }
   }
@@ -361,20 +361,18 @@ std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, cons
   while (!stack.empty()) {
     const auto [x, y] = stack.back();
     stack.pop_back();
-    char& c = state[static_cast<std::size_t>(y - wy0) * ww + (x - wx0)];
+    char& c = cell(x, y);
     if (c != 0) continue;
     c = 3;
     if (beside_b(x, y)) ++flooded_beside;
     for (const auto& [qx, qy] : {std::pair{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}}) {
-      if (qx >= wx0 && qx <= wx1 && qy >= wy0 && qy <= wy1 && state[static_cast<std::size_t>(qy - wy0) * ww + (qx - wx0)] == 0) {
-        stack.push_back({qx, qy});
-      }
+      if (in_window(qx, qy) && cell(qx, qy) == 0) stack.push_back({qx, qy});
     }
   }
   if (flooded_beside != beside) return Flood(from, extra);  // B may cut the floor: flood it all
   for (int y = span.y0; y <= span.y1; ++y) {
     for (int x = span.x0; x <= span.x1; ++x) {
-      if (state[static_cast<std::size_t>(y - wy0) * ww + (x - wx0)] == 1) out[Index(x, y)] = 0;
+      if (cell(x, y) == 1) out[Index(x, y)] = 0;
     }
   }
   return out;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "models/geometry.h"
 #include "models/load.h"
 #include "test_worlds.h"
@@ -11,6 +13,15 @@ namespace cobuild::controller {
 namespace {
 
 using testing_worlds::Room;
+
+// A generated hollow box (size 6, one layer) in a hallway 1.2 m wide: its
+// walls close the floor inside as they go down.
+models::World ClosingBox() {
+  const std::optional<worlds::GeneratedWorld> generated =
+      worlds::GenerateWorld("empty-box", {.size = 6, .layers = 1, .hallway_width = 1.2});
+  if (!generated) throw std::runtime_error("empty-box 6 x 1 not generated");
+  return models::LoadWorldText(generated->yaml, "box.yaml", ".");
+}
 
 TEST(FloorPlanner, StraightPathInAnEmptyRoom) {
   const models::World w = Room("");
@@ -86,10 +97,7 @@ TEST(FloorPlanner, PlacedPartsAndParkedRobotsAreObstacles) {
 // (its door last) with robots parked inside, in the doorway and outside,
 // asked from spots all over the floor before and after each block.
 TEST(FloorPlanner, ReachableAnswersAsTheSearchWhileTheFloorCloses) {
-  const std::optional<worlds::GeneratedWorld> generated =
-      worlds::GenerateWorld("empty-box", {.size = 6, .layers = 1, .hallway_width = 1.2});
-  ASSERT_TRUE(generated.has_value());
-  const models::World w = models::LoadWorldText(generated->yaml, "box.yaml", ".");
+  const models::World w = ClosingBox();
   FloorPlanner planner(w);
   std::vector<char> placed(w.blueprint->size(), 0);
   std::vector<Eigen::Vector2d> spots;
@@ -121,10 +129,7 @@ TEST(FloorPlanner, ReachableAnswersAsTheSearchWhileTheFloorCloses) {
 // part about to go down leaves the floor in one piece (its cells taken out
 // of the floor reached now) or cuts it, as a box's walls close.
 TEST(FloorPlanner, ConnectedCellsAnswersAsAFloodOfTheWholeFloor) {
-  const std::optional<worlds::GeneratedWorld> generated =
-      worlds::GenerateWorld("empty-box", {.size = 6, .layers = 1, .hallway_width = 1.2});
-  ASSERT_TRUE(generated.has_value());
-  const models::World w = models::LoadWorldText(generated->yaml, "box.yaml", ".");
+  const models::World w = ClosingBox();
   FloorPlanner planner(w);
   // the grid: cell centres in index order (rows of nx), from CellsWhere
   std::vector<Eigen::Vector2d> centres;
