@@ -223,13 +223,23 @@ CheckResult Structure::Simulate(std::span<const PartIndex> dynamic_parts, bool f
   std::vector<char> role(placed_.size(), 0);  // 1 dynamic, 2 fixed
   for (PartIndex v : dynamic_parts) role[v] = 1;
   std::vector<PartIndex> members(dynamic_parts.begin(), dynamic_parts.end());
-  for (PartIndex v : dynamic_parts) {
-    for (PartIndex w : touching_[v]) {
-      if (placed_[w] && role[w] == 0) {
-        role[w] = 2;
-        members.push_back(w);
-      }
+  auto hold = [&](PartIndex w) {
+    if (placed_[w] && role[w] == 0) {
+      role[w] = 2;
+      members.push_back(w);
     }
+  };
+  // held fixed: the placed parts in face contact with the moving ones (an
+  // edge or a corner carries next to nothing, and a part beside a moving one
+  // at an edge or corner only would add contacts, not support), and those a
+  // joint holds them to
+  for (PartIndex v : dynamic_parts) {
+    for (PartIndex w : bearing_[v]) hold(w);
+  }
+  for (const Joint& j : joints_) {
+    if (j.broken) continue;
+    if (role[j.a] == 1) hold(j.b);
+    if (role[j.b] == 1) hold(j.a);
   }
   std::sort(members.begin(), members.end(), [&](PartIndex a, PartIndex b) { return id_rank_[a] < id_rank_[b]; });
   BulletScene scene(*world_, solver, pools_.get());

@@ -110,8 +110,9 @@ class Structure {
   /// Places v (joining it to the placed parts it touches when fasten: true)
   /// and checks it locally: v and the placed parts within local_hops contact
   /// hops move (a hop: boxes in face contact, overlapping over an area; an
-  /// edge or a corner carries next to nothing), the parts touching those are
-  /// held fixed, the rest are left out. The static screen
+  /// edge or a corner carries next to nothing), the placed parts in face
+  /// contact with those or joined to them are held fixed, the rest are left
+  /// out. The static screen
   /// (engine/equilibrium.h) looks at the whole placed structure: when it
   /// finds equilibrium, a collapse can only start near v and the local
   /// verdict stands. When it finds none and the local check approved, the
@@ -129,7 +130,8 @@ class Structure {
   /// It runs the whole settle time unless the static screen finds the
   /// structure balanced; then it stops once the motion has died out.
   CheckResult CheckAll();
-  /// Every part of `dynamic` moves, the placed parts touching them are fixed;
+  /// Every part of `dynamic` moves, the placed parts in face contact with
+  /// them or joined to them are fixed;
   /// `full` selects the full check's solver; a local check, or a full one of a
   /// structure the static screen found `balanced`, stops once motion dies out.
   CheckResult CheckParts(std::span<const PartIndex> dynamic, bool full, bool balanced);

@@ -96,6 +96,34 @@ TEST(Stability, CollapsingTowerIsCaughtWithOrWithoutSleeping) {
   EXPECT_TRUE(r.stable) << r.Describe(*straight.blueprint);
 }
 
+// A local check holds fixed the placed parts in face contact with the moving
+// ones, not those beside them at an edge or a corner only (they carry next to
+// nothing), unless a joint holds them to a moving part.
+std::string BlockCorner(bool fasten) {
+  return "types:\n  c: {box: [0.1, 0.1, 0.1], mass: 1.0}\nparts:\n"
+         "  - {id: face, type: c, at: [0.1, 0, 0.05]}\n"
+         "  - {id: edge, type: c, at: [0.1, 0.1, 0.05]}\n"
+         "  - {id: corner, type: c, at: [0.1, 0.1, 0.15], needs: [edge]}\n"
+         "  - {id: new, type: c, at: [0, 0, 0.05]" +
+         std::string(fasten ? ", fasten: true" : "") + "}\n";
+}
+
+TEST(Stability, ALocalCheckHoldsFixedThePartsItsMovingPartsBearOn) {
+  for (const bool fasten : {false, true}) {
+    const models::World world = Blueprint(BlockCorner(fasten));
+    StabilitySettings s = StabilitySettings::FromWorld(world.physics);
+    s.local_hops = 0;  // only the new part moves
+    Structure structure(world, s);
+    for (PartIndex v = 0; v < 4; ++v) structure.Add(v);
+    ASSERT_EQ(structure.Touching(3).size(), 3u);  // face, edge and corner touch the new part
+    const CheckResult r = structure.CheckLocal(3);
+    EXPECT_TRUE(r.stable) << r.Describe(*world.blueprint);
+    EXPECT_EQ(r.dynamic_parts, 1);
+    // the face neighbour alone; all three when the new part is fastened to them
+    EXPECT_EQ(r.fixed_parts, fasten ? 3 : 1) << "fasten " << fasten;
+  }
+}
+
 TEST(Stability, LocalVerdictsAgreeWithFullChecks) {
   for (const double lean : {0.0, 0.03}) {
     const models::World world = Blueprint(LeaningTower(12, lean));
