@@ -5,8 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
+#include <tuple>
+#include <variant>
 
 #include "engine/convex_decomposition.h"
 #include "models/error.h"
@@ -48,6 +51,9 @@ btDefaultCollisionConstructionInfo Pools(int capacity) {
 // manifold each, that the narrow phase visits every step. 5 mm keeps the
 // pairs to the neighbours.
 constexpr btScalar kBroadphaseMargin = 0.005;
+
+// btCollisionObject::getUserIndex2 of the ground and the walls (a body's is 0)
+constexpr int kStaticTag = 1;
 
 }  // namespace
 
@@ -98,6 +104,9 @@ struct BulletScene::Impl {
     info.m_friction = friction;
     info.m_restitution = 0.0;
     statics.push_back(std::make_unique<btRigidBody>(info));
+    // the ground, then the walls in the world's order (OverlapsOf)
+    statics.back()->setUserIndex(static_cast<int>(statics.size()) - 2);
+    statics.back()->setUserIndex2(kStaticTag);
     world.addRigidBody(statics.back().get());
     return statics.back().get();
   }
@@ -193,6 +202,7 @@ int BulletScene::AddPart(const models::PartType& type, int type_index, const Pos
   info.m_friction = type.friction;
   info.m_restitution = 0.0;
   auto body = std::make_unique<btRigidBody>(info);
+  body->setUserIndex(static_cast<int>(impl_->bodies.size()));
   if (dynamic && !impl_->settings.allow_sleeping) body->setActivationState(DISABLE_DEACTIVATION);
   impl_->world.addRigidBody(body.get());
   impl_->bodies.push_back(std::move(body));
@@ -252,6 +262,77 @@ Pose BulletScene::PoseOf(int body) const {
 
 Eigen::Vector3d BulletScene::LinearVelocity(int body) const { return Eg(impl_->bodies[body]->getLinearVelocity()); }
 Eigen::Vector3d BulletScene::AngularVelocity(int body) const { return Eg(impl_->bodies[body]->getAngularVelocity()); }
+
+std::vector<BulletScene::Overlap> BulletScene::OverlapsOf(int body, double depth) const {
+  struct Deepest : btCollisionWorld::ContactResultCallback {
+    const btCollisionObject* self;
+    std::map<std::pair<bool, int>, double> found;  // (wall, index) -> depth
+    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
+                             const btCollisionObjectWrapper* b, int, int) override {
+      const btCollisionObject* other = a->getCollisionObject() == self ? b->getCollisionObject() : a->getCollisionObject();
+      const bool is_static = other->getUserIndex2() == kStaticTag;
+      if (is_static && other->getUserIndex() < 0) return 0;  // the ground
+      double& d = found[{is_static, other->getUserIndex()}];
+      d = std::max(d, static_cast<double>(-cp.getDistance()));
+      return 0;
+    }
+  } deepest;
+  btRigidBody& b = *impl_->bodies[body];
+  deepest.self = &b;
+  impl_->world.contactTest(&b, deepest);
+  std::vector<Overlap> out;
+  for (const auto& [key, d] : deepest.found) {
+    if (d > depth) out.push_back({key.second, key.first, d});
+  }
+  return out;
+}
+
+void CheckSolidsApart(const models::World& world) {
+  const models::Blueprint& bp = *world.blueprint;
+  auto boxed = [&](models::PartIndex v) { return std::holds_alternative<models::Box>(bp.type_of(v).shape); };
+  bool any = false;
+  for (models::PartIndex v = 0; v < bp.size() && !any; ++v) any = !boxed(v);
+  if (!any) return;
+  BulletScene scene(world, SceneSettings{});
+  for (models::PartIndex v = 0; v < bp.size(); ++v) {
+    const models::Part& part = bp.part(v);
+    scene.AddPart(bp.type_of(v), part.type, {part.position, part.rotation}, false);  // handle v
+  }
+  // the pair named: the one whose later part comes first in the file (a
+  // wall counts as coming before every part)
+  constexpr double tol = models::BlueprintLimits::kMaxOverlap;
+  struct Found {
+    models::PartIndex later{std::numeric_limits<models::PartIndex>::max()};
+    int earlier{0};
+    bool wall{false};
+    double depth{0.0};
+    auto key() const { return std::tuple{later, !wall, earlier}; }
+  } found;
+  for (models::PartIndex v = 0; v < bp.size(); ++v) {
+    if (boxed(v)) continue;
+    for (const BulletScene::Overlap& o : scene.OverlapsOf(v, tol)) {
+      Found f{v, o.other, o.wall, o.depth};
+      if (!o.wall && o.other > v) f = {o.other, v, false, o.depth};
+      if (f.key() < found.key()) found = f;
+    }
+  }
+  if (found.later == std::numeric_limits<models::PartIndex>::max()) return;
+  const models::Part& later = bp.part(found.later);
+  auto is_mesh = [&](models::PartIndex v) { return std::holds_alternative<models::TriangleMesh>(bp.type_of(v).shape); };
+  const bool mesh = is_mesh(found.later) || (!found.wall && is_mesh(found.earlier));
+  const std::string simulated =
+      std::string(" as the physics checks simulate them") + (mesh ? " (a mesh as its convex pieces)" : "");
+  if (found.wall) {
+    throw models::InputError(later.where, "part '" + later.id + "' overlaps wall " + std::to_string(found.earlier + 1) +
+                                              " by " + models::Readable(found.depth) + " m at its target," + simulated +
+                                              ": a part cannot stand inside a wall");
+  }
+  const models::Part& earlier = bp.part(found.earlier);
+  const std::string line = earlier.where.line > 0 ? " (line " + std::to_string(earlier.where.line) + ")" : "";
+  throw models::InputError(later.where, "part '" + later.id + "' overlaps part '" + earlier.id + "'" + line + " by " +
+                                            models::Readable(found.depth) + " m at their targets," + simulated +
+                                            ": two parts cannot fill the same space");
+}
 
 double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double from_heading,
                                    double to_heading, double radius, double height, const Eigen::Vector3d& load_extents,

@@ -89,6 +89,17 @@ class BulletScene {
   Eigen::Vector3d LinearVelocity(int body) const;
   Eigen::Vector3d AngularVelocity(int body) const;
 
+  /// A body or wall that a body's shape overlaps.
+  struct Overlap {
+    int other;     ///< a body (AddPart's handle), or a wall (its index in the world's walls)
+    bool wall;     ///< whether `other` is a wall
+    double depth;  ///< m, the deepest penetration of their contact points
+  };
+  /// What body `body` overlaps now by more than `depth` (Bullet's contact
+  /// test against every body and wall; the ground does not count), each
+  /// once, in handle order, then walls.
+  std::vector<Overlap> OverlapsOf(int body, double depth) const;
+
   /// Sweeps a vertical cylinder (radius, height) carrying an optional box load
   /// (full extents, on top of it, its x axis along the heading) along the
   /// floor from `from` to `to` (x, y), turning evenly from `from_heading` to
@@ -106,5 +117,13 @@ class BulletScene {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// Throws models::InputError, at the later part of the pair that comes
+/// first in the file, when two parts, or a part and a wall, overlap at their
+/// targets by more than BlueprintLimits::kMaxOverlap as the physics checks
+/// simulate them: meshes as their convex pieces, cylinders as cylinders.
+/// Only pairs with a mesh or a cylinder are tested: the loader has tested
+/// boxes exactly already (and cylinders by their inscribed prisms only).
+void CheckSolidsApart(const models::World& world);
 
 }  // namespace cobuild::engine

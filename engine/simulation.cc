@@ -14,6 +14,7 @@
 
 #include "controller/controller.h"
 #include "controller/floor_planner.h"
+#include "engine/bullet_scene.h"
 #include "engine/convex_decomposition.h"
 #include "engine/referee.h"
 #include "engine/run.h"
@@ -730,7 +731,10 @@ std::string ControllerName(const models::World& world, const RunOptions& options
 
 RunReport RunConstruction(const models::World& world, const RunOptions& options) {
   const auto start = Clock::now();  // wall_s: the whole run, its setup included
-  if (options.physics) CheckMeshesForPhysics(*world.blueprint);
+  if (options.physics) {
+    CheckMeshesForPhysics(*world.blueprint);
+    CheckSolidsApart(world);
+  }
   models::World w = world;  // with the run's overrides
   if (options.assembly) w.robots.assembly = *options.assembly;
   if (options.delivery) w.robots.delivery = *options.delivery;

@@ -7,6 +7,7 @@
 
 #include "controller/demanding_mass.h"
 #include "controller/floor_planner.h"
+#include "engine/bullet_scene.h"
 #include "engine/convex_decomposition.h"
 #include "engine/stability.h"
 #include "models/geometry.h"
@@ -160,6 +161,7 @@ CheckResult StandsOn(Structure& s, const std::vector<PartIndex>& support, PartIn
 
 ValidationReport ValidateWorld(const models::World& world, const PhysicalValidationOptions& options) {
   CheckMeshesForPhysics(*world.blueprint);
+  CheckSolidsApart(world);
   std::vector<UnstableOrder>* orders = nullptr;  // set below
   ValidationReport report = ValidateStructure(world);
   const models::Blueprint& bp = *world.blueprint;

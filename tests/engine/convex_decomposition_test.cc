@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/bullet_scene.h"
 #include "engine/stability.h"
+#include "models/error.h"
 #include "models/load.h"
 
 namespace cobuild::engine {
@@ -71,6 +73,35 @@ TEST(ConvexDecomposition, BlockRestsInTheCradlesNotch) {
   EXPECT_TRUE(cradle.stable) << cradle.Describe(*world.blueprint);
   const CheckResult block = structure.Place(1);
   EXPECT_TRUE(block.stable) << block.Describe(*world.blueprint);
+}
+
+// Parts overlap as the physics checks simulate them: the block in the notch
+// is inside the cradle's convex hull but clear of its pieces; one pushed into
+// the cradle's side is not.
+TEST(ConvexDecomposition, PartsOverlapAsTheirPiecesDo) {
+  EXPECT_NO_THROW(CheckSolidsApart(CradleWorld("[0, 0, 0.14]")));
+  EXPECT_NO_THROW(CheckSolidsApart(CradleWorld("[0, 0, 0.24]")));  // on the hull's top: touching nothing
+  try {
+    CheckSolidsApart(CradleWorld("[0.1, 0, 0.14]"));
+    ADD_FAILURE() << "no overlap found";
+  } catch (const models::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("part 'b' overlaps part 'c'"), std::string::npos) << what;
+    EXPECT_EQ(e.where().line, 7) << what;  // at the later part
+  }
+  // the block, 8 cm wide, sits inside the side column (x 0.05..0.15): 9 cm
+  // to push it out sideways
+  const models::World world = CradleWorld("[0.1, 0, 0.14]");
+  BulletScene scene(world, {});
+  for (models::PartIndex v = 0; v < 2; ++v) {
+    const models::Part& part = world.blueprint->part(v);
+    scene.AddPart(world.blueprint->type_of(v), part.type, {part.position, part.rotation}, false);
+  }
+  const std::vector<BulletScene::Overlap> overlaps = scene.OverlapsOf(1, 1e-3);
+  ASSERT_EQ(overlaps.size(), 1u);
+  EXPECT_EQ(overlaps[0].other, 0);
+  EXPECT_FALSE(overlaps[0].wall);
+  EXPECT_NEAR(overlaps[0].depth, 0.09, 0.005);
 }
 
 TEST(ConvexDecomposition, NarrowBlockAcrossTheNotchFallsIn) {
