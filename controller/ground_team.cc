@@ -57,6 +57,7 @@ void GroundTeam::Start(RobotWorld& io) {
   blocked_a_.assign(na, "");
   retry_at_.assign(na, -1.0);
   blocked_d_.assign(nd, "");
+  unreached_d_.assign(nd, {});
   for (int i = 0; i < na; ++i) assembly_.emplace_back(i);
   delivery_.assign(nd, {});
   claims_.assign(static_cast<std::size_t>(bp_.size()), {});
@@ -279,7 +280,12 @@ std::vector<RobotStatus> GroundTeam::Stuck(const RobotWorld& io) const {
     std::string wants = d.part >= 0 ? "deliver " + bp_.part(d.part).id + " to a" + std::to_string(d.assembler)
                                     : "find an assembly robot with a part to deliver";
     // nothing recorded: the world's reason (no placement for so long) stands
-    const std::string why = blocked_d_[j].empty() && d.part < 0 ? "no assembly robot offered a part" : blocked_d_[j];
+    std::string why = blocked_d_[j];
+    if (why.empty() && d.part < 0) {
+      why = "no assembly robot offered a part";
+      // and those it could not get to, to ask
+      for (const auto& [i, reason] : unreached_d_[j]) why += "; it could not get to a" + std::to_string(i) + ": " + reason;
+    }
     out.push_back({id, wants, why});
   }
   return out;
@@ -401,12 +407,12 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
   }
   if (!path) {
     planner_.SetParked({});
-    const bool structure_blocks = !plan(goals).has_value();
+    const std::optional<FloorPath> alone = plan(goals);
     const bool any_lost = std::find(lost_a_.begin(), lost_a_.end(), 1) != lost_a_.end() ||
                           std::find(lost_d_.begin(), lost_d_.end(), 1) != lost_d_.end();
-    *why = !structure_blocks ? "other robots stand in the way"
-           : any_lost        ? "no way on the floor with only the lost robots on it (they, the walls and placed parts close it)"
-                             : "no way on the floor even with no other robot on it (walls and placed parts close it)";
+    *why = alone    ? "other robots stand in the way" + InTheWay(*alone, footprint, driver)
+           : any_lost ? "no way on the floor with only the lost robots on it (they, the walls and placed parts close it)"
+                      : "no way on the floor even with no other robot on it (walls and placed parts close it)";
     return std::nullopt;
   }
   return path;
@@ -862,6 +868,21 @@ double GroundTeam::FootprintRadius(RobotId r) const {
   return load >= 0 ? EnclosingRadius(map_.robots.radius, LoadExtent(bp_.type_of(load))) : map_.robots.radius;
 }
 
+// " (a0, d1)": the robots but `driver` that `way` (with this footprint
+// radius) runs into where they stand, or "" when none does.
+std::string GroundTeam::InTheWay(const FloorPath& way, double footprint, RobotId driver) const {
+  std::string names;
+  auto consider = [&](RobotId r) {
+    if (r == driver || Dead(r)) return;
+    if (DistanceToWay(Spot(io_->robot(r)), way).distance < footprint + FootprintRadius(r) + 0.01) {
+      names += (names.empty() ? "" : ", ") + RobotName(r);
+    }
+  };
+  for (int i = 0; i < na(); ++i) consider(Assembler(i));
+  for (int j = 0; j < nd(); ++j) consider(Deliverer(j));
+  return names.empty() ? "" : " (" + names + ")";
+}
+
 // The idle assembly robots (not at work, not lost, not `met`: the one the
 // driver goes to meet) whose bodies the way, with this footprint radius,
 // runs into, by index.
@@ -965,15 +986,14 @@ double GroundTeam::MeetDistance(bool loaded) const {
 bool GroundTeam::StartDrive(int j, const Eigen::Vector2d& target, double within, PartIndex load, Step arrival) {
   std::string why;
   const auto path = PlanDrive(D(j).position, target, within, -1, j, load, nullptr, &why);
-  if (!path) {
-    blocked_d_[j] = why;
+  Outcome drove;
+  if (path) drove = io_->Drive(Deliverer(j), *path);
+  if (!path || !drove) {
+    blocked_d_[j] = path ? "the world refused the drive: " + drove.why : why;
+    if (arrival == Step::kAtAssembler) unreached_d_[j][delivery_[j].assembler] = blocked_d_[j];
     return false;
   }
-  const Outcome drove = io_->Drive(Deliverer(j), *path);
-  if (!drove) {
-    blocked_d_[j] = "the world refused the drive: " + drove.why;
-    return false;
-  }
+  if (arrival == Step::kAtAssembler) unreached_d_[j].erase(delivery_[j].assembler);
   blocked_d_[j].clear();
   delivery_[j].next = arrival;
   return true;

@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -128,6 +129,8 @@ class GroundTeam : public Controller {
   std::vector<AssemblyAgent> assembly_;
   std::vector<DeliveryRobot> delivery_;
   std::vector<std::string> blocked_a_, blocked_d_;  // why each robot could not go on, last time it tried
+  // by delivery robot: the assembly robots it last failed to drive to, and why
+  std::vector<std::map<int, std::string>> unreached_d_;
   bool masses_changed_{true};  // since the last tick
   bool deadlocked_{false};
   TeamTimes times_;
@@ -170,6 +173,8 @@ class GroundTeam : public Controller {
     std::vector<double> footprints;  // of the robots driving the ways
   };
   void PushOff(const FloorPath& way, double footprint, PushChain& chain, int depth);
+  // " (a0, d1)": the robots but the driver that a way runs into, or "".
+  std::string InTheWay(const FloorPath& way, double footprint, RobotId driver) const;
   double FootprintRadius(RobotId r) const;
   std::optional<FloorPath> PlanPastNeighbours(const std::function<std::optional<FloorPath>()>& plan,
                                               const Eigen::Vector2d& from, double footprint,

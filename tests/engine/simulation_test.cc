@@ -111,6 +111,32 @@ TEST(Run, AQueueBacksOutOfALaneOneRobotWide) {
   ExpectTheFilledHallwayBuilt(3, 3);
 }
 
+// Robots do not get past each other in a lane one robot wide (README, "Known
+// gaps"): in the box two blocks wide that fills its hallway, a0 is done and
+// stands between the delivery robot and a1, which holds the last part, and
+// has no spot off the way that it can reach. The run stops stuck, and says
+// whom the delivery robot could not get to, and who stood in its way.
+TEST(Run, AStuckDeliveryRobotSaysWhomItCouldNotGetTo) {
+  const std::optional<worlds::GeneratedWorld> generated =
+      worlds::GenerateWorld("solid-box", {.size = 2, .layers = 1, .hallway_width = 0.4});
+  ASSERT_TRUE(generated.has_value());
+  const models::World world = models::LoadWorldText(generated->yaml, "box.yaml", kSource);
+  RunOptions options;
+  options.assembly = 2;
+  options.delivery = 1;
+  options.seed = 4;
+  const RunReport r = RunConstruction(world, options);
+  EXPECT_FALSE(r.complete);
+  EXPECT_TRUE(r.stuck);
+  EXPECT_TRUE(r.violations.empty()) << RunSummary(r);
+  bool said = false;
+  for (const auto& s : r.stuck_detail) {
+    said = said || (s.robot == "d0" && s.blocked_by.find("it could not get to a1: other robots stand in the way (a0)") !=
+                                           std::string::npos);
+  }
+  EXPECT_TRUE(said) << RunReportJson(r);
+}
+
 // A box ten blocks wide filling the end of its hallway (the paper's Fig. 4):
 // the holes left between laid blocks, too narrow for a robot, are no
 // standing place of Gr any more (DemandingMass::CloseStanding), so the
