@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <map>
+#include <stdexcept>
 
 #include "controller/controller.h"
 #include "controller/floor_planner.h"
@@ -65,15 +66,23 @@ INSTANTIATE_TEST_SUITE_P(Worlds, RunMatrix,
                            return name;
                          });
 
+// A generated box `size` blocks wide filling the end of a hallway as wide
+// as itself.
+models::World BoxInItsOwnHallway(int size, int layers, const std::string& kind = "solid-box") {
+  const std::optional<worlds::GeneratedWorld> generated =
+      worlds::GenerateWorld(kind, {.size = size, .layers = layers, .hallway_width = 0.2 * size});
+  if (!generated || !generated->refused.empty()) {
+    throw std::runtime_error(kind + " " + std::to_string(size) + "x" + std::to_string(layers) + " not generated: " +
+                             (generated ? generated->refused : "unknown generator"));
+  }
+  return models::LoadWorldText(generated->yaml, "box.yaml", kSource);
+}
+
 // A solid box `size` blocks wide filling the end of a hallway as wide as
 // itself, built by 5 + 4 robots: complete, no violation, the rules obeyed.
 void ExpectTheFilledHallwayBuilt(int size, int layers, int assembly = 5, int delivery = 4, std::uint64_t seed = 1,
                                  const std::string& kind = "solid-box") {
-  const std::optional<worlds::GeneratedWorld> generated =
-      worlds::GenerateWorld(kind, {.size = size, .layers = layers, .hallway_width = 0.2 * size});
-  ASSERT_TRUE(generated.has_value());
-  ASSERT_TRUE(generated->refused.empty()) << generated->refused;
-  const models::World world = models::LoadWorldText(generated->yaml, "box.yaml", kSource);
+  const models::World world = BoxInItsOwnHallway(size, layers, kind);
   RunOptions options;
   options.assembly = assembly;
   options.delivery = delivery;
@@ -117,10 +126,7 @@ TEST(Run, AQueueBacksOutOfALaneOneRobotWide) {
 // has no spot off the way that it can reach. The run stops stuck, and says
 // whom the delivery robot could not get to, and who stood in its way.
 TEST(Run, AStuckDeliveryRobotSaysWhomItCouldNotGetTo) {
-  const std::optional<worlds::GeneratedWorld> generated =
-      worlds::GenerateWorld("solid-box", {.size = 2, .layers = 1, .hallway_width = 0.4});
-  ASSERT_TRUE(generated.has_value());
-  const models::World world = models::LoadWorldText(generated->yaml, "box.yaml", kSource);
+  const models::World world = BoxInItsOwnHallway(2, 1);
   RunOptions options;
   options.assembly = 2;
   options.delivery = 1;
@@ -171,10 +177,7 @@ TEST(Run, AHollowBoxThatFillsItsHallwayKeepsItsMouthOpen) {
 // the site, or the row at the depot, moved to the nearest free spot open to
 // the depot when it is not free), and the box is built.
 TEST(Run, RobotsStartClearOfTheWallsAndOfEachOther) {
-  const std::optional<worlds::GeneratedWorld> generated =
-      worlds::GenerateWorld("solid-box", {.size = 2, .layers = 1, .hallway_width = 0.4});
-  ASSERT_TRUE(generated.has_value());
-  const models::World world = models::LoadWorldText(generated->yaml, "box.yaml", kSource);
+  const models::World world = BoxInItsOwnHallway(2, 1);
   RunOptions options;
   options.assembly = 4;
   options.delivery = 5;
