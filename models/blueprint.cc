@@ -153,6 +153,33 @@ void CheckNoOverlaps(const std::vector<Part>& parts, const std::vector<PartType>
                                     " m at their targets: two parts cannot fill the same space");
 }
 
+// A part cannot stand inside the ground: one whose lowest point at its
+// target is more than BlueprintLimits::kMaxOverlap below z = 0 is an error,
+// named at the first such part in the file. Its bounding box (its shape's
+// local box turned) is tested first; a turned mesh or cylinder whose box
+// reaches down that far is then tested by its own lowest point.
+void CheckAboveTheGround(const std::vector<Part>& parts, const std::vector<PartType>& types,
+                         const std::vector<Eigen::AlignedBox3d>& bounds) {
+  constexpr double tol = BlueprintLimits::kMaxOverlap;
+  for (std::size_t v = 0; v < parts.size(); ++v) {
+    if (bounds[v].min().z() >= -tol) continue;
+    const Part& part = parts[v];
+    const Eigen::Matrix3d r = part.rotation.toRotationMatrix();
+    double lowest = bounds[v].min().z();  // exact for a box
+    if (const auto* cylinder = std::get_if<Cylinder>(&types[part.type].shape)) {
+      // the rim's lowest point: half the length along the axis, the radius across it
+      const double up = std::abs(r(2, 2));
+      lowest = part.position.z() - 0.5 * cylinder->length * up - cylinder->radius * std::sqrt(std::max(0.0, 1.0 - up * up));
+    } else if (const auto* mesh = std::get_if<TriangleMesh>(&types[part.type].shape)) {
+      lowest = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector3f& p : mesh->vertices) lowest = std::min(lowest, part.position.z() + r.row(2).dot(p.cast<double>()));
+    }
+    if (lowest >= -tol) continue;
+    throw InputError(part.where, "part '" + part.id + "' reaches " + Readable(-lowest) +
+                                     " m below the ground (z = 0) at its target: a part cannot stand inside the ground");
+  }
+}
+
 void CheckExtent(double value, const SourceLocation& where, const std::string& what) {
   if (!(value > 0.0)) throw InputError(where, what + " must be positive, got " + std::to_string(value));
   if (value < BlueprintLimits::kMinExtent || value > BlueprintLimits::kMaxExtent) {
@@ -356,6 +383,7 @@ Blueprint Blueprint::Build(BlueprintSpec spec) {
     }
     bp.part_bounds_.push_back(box);
   }
+  CheckAboveTheGround(bp.parts_, bp.types_, bp.part_bounds_);
   CheckNoOverlaps(bp.parts_, bp.types_, bp.part_bounds_);
   return bp;
 }

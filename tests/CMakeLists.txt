@@ -102,6 +102,7 @@ cli_test(validate_unknown_key 2 "unknown_key.yaml:6:5: error: unknown key 'colou
 add_test(NAME cli.hostile_sizes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh ${cli} ${bad})
 cli_test(validate_mesh_flat 2 "mesh_flat.yaml:4:17: error: mesh 'flat.obj' of type 'thing' is flat \\(0.2 x 0.2 x 0 m\\)" validate ${bad}/mesh_flat.yaml)
 cli_test(validate_mesh_flat_drawn 0 "^ok$" validate ${bad}/mesh_flat.yaml --no-physics)
+cli_test(validate_below_ground 2 "below_ground.yaml:7:5: error: part 'sunk' reaches 0.05 m below the ground \\(z = 0\\) at its target: a part cannot stand inside the ground" validate ${bad}/below_ground.yaml --no-physics)
 cli_test(validate_mesh_overlap 2 "mesh_overlap.yaml:7:5: error: part 'b' overlaps part 'a' \\(line 6\\) by 0.05[0-9]* m at their targets, as the physics checks simulate them \\(a mesh as its convex pieces\\)" validate ${bad}/mesh_overlap.yaml)
 cli_test(run_mesh_overlap 2 "mesh_overlap.yaml:7:5: error: part 'b' overlaps part 'a'" run ${bad}/mesh_overlap.yaml)
 cli_test(validate_mesh_overlap_drawn 0 "^ok$" validate ${bad}/mesh_overlap.yaml --no-physics)

@@ -319,7 +319,7 @@ walls:
 
 TEST(WorldErrors, BadControllerValue) {
   try {
-    LoadWorldText("blueprint: {types: {t: {box: [1, 1, 1], mass: 1}}, parts: [{id: a, type: t, at: [0, 0, 0]}]}\n"
+    LoadWorldText("blueprint: {types: {t: {box: [1, 1, 1], mass: 1}}, parts: [{id: a, type: t, at: [0, 0, 0.5]}]}\n"
                   "controller: {gamma: 2}\n",
                   "w.yaml", kData);
     FAIL();
@@ -352,7 +352,7 @@ faults:
 }
 
 TEST(WorldErrors, BadFaults) {
-  const std::string bp = "blueprint: {types: {t: {box: [1, 1, 1], mass: 1}}, parts: [{id: a, type: t, at: [0, 0, 0]}]}\n";
+  const std::string bp = "blueprint: {types: {t: {box: [1, 1, 1], mass: 1}}, parts: [{id: a, type: t, at: [0, 0, 0.5]}]}\n";
   const struct {
     std::string faults;
     int line, column;
@@ -466,9 +466,9 @@ TEST(BlueprintLoad, FastPathErrorsMatchYamlCpp) {
 // file to yaml-cpp, which reads it right.
 TEST(BlueprintLoad, FastPathFallsBack) {
   const Blueprint bp = Load("types: {t: {box: [1, 1, 1], mass: 1}}\nparts:\n"
-                            "  - {id: a, type: t, at: [0, 0, 0]}\n"
-                            "  - {id: \"b\", type: t, at: [0, 0, 1], needs: [a]}\n"
-                            "  - id: c\n    type: t\n    at: [0, 0, 2]\n");
+                            "  - {id: a, type: t, at: [0, 0, 0.5]}\n"
+                            "  - {id: \"b\", type: t, at: [0, 0, 1.5], needs: [a]}\n"
+                            "  - id: c\n    type: t\n    at: [0, 0, 2.5]\n");
   EXPECT_EQ(bp.size(), 3);
   EXPECT_EQ(bp.part(1).id, "b");
   EXPECT_EQ(bp.part(2).where.line, 5);
@@ -503,6 +503,26 @@ TEST(BlueprintErrors, OverlappingParts) {
               "part 'b' overlaps part 'a' (line 3) by at least 0.0535534 m at their targets");
   ExpectError(columns + "  - {id: a, type: c, at: [0, 0, 0.5]}\n  - {id: b, type: c, at: [0.2, 0, 0.5], rot: [0, 0, 30]}\n",
               4, 5, "part 'b' overlaps part 'a' (line 3) by at least");
+}
+
+// A part cannot stand inside the ground: one whose lowest point is more
+// than 1 mm below z = 0 is named, with how far; a turned part is measured by
+// its own lowest point, not its bounding box's.
+TEST(BlueprintErrors, PartsBelowTheGround) {
+  const std::string types =
+      "types: {t: {box: [0.2, 0.2, 0.2], mass: 1}, c: {cylinder: {radius: 0.1, length: 0.4}, mass: 1}}\nparts:\n";
+  ExpectError(types + "  - {id: a, type: t, at: [0, 0, 0.1]}\n  - {id: b, type: t, at: [1, 0, 0]}\n", 4, 5,
+              "part 'b' reaches 0.1 m below the ground (z = 0) at its target: a part cannot stand inside the ground");
+  // a block turned 45 degrees about x with its centre 0.1 m up: its edge 0.0414 m down
+  ExpectError(types + "  - {id: a, type: t, at: [0, 0, 0.1], rot: [45, 0, 0]}\n", 3, 5,
+              "part 'a' reaches 0.0414214 m below the ground");
+  // pressed 0.5 mm into it: within the 1 mm allowed
+  EXPECT_EQ(Load(types + "  - {id: a, type: t, at: [0, 0, 0.0995]}\n").size(), 1);
+  // a cylinder lying along the floor's diagonal, on it: its bounding box
+  // (the turned local box) reaches 0.041 m down, the cylinder does not
+  EXPECT_EQ(Load(types + "  - {id: a, type: c, at: [0, 0, 0.1], quat: [0.70710678, 0.5, 0.5, 0]}\n").size(), 1);
+  ExpectError(types + "  - {id: a, type: c, at: [0, 0, 0.09], quat: [0.70710678, 0.5, 0.5, 0]}\n", 3, 5,
+              "part 'a' reaches 0.01");
 }
 
 TEST(BlueprintLoad, PartsThatTouchOrPressFitAreNoOverlap) {
