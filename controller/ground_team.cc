@@ -410,7 +410,8 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
     const std::optional<FloorPath> alone = plan(goals);
     const bool any_lost = std::find(lost_a_.begin(), lost_a_.end(), 1) != lost_a_.end() ||
                           std::find(lost_d_.begin(), lost_d_.end(), 1) != lost_d_.end();
-    *why = alone    ? "other robots stand in the way" + InTheWay(*alone, footprint, driver)
+    // (the assembly robot it goes to meet is not in its way: it ends by it)
+    *why = alone    ? "other robots stand in the way" + InTheWay(*alone, footprint, driver, met)
            : any_lost ? "no way on the floor with only the lost robots on it (they, the walls and placed parts close it)"
                       : "no way on the floor even with no other robot on it (walls and placed parts close it)";
     return std::nullopt;
@@ -868,12 +869,13 @@ double GroundTeam::FootprintRadius(RobotId r) const {
   return load >= 0 ? EnclosingRadius(map_.robots.radius, LoadExtent(bp_.type_of(load))) : map_.robots.radius;
 }
 
-// " (a0, d1)": the robots but `driver` that `way` (with this footprint
-// radius) runs into where they stand, or "" when none does.
-std::string GroundTeam::InTheWay(const FloorPath& way, double footprint, RobotId driver) const {
+// " (a0, d1)": the robots but `driver` and assembly robot `met` (-1: none)
+// that `way` (with this footprint radius) runs into where they stand, or ""
+// when none does.
+std::string GroundTeam::InTheWay(const FloorPath& way, double footprint, RobotId driver, int met) const {
   std::string names;
   auto consider = [&](RobotId r) {
-    if (r == driver || Dead(r)) return;
+    if (r == driver || (met >= 0 && r == Assembler(met)) || Dead(r)) return;
     if (DistanceToWay(Spot(io_->robot(r)), way).distance < footprint + FootprintRadius(r) + 0.01) {
       names += (names.empty() ? "" : ", ") + RobotName(r);
     }

@@ -173,8 +173,8 @@ class GroundTeam : public Controller {
     std::vector<double> footprints;  // of the robots driving the ways
   };
   void PushOff(const FloorPath& way, double footprint, PushChain& chain, int depth);
-  // " (a0, d1)": the robots but the driver that a way runs into, or "".
-  std::string InTheWay(const FloorPath& way, double footprint, RobotId driver) const;
+  // " (a0, d1)": the robots but the driver and the one it meets that a way runs into, or "".
+  std::string InTheWay(const FloorPath& way, double footprint, RobotId driver, int met) const;
   double FootprintRadius(RobotId r) const;
   std::optional<FloorPath> PlanPastNeighbours(const std::function<std::optional<FloorPath>()>& plan,
                                               const Eigen::Vector2d& from, double footprint,
