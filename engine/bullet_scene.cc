@@ -334,6 +334,11 @@ void CheckSolidsApart(const models::World& world) {
                                             ": two parts cannot fill the same space");
 }
 
+void CheckSolidsForPhysics(const models::World& world) {
+  CheckMeshesForPhysics(*world.blueprint);
+  CheckSolidsApart(world);
+}
+
 double BulletScene::SweepFootprint(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double from_heading,
                                    double to_heading, double radius, double height, const Eigen::Vector3d& load_extents,
                                    Eigen::Vector3d* hit_point) const {

@@ -126,4 +126,9 @@ class BulletScene {
 /// boxes exactly already (and cylinders by their inscribed prisms only).
 void CheckSolidsApart(const models::World& world);
 
+/// What a run or a validate with physics asks of a world first: every mesh
+/// a solid (CheckMeshesForPhysics), then no parts overlapping as simulated
+/// (CheckSolidsApart, which needs the meshes solid to build their pieces).
+void CheckSolidsForPhysics(const models::World& world);
+
 }  // namespace cobuild::engine

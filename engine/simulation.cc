@@ -15,7 +15,6 @@
 #include "controller/controller.h"
 #include "controller/floor_planner.h"
 #include "engine/bullet_scene.h"
-#include "engine/convex_decomposition.h"
 #include "engine/referee.h"
 #include "engine/run.h"
 #include "models/error.h"
@@ -731,10 +730,7 @@ std::string ControllerName(const models::World& world, const RunOptions& options
 
 RunReport RunConstruction(const models::World& world, const RunOptions& options) {
   const auto start = Clock::now();  // wall_s: the whole run, its setup included
-  if (options.physics) {
-    CheckMeshesForPhysics(*world.blueprint);
-    CheckSolidsApart(world);
-  }
+  if (options.physics) CheckSolidsForPhysics(world);
   models::World w = world;  // with the run's overrides
   if (options.assembly) w.robots.assembly = *options.assembly;
   if (options.delivery) w.robots.delivery = *options.delivery;

@@ -8,7 +8,6 @@
 #include "controller/demanding_mass.h"
 #include "controller/floor_planner.h"
 #include "engine/bullet_scene.h"
-#include "engine/convex_decomposition.h"
 #include "engine/stability.h"
 #include "models/geometry.h"
 #include "models/json_writer.h"
@@ -160,8 +159,7 @@ CheckResult StandsOn(Structure& s, const std::vector<PartIndex>& support, PartIn
 }  // namespace
 
 ValidationReport ValidateWorld(const models::World& world, const PhysicalValidationOptions& options) {
-  CheckMeshesForPhysics(*world.blueprint);
-  CheckSolidsApart(world);
+  CheckSolidsForPhysics(world);
   std::vector<UnstableOrder>* orders = nullptr;  // set below
   ValidationReport report = ValidateStructure(world);
   const models::Blueprint& bp = *world.blueprint;
