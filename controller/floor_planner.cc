@@ -1,6 +1,7 @@
 #include "controller/floor_planner.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <tuple>
@@ -674,6 +675,67 @@ bool FloorPlanner::FreeCarrying(const Eigen::Vector2d& p, double heading, const 
   return LoadParkedClear(p, heading, load);
 }
 
+bool FloorPlanner::FreeCarryingAmongRobots(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const {
+  if (!Free(p)) return false;
+  return EnclosingRadius(settings_.radius, load) <= settings_.radius || LoadParkedClear(p, heading, load);
+}
+
+bool FloorPlanner::SweepClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double heading,
+                              const Eigen::Vector2d& load) const {
+  // FreeCarrying's cell test (LoadCellTouched): an obstacle cell meets the
+  // load when its centre is within half a cell diagonal of the load's
+  // rectangle, so within the rectangle grown by that much on each side (1 nm
+  // more for rounding). Swept from a to b, that rectangle covers a convex
+  // polygon whose sides face the load's two axes and the normal of the move:
+  // n . (c - a) <= support(n) for those six directions n. Each grid row's
+  // stretch of it is asked of the summed-area table of the obstacles; cells
+  // off the grid hold nothing, as in FreeCarrying.
+  const StaticLayer& layer = Layer(0.0);
+  const Eigen::Vector2d u = HeadingOf(heading), v(-u.y(), u.x());
+  const Eigen::Vector2d half = 0.5 * load + Eigen::Vector2d::Constant(std::sqrt(0.5) * settings_.cell + 1e-9);
+  const Eigen::Vector2d d = b - a;
+  std::array<Eigen::Vector2d, 6> normals{u, -u, v, -v, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  std::size_t count = 4;
+  if (d.norm() > 0.0) {
+    const Eigen::Vector2d w = Eigen::Vector2d(-d.y(), d.x()) / d.norm();
+    normals[count++] = w;
+    normals[count++] = -w;
+  }
+  std::array<double, 6> bound{};  // n . c <= bound for a centre c of the polygon
+  for (std::size_t k = 0; k < count; ++k) {
+    const Eigen::Vector2d& n = normals[k];
+    bound[k] = n.dot(a) + half.x() * std::abs(n.dot(u)) + half.y() * std::abs(n.dot(v)) + std::max(0.0, n.dot(d));
+  }
+  // the cells whose centre lies in [lo, hi] along an axis, clamped to the grid
+  const auto cells = [&](double lo, double hi, int axis, int size) {
+    const double first = std::ceil((lo - origin_[axis]) / settings_.cell - 0.5);
+    const double last = std::floor((hi - origin_[axis]) / settings_.cell - 0.5);
+    return std::pair{static_cast<int>(std::clamp(first, 0.0, static_cast<double>(size))),
+                     static_cast<int>(std::clamp(last, -1.0, static_cast<double>(size - 1)))};
+  };
+  const double reach_y = half.x() * std::abs(u.y()) + half.y() * std::abs(v.y());
+  const auto [y0, y1] = cells(std::min(a.y(), b.y()) - reach_y, std::max(a.y(), b.y()) + reach_y, 1, ny_);
+  for (int y = y0; y <= y1; ++y) {
+    const double yc = origin_.y() + (y + 0.5) * settings_.cell;
+    double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < count; ++k) {
+      const Eigen::Vector2d& n = normals[k];
+      const double rest = bound[k] - n.y() * yc;  // n.x * x <= rest
+      if (n.x() > 1e-12) {
+        hi = std::min(hi, rest / n.x());
+      } else if (n.x() < -1e-12) {
+        lo = std::max(lo, rest / n.x());
+      } else if (rest < -1e-9) {
+        lo = hi + 1.0;  // a side along the row that the row's centres lie beyond
+      }
+    }
+    if (!(lo <= hi)) continue;
+    const auto [x0, x1] = cells(lo, hi, 0, nx_);
+    if (x0 <= x1 && AnyObstacle(layer, x0, x1, y, y)) return false;
+  }
+  return true;
+}
+
 bool FloorPlanner::FreeCarryingAtSomeHeading(const Eigen::Vector2d& p, const Eigen::Vector2d& load) const {
   for (int k = 0; k < kHeadings; ++k) {
     if (FreeCarrying(p, k * M_PI / kHeadings, load)) return true;
@@ -833,9 +895,15 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     const double turn = LoadTurn(a.second, b.second);
     const double sweep = (b.first - a.first).norm() + std::abs(turn) * 0.5 * load.norm();
     const int n = std::max(1, static_cast<int>(std::ceil(sweep / (0.25 * settings_.cell))));
+    // a move without a turn whose sweep meets no wall or placed part asks
+    // each sample only the robot's cell and the parked robots (the same answer)
+    const bool swept_clear = turn == 0.0 && SweepClear(a.first, b.first, a.second, load);
     for (int m = 1; m <= n; ++m) {
       const double t = static_cast<double>(m) / n;
-      if (!FreeCarrying(a.first + t * (b.first - a.first), a.second + t * turn, load)) return false;
+      const Eigen::Vector2d p = a.first + t * (b.first - a.first);
+      if (swept_clear ? !FreeCarryingAmongRobots(p, a.second, load) : !FreeCarrying(p, a.second + t * turn, load)) {
+        return false;
+      }
     }
     return true;
   };

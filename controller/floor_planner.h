@@ -125,6 +125,17 @@ class FloorPlanner {
   /// Whether a robot at p with this heading and load is clear of every
   /// obstacle (the lattice's test).
   bool FreeCarrying(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const;
+  /// Whether a load of this extent at `heading`, moved straight from a to b
+  /// by its robot, stays clear of the walls and placed parts: no obstacle
+  /// cell whose centre comes within FreeCarrying's reach of the load on the
+  /// way (the load's rectangle grown by that reach, swept from a to b). When
+  /// it holds, FreeCarrying at every point between asks only the robot's own
+  /// cell and the parked robots (FreeCarryingAmongRobots).
+  bool SweepClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double heading,
+                  const Eigen::Vector2d& load) const;
+  /// FreeCarrying for a load known to be clear of the walls and placed parts
+  /// (SweepClear): the same answer, from the robot's cell and the parked robots.
+  bool FreeCarryingAmongRobots(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const;
   /// Whether FreeCarrying holds at p at some heading of the lattice.
   bool FreeCarryingAtSomeHeading(const Eigen::Vector2d& p, const Eigen::Vector2d& load) const;
   /// Headings of the lattice over pi (a load's footprint repeats after pi).

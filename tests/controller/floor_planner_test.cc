@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
 #include <stdexcept>
 
 #include "models/geometry.h"
@@ -215,6 +217,46 @@ TEST(FloorPlanner, WhereALoadFitsFollowsThePlacedParts) {
   planner.SetPlaced(placed);
   EXPECT_TRUE(planner.FreeCarrying(beside, 0.0, load));
   EXPECT_TRUE(planner.FreeCarrying(beside, M_PI / 4, load));
+}
+
+// A straight move's sweep is clear of the walls only where FreeCarrying's
+// test of them holds at every point of the move: lengthwise through the
+// corridor it is, crosswise it is not. Over random moves in the corridor and
+// its room, each point of a clear move gets the same answer from the parked
+// robots and the robot's cell alone as from FreeCarrying, and a move whose
+// every point fits is seldom refused (the sweep is the points' union, a
+// little more between two samples).
+TEST(FloorPlanner, ASweptLoadIsClearOnlyWhereEachPointOfItsMoveIs) {
+  const models::World w = testing_worlds::Corridor(0.6);
+  const Eigen::Vector2d plank = LoadExtent(w.blueprint->type_of(0));
+  FloorPlanner planner(w);
+  EXPECT_TRUE(planner.SweepClear({-0.8, 0.0}, {0.8, 0.0}, 0.0, plank));
+  EXPECT_FALSE(planner.SweepClear({-0.8, 0.0}, {0.8, 0.0}, M_PI / 2, plank));
+  EXPECT_FALSE(planner.SweepClear({-0.8, 0.0}, {0.8, 0.4}, 0.0, plank));  // into the wall
+  planner.SetParked({{2.0, 0.6}, {2.8, -0.5}});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(-1.5, 3.9), y(-1.5, 1.5), offset(-1.0, 1.0), turn(0.0, M_PI);
+  int clear = 0, fitting = 0, refused = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Eigen::Vector2d a(x(rng), y(rng)), b = a + Eigen::Vector2d(offset(rng), offset(rng));
+    const double heading = turn(rng);
+    const int n = static_cast<int>(std::ceil((b - a).norm() / 0.0125)) + 1;
+    bool fits = true;  // FreeCarrying at each sample, a quarter cell apart
+    for (int k = 0; k <= n; ++k) fits = fits && planner.FreeCarrying(a + (b - a) * k / n, heading, plank);
+    const bool swept = planner.SweepClear(a, b, heading, plank);
+    fitting += fits;
+    refused += fits && !swept;
+    if (!swept) continue;
+    ++clear;
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::Vector2d p = a + (b - a) * k / n;
+      ASSERT_EQ(planner.FreeCarrying(p, heading, plank), planner.FreeCarryingAmongRobots(p, heading, plank))
+          << a.transpose() << " -> " << b.transpose() << " at " << heading << ", point " << k;
+    }
+  }
+  EXPECT_GT(clear, 300) << clear;
+  EXPECT_GT(fitting, 300) << fitting;
+  EXPECT_LE(refused, fitting / 20) << refused << " of " << fitting;
 }
 
 // A long load goes through a corridor narrower than its length lengthwise;
