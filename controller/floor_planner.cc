@@ -559,11 +559,29 @@ template <class FreeFn>
 FloorPath FloorPlanner::Shortcut(const Eigen::Vector2d& from, const std::vector<int>& cells, const FreeFn& free) const {
   std::vector<Eigen::Vector2d> points{from};
   for (int at : cells) points.push_back(Centre(at % nx_, at / nx_));
-  // keep a waypoint only where the straight line to the next would leave free cells
+  // keep a waypoint only where the straight line to the next would leave
+  // free cells. The lines from one waypoint are tried longest first, and the
+  // next one tried, a cell shorter, mostly meets the obstacle the last one
+  // met about as far along: the samples there go first (a line is free when
+  // every sample is, whatever the order they are asked in).
+  double blocked_at = -1.0;  // m along the last line refused, or -1
   auto line_free = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    const int samples = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.25 * settings_.cell))));
+    const double length = (b - a).norm();
+    const int samples = std::max(1, static_cast<int>(std::ceil(length / (0.25 * settings_.cell))));
+    const auto free_at = [&](int k) {
+      if (free(a + (b - a) * (static_cast<double>(k) / samples))) return true;
+      blocked_at = length * k / samples;
+      return false;
+    };
+    if (blocked_at >= 0.0 && length > 0.0) {
+      constexpr int kNear = 4;  // samples each side of where the last line was refused
+      const int at = std::clamp(static_cast<int>(std::lround(blocked_at / length * samples)), 0, samples);
+      for (int k = std::max(0, at - kNear); k <= std::min(samples, at + kNear); ++k) {
+        if (!free_at(k)) return false;
+      }
+    }
     for (int k = 0; k <= samples; ++k) {
-      if (!free(a + (b - a) * (static_cast<double>(k) / samples))) return false;
+      if (!free_at(k)) return false;
     }
     return true;
   };
@@ -571,6 +589,7 @@ FloorPath FloorPlanner::Shortcut(const Eigen::Vector2d& from, const std::vector<
   path.points.push_back(points.front());
   std::size_t i = 0;
   while (i + 1 < points.size()) {
+    blocked_at = -1.0;
     std::size_t j = points.size() - 1;
     while (j > i + 1 && !line_free(points[i], points[j])) --j;
     path.points.push_back(points[j]);
