@@ -534,7 +534,7 @@ std::vector<int> FloorPlanner::Search(int start, const BlockedFn& blocked, const
     const int at = top.second;
     const SearchCell& here = search_[at];
     if (top.first > here.cost + here.h + 1e-12) continue;  // stale
-    if (is_goal(at)) {
+    if (here.h == 0.0 && is_goal(at)) {  // a goal is within reach: its heuristic is 0
       goal = at;
       break;
     }
@@ -800,23 +800,35 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   // corner moves at most half a cell from one to the next
   const int S = std::max(1, static_cast<int>(std::ceil(step * 0.5 * load.norm() / (0.5 * settings_.cell))));
   // per fine heading, the cells (offsets from the robot's) its load meets
-  const std::vector<char>& raw = StaticGrid(0.0);  // obstacles grown by the clearance only
+  const StaticLayer& raw_layer = Layer(0.0);  // obstacles grown by the clearance only
+  const std::vector<char>& raw = raw_layer.grid;
   const int span = static_cast<int>(std::ceil((0.5 * load.norm() + settings_.cell) / settings_.cell));
   std::vector<std::vector<std::pair<int, int>>> stamps(static_cast<std::size_t>(K * S));
+  std::vector<CellSpan> stamp_bounds(static_cast<std::size_t>(K * S), {0, -1, 0, -1});  // offsets, empty: none
   for (int j = 0; j < K * S; ++j) {
     const Eigen::Vector2d h = HeadingOf(j * step / S);
+    CellSpan& b = stamp_bounds[j];
     for (int dy = -span; dy <= span; ++dy) {
       for (int dx = -span; dx <= span; ++dx) {
-        if (LoadCellTouched(settings_.cell * Eigen::Vector2d(dx, dy), h, load)) stamps[j].push_back({dx, dy});
+        if (!LoadCellTouched(settings_.cell * Eigen::Vector2d(dx, dy), h, load)) continue;
+        if (stamps[j].empty()) b = {dx, dx, dy, dy};
+        b = {std::min(b.x0, dx), std::max(b.x1, dx), std::min(b.y0, dy), std::max(b.y1, dy)};
+        stamps[j].push_back({dx, dy});
       }
     }
   }
-  // whether the load at cell `at` is clear of walls and placed parts at fine heading j
+  // whether the load at cell `at` is clear of walls and placed parts at fine
+  // heading j: at once when no obstacle stands in the box round its cells
+  // (on the grid: nothing stands off it), else cell by cell
   const std::vector<char>& body = StaticGrid(settings_.radius);
   auto clear = [&](int at, int j) {
     if (body[at]) return false;
     j = ((j % (K * S)) + K * S) % (K * S);
     const int x = at % nx_, y = at / nx_;
+    const CellSpan& b = stamp_bounds[j];
+    const int x0 = std::max(0, x + b.x0), x1 = std::min(nx_ - 1, x + b.x1);
+    const int y0 = std::max(0, y + b.y0), y1 = std::min(ny_ - 1, y + b.y1);
+    if (x0 > x1 || y0 > y1 || !AnyObstacle(raw_layer, x0, x1, y0, y1)) return true;
     for (const auto& [dx, dy] : stamps[j]) {
       const int qx = x + dx, qy = y + dy;
       const bool outside = qx < 0 || qy < 0 || qx >= nx_ || qy >= ny_;  // nothing stands off the grid
@@ -953,7 +965,7 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     const double g = state(s).cost;
     if (f > g + heuristic(s) + 1e-6) continue;  // stale
     const int at = static_cast<int>(s / K), k = static_cast<int>(s % K);
-    if (IsGoal(at, target, reach, keep_clear, goal_cells)) {
+    if (heuristic(s) == 0.0 && IsGoal(at, target, reach, keep_clear, goal_cells)) {  // as in Search
       goal = s;
       break;
     }

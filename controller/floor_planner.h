@@ -207,7 +207,8 @@ class FloorPlanner {
                              const Eigen::AlignedBox2d* keep_clear, const std::vector<char>* goal_cells) const;
   // The shortest 8-connected way over free cells (no corner cutting) from
   // `start` to a goal cell, as cell indices, start first; empty when none.
-  // blocked(cell) and is_goal(cell) say which cells are free and which end it.
+  // blocked(cell) and is_goal(cell) say which cells are free and which end it;
+  // a goal is within `reach` of `target` (is_goal is asked only there).
   template <class BlockedFn, class GoalFn>
   std::vector<int> Search(int start, const BlockedFn& blocked, const GoalFn& is_goal, const Eigen::Vector2d& target,
                           double reach) const;
