@@ -40,9 +40,8 @@ void AddClosingFloor(const models::World& world, const std::vector<Eigen::Aligne
   for (std::size_t i = 0; i < lasting.size(); ++i) not_lasting[i] = !lasting[i];
   std::vector<Eigen::Vector2d> outside;  // the lasting floor's cells
   for (const auto& region : built.RegionsOutside(not_lasting)) outside.insert(outside.end(), region.begin(), region.end());
-  auto meets = [&](const Eigen::AlignedBox2d& box, const std::vector<Eigen::Vector2d>& centres) {
-    return std::any_of(centres.begin(), centres.end(),
-                       [&](const Eigen::Vector2d& c) { return models::BoxDistance(box, c) <= margin; });
+  auto meets = [&](const models::FloorShadow& foot, const std::vector<Eigen::Vector2d>& centres) {
+    return std::any_of(centres.begin(), centres.end(), [&](const Eigen::Vector2d& c) { return foot.Distance(c) <= margin; });
   };
   for (const auto& region : cut_off) {
     if (!std::any_of(region.begin(), region.end(), [&](const Eigen::Vector2d& c) { return bare.InCells(open, c); })) {
@@ -51,7 +50,7 @@ void AddClosingFloor(const models::World& world, const std::vector<Eigen::Aligne
     std::vector<PartIndex> doors;
     for (PartIndex w = 0; w < bp.size(); ++w) {
       if (bounds[w].min().z() > kOnTheFloor || !InTheWayOfRobots(bounds[w])) continue;
-      const Eigen::AlignedBox2d foot = models::Footprint(bounds[w]);
+      const models::FloorShadow foot = models::PartShadow(bp, w);
       if (meets(foot, region) && meets(foot, outside)) doors.push_back(w);
     }
     for (PartIndex u : unreached) {
@@ -88,8 +87,8 @@ DerivedAccess DeriveAccess(const models::World& world) {
   planner.SetPlaced(std::vector<char>(static_cast<std::size_t>(bp.size()), 1));
   const std::vector<char> lasting = planner.ConnectedCells(world.depot, kNoExtraObstacle);
   for (PartIndex u = 0; u < bp.size(); ++u) {
-    const Eigen::AlignedBox2d foot = models::Footprint(bounds[u]);
-    const Eigen::AlignedBox2d* keep = InTheWayOfRobots(bounds[u]) ? &foot : nullptr;
+    const models::FloorShadow foot = models::PartShadow(bp, u);
+    const models::FloorShadow* keep = InTheWayOfRobots(bounds[u]) ? &foot : nullptr;
     out.entry[u] = planner.AnyStandingSpot(lasting, bp.part(u).position.head<2>(), reach, keep) ? 1 : 0;
   }
 

@@ -14,24 +14,6 @@ namespace {
 using models::BoxDistance;
 using models::Footprint;
 
-// Whether the segment a-b passes through the inside of `box` (slab test).
-bool SegmentCrosses(const Eigen::AlignedBox2d& box, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  double t0 = 0.0, t1 = 1.0;
-  const Eigen::Vector2d d = b - a;
-  for (int i = 0; i < 2; ++i) {
-    if (std::abs(d[i]) < 1e-12) {
-      if (a[i] <= box.min()[i] || a[i] >= box.max()[i]) return false;
-      continue;
-    }
-    double lo = (box.min()[i] - a[i]) / d[i], hi = (box.max()[i] - a[i]) / d[i];
-    if (lo > hi) std::swap(lo, hi);
-    t0 = std::max(t0, lo);
-    t1 = std::min(t1, hi);
-    if (t0 >= t1) return false;
-  }
-  return true;
-}
-
 // The open list of a best-first search: (f, index) pairs popped smallest
 // first, ties by index (a total order, so the same items pop in the same
 // order whatever the heap's layout), in a vector whose storage outlives
@@ -122,8 +104,8 @@ FloorPlanner::FloorPlanner(const models::World& world, PlannerSettings settings)
   if (settings_.radius <= 0.0) settings_.radius = world.robots.radius;
   Eigen::AlignedBox2d extent(world.site.min, world.site.max);
   extent.extend(world.depot);
-  for (const auto& wall : world.walls) walls_.push_back(Footprint(models::WallBounds(wall)));
-  for (const auto& wall : walls_) extent.extend(wall);
+  for (const auto& wall : world.walls) walls_.push_back(models::WallShadow(wall));
+  for (const auto& wall : walls_) extent.extend(wall.bounds());
   bounds_ = models::PartBounds(*world.blueprint);
   for (const auto& box : bounds_) extent.extend(Footprint(box));
   const Eigen::Vector2d margin = Eigen::Vector2d::Constant(1.0 + world.robots.radius);
@@ -145,7 +127,8 @@ void FloorPlanner::SetPlaced(std::span<const char> placed) {
     // lattice forgets what it found about the states near them
     for (std::size_t v = 0; v < placed.size(); ++v) {
       if (static_cast<bool>(placed[v]) == static_cast<bool>(placed_[v]) || !InTheWayOfRobots(bounds_[v])) continue;
-      for (StaticLayer& layer : static_grids_) MarkFootprint(layer, Footprint(bounds_[v]), placed[v] ? 1 : -1);
+      const models::FloorShadow shadow = models::PartShadow(*world_->blueprint, static_cast<PartIndex>(v));
+      for (StaticLayer& layer : static_grids_) MarkFootprint(layer, shadow, placed[v] ? 1 : -1);
       ForgetLatticeNear(Footprint(bounds_[v]));
     }
   }
@@ -189,19 +172,19 @@ bool FloorPlanner::CanReach(const Eigen::Vector2d& spot, const Eigen::Vector2d& 
 }
 
 bool FloorPlanner::InSight(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
-  return std::none_of(walls_.begin(), walls_.end(), [&](const auto& wall) { return SegmentCrosses(wall, a, b); });
+  return std::none_of(walls_.begin(), walls_.end(), [&](const auto& wall) { return wall.SegmentCrosses(a, b); });
 }
 
 Eigen::Vector2d FloorPlanner::Centre(int x, int y) const {
   return origin_ + settings_.cell * Eigen::Vector2d(x + 0.5, y + 0.5);
 }
 
-void FloorPlanner::MarkFootprint(StaticLayer& layer, const Eigen::AlignedBox2d& box, int delta) const {
+void FloorPlanner::MarkFootprint(StaticLayer& layer, const models::FloorShadow& shadow, int delta) const {
   const double r = layer.radius + settings_.clearance;
-  const CellSpan span = CellsNear(box, r);
+  const CellSpan span = CellsNear(shadow.bounds(), r);
   for (int y = span.y0; y <= span.y1; ++y) {
     for (int x = span.x0; x <= span.x1; ++x) {
-      if (BoxDistance(box, Centre(x, y)) > r) continue;
+      if (shadow.Distance(Centre(x, y)) > r) continue;
       const int i = Index(x, y);
       layer.count[i] = static_cast<std::uint16_t>(layer.count[i] + delta);
       layer.grid[i] = layer.count[i] > 0 ? 1 : 0;
@@ -236,7 +219,9 @@ const FloorPlanner::StaticLayer& FloorPlanner::Layer(double radius) const {
   layer.grid.assign(layer.count.size(), 0);
   for (const auto& wall : walls_) MarkFootprint(layer, wall, 1);
   for (std::size_t v = 0; v < placed_.size(); ++v) {
-    if (placed_[v] && InTheWayOfRobots(bounds_[v])) MarkFootprint(layer, Footprint(bounds_[v]), 1);
+    if (placed_[v] && InTheWayOfRobots(bounds_[v])) {
+      MarkFootprint(layer, models::PartShadow(*world_->blueprint, static_cast<PartIndex>(v)), 1);
+    }
   }
   return layer;
 }
@@ -296,7 +281,7 @@ std::optional<Eigen::Vector2d> FloorPlanner::NearestFree(const Eigen::Vector2d& 
 }
 
 bool FloorPlanner::AnyStandingSpot(const std::vector<char>& cells, const Eigen::Vector2d& target, double reach,
-                                   const Eigen::AlignedBox2d* keep_clear) const {
+                                   const models::FloorShadow* keep_clear) const {
   const int cx = static_cast<int>(std::floor((target.x() - origin_.x()) / settings_.cell));
   const int cy = static_cast<int>(std::floor((target.y() - origin_.y()) / settings_.cell));
   const int range = static_cast<int>(std::ceil(reach / settings_.cell));
@@ -304,20 +289,20 @@ bool FloorPlanner::AnyStandingSpot(const std::vector<char>& cells, const Eigen::
     for (int x = std::max(0, cx - range); x <= std::min(nx_ - 1, cx + range); ++x) {
       const Eigen::Vector2d c = Centre(x, y);
       if (blocked_[Index(x, y)] || !cells[Index(x, y)] || !CanReach(c, target, reach)) continue;
-      if (keep_clear == nullptr || BoxDistance(*keep_clear, c) > settings_.radius + settings_.clearance) return true;
+      if (keep_clear == nullptr || keep_clear->Distance(c) > settings_.radius + settings_.clearance) return true;
     }
   }
   return false;
 }
 
-std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const {
+std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, const models::FloorShadow& extra) const {
   // The floor reached without `extra`, less the cells `extra` blocks (B),
   // when that leaves the rest connected, as it does when the reached cells
   // beside B are connected to each other round B within a few cells of it:
   // a way through B from any reached cell enters and leaves it at such
   // cells. Else (or when the robot stands in B) the whole floor is flooded.
   const double r = settings_.radius + settings_.clearance;
-  const CellSpan span = CellsNear(extra, r);
+  const CellSpan span = CellsNear(extra.bounds(), r);
   if (!connected_base_.Holds(from, blocked_)) {
     connected_base_ = {from, connected_.Holds(from, blocked_) ? connected_.cells : Flood(from, kNoExtraObstacle), blocked_};
   }
@@ -338,7 +323,7 @@ std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, cons
     for (int x = wx0; x <= wx1; ++x) {
       const int at = Index(x, y);
       char& c = cell(x, y);
-      const bool in_b = x >= span.x0 && x <= span.x1 && y >= span.y0 && y <= span.y1 && BoxDistance(extra, Centre(x, y)) <= r;
+      const bool in_b = x >= span.x0 && x <= span.x1 && y >= span.y0 && y <= span.y1 && extra.Distance(Centre(x, y)) <= r;
       c = in_b ? 1 : out[at] ? 0 : 2;
       if (in_b && out[at]) any_reached_in_b = true;
       if (in_b && x == sx && y == sy) return Flood(from, extra);  // it starts in B
@@ -379,15 +364,15 @@ std::vector<char> FloorPlanner::ConnectedCells(const Eigen::Vector2d& from, cons
   return out;
 }
 
-std::vector<char> FloorPlanner::Flood(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const {
+std::vector<char> FloorPlanner::Flood(const Eigen::Vector2d& from, const models::FloorShadow& extra) const {
   // 0 open, 1 reached, 2 blocked (by the grid, or within reach of `extra`)
   std::vector<char> state(blocked_.size());
   std::transform(blocked_.begin(), blocked_.end(), state.begin(), [](char b) { return static_cast<char>((b != 0) * 2); });
   const double r = settings_.radius + settings_.clearance;
-  const CellSpan span = CellsNear(extra, r);
+  const CellSpan span = CellsNear(extra.bounds(), r);
   for (int y = span.y0; y <= span.y1; ++y) {
     for (int x = span.x0; x <= span.x1; ++x) {
-      if (BoxDistance(extra, Centre(x, y)) <= r) state[Index(x, y)] = 2;
+      if (extra.Distance(Centre(x, y)) <= r) state[Index(x, y)] = 2;
     }
   }
   const int sx = std::clamp(CellOf(from.x(), 0), 0, nx_ - 1);
@@ -491,12 +476,12 @@ bool FloorPlanner::Free(const Eigen::Vector2d& p) const {
   return !blocked_[Index(x, y)];
 }
 
-bool FloorPlanner::IsGoal(int at, const Eigen::Vector2d& target, double reach, const Eigen::AlignedBox2d* keep_clear,
+bool FloorPlanner::IsGoal(int at, const Eigen::Vector2d& target, double reach, const models::FloorShadow* keep_clear,
                           const std::vector<char>* goal_cells) const {
   const Eigen::Vector2d c = Centre(at % nx_, at / nx_);
   if (!CanReach(c, target, reach)) return false;
   if (goal_cells != nullptr && !(*goal_cells)[at]) return false;
-  return keep_clear == nullptr || BoxDistance(*keep_clear, c) > settings_.radius + settings_.clearance;
+  return keep_clear == nullptr || keep_clear->Distance(c) > settings_.radius + settings_.clearance;
 }
 
 double FloorPlanner::DistanceBeyond(int at, const Eigen::Vector2d& target, double reach) const {
@@ -614,7 +599,7 @@ std::optional<int> FloorPlanner::StartCell(const Eigen::Vector2d& from) const {
 }
 
 std::vector<int> FloorPlanner::PlanCells(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach,
-                                         const Eigen::AlignedBox2d* keep_clear,
+                                         const models::FloorShadow* keep_clear,
                                          const std::vector<char>* goal_cells) const {
   const std::optional<int> start = StartCell(from);
   if (!start) return {};
@@ -624,7 +609,7 @@ std::vector<int> FloorPlanner::PlanCells(const Eigen::Vector2d& from, const Eige
 }
 
 std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const Eigen::Vector2d& target,
-                                            double reach, const Eigen::AlignedBox2d* keep_clear,
+                                            double reach, const models::FloorShadow* keep_clear,
                                             const std::vector<char>* goal_cells) const {
   const std::vector<int> cells = PlanCells(from, target, reach, keep_clear, goal_cells);
   if (cells.empty()) return std::nullopt;
@@ -764,7 +749,7 @@ bool FloorPlanner::FreeCarryingAtSomeHeading(const Eigen::Vector2d& p, const Eig
 
 std::optional<FloorPath> FloorPlanner::PlanCarrying(const Eigen::Vector2d& from, double heading,
                                                     const Eigen::Vector2d& load, const Eigen::Vector2d& target,
-                                                    double reach, const Eigen::AlignedBox2d* keep_clear,
+                                                    double reach, const models::FloorShadow* keep_clear,
                                                     const std::vector<char>* goal_cells) const {
   const double enclosing = EnclosingRadius(settings_.radius, load);
   if (enclosing <= settings_.radius) return Plan(from, target, reach, keep_clear, goal_cells);
@@ -792,7 +777,7 @@ std::optional<FloorPath> FloorPlanner::PlanCarrying(const Eigen::Vector2d& from,
 
 std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, double heading,
                                                    const Eigen::Vector2d& load, const Eigen::Vector2d& target,
-                                                   double reach, const Eigen::AlignedBox2d* keep_clear,
+                                                   double reach, const models::FloorShadow* keep_clear,
                                                    const std::vector<char>* goal_cells) const {
   constexpr int K = kHeadings;
   const double step = M_PI / K;

@@ -13,6 +13,7 @@
 #include <span>
 #include <vector>
 
+#include "models/geometry.h"
 #include "models/world.h"
 
 namespace cobuild::controller {
@@ -49,7 +50,7 @@ inline bool InTheWayOfRobots(const Eigen::AlignedBox3d& part) { return part.min(
 
 /// ConnectedCells' `extra` when no part is about to be placed: a box far off
 /// every floor.
-inline const Eigen::AlignedBox2d kNoExtraObstacle(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9));
+inline const models::FloorShadow kNoExtraObstacle(Eigen::AlignedBox2d(Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(1e9, 1e9)));
 
 /// Settings of the floor planner.
 struct PlannerSettings {
@@ -83,12 +84,12 @@ class FloorPlanner {
   /// `keep_clear` when given (the part about to be placed there); none when
   /// there is no such path.
   std::optional<FloorPath> Plan(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach,
-                                const Eigen::AlignedBox2d* keep_clear = nullptr,
+                                const models::FloorShadow* keep_clear = nullptr,
                                 const std::vector<char>* goal_cells = nullptr) const;
   /// The cells a robot at `from` can drive to when `extra` (a part about to
   /// be placed) is an obstacle too; for Plan's `goal_cells`, so that a robot
   /// never places a part from where the part then shuts it in.
-  std::vector<char> ConnectedCells(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const;
+  std::vector<char> ConnectedCells(const Eigen::Vector2d& from, const models::FloorShadow& extra) const;
   /// ConnectedCells(from, kNoExtraObstacle), kept until another `from` is
   /// asked on another floor (SetPlaced, SetParked and SetFixed change it).
   const std::vector<char>& ConnectedCellsNow(const Eigen::Vector2d& from) const;
@@ -97,7 +98,7 @@ class FloorPlanner {
   /// when given: whether a robot that can get to `cells` can place a part at
   /// `target` (Plan's goal test, without the path).
   bool AnyStandingSpot(const std::vector<char>& cells, const Eigen::Vector2d& target, double reach,
-                       const Eigen::AlignedBox2d* keep_clear) const;
+                       const models::FloorShadow* keep_clear) const;
   /// The free cells that are not among `cells` (from ConnectedCells), in
   /// their 4-connected regions, each as its cells' centres: the floor cut off
   /// from `cells`.
@@ -120,7 +121,7 @@ class FloorPlanner {
   /// robot's own radius: the load is the part it puts down there).
   std::optional<FloorPath> PlanCarrying(const Eigen::Vector2d& from, double heading, const Eigen::Vector2d& load,
                                         const Eigen::Vector2d& target, double reach,
-                                        const Eigen::AlignedBox2d* keep_clear = nullptr,
+                                        const models::FloorShadow* keep_clear = nullptr,
                                         const std::vector<char>* goal_cells = nullptr) const;
   /// Whether a robot at p with this heading and load is clear of every
   /// obstacle (the lattice's test).
@@ -185,7 +186,7 @@ class FloorPlanner {
   // Whether any cell of x0..x1 by y0..y1 (inside the grid) is an obstacle of `layer`.
   bool AnyObstacle(const StaticLayer& layer, int x0, int x1, int y0, int y1) const;
   // Counts a footprint in (delta 1) or out (-1) of a layer's cells within its radius.
-  void MarkFootprint(StaticLayer& layer, const Eigen::AlignedBox2d& box, int delta) const;
+  void MarkFootprint(StaticLayer& layer, const models::FloorShadow& shadow, int delta) const;
   // Drops what the lattice found about the states whose load a part with
   // this footprint, come or gone, may meet.
   void ForgetLatticeNear(const Eigen::AlignedBox2d& box) const;
@@ -204,7 +205,7 @@ class FloorPlanner {
   // Plan's grid cells, from the start cell (the nearest free one when the
   // robot stands on a blocked cell) to a goal cell; none when there is no way.
   std::vector<int> PlanCells(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach,
-                             const Eigen::AlignedBox2d* keep_clear, const std::vector<char>* goal_cells) const;
+                             const models::FloorShadow* keep_clear, const std::vector<char>* goal_cells) const;
   // The shortest 8-connected way over free cells (no corner cutting) from
   // `start` to a goal cell, as cell indices, start first; empty when none.
   // blocked(cell) and is_goal(cell) say which cells are free and which end it;
@@ -218,18 +219,18 @@ class FloorPlanner {
   FloorPath Shortcut(const Eigen::Vector2d& from, const std::vector<int>& cells, const FreeFn& free) const;
   // The searches' heuristic: how much farther than `reach` cell `at`'s centre is from `target` (at least 0).
   double DistanceBeyond(int at, const Eigen::Vector2d& target, double reach) const;
-  bool IsGoal(int at, const Eigen::Vector2d& target, double reach, const Eigen::AlignedBox2d* keep_clear,
+  bool IsGoal(int at, const Eigen::Vector2d& target, double reach, const models::FloorShadow* keep_clear,
               const std::vector<char>* goal_cells) const;
   std::optional<FloorPath> PlanLattice(const Eigen::Vector2d& from, double heading, const Eigen::Vector2d& load,
                                        const Eigen::Vector2d& target, double reach,
-                                       const Eigen::AlignedBox2d* keep_clear, const std::vector<char>* goal_cells) const;
+                                       const models::FloorShadow* keep_clear, const std::vector<char>* goal_cells) const;
 
   const models::World* world_;
   PlannerSettings settings_;
   Eigen::Vector2d origin_;
   int nx_{0}, ny_{0};
   std::vector<Eigen::AlignedBox3d> bounds_;  // of every part at its target pose
-  std::vector<Eigen::AlignedBox2d> walls_;   // the walls' footprints
+  std::vector<models::FloorShadow> walls_;   // the walls' shadows
   std::vector<char> placed_;
   std::vector<Eigen::Vector2d> parked_;  // SetParked's, then the fixed ones
   std::vector<Eigen::Vector2d> fixed_;
@@ -247,7 +248,7 @@ class FloorPlanner {
   // ConnectedCellsNow returned to a caller)
   mutable Connected connected_base_;
   // ConnectedCells by a flood of the whole floor
-  std::vector<char> Flood(const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) const;
+  std::vector<char> Flood(const Eigen::Vector2d& from, const models::FloorShadow& extra) const;
   mutable std::deque<StaticLayer> static_grids_;  // by radius (references stay valid)
   // The lattice's states (cell * kHeadings + heading), reused between plans:
   // a state belongs to the current plan when its stamp is the plan's.

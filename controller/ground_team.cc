@@ -46,6 +46,8 @@ GroundTeam::GroundTeam(const models::World& map)
       planner_(map),
       loaded_planner_(map, {.radius = LoadedRadius(map)}),
       part_bounds_(models::PartBounds(bp_)) {
+  part_shadows_.reserve(static_cast<std::size_t>(bp_.size()));
+  for (PartIndex v = 0; v < bp_.size(); ++v) part_shadows_.push_back(models::PartShadow(bp_, v));
   claim_timeout_ = std::max(120.0, 4.0 * models::DeliveryRoundTrip(map));
 }
 
@@ -335,7 +337,7 @@ std::vector<Eigen::Vector2d> GroundTeam::Everyone(int except_assembly, int excep
 // says so, and the robot waits too; the world never teleports it).
 std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
                                                int except_assembly, int except_delivery, PartIndex load,
-                                               const Eigen::AlignedBox2d* keep_clear, std::string* why) {
+                                               const models::FloorShadow* keep_clear, std::string* why) {
   std::vector<char> connected;
   if (!physics_) {
     const double d = (target - from).norm();
@@ -484,7 +486,7 @@ std::optional<FloorPath> GroundTeam::PlanPastNeighbours(const std::function<std:
 // out of the way first: ClearFootprint), or, with `idle_too`, any robot
 // (after they were sent out: one that did not get out keeps the part from
 // going down). The assembly robot `placer` is not counted (-1: none is).
-std::optional<RobotId> GroundTeam::WouldShutIn(const Eigen::AlignedBox2d& foot, int placer, bool idle_too) {
+std::optional<RobotId> GroundTeam::WouldShutIn(const models::FloorShadow& foot, int placer, bool idle_too) {
   ScopedTimer timed(times_.paths_s);
   planner_.SetParked({});
   const std::vector<char> after = planner_.ConnectedCells(map_.depot, foot);
@@ -517,7 +519,7 @@ std::optional<RobotId> GroundTeam::WouldShutIn(const Eigen::AlignedBox2d& foot, 
 // through a gap the disc does not pass).
 bool GroundTeam::WouldShutOut(PartIndex v) {
   ScopedTimer timed(times_.paths_s);
-  const Eigen::AlignedBox2d vfoot = models::Footprint(part_bounds_[v]);
+  const models::FloorShadow& vfoot = part_shadows_[v];
   // the parts other robots are putting down now count as down (here only):
   // two placements that each leave a spot may together leave none
   const std::vector<PartIndex> going_down = PartsGoingDown(-1);
@@ -540,8 +542,7 @@ bool GroundTeam::WouldShutOut(PartIndex v) {
   for (PartIndex u = 0; u < bp_.size() && !shut_out && !cut.isEmpty(); ++u) {
     if (u == v || placed_[u] || cut.exteriorDistance(bp_.part(u).position.head<2>()) > map_.robots.reach) continue;
     const Eigen::AlignedBox3d ub = part_bounds_[u];
-    const Eigen::AlignedBox2d ufoot = models::Footprint(ub);
-    const Eigen::AlignedBox2d* keep = InTheWayOfRobots(ub) ? &ufoot : nullptr;
+    const models::FloorShadow* keep = InTheWayOfRobots(ub) ? &part_shadows_[u] : nullptr;
     const Eigen::Vector2d target = bp_.part(u).position.head<2>();
     if (loaded_planner_.AnyStandingSpot(after, target, map_.robots.reach, keep)) continue;
     if (CarriedThere(u, keep, v)) continue;
@@ -559,7 +560,7 @@ bool GroundTeam::WouldShutOut(PartIndex v) {
 // the parts counted as down). A part in the robots' way (`keep`, its
 // footprint) is put down from where the robot, its body clear of it, still
 // has a way back to the depot once it is down, as PlanDrive asks.
-bool GroundTeam::CarriedThere(PartIndex u, const Eigen::AlignedBox2d* keep, PartIndex also) {
+bool GroundTeam::CarriedThere(PartIndex u, const models::FloorShadow* keep, PartIndex also) {
   std::vector<char> placed = placed_;
   if (also >= 0) placed[also] = 1;
   planner_.SetPlaced(placed);
@@ -613,15 +614,14 @@ bool GroundTeam::ShutInByWorkInProgress(const Eigen::Vector2d& spot, int i) {
 // before it is put down.
 void GroundTeam::ClearFootprint(PartIndex v, int placer) {
   ScopedTimer timed(times_.paths_s);
-  const Eigen::AlignedBox3d box = part_bounds_[v];
-  const Eigen::AlignedBox2d foot = models::Footprint(box);
-  if (!InTheWayOfRobots(box)) return;  // above the robots
+  const models::FloorShadow& foot = part_shadows_[v];
+  if (!InTheWayOfRobots(part_bounds_[v])) return;  // above the robots
   const double sensing = map_.robots.sensing();
   const Eigen::Vector2d at = bp_.part(v).position.head<2>();
   const char was = placed_[v];
   placed_[v] = 1;
   auto in_the_way = [&](const Eigen::Vector2d& p) {
-    return models::BoxDistance(foot, p) < loaded_planner_.radius() + 0.04 && (p - at).norm() <= sensing;
+    return foot.Distance(p) < loaded_planner_.radius() + 0.04 && (p - at).norm() <= sensing;
   };
   auto move = [&](RobotId robot, int except_a, int except_d) {
     const Eigen::Vector2d position = Spot(io_->robot(robot));
@@ -1146,9 +1146,8 @@ void GroundTeam::TryPlace(int i) {
   if (!v) return LeaveClosingFloor(i);
   const Eigen::Vector2d target = bp_.part(*v).position.head<2>();
   // stand where the part, once placed, will not be in the way of the robot
-  const Eigen::AlignedBox3d box = part_bounds_[*v];
-  const Eigen::AlignedBox2d foot = models::Footprint(box);
-  const bool low = InTheWayOfRobots(box);
+  const models::FloorShadow& foot = part_shadows_[*v];
+  const bool low = InTheWayOfRobots(part_bounds_[*v]);
   auto wait = [&](std::string why) {
     blocked_a_[i] = std::move(why);
     a.Receive(*v);  // keep it; try again soon, waiting where no placement shuts it in
@@ -1159,16 +1158,16 @@ void GroundTeam::TryPlace(int i) {
   const double body = map_.robots.radius + PlannerSettings{}.clearance;
   auto on_a_lost_robot = [&] {
     for (int k = 0; k < na(); ++k) {
-      if (lost_a_[k] && models::BoxDistance(foot, A(k).position) < map_.robots.radius) return true;
+      if (lost_a_[k] && foot.Distance(A(k).position) < map_.robots.radius) return true;
     }
     for (int j = 0; j < nd(); ++j) {
-      if (lost_d_[j] && models::BoxDistance(foot, D(j).position) < map_.robots.radius) return true;
+      if (lost_d_[j] && foot.Distance(D(j).position) < map_.robots.radius) return true;
     }
     return false;
   };
   auto on_a_robot_at_work = [&] {
     for (int k = 0; k < na(); ++k) {
-      if (k != i && A(k).working && models::BoxDistance(foot, A(k).position) < body) return true;
+      if (k != i && A(k).working && foot.Distance(A(k).position) < body) return true;
     }
     return false;
   };
@@ -1188,7 +1187,7 @@ void GroundTeam::TryPlace(int i) {
   if (physics_) {
     // nor work where a part another robot is putting down goes
     for (PartIndex u : PartsGoingDown(i)) {
-      if (InTheWayOfRobots(part_bounds_[u]) && models::BoxDistance(models::Footprint(part_bounds_[u]), path->points.back()) < body) {
+      if (InTheWayOfRobots(part_bounds_[u]) && part_shadows_[u].Distance(path->points.back()) < body) {
         return wait("a part another robot is putting down goes where it would work");
       }
     }
@@ -1230,11 +1229,10 @@ void GroundTeam::AssemblyPlaced(int i) {
   // down: the way out of a closing box is through v's place)
   if (physics_) {
     ClearFootprint(v, i);
-    const Eigen::AlignedBox3d box = part_bounds_[v];
-    if (InTheWayOfRobots(box)) {
+    if (InTheWayOfRobots(part_bounds_[v])) {
       // the placer too: its spot, chosen when it set off, may have been cut
       // off since by parts put down on the way (it then places from elsewhere)
-      if (const auto shut = WouldShutIn(models::Footprint(box), -1, true)) {
+      if (const auto shut = WouldShutIn(part_shadows_[v], -1, true)) {
         // one did not get out: v waits (the floor rules never shut a robot in)
         io_->HoldOn(Assembler(i));
         assembly_[i].Receive(v);
@@ -1276,14 +1274,15 @@ void GroundTeam::AssemblyPlaced(int i) {
 // robot stays one: a robot fits on the line between two rows' parts.
 void GroundTeam::CloseStandingRoundPart(PartIndex v) {
   if (!InTheWayOfRobots(part_bounds_[v])) return;
-  const Eigen::AlignedBox2d foot = models::Footprint(part_bounds_[v]);
+  const models::FloorShadow& foot = part_shadows_[v];
   const double near = map_.robots.radius + PlannerSettings{}.clearance;
   const double step = 0.5 * PlannerSettings{}.cell;
   planner_.SetParked({});
-  auto room_on = [&](const Eigen::AlignedBox2d& box) {
+  auto room_on = [&](const models::FloorShadow& shadow) {
+    const Eigen::AlignedBox2d& box = shadow.bounds();
     for (double y = box.min().y(); y <= box.max().y() + 1e-9; y += step) {
       for (double x = box.min().x(); x <= box.max().x() + 1e-9; x += step) {
-        if (planner_.Free({x, y})) return true;
+        if (shadow.Distance({x, y}) <= 1e-9 && planner_.Free({x, y})) return true;
       }
     }
     return false;
@@ -1292,8 +1291,8 @@ void GroundTeam::CloseStandingRoundPart(PartIndex v) {
     const Eigen::AlignedBox3d& wb = part_bounds_[w];
     if (placed_[w] || mass_.standing_closed(w) || bp_.Accessors(w).empty()) continue;
     if (wb.min().z() > kOnTheFloor || !InTheWayOfRobots(wb)) continue;
-    const Eigen::AlignedBox2d wfoot = models::Footprint(wb);
-    if (models::BoxDistance(foot, wfoot.center()) >= near + wfoot.diagonal().norm() || room_on(wfoot)) continue;
+    const models::FloorShadow& wfoot = part_shadows_[w];
+    if (foot.Distance(wfoot.bounds().center()) >= near + wfoot.bounds().diagonal().norm() || room_on(wfoot)) continue;
     ScopedTimer timed(times_.ordering_s);
     mass_.CloseStanding(w);
     masses_changed_ = true;

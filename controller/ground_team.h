@@ -150,12 +150,12 @@ class GroundTeam : public Controller {
   bool StepWithin(RobotId robot, const Eigen::Vector2d& to, double within, const std::vector<char>* goals);
   std::optional<FloorPath> PlanDrive(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double within,
                                      int except_assembly, int except_delivery, PartIndex load,
-                                     const Eigen::AlignedBox2d* keep_clear, std::string* why);
-  std::optional<RobotId> WouldShutIn(const Eigen::AlignedBox2d& foot, int placer, bool idle_too);
+                                     const models::FloorShadow* keep_clear, std::string* why);
+  std::optional<RobotId> WouldShutIn(const models::FloorShadow& foot, int placer, bool idle_too);
   bool WouldShutOut(PartIndex v);
   std::optional<FloorPath> TurnToHold(RobotId robot, PartIndex part);
   std::optional<Eigen::Vector2d> SpotToHold(const Eigen::Vector2d& near, double search, PartIndex part);
-  bool CarriedThere(PartIndex u, const Eigen::AlignedBox2d* keep, PartIndex also);
+  bool CarriedThere(PartIndex u, const models::FloorShadow* keep, PartIndex also);
   std::vector<PartIndex> PartsGoingDown(int except) const;
   bool ShutInByWorkInProgress(const Eigen::Vector2d& spot, int i);
   void ClearFootprint(PartIndex v, int placer);
@@ -199,6 +199,7 @@ class GroundTeam : public Controller {
   std::vector<char> placed_;     // the parts the team knows are placed
   std::vector<double> retry_at_;  // when each assembly robot's pending retry wakes it (RetryLater)
   std::vector<Eigen::AlignedBox3d> part_bounds_;
+  std::vector<models::FloorShadow> part_shadows_;  // what each part covers of the floor
   std::vector<char> lasting_empty_, lasting_loaded_;  // floor cells connected to the depot when all is built
 };
 

@@ -408,13 +408,13 @@ class Simulation final : public controller::RobotWorld {
   std::optional<RobotId> RobotUnder(PartIndex v) const {
     const Eigen::AlignedBox3d box = part_bounds_[v];
     if (!controller::InTheWayOfRobots(box)) return std::nullopt;
-    const Eigen::AlignedBox2d foot = models::Footprint(box);
+    const models::FloorShadow foot = models::PartShadow(bp_, v);
     for (int t = 0; t < 2; ++t) {
       const std::vector<Body>& team = t == 0 ? assembly_ : delivery_;
       for (std::size_t k = 0; k < team.size(); ++k) {
         const RobotState& s = team[k].state;
         for (const Eigen::Vector2d& p : {s.position, s.moving ? s.destination : s.position}) {
-          if (models::BoxDistance(foot, p) < world_.robots.radius) {
+          if (foot.Distance(p) < world_.robots.radius) {
             return RobotId{t == 0 ? Team::kAssembly : Team::kDelivery, static_cast<int>(k)};
           }
         }
@@ -427,13 +427,13 @@ class Simulation final : public controller::RobotWorld {
   // once down, would meet, if any. An assembly robot's parts are stowed as
   // its sweeps have them: only the one it places is carried out with it.
   std::optional<std::pair<RobotId, PartIndex>> LoadInTheWay(PartIndex v) {
-    const Eigen::AlignedBox2d foot = models::Footprint(part_bounds_[v]);
+    const models::FloorShadow foot = models::PartShadow(bp_, v);
     std::vector<char> with_v(placed_.begin(), placed_.end());
     with_v[v] = 1;
     auto meets = [&](const Body& b, PartIndex load) {
       const double near = 0.5 * models::ShapeBounds(bp_.type_of(load).shape).sizes().head<2>().norm() + 0.01;
       for (const Eigen::Vector2d& p : {b.state.position, b.state.moving ? b.state.destination : b.state.position}) {
-        if (models::BoxDistance(foot, p) <= near && referee_.CheckHold(with_v, p, load, b.state.heading)) return true;
+        if (foot.Distance(p) <= near && referee_.CheckHold(with_v, p, load, b.state.heading)) return true;
       }
       return false;
     };

@@ -277,8 +277,8 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
     controller::FloorPlanner loaded(world, {.radius = controller::LoadedRadius(world)});
     const std::vector<Eigen::AlignedBox3d>& bounds = models::PartBounds(bp);
     std::vector<char> placed(bp.size(), 0);
-    auto keep_clear = [&](PartIndex v, Eigen::AlignedBox2d* foot) -> const Eigen::AlignedBox2d* {
-      *foot = models::Footprint(bounds[v]);
+    auto keep_clear = [&](PartIndex v, models::FloorShadow* foot) -> const models::FloorShadow* {
+      *foot = models::PartShadow(bp, v);
       return controller::InTheWayOfRobots(bounds[v]) ? foot : nullptr;
     };
     // the run's robot model: where a robot with any load fits (a disc round
@@ -287,7 +287,7 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
     // `extra` (a part about to go down) placed too
     controller::FloorPlanner body(world);
     auto reaches = [&](const std::vector<char>& cells, PartIndex v, PartIndex extra) {
-      Eigen::AlignedBox2d foot;
+      models::FloorShadow foot;
       const Eigen::Vector2d target = bp.part(v).position.head<2>();
       if (loaded.AnyStandingSpot(cells, target, world.robots.reach, keep_clear(v, &foot))) return true;
       if (extra >= 0) placed[extra] = 1;
@@ -315,8 +315,8 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
         if (!reached[k]) continue;
         const PartIndex v = candidates[k];
         if (!fallback) fallback = v;
-        Eigen::AlignedBox2d foot;
-        const Eigen::AlignedBox2d* clear = keep_clear(v, &foot);
+        models::FloorShadow foot;
+        const models::FloorShadow* clear = keep_clear(v, &foot);
         // without a footprint in the way, v's placement leaves the floor as it is
         if (clear == nullptr) {
           next = v;

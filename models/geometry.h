@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "models/world.h"
@@ -17,6 +18,41 @@ const std::vector<Eigen::AlignedBox3d>& PartBounds(const Blueprint& blueprint);
 Eigen::AlignedBox3d WallBounds(const Wall& wall);
 /// The floor footprint of a box (its x-y extent).
 inline Eigen::AlignedBox2d Footprint(const Eigen::AlignedBox3d& box) { return {box.min().head<2>(), box.max().head<2>()}; }
+/// What a part or a wall covers of the floor: the shadow of its box at its
+/// pose (the convex hull of the x-y of the box's eight corners), a convex
+/// polygon. A shadow whose hull is its bounding box (no turn but by quarter
+/// turns about z) keeps box arithmetic, so axis-aligned worlds get the
+/// answers of their bounding boxes exactly.
+class FloorShadow {
+ public:
+  FloorShadow() = default;
+  /// An axis-aligned rectangle.
+  explicit FloorShadow(const Eigen::AlignedBox2d& box);
+  /// The shadow of the box `local` (in the frame of the pose) at a pose.
+  FloorShadow(const Eigen::AlignedBox3d& local, const Eigen::Vector3d& position, const Eigen::Quaterniond& rotation);
+
+  /// The bounding box of the shadow.
+  const Eigen::AlignedBox2d& bounds() const { return bounds_; }
+  /// Whether the shadow is its bounding box.
+  bool aligned() const { return aligned_; }
+  /// The vertices, counter-clockwise (the bounding box's four when aligned).
+  std::span<const Eigen::Vector2d> vertices() const { return vertices_; }
+  /// The distance from p to the shadow (0 on or inside it).
+  double Distance(const Eigen::Vector2d& p) const;
+  /// Whether the segment a-b passes through the inside of the shadow (a
+  /// segment that only touches its edge does not).
+  bool SegmentCrosses(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+
+ private:
+  std::vector<Eigen::Vector2d> vertices_;
+  Eigen::AlignedBox2d bounds_;
+  bool aligned_{true};
+};
+/// Part v's floor shadow at its target pose.
+FloorShadow PartShadow(const Blueprint& blueprint, PartIndex v);
+/// A wall's floor shadow.
+FloorShadow WallShadow(const Wall& wall);
+
 /// The gap between two boxes along each axis (0 where they overlap); its
 /// norm is their distance.
 template <int N>

@@ -4,6 +4,7 @@ add_executable(cobuild_tests
   models/atomic_file_test.cc
   models/blueprint_test.cc
   models/blueprint_writer_test.cc
+  models/geometry_test.cc
   models/json_writer_test.cc
   models/yaml_loader_test.cc
   controller/controller_test.cc

@@ -146,9 +146,9 @@ TEST(FloorPlanner, ConnectedCellsAnswersAsAFloodOfTheWholeFloor) {
   const int n = static_cast<int>(centres.size()), ny = n / nx;
   const double cell = centres[1].x() - centres[0].x();
   const double grow = planner.radius() + PlannerSettings{}.clearance;
-  auto reference = [&](const Eigen::Vector2d& from, const Eigen::AlignedBox2d& extra) {
+  auto reference = [&](const Eigen::Vector2d& from, const models::FloorShadow& extra) {
     std::vector<char> open(n), reached(n, 0);
-    for (int i = 0; i < n; ++i) open[i] = planner.Free(centres[i]) && models::BoxDistance(extra, centres[i]) > grow;
+    for (int i = 0; i < n; ++i) open[i] = planner.Free(centres[i]) && extra.Distance(centres[i]) > grow;
     const int sx = std::clamp(static_cast<int>(std::floor((from.x() - centres[0].x()) / cell + 0.5)), 0, nx - 1);
     const int sy = std::clamp(static_cast<int>(std::floor((from.y() - centres[0].y()) / cell + 0.5)), 0, ny - 1);
     std::vector<int> stack{sy * nx + sx};
@@ -170,10 +170,14 @@ TEST(FloorPlanner, ConnectedCellsAnswersAsAFloodOfTheWholeFloor) {
   int asked = 0, cut = 0, split = 0;
   for (models::PartIndex v = w.blueprint->size() - 1; v >= 0; --v) {  // the door (the first parts) last
     for (const Eigen::Vector2d& from : froms) {
-      // the next parts to go down (v's footprint among them), a far box and a wide one
-      std::vector<Eigen::AlignedBox2d> extras{kNoExtraObstacle, {Eigen::Vector2d(-3.0, -0.2), Eigen::Vector2d(1.5, 0.2)}};
-      for (models::PartIndex u = v; u >= 0 && u > v - 4; --u) extras.push_back(models::Footprint(w.blueprint->part_bounds()[u]));
-      for (const Eigen::AlignedBox2d& extra : extras) {
+      // the next parts to go down (v's footprint among them), a far box, a
+      // wide one and a board turned by 30 degrees across the floor
+      std::vector<models::FloorShadow> extras{
+          kNoExtraObstacle, models::FloorShadow(Eigen::AlignedBox2d(Eigen::Vector2d(-3.0, -0.2), Eigen::Vector2d(1.5, 0.2))),
+          models::FloorShadow(Eigen::AlignedBox3d(Eigen::Vector3d(-1.2, -0.1, 0), Eigen::Vector3d(1.2, 0.1, 0.1)),
+                              Eigen::Vector3d(-0.5, 0.3, 0), Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ())))};
+      for (models::PartIndex u = v; u >= 0 && u > v - 4; --u) extras.push_back(models::PartShadow(*w.blueprint, u));
+      for (const models::FloorShadow& extra : extras) {
         const std::vector<char> got = planner.ConnectedCells(from, extra);
         ASSERT_EQ(got, reference(from, extra)) << "before " << w.blueprint->part(v).id << " from " << from.transpose();
         // cells lost: under the part (B), or beyond it (the floor cut in two)
@@ -181,7 +185,7 @@ TEST(FloorPlanner, ConnectedCellsAnswersAsAFloodOfTheWholeFloor) {
         bool under = false, beyond = false;
         for (int i = 0; i < n; ++i) {
           if (!now[i] || got[i]) continue;
-          (models::BoxDistance(extra, centres[i]) <= grow ? under : beyond) = true;
+          (extra.Distance(centres[i]) <= grow ? under : beyond) = true;
         }
         cut += under && !beyond;
         split += beyond;

@@ -761,5 +761,16 @@ TEST(Run, CylinderColumnsCarryBeams) {
   }
 }
 
+// tests/data/worlds/turned_corridor.yaml: walls and parts turned 25 degrees
+// off the axes. The floor is what they cover (their shadows), not their
+// bounding boxes, which fill the corridor: validate finds every part
+// reachable and the robots build it.
+TEST(Run, ACorridorTurnedOffTheAxesIsTheCorridorItIs) {
+  const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/turned_corridor.yaml");
+  const ValidationReport v = ValidateWorld(world, {});
+  EXPECT_TRUE(v.unreachable.empty()) << v.unreachable.front();
+  for (const Team& team : {Team{1, 1, 1}, Team{1, 1, 2}, Team{1, 2, 3}, Team{1, 1, 1, "centralized"}}) ExpectBuilt(world, team);
+}
+
 }  // namespace
 }  // namespace cobuild::engine
