@@ -505,9 +505,9 @@ std::optional<RobotId> GroundTeam::WouldShutIn(const models::FloorShadow& foot, 
   return std::nullopt;
 }
 
-// Whether putting v down now would leave a part nearby, not yet placed,
-// that a robot with a load can drive to and place now with no way to it
-// after. The floor only closes as parts go down, so such a part could never
+// Whether putting v down now would leave a part nearby, not yet placed and
+// not needing v, that a robot with a load can drive to and place now with
+// no way to it after. The floor only closes as parts go down, so such a part could never
 // be placed. The reachability graph says where a part can be reached from,
 // not whether a loaded robot can get there or fits there (a board's place
 // between two laid boards is too narrow for a robot carrying one; the back
@@ -539,14 +539,29 @@ bool GroundTeam::WouldShutOut(PartIndex v) {
   }
   const Eigen::AlignedBox2d cut = loaded_planner_.CellBounds(lost);
   bool shut_out = false;
-  for (PartIndex u = 0; u < bp_.size() && !shut_out && !cut.isEmpty(); ++u) {
-    if (u == v || placed_[u] || cut.exteriorDistance(bp_.part(u).position.head<2>()) > map_.robots.reach) continue;
+  std::vector<char> needs_v;  // the parts that need v (Gp), once a part is near the cut
+  auto parents_placed = [&](PartIndex u) {
+    const auto parents = bp_.GpParents(u);
+    return std::all_of(parents.begin(), parents.end(), [&](PartIndex w) { return placed_[w] != 0; });
+  };
+  for (PartIndex u = 0; u < bp_.size() && !shut_out; ++u) {
+    if (u == v || placed_[u]) continue;
+    const bool near_cut = !cut.isEmpty() && cut.exteriorDistance(bp_.part(u).position.head<2>()) <= map_.robots.reach;
+    // a part the disc reaches nowhere now is reached, if at all, by a robot
+    // carrying it at the lattice's headings, through gaps v may narrow
+    // wherever it stands: asked about when it may go down now
+    if (!near_cut && !parents_placed(u)) continue;
     const Eigen::AlignedBox3d ub = part_bounds_[u];
     const models::FloorShadow* keep = InTheWayOfRobots(ub) ? &part_shadows_[u] : nullptr;
     const Eigen::Vector2d target = bp_.part(u).position.head<2>();
-    if (loaded_planner_.AnyStandingSpot(after, target, map_.robots.reach, keep)) continue;
+    const bool disc_before = loaded_planner_.AnyStandingSpot(before, target, map_.robots.reach, keep);
+    if (!near_cut && disc_before) continue;
+    // a part that needs v goes down after it, whatever v waits for
+    if (needs_v.empty()) needs_v = models::GpDescendantMask(bp_, v);
+    if (needs_v[u]) continue;
+    if (near_cut && loaded_planner_.AnyStandingSpot(after, target, map_.robots.reach, keep)) continue;
     if (CarriedThere(u, keep, v)) continue;
-    shut_out = loaded_planner_.AnyStandingSpot(before, target, map_.robots.reach, keep) || CarriedThere(u, keep, -1);
+    shut_out = disc_before || CarriedThere(u, keep, -1);
   }
   for (PartIndex u : going_down) placed_[u] = 0;
   loaded_planner_.SetPlaced(placed_);  // without the parts going down

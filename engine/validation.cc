@@ -134,19 +134,6 @@ std::vector<PartIndex> Ancestors(const models::Blueprint& bp, PartIndex v) {
   return out;
 }
 
-std::vector<char> DescendantMask(const models::Blueprint& bp, PartIndex u) {
-  std::vector<char> mask(bp.size(), 0);
-  std::vector<PartIndex> stack{u};
-  while (!stack.empty()) {
-    const PartIndex x = stack.back();
-    stack.pop_back();
-    if (mask[x]) continue;
-    mask[x] = 1;
-    for (PartIndex c : bp.GpChildren(x)) stack.push_back(c);
-  }
-  return mask;
-}
-
 // From nothing placed, places `support` (any order: Add does not check),
 // then checks v locally.
 CheckResult StandsOn(Structure& s, const std::vector<PartIndex>& support, PartIndex v) {
@@ -177,7 +164,7 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
     report.unstable_checks.push_back({v, ancestors[v]});
     if (options.suggest_supports) {
       // candidates: parts within two contact hops that are neither above v in Gp nor already below it
-      const std::vector<char> below_v = DescendantMask(bp, v);
+      const std::vector<char> below_v = models::GpDescendantMask(bp, v);
       std::vector<PartIndex> candidates;
       std::vector<char> seen(bp.size(), 0);
       seen[v] = 1;
@@ -218,7 +205,7 @@ ValidationReport ValidateWorld(const models::World& world, const PhysicalValidat
   // 2. necessity: each edge (u, v); v's ancestors without u and what depends on u
   for (PartIndex v = 0; v < bp.size(); ++v) {
     for (PartIndex u : bp.GpParents(v)) {
-      const std::vector<char> below_u = DescendantMask(bp, u);
+      const std::vector<char> below_u = models::GpDescendantMask(bp, u);
       std::vector<PartIndex> support;
       for (PartIndex a : ancestors[v]) {
         if (!below_u[a]) support.push_back(a);

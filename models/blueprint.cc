@@ -388,4 +388,17 @@ Blueprint Blueprint::Build(BlueprintSpec spec) {
   return bp;
 }
 
+std::vector<char> GpDescendantMask(const Blueprint& bp, PartIndex u) {
+  std::vector<char> mask(static_cast<std::size_t>(bp.size()), 0);
+  std::vector<PartIndex> stack{u};
+  while (!stack.empty()) {
+    const PartIndex x = stack.back();
+    stack.pop_back();
+    if (mask[x]) continue;
+    mask[x] = 1;
+    for (PartIndex c : bp.GpChildren(x)) stack.push_back(c);
+  }
+  return mask;
+}
+
 }  // namespace cobuild::models

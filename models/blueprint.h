@@ -179,4 +179,8 @@ class Blueprint {
   std::vector<Eigen::AlignedBox3d> part_bounds_;
 };
 
+/// Which parts need u, directly or through the parts they need (Gp), u
+/// among them: a mask by part.
+std::vector<char> GpDescendantMask(const Blueprint& blueprint, PartIndex u);
+
 }  // namespace cobuild::models

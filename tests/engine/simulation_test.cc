@@ -769,7 +769,22 @@ TEST(Run, ACorridorTurnedOffTheAxesIsTheCorridorItIs) {
   const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/turned_corridor.yaml");
   const ValidationReport v = ValidateWorld(world, {});
   EXPECT_TRUE(v.unreachable.empty()) << v.unreachable.front();
-  for (const Team& team : {Team{1, 1, 1}, Team{1, 1, 2}, Team{1, 2, 3}, Team{1, 1, 1, "centralized"}}) ExpectBuilt(world, team);
+  for (const Team& team : {Team{1, 1, 1}, Team{1, 1, 2}, Team{1, 2, 3}, Team{2, 2, 1}, Team{1, 1, 1, "centralized"}}) {
+    ExpectBuilt(world, team);
+  }
+}
+
+// tests/data/worlds/post_before_a_wide_slab.yaml: a post that narrows the
+// way of a wide load far behind it (beyond the reach of the floor it cuts
+// off) waits for that load's part; validate and the run agree.
+TEST(Run, APostThatNarrowsAWideLoadsWayWaitsForIt) {
+  const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/post_before_a_wide_slab.yaml");
+  EXPECT_TRUE(ValidateWorld(world, {}).ok);
+  for (const Team& team : {Team{1, 1, 1}, Team{1, 1, 2}, Team{2, 2, 3}, Team{1, 1, 1, "centralized"}}) {
+    const RunReport r = ExpectBuilt(world, team);
+    ASSERT_EQ(r.placements.size(), 2u);
+    EXPECT_EQ(r.placements.front().part, "w") << RunSummary(r);
+  }
 }
 
 }  // namespace
