@@ -41,7 +41,8 @@ void AddClosingFloor(const models::World& world, const std::vector<Eigen::Aligne
   std::vector<Eigen::Vector2d> outside;  // the lasting floor's cells
   for (const auto& region : built.RegionsOutside(not_lasting)) outside.insert(outside.end(), region.begin(), region.end());
   auto meets = [&](const models::FloorShadow& foot, const std::vector<Eigen::Vector2d>& centres) {
-    return std::any_of(centres.begin(), centres.end(), [&](const Eigen::Vector2d& c) { return foot.Distance(c) <= margin; });
+    return std::any_of(centres.begin(), centres.end(),
+                       [&](const Eigen::Vector2d& c) { return foot.Distance(c) <= margin; });
   };
   for (const auto& region : cut_off) {
     if (!std::any_of(region.begin(), region.end(), [&](const Eigen::Vector2d& c) { return bare.InCells(open, c); })) {

@@ -505,11 +505,14 @@ std::optional<RobotId> GroundTeam::WouldShutIn(const models::FloorShadow& foot, 
   return std::nullopt;
 }
 
-// Whether putting v down now would leave a part nearby, not yet placed and
-// not needing v, that a robot with a load can drive to and place now with
-// no way to it after. The floor only closes as parts go down, so such a part could never
-// be placed. The reachability graph says where a part can be reached from,
-// not whether a loaded robot can get there or fits there (a board's place
+// Whether putting v down now would leave a part not yet placed and not
+// needing v, that a robot with a load can drive to and place now, with no
+// way to it after: a part within reach of the floor v cuts off, or one that
+// may go down now and that only a robot carrying it at the lattice's
+// headings reaches (v may narrow its way anywhere). The floor only closes
+// as parts go down, so such a part could never be placed. The reachability
+// graph says where a part can be reached from, not whether a loaded robot
+// can get there or fits there (a board's place
 // between two laid boards is too narrow for a robot carrying one; the back
 // of a box that fills a hallway's end is cut off by its front): so v waits
 // until that part is placed. A part has a spot when the disc round the
@@ -539,7 +542,7 @@ bool GroundTeam::WouldShutOut(PartIndex v) {
   }
   const Eigen::AlignedBox2d cut = loaded_planner_.CellBounds(lost);
   bool shut_out = false;
-  std::vector<char> needs_v;  // the parts that need v (Gp), once a part is near the cut
+  std::vector<char> needs_v;  // the parts that need v (Gp), once a part is asked about
   auto parents_placed = [&](PartIndex u) {
     const auto parents = bp_.GpParents(u);
     return std::all_of(parents.begin(), parents.end(), [&](PartIndex w) { return placed_[w] != 0; });
