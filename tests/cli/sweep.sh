@@ -33,13 +33,14 @@ cmp "$work/j1/runs.csv" "$work/j2/runs.csv"
 # a worker killed mid-run: its run is 'crashed' (exit 1); the next sweep runs it again
 "$cobuild" sweep "$world" "${args[@]}" --out "$work/k" -j 1 > "$work/k.out" 2>&1 &
 parent=$!
-for _ in $(seq 200); do
+# (a worker found may finish before the signal: then the next one is killed)
+killed=
+for _ in $(seq 500); do
   child=$(pgrep -P "$parent" || true)
-  [ -n "$child" ] && break
+  if [ -n "$child" ] && kill -9 $child 2> /dev/null; then killed=1; break; fi
   sleep 0.02
 done
-[ -n "$child" ]
-kill -9 "$child"
+[ -n "$killed" ]
 if wait "$parent"; then echo "a sweep with a killed worker passed"; exit 1; fi
 grep -q 'the worker died without a result (signal 9)' "$work/k.out"
 grep -q ',crashed,' "$work/k/runs.csv"

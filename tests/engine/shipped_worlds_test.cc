@@ -5,6 +5,8 @@
 #include <tuple>
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
 
 #include "engine/run.h"
 #include "engine/validation.h"
@@ -90,6 +92,63 @@ TEST(ShippedWorlds, BuildCompletelyWithoutViolations) {
           for (int placed : r.placed_by) EXPECT_NEAR(placed, r.placed / 3.0, r.placed / 12.0) << RunSummary(r);
         }
       }
+    }
+  }
+}
+
+// `world` turned by `degrees` about the z axis through the origin: its
+// parts, walls, depot and site (the bounding box of the turned site).
+models::World Turned(models::World world, double degrees) {
+  const Eigen::AngleAxisd turn(degrees * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+  const Eigen::Quaterniond q(turn);
+  const models::Blueprint& bp = *world.blueprint;
+  models::BlueprintSpec spec{bp.name(), bp.types(), std::vector<models::SourceLocation>(bp.types().size()), {}, {}};
+  for (models::PartIndex v = 0; v < bp.size(); ++v) {
+    const models::Part& part = bp.part(v);
+    models::PartSpec& s = spec.parts.emplace_back();
+    s.id = part.id;
+    s.type = bp.type_of(v).name;
+    s.position = turn * part.position;
+    s.rotation = q * part.rotation;
+    for (models::PartIndex u : part.needs) s.needs.push_back(bp.part(u).id);
+    s.entry = part.entry;
+    s.has_access_from = true;
+    for (models::PartIndex u : part.access_from) s.access_from.push_back(bp.part(u).id);
+    s.fasten = part.fasten;
+  }
+  world.blueprint = std::make_shared<const models::Blueprint>(models::Blueprint::Build(std::move(spec)));
+  for (models::Wall& wall : world.walls) {
+    wall.position = turn * wall.position;
+    wall.rotation = q * wall.rotation;
+  }
+  const Eigen::Rotation2Dd flat(turn.angle());
+  world.depot = flat * world.depot;
+  Eigen::AlignedBox2d site;
+  for (const Eigen::Vector2d& c : {world.site.min, world.site.max, Eigen::Vector2d(world.site.min.x(), world.site.max.y()),
+                                   Eigen::Vector2d(world.site.max.x(), world.site.min.y())}) {
+    site.extend(flat * c);
+  }
+  world.site.min = site.min();
+  world.site.max = site.max();
+  return world;
+}
+
+// The shipped worlds turned 30 degrees off the axes: the floor is what the
+// walls and parts cover, so they validate and build as they do unturned
+// (the board rows and both boxes stopped stuck with no part placed when
+// walls and parts were taken for their bounding boxes; the board box, with
+// no walls, was built). The airplane is left out for time.
+TEST(ShippedWorlds, TurnedOffTheAxesTheyStillBuild) {
+  for (const Shipped& w : ShippedWorlds()) {
+    if (w.generator == "airplane") continue;
+    const models::World world = Turned(models::LoadWorldFile(kSource + "/" + w.file), 30.0);
+    EXPECT_TRUE(ValidateWorld(world, {}).ok) << w.file;
+    for (const auto& [a, d] : {std::pair{1, 1}, std::pair{3, 2}}) {
+      RunOptions options;
+      options.assembly = a;
+      options.delivery = d;
+      const RunReport r = RunConstruction(world, options);
+      EXPECT_TRUE(r.ok()) << w.file << " turned: " << RunSummary(r);
     }
   }
 }
