@@ -46,14 +46,15 @@ GroundTeam::GroundTeam(const models::World& map)
       planner_(map),
       loaded_planner_(map, {.radius = LoadedRadius(map)}),
       part_bounds_(models::PartBounds(bp_)) {
-  part_shadows_.reserve(static_cast<std::size_t>(bp_.size()));
-  for (PartIndex v = 0; v < bp_.size(); ++v) part_shadows_.push_back(models::PartShadow(bp_, v));
   claim_timeout_ = std::max(120.0, 4.0 * models::DeliveryRoundTrip(map));
 }
 
 void GroundTeam::Start(RobotWorld& io) {
   io_ = &io;
   physics_ = io.floor_checked();
+  // the floor rules that ask what a part covers run only on a checked floor
+  part_shadows_.clear();
+  for (PartIndex v = 0; physics_ && v < bp_.size(); ++v) part_shadows_.push_back(models::PartShadow(bp_, v));
   placed_.assign(bp_.size(), 0);
   const int na = io.team_size(Team::kAssembly), nd = io.team_size(Team::kDelivery);
   blocked_a_.assign(na, "");
@@ -1164,7 +1165,7 @@ void GroundTeam::TryPlace(int i) {
   if (!v) return LeaveClosingFloor(i);
   const Eigen::Vector2d target = bp_.part(*v).position.head<2>();
   // stand where the part, once placed, will not be in the way of the robot
-  const models::FloorShadow& foot = part_shadows_[*v];
+  const models::FloorShadow& foot = physics_ ? part_shadows_[*v] : kNoExtraObstacle;  // asked on a checked floor only
   const bool low = InTheWayOfRobots(part_bounds_[*v]);
   auto wait = [&](std::string why) {
     blocked_a_[i] = std::move(why);

@@ -199,7 +199,7 @@ class GroundTeam : public Controller {
   std::vector<char> placed_;     // the parts the team knows are placed
   std::vector<double> retry_at_;  // when each assembly robot's pending retry wakes it (RetryLater)
   std::vector<Eigen::AlignedBox3d> part_bounds_;
-  std::vector<models::FloorShadow> part_shadows_;  // what each part covers of the floor
+  std::vector<models::FloorShadow> part_shadows_;  // what each part covers of the floor (physics on)
   std::vector<char> lasting_empty_, lasting_loaded_;  // floor cells connected to the depot when all is built
 };
 
