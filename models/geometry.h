@@ -20,8 +20,8 @@ Eigen::AlignedBox3d WallBounds(const Wall& wall);
 inline Eigen::AlignedBox2d Footprint(const Eigen::AlignedBox3d& box) { return {box.min().head<2>(), box.max().head<2>()}; }
 /// What a part or a wall covers of the floor: the shadow of its box at its
 /// pose (the convex hull of the x-y of the box's eight corners), a convex
-/// polygon. A shadow whose hull is its bounding box (no turn but by quarter
-/// turns about z) keeps box arithmetic, so axis-aligned worlds get the
+/// polygon. A shadow whose hull is its bounding box (a pose turned by
+/// quarter turns only) keeps box arithmetic, so axis-aligned worlds get the
 /// answers of their bounding boxes exactly.
 class FloorShadow {
  public:
