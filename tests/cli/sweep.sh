@@ -33,11 +33,22 @@ cmp "$work/j1/runs.csv" "$work/j2/runs.csv"
 # a worker killed mid-run: its run is 'crashed' (exit 1); the next sweep runs it again
 "$cobuild" sweep "$world" "${args[@]}" --out "$work/k" -j 1 > "$work/k.out" 2>&1 &
 parent=$!
-# (a worker found may finish before the signal: then the next one is killed)
+# A worker found may finish before the signal, and a finished worker not yet
+# reaped still takes SIGKILL without dying of it. So each worker found is
+# stopped first and killed only once it shows as stopped (T), never when it
+# has exited (Z) or is gone; then the next worker is tried.
+state() { ps -o stat= -p "$1" 2> /dev/null | cut -c1; }
 killed=
 for _ in $(seq 500); do
-  child=$(pgrep -P "$parent" || true)
-  if [ -n "$child" ] && kill -9 $child 2> /dev/null; then killed=1; break; fi
+  for child in $(pgrep -P "$parent" || true); do
+    kill -STOP "$child" 2> /dev/null || continue
+    s=$(state "$child")
+    for _ in $(seq 100); do
+      case "$s" in T|Z|'') break ;; esac
+      sleep 0.01; s=$(state "$child")
+    done
+    if [ "$s" = T ]; then kill -9 "$child"; killed=1; break 2; fi
+  done
   sleep 0.02
 done
 [ -n "$killed" ]
