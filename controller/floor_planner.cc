@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <tuple>
 
@@ -608,12 +609,71 @@ std::vector<int> FloorPlanner::PlanCells(const Eigen::Vector2d& from, const Eige
       [&](int at) { return IsGoal(at, target, reach, keep_clear, goal_cells); }, target, reach);
 }
 
+FloorPlanner::KnownPlan FloorPlanner::Query(int kind, const Eigen::Vector2d& from, const Eigen::Vector2d& target,
+                                            double reach, const Eigen::Vector2d& load, double heading,
+                                            const models::FloorShadow* keep_clear,
+                                            const std::vector<char>* goal_cells) const {
+  KnownPlan q;
+  q.numbers = {static_cast<double>(kind), from.x(), from.y(), target.x(), target.y(), reach, load.x(), load.y(), heading};
+  if (keep_clear == nullptr) {
+    q.numbers.push_back(-1.0);
+  } else {
+    q.numbers.insert(q.numbers.end(), {static_cast<double>(keep_clear->vertices().size()), keep_clear->aligned() ? 1.0 : 0.0});
+    for (const Eigen::Vector2d& v : keep_clear->vertices()) q.numbers.insert(q.numbers.end(), {v.x(), v.y()});
+  }
+  for (const Eigen::Vector2d& r : parked_) q.numbers.insert(q.numbers.end(), {r.x(), r.y()});
+  // FNV-1a over the numbers' bits (compared bit for bit, as the hash reads them)
+  std::uint64_t h = 1469598103934665603ull;
+  for (const double x : q.numbers) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    h = (h ^ bits) * 1099511628211ull;
+  }
+  q.hash = h ^ static_cast<std::uint64_t>(goal_cells != nullptr);
+  return q;
+}
+
+const FloorPlanner::KnownPlan* FloorPlanner::Known(const KnownPlan& q, const std::vector<char>* goal_cells) const {
+  for (const KnownPlan& k : known_) {
+    if (k.hash == q.hash && k.numbers.size() == q.numbers.size() &&
+        std::memcmp(k.numbers.data(), q.numbers.data(), q.numbers.size() * sizeof(double)) == 0 &&
+        (k.goals != nullptr) == (goal_cells != nullptr) && *k.placed == placed_ &&
+        (goal_cells == nullptr || *k.goals == *goal_cells)) {
+      return &k;
+    }
+  }
+  return nullptr;
+}
+
+const std::optional<FloorPath>& FloorPlanner::Remember(KnownPlan q, const std::vector<char>* goal_cells,
+                                                       std::optional<FloorPath> path) const {
+  // plans asked in a row mostly share the placed parts and goal cells: one copy for them
+  const KnownPlan* last = known_.empty() ? nullptr : &known_[(known_next_ + known_.size() - 1) % known_.size()];
+  q.placed = last != nullptr && *last->placed == placed_ ? last->placed : std::make_shared<const std::vector<char>>(placed_);
+  if (goal_cells != nullptr) {
+    q.goals = last != nullptr && last->goals != nullptr && *last->goals == *goal_cells
+                  ? last->goals
+                  : std::make_shared<const std::vector<char>>(*goal_cells);
+  }
+  q.path = std::move(path);
+  if (known_.size() < kKnownPlans) {
+    known_.push_back(std::move(q));
+    return known_.back().path;
+  }
+  KnownPlan& slot = known_[known_next_];
+  known_next_ = (known_next_ + 1) % kKnownPlans;
+  slot = std::move(q);
+  return slot.path;
+}
+
 std::optional<FloorPath> FloorPlanner::Plan(const Eigen::Vector2d& from, const Eigen::Vector2d& target,
                                             double reach, const models::FloorShadow* keep_clear,
                                             const std::vector<char>* goal_cells) const {
+  KnownPlan query = Query(0, from, target, reach, Eigen::Vector2d::Zero(), 0.0, keep_clear, goal_cells);
+  if (const KnownPlan* known = Known(query, goal_cells)) return known->path;
   const std::vector<int> cells = PlanCells(from, target, reach, keep_clear, goal_cells);
-  if (cells.empty()) return std::nullopt;
-  return Shortcut(from, cells, [&](const Eigen::Vector2d& p) { return Free(p); });
+  if (cells.empty()) return Remember(std::move(query), goal_cells, std::nullopt);
+  return Shortcut(from, cells, [&](const Eigen::Vector2d& p) { return Free(p); });  // quickly found again
 }
 
 bool FloorPlanner::Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach) const {
@@ -753,6 +813,19 @@ std::optional<FloorPath> FloorPlanner::PlanCarrying(const Eigen::Vector2d& from,
                                                     const std::vector<char>* goal_cells) const {
   const double enclosing = EnclosingRadius(settings_.radius, load);
   if (enclosing <= settings_.radius) return Plan(from, target, reach, keep_clear, goal_cells);
+  KnownPlan query = Query(1, from, target, reach, load, heading, keep_clear, goal_cells);
+  if (const KnownPlan* known = Known(query, goal_cells)) return known->path;
+  bool lattice = false;
+  std::optional<FloorPath> path = PlanCarryingOnce(from, heading, load, target, reach, keep_clear, goal_cells, &lattice);
+  if (path && !lattice) return path;  // the disc's way: quickly found again
+  return Remember(std::move(query), goal_cells, std::move(path));
+}
+
+std::optional<FloorPath> FloorPlanner::PlanCarryingOnce(const Eigen::Vector2d& from, double heading,
+                                                        const Eigen::Vector2d& load, const Eigen::Vector2d& target,
+                                                        double reach, const models::FloorShadow* keep_clear,
+                                                        const std::vector<char>* goal_cells, bool* lattice) const {
+  const double enclosing = EnclosingRadius(settings_.radius, load);
   // as a disc that holds the load at any heading
   const std::vector<char>& grid = StaticGrid(enclosing);
   auto blocked = [&](int q) { return grid[q] || blocked_[q] || !ParkedClear(Centre(q % nx_, q / nx_), enclosing); };
@@ -772,6 +845,7 @@ std::optional<FloorPath> FloorPlanner::PlanCarrying(const Eigen::Vector2d& from,
   }
   // no way for its body alone: none with the load either
   if (PlanCells(from, target, reach, keep_clear, goal_cells).empty()) return std::nullopt;
+  *lattice = true;
   return PlanLattice(from, heading, load, target, reach, keep_clear, goal_cells);
 }
 

@@ -221,6 +221,12 @@ class FloorPlanner {
   double DistanceBeyond(int at, const Eigen::Vector2d& target, double reach) const;
   bool IsGoal(int at, const Eigen::Vector2d& target, double reach, const models::FloorShadow* keep_clear,
               const std::vector<char>* goal_cells) const;
+  // PlanCarrying's search, for a load wider than the robot (no memo);
+  // `lattice` says whether it searched the lattice (the costly answers).
+  std::optional<FloorPath> PlanCarryingOnce(const Eigen::Vector2d& from, double heading, const Eigen::Vector2d& load,
+                                            const Eigen::Vector2d& target, double reach,
+                                            const models::FloorShadow* keep_clear, const std::vector<char>* goal_cells,
+                                            bool* lattice) const;
   std::optional<FloorPath> PlanLattice(const Eigen::Vector2d& from, double heading, const Eigen::Vector2d& load,
                                        const Eigen::Vector2d& target, double reach,
                                        const models::FloorShadow* keep_clear, const std::vector<char>* goal_cells) const;
@@ -280,6 +286,32 @@ class FloorPlanner {
   // stay (SetPlaced drops them near the parts that changed), for the 8 loads
   // planned with last, the most recent last.
   mutable std::vector<std::pair<Eigen::Vector2d, std::vector<std::uint8_t>>> lattice_static_;
+  // The last costly plans asked (none found, or found on the lattice), each
+  // with its answer and everything that answer depends on: the query, the
+  // parked robots, the placed parts and the goal cells. The same plan asked
+  // again gets the same answer with no search: a robot that waits (for a
+  // way, for a part that may go down) asks the same plans every few seconds,
+  // and a search that finds no way has visited every state it reaches. A way
+  // found on the grid or as a disc is searched again (it is quickly found,
+  // and asked again exactly seldom).
+  struct KnownPlan {
+    std::uint64_t hash{0};        // of `numbers` and whether goal cells were given
+    std::vector<double> numbers;  // which plan, from, target, reach, load, heading, keep_clear, the parked robots
+    std::shared_ptr<const std::vector<char>> placed;
+    std::shared_ptr<const std::vector<char>> goals;  // null when none were given
+    std::optional<FloorPath> path;
+  };
+  KnownPlan Query(int kind, const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach,
+                  const Eigen::Vector2d& load, double heading, const models::FloorShadow* keep_clear,
+                  const std::vector<char>* goal_cells) const;
+  // The remembered plan that matches `query` (asked with `goal_cells`), if any.
+  const KnownPlan* Known(const KnownPlan& query, const std::vector<char>* goal_cells) const;
+  // Remembers `query`'s answer.
+  const std::optional<FloorPath>& Remember(KnownPlan query, const std::vector<char>* goal_cells,
+                                           std::optional<FloorPath> path) const;
+  static constexpr std::size_t kKnownPlans = 32;
+  mutable std::vector<KnownPlan> known_;  // at most kKnownPlans, the oldest replaced first
+  mutable std::size_t known_next_{0};
 };
 
 }  // namespace cobuild::controller

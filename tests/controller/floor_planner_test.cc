@@ -293,13 +293,11 @@ TEST(FloorPlanner, ACorridorNarrowerThanTheLoadIsClosedToIt) {
   EXPECT_FALSE(planner.PlanCarrying(w.depot, 0.0, LoadExtent(w.blueprint->type_of(0)), {2.5, 0.0}, w.robots.reach));
 }
 
-// The lattice keeps which of its states leave the load clear of the placed
-// parts; a part placed since is in the way of the next plan. A crate in the
-// corridor, against one wall, leaves room for a robot but not for
-// a plank 0.4 m wide. (The lattice once kept those states across
-// placements: the plank went on through the corridor the crate had closed.)
-TEST(FloorPlanner, ALatticePlanSeesThePartsPlacedSinceTheLastOne) {
-  const models::World w = models::LoadWorldText(R"(name: corridor
+// A corridor (0.6 m between its walls) into a room; a crate (part 1) in
+// the corridor, against one wall, leaves room for a robot but not for the
+// plank (part 0, 0.4 m wide) it carries.
+models::World CrateCorridor() {
+  return models::LoadWorldText(R"(name: corridor
 blueprint:
   types:
     plank: {box: [1.0, 0.4, 0.05], mass: 2.0}
@@ -318,8 +316,16 @@ walls:
   - {box: [3.0, 0.1, 0.6], at: [2.5, 1.55, 0.3]}
   - {box: [3.0, 0.1, 0.6], at: [2.5, -1.55, 0.3]}
   - {box: [0.1, 3.2, 0.6], at: [4.05, 0, 0.3]}
-)",
-                                                "corridor.yaml", ".");
+)", "corridor.yaml", ".");
+}
+
+// The lattice keeps which of its states leave the load clear of the placed
+// parts; a part placed since is in the way of the next plan. A crate in the
+// corridor, against one wall, leaves room for a robot but not for
+// a plank 0.4 m wide. (The lattice once kept those states across
+// placements: the plank went on through the corridor the crate had closed.)
+TEST(FloorPlanner, ALatticePlanSeesThePartsPlacedSinceTheLastOne) {
+  const models::World w = CrateCorridor();
   const Eigen::Vector2d plank = LoadExtent(w.blueprint->type_of(0));
   FloorPlanner planner(w);
   ASSERT_TRUE(planner.PlanCarrying(w.depot, M_PI / 2, plank, {2.5, 0.0}, w.robots.reach).has_value());
@@ -331,6 +337,59 @@ walls:
   placed[1] = 0;  // and taken away again: open
   planner.SetPlaced(placed);
   EXPECT_TRUE(planner.PlanCarrying(w.depot, M_PI / 2, plank, {2.5, 0.0}, w.robots.reach).has_value());
+}
+
+// The planner remembers its last plans and their answers (a robot that
+// waits asks the same plan every few seconds). Every answer, remembered or
+// not, is the one a planner that never planned before gives on the same
+// floor: the same plans asked again with the crate come and gone, robots
+// parked or not, goal cells given or not, a footprint kept clear or not,
+// carrying the plank or not.
+TEST(FloorPlanner, ARememberedPlanIsThePlanAFreshPlannerMakes) {
+  const models::World w = CrateCorridor();
+  const Eigen::Vector2d plank = LoadExtent(w.blueprint->type_of(0));
+  const models::FloorShadow crate = models::PartShadow(*w.blueprint, 1);
+  const std::vector<Eigen::Vector2d> froms = {w.depot, {-1.5, 0.0}, {2.0, 0.8}};
+  const std::vector<Eigen::Vector2d> targets = {{2.5, 0.0}, {3.2, -1.0}, {-2.0, 0.1}};
+  const std::vector<std::vector<Eigen::Vector2d>> parkings = {{}, {{0.5, 0.0}}, {{2.6, 0.7}, {2.0, -0.6}}};
+  FloorPlanner planner(w);
+  std::mt19937 rng(5);
+  int found = 0, none = 0;
+  for (int k = 0; k < 25; ++k) {
+    const Eigen::Vector2d from = froms[rng() % 3], target = targets[rng() % 3];
+    const std::vector<Eigen::Vector2d>& parked = parkings[rng() % 3];
+    const bool loaded = rng() % 2 == 0, keep = rng() % 4 == 0;
+    // the same plan on floors that differ only in the crate and the goal cells
+    for (int variant = 0; variant < 8; ++variant) {
+      std::vector<char> placed(w.blueprint->size(), 0);
+      placed[1] = static_cast<char>(variant % 2);
+      FloorPlanner fresh(w);
+      for (FloorPlanner* p : {&planner, &fresh}) {
+        p->SetPlaced(placed);
+        p->SetParked(parked);
+      }
+      const double split = variant / 2 % 2 == 0 ? 0.3 : -0.3;
+      const std::vector<char> goals = fresh.CellsWhere([&](const Eigen::Vector2d& c) { return c.y() < split; });
+      const std::vector<char>* g = variant / 4 == 0 ? nullptr : &goals;
+      const models::FloorShadow* clear = keep ? &crate : nullptr;
+      auto ask = [&](const FloorPlanner& p) {
+        return loaded ? p.PlanCarrying(from, M_PI / 2, plank, target, w.robots.reach, clear, g)
+                      : p.Plan(from, target, w.robots.reach, clear, g);
+      };
+      const std::optional<FloorPath> want = ask(fresh);
+      for (int again = 0; again < 2; ++again) {
+        const std::optional<FloorPath> got = ask(planner);
+        ASSERT_EQ(got.has_value(), want.has_value()) << k << " " << variant;
+        if (!want) continue;
+        EXPECT_EQ(got->points, want->points) << k << " " << variant;
+        EXPECT_EQ(got->headings, want->headings) << k << " " << variant;
+        EXPECT_EQ(got->length, want->length) << k << " " << variant;
+      }
+      ++(want ? found : none);
+    }
+  }
+  EXPECT_GT(found, 30);  // both answers were asked for, many times
+  EXPECT_GT(none, 30);
 }
 
 // A robot starts with a 1 m rail along x between four posts that its rail
