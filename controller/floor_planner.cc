@@ -91,6 +91,47 @@ double LoadTurn(double a, double b) {
   return d;
 }
 
+AlongWay DistanceToWay(const Eigen::Vector2d& p, const FloorPath& way) {
+  AlongWay best{(p - way.points.front()).norm(), 0.0};
+  double arc = 0.0;
+  for (std::size_t k = 1; k < way.points.size(); ++k) {
+    const Eigen::Vector2d a = way.points[k - 1], ab = way.points[k] - a;
+    const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double d = (p - (a + t * ab)).norm();
+    if (d < best.distance) best = {d, arc + t * ab.norm()};
+    arc += ab.norm();
+  }
+  return best;
+}
+
+bool FootprintMeets(const FloorPath& way, const WayFootprint& footprint, const Eigen::Vector2d& p, double other) {
+  const double d = DistanceToWay(p, way).distance;
+  if (d < footprint.body + other) return true;  // the body's sweep
+  const double radius = footprint.radius();
+  if (radius <= footprint.body || d >= radius + other) return false;  // no load beyond the body, or too far for it
+  const Eigen::AlignedBox2d rect(-0.5 * footprint.load, 0.5 * footprint.load);
+  const double cell = PlannerSettings{}.cell, degrees5 = M_PI / 36.0;
+  auto heading = [&](std::size_t k) { return way.headings.empty() ? footprint.heading : way.headings[k]; };
+  auto meets = [&](const Eigen::Vector2d& at, double h, double spare) {
+    return BoxDistance(rect, IntoLoadFrame(p - at, HeadingOf(h))) < other + spare;
+  };
+  if (way.points.size() == 1) return meets(way.points.front(), heading(0), 0.0);
+  for (std::size_t k = 1; k < way.points.size(); ++k) {
+    const Eigen::Vector2d a = way.points[k - 1], ab = way.points[k] - a;
+    const double from = heading(k - 1), turn = LoadTurn(from, heading(k));
+    const int n = std::max({1, static_cast<int>(std::ceil(ab.norm() / cell)),
+                            static_cast<int>(std::ceil(std::abs(turn) / degrees5))});
+    // from one sample to the next a point of the load moves at most this
+    // far: more than a sample can miss
+    const double spare = (ab.norm() + 0.5 * footprint.load.norm() * std::abs(turn)) / n;
+    for (int i = 0; i <= n; ++i) {
+      const double t = static_cast<double>(i) / n;
+      if (meets(a + t * ab, from + t * turn, spare)) return true;
+    }
+  }
+  return false;
+}
+
 double LoadedRadius(const models::World& world) {
   double r = world.robots.radius;
   for (const auto& type : world.blueprint->types()) {

@@ -41,6 +41,33 @@ inline double EnclosingRadius(double body, const Eigen::Vector2d& load) { return
 /// is the same turned by pi), rad in (-pi/2, pi/2].
 double LoadTurn(double a, double b);
 
+/// The distance from p to the polyline of a path's points, and how far
+/// along it (m from its start) the nearest point lies.
+struct AlongWay {
+  double distance{0.0}, arc{0.0};
+};
+AlongWay DistanceToWay(const Eigen::Vector2d& p, const FloorPath& way);
+
+/// A robot's floor footprint as it drives a path: its body (a disc of
+/// `body` m) and the load it carries (LoadExtent; zero: none), turned with
+/// it from `heading` at the path's start (FloorPath's headings; a path
+/// without them keeps it).
+struct WayFootprint {
+  double body{0.0};
+  Eigen::Vector2d load{Eigen::Vector2d::Zero()};
+  double heading{0.0};
+  /// The disc that holds it at any heading.
+  double radius() const { return EnclosingRadius(body, load); }
+};
+/// Whether a disc of radius `other` at p meets the footprint as it drives
+/// `way`: the body's disc swept along it, and the load's rectangle at the
+/// way's poses (each leg straight, the load turning evenly on it by
+/// LoadTurn, as the engine sweeps it), sampled every cell and every 5
+/// degrees with the most a sample can miss to spare. A load counts where it
+/// is, not as the disc that holds it at any heading: beside a long part
+/// carried lengthwise down a corridor, there is room.
+bool FootprintMeets(const FloorPath& way, const WayFootprint& footprint, const Eigen::Vector2d& p, double other);
+
 /// Parts whose bottom is below this height stand in the way of a robot
 /// carrying a part (its body, 0.3 m, and a load of up to 0.3 m); higher ones
 /// pass over it.

@@ -16,24 +16,6 @@ Eigen::Vector2d DirectionOr(const Eigen::Vector2d& v, const Eigen::Vector2d& oth
   return v.norm() > 1e-6 ? v.normalized() : otherwise;
 }
 
-// The distance from p to the polyline `way`, and how far along it (m from
-// its start) the nearest point lies.
-struct AlongWay {
-  double distance{0.0}, arc{0.0};
-};
-AlongWay DistanceToWay(const Eigen::Vector2d& p, const FloorPath& way) {
-  AlongWay best{(p - way.points.front()).norm(), 0.0};
-  double arc = 0.0;
-  for (std::size_t k = 1; k < way.points.size(); ++k) {
-    const Eigen::Vector2d a = way.points[k - 1], ab = way.points[k] - a;
-    const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-    const double d = (p - (a + t * ab)).norm();
-    if (d < best.distance) best = {d, arc + t * ab.norm()};
-    arc += ab.norm();
-  }
-  return best;
-}
-
 // A robot's rank for ties: the assembly team first, by index.
 int Order(RobotId r) { return (r.team == Team::kAssembly ? 0 : 1 << 20) + r.index; }
 
@@ -377,8 +359,9 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
   } else if (!path) {
     path = plan(nullptr);
   }
-  const double footprint = load >= 0 ? EnclosingRadius(map_.robots.radius, extent) : map_.robots.radius;
-  if (!path && ClearTheWay([&] { return plan(goals); }, footprint, except_assembly, except_delivery)) {
+  const WayFootprint way_footprint{map_.robots.radius, extent, heading};
+  const double footprint = way_footprint.radius();
+  if (!path && ClearTheWay([&] { return plan(goals); }, way_footprint, except_assembly, except_delivery)) {
     parked = Parked(except_assembly, except_delivery);  // where they stand now
     if (met >= 0) parked.push_back(A(met).position);
     planner_.SetParked(parked);
@@ -392,13 +375,13 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
   // one that cannot is gone round, the way planned again with it parked
   for (int round = 0; path; ++round) {
     StepAside(path->points.back(), footprint, except_assembly);
-    if (!IdleOnTheWay(*path, footprint, driver, met).empty()) {
+    if (!IdleOnTheWay(*path, way_footprint, driver, met).empty()) {
       PushChain chain;
       if (met >= 0) chain.robots.push_back(Assembler(met));  // it stays: the driver meets it there
       chain.robots.push_back(driver);
-      PushOff(*path, footprint, chain, na() + nd());
+      PushOff(*path, way_footprint, chain, na() + nd());
     }
-    const std::vector<int> staying = IdleOnTheWay(*path, footprint, driver, met);
+    const std::vector<int> staying = IdleOnTheWay(*path, way_footprint, driver, met);
     if (staying.empty()) break;
     if (round == na()) {
       path.reset();
@@ -414,7 +397,7 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
     const bool any_lost = std::find(lost_a_.begin(), lost_a_.end(), 1) != lost_a_.end() ||
                           std::find(lost_d_.begin(), lost_d_.end(), 1) != lost_d_.end();
     // (the assembly robot it goes to meet is not in its way: it ends by it)
-    *why = alone    ? "other robots stand in the way" + InTheWay(*alone, footprint, driver, met)
+    *why = alone    ? "other robots stand in the way" + InTheWay(*alone, way_footprint, driver, met)
            : any_lost ? "no way on the floor with only the lost robots on it (they, the walls and placed parts close it)"
                       : "no way on the floor even with no other robot on it (walls and placed parts close it)";
     return std::nullopt;
@@ -701,7 +684,7 @@ void GroundTeam::ClearFootprint(PartIndex v, int placer) {
       if (const auto way = planner_.Plan(position, *spot, 0.75 * PlannerSettings{}.cell)) {
         PushChain chain;
         chain.robots.push_back(robot);
-        PushOff(*way, FootprintRadius(robot), chain, na() + nd());
+        PushOff(*way, {FootprintRadius(robot)}, chain, na() + nd());  // as the disc round its load
         left = StepTo(robot, *spot);
       }
     }
@@ -762,13 +745,15 @@ void GroundTeam::StepAside(const Eigen::Vector2d& spot, double footprint, int ex
 // (assembly robots at work stay where they are), the delivery robots at
 // rest on or beside that way are asked to step off it (one message each,
 // relayed through the team). Whether any moved.
-bool GroundTeam::ClearTheWay(const std::function<std::optional<FloorPath>()>& plan, double footprint,
+bool GroundTeam::ClearTheWay(const std::function<std::optional<FloorPath>()>& plan, const WayFootprint& footprint,
                              int except_assembly, int except_delivery) {
   planner_.SetParked(AtWork(except_assembly));
   const std::optional<FloorPath> way = plan();
   if (!way) return false;
-  const double clearance = footprint + loaded_planner_.radius() + 0.05;
-  auto distance_to_way = [&](const Eigen::Vector2d& p) { return DistanceToWay(p, *way).distance; };
+  // a robot with any load clear of the way, with 5 cm to spare
+  auto on_the_way = [&](const Eigen::Vector2d& p) {
+    return FootprintMeets(*way, footprint, p, loaded_planner_.radius() + 0.05);
+  };
   const RobotId asker = except_delivery >= 0 ? Deliverer(except_delivery) : Assembler(std::max(0, except_assembly));
   // those at rest on or beside the way, and those driving empty to a spot
   // there; a loaded one keeps its drive (loaded robots redirecting each other
@@ -778,13 +763,13 @@ bool GroundTeam::ClearTheWay(const std::function<std::optional<FloorPath>()>& pl
   for (int j = 0; j < nd(); ++j) {
     const RobotState& d = D(j);
     const bool keeps_its_drive = d.moving && (d.carrying >= 0 || delivery_[j].next == Step::kAtDepot);
-    if (j == except_delivery || keeps_its_drive || distance_to_way(Spot(d)) >= clearance) continue;
+    if (j == except_delivery || keeps_its_drive || !on_the_way(Spot(d))) continue;
     io_->Relay(asker, Deliverer(j), {Message::Kind::kMakeWay, asker.index, j, -1});
     asked.push_back(j);
   }
   // each steps (or ends its drive) at the nearest free spot, if that is off
   // the way; when none is, each at the nearest spot off the way within 2 m
-  const auto off_the_way = [&](const Eigen::Vector2d& q) { return distance_to_way(q) >= clearance; };
+  const auto off_the_way = [&](const Eigen::Vector2d& q) { return !on_the_way(q); };
   bool moved = false;
   for (const bool anywhere_off : {false, true}) {
     for (int j : asked) {
@@ -832,13 +817,13 @@ std::vector<Eigen::Vector2d> GroundTeam::StayingPut() const {
 // that must leave a dead end gets out past a queue of robots waiting in a
 // lane one robot wide. No robot of the chain, and none that moved for it
 // already, is asked.
-void GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chain, int depth) {
+void GroundTeam::PushOff(const FloorPath& way, const WayFootprint& footprint, PushChain& chain, int depth) {
   const RobotId asker = chain.robots.back();
   std::vector<std::pair<double, RobotId>> in_the_way;  // how far along the way, who
   auto consider = [&](RobotId r) {
     if (!Movable(r) || std::find(chain.robots.begin(), chain.robots.end(), r) != chain.robots.end()) return;
-    const AlongWay w = DistanceToWay(Spot(io_->robot(r)), way);
-    if (w.distance < footprint + FootprintRadius(r) + 0.01) in_the_way.push_back({w.arc, r});
+    const Eigen::Vector2d at = Spot(io_->robot(r));
+    if (FootprintMeets(way, footprint, at, FootprintRadius(r) + 0.01)) in_the_way.push_back({DistanceToWay(at, way).arc, r});
   };
   for (int i = 0; i < na(); ++i) consider(Assembler(i));
   for (int j = 0; j < nd(); ++j) consider(Deliverer(j));
@@ -855,7 +840,7 @@ void GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chai
     chain.robots.push_back(r);
     const auto off_every_way = [&, own = FootprintRadius(r)](const Eigen::Vector2d& q) {
       for (std::size_t k = 0; k < chain.ways.size(); ++k) {
-        if (DistanceToWay(q, chain.ways[k]).distance < chain.footprints[k] + own + 0.05) return false;
+        if (FootprintMeets(chain.ways[k], chain.footprints[k], q, own + 0.05)) return false;
       }
       return true;
     };
@@ -871,8 +856,7 @@ void GroundTeam::PushOff(const FloorPath& way, double footprint, PushChain& chai
                        : planner_.Plan(from, *spot, 0.75 * PlannerSettings{}.cell);
     }
     if (step && depth > 0) {
-      const double own = load >= 0 ? EnclosingRadius(map_.robots.radius, extent) : map_.robots.radius;
-      PushOff(*step, own, chain, depth - 1);
+      PushOff(*step, {map_.robots.radius, extent, s.heading}, chain, depth - 1);
     }
     if (!step) continue;
     io_->Relay(asker, r, {Message::Kind::kMakeWay, asker.index, r.index, -1});  // and it answers by moving
@@ -891,11 +875,11 @@ double GroundTeam::FootprintRadius(RobotId r) const {
 // " (a0, d1)": the robots but `driver` and assembly robot `met` (-1: none)
 // that `way` (with this footprint radius) runs into where they stand, or ""
 // when none does.
-std::string GroundTeam::InTheWay(const FloorPath& way, double footprint, RobotId driver, int met) const {
+std::string GroundTeam::InTheWay(const FloorPath& way, const WayFootprint& footprint, RobotId driver, int met) const {
   std::string names;
   auto consider = [&](RobotId r) {
     if (r == driver || (met >= 0 && r == Assembler(met)) || Dead(r)) return;
-    if (DistanceToWay(Spot(io_->robot(r)), way).distance < footprint + FootprintRadius(r) + 0.01) {
+    if (FootprintMeets(way, footprint, Spot(io_->robot(r)), FootprintRadius(r) + 0.01)) {
       names += (names.empty() ? "" : ", ") + RobotName(r);
     }
   };
@@ -907,11 +891,12 @@ std::string GroundTeam::InTheWay(const FloorPath& way, double footprint, RobotId
 // The idle assembly robots (not at work, not lost, not `met`: the one the
 // driver goes to meet) whose bodies the way, with this footprint radius,
 // runs into, by index.
-std::vector<int> GroundTeam::IdleOnTheWay(const FloorPath& way, double footprint, RobotId driver, int met) const {
+std::vector<int> GroundTeam::IdleOnTheWay(const FloorPath& way, const WayFootprint& footprint, RobotId driver,
+                                          int met) const {
   std::vector<int> out;
   for (int i = 0; i < na(); ++i) {
     if (Assembler(i) == driver || i == met || !Movable(Assembler(i))) continue;
-    if (DistanceToWay(A(i).position, way).distance < footprint + map_.robots.radius + 0.01) out.push_back(i);
+    if (FootprintMeets(way, footprint, A(i).position, map_.robots.radius + 0.01)) out.push_back(i);
   }
   return out;
 }
@@ -968,7 +953,7 @@ void GroundTeam::StepBackOntoLastingFloor(int i) {
       StepAside(out->points.back(), planner_.radius(), i);
       PushChain chain;
       chain.robots.push_back(Assembler(i));
-      PushOff(*out, planner_.radius(), chain, na() + nd());
+      PushOff(*out, {planner_.radius()}, chain, na() + nd());
     }
   }
   const bool went = out && StepTo(Assembler(i), out->points.back());

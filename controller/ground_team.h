@@ -161,8 +161,8 @@ class GroundTeam : public Controller {
   void ClearFootprint(PartIndex v, int placer);
   std::vector<char> FloorReachableNow();
   void StepAside(const Eigen::Vector2d& spot, double footprint, int except_assembly);
-  bool ClearTheWay(const std::function<std::optional<FloorPath>()>& plan, double footprint, int except_assembly,
-                   int except_delivery);
+  bool ClearTheWay(const std::function<std::optional<FloorPath>()>& plan, const WayFootprint& footprint,
+                   int except_assembly, int except_delivery);
   void MakeWay(int i);
   bool Movable(RobotId robot) const;
   std::vector<Eigen::Vector2d> StayingPut() const;
@@ -170,16 +170,16 @@ class GroundTeam : public Controller {
   struct PushChain {
     std::vector<FloorPath> ways;
     std::vector<RobotId> robots;     // the first asker, then each robot asked
-    std::vector<double> footprints;  // of the robots driving the ways
+    std::vector<WayFootprint> footprints;  // of the robots driving the ways
   };
-  void PushOff(const FloorPath& way, double footprint, PushChain& chain, int depth);
+  void PushOff(const FloorPath& way, const WayFootprint& footprint, PushChain& chain, int depth);
   // " (a0, d1)": the robots but the driver and the one it meets that a way runs into, or "".
-  std::string InTheWay(const FloorPath& way, double footprint, RobotId driver, int met) const;
+  std::string InTheWay(const FloorPath& way, const WayFootprint& footprint, RobotId driver, int met) const;
   double FootprintRadius(RobotId r) const;
   std::optional<FloorPath> PlanPastNeighbours(const std::function<std::optional<FloorPath>()>& plan,
                                               const Eigen::Vector2d& from, double footprint,
                                               std::vector<Eigen::Vector2d> parked);
-  std::vector<int> IdleOnTheWay(const FloorPath& way, double footprint, RobotId driver, int met) const;
+  std::vector<int> IdleOnTheWay(const FloorPath& way, const WayFootprint& footprint, RobotId driver, int met) const;
   void StepBackOntoLastingFloor(int i);
   void LeaveClosingFloor(int i);
   void RetryLater(int i);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -432,6 +433,77 @@ walls:
     }
   }
   EXPECT_GT(path->points.back().y(), 2.1);  // in the corridor
+}
+
+// A robot (body 0.15 m) carries a beam 0.9 x 0.15 m lengthwise along x
+// from (0, 0) to (2, 0), then turns it a quarter in place. A robot of radius
+// 0.15 beside the straight leg, 0.3 m off it, is 0.225 m from the beam's
+// side and just touches the body's sweep: clear of it, though well inside
+// the disc that holds the beam at any heading (0.456 m). Where the beam
+// turns it is met; so is a robot 0.05 m past the beam's end.
+TEST(FloorPlanner, ALoadCarriedLengthwiseLeavesRoomBesideIt) {
+  const FloorPath way{{{0, 0}, {2, 0}, {2, 0}}, 2.0, {0.0, 0.0, M_PI / 2}};
+  const WayFootprint beam{0.15, {0.9, 0.15}, 0.0};
+  EXPECT_NEAR(beam.radius(), 0.4562, 1e-4);
+  EXPECT_FALSE(FootprintMeets(way, beam, {1.0, 0.3}, 0.15));
+  EXPECT_FALSE(FootprintMeets(way, beam, {1.0, -0.3}, 0.15));
+  EXPECT_TRUE(FootprintMeets(way, beam, {1.0, 0.29}, 0.15));  // the body's sweep
+  EXPECT_TRUE(FootprintMeets(way, beam, {2.0, 0.5}, 0.15));  // the beam turned across
+  EXPECT_TRUE(FootprintMeets(way, beam, {2.5, 0.0}, 0.15));  // past its end at the start of the turn
+  EXPECT_FALSE(FootprintMeets(way, beam, {-0.75, 0.0}, 0.15));  // 0.3 m behind its end
+  // carried across instead (heading pi/2 throughout), it is met there
+  const WayFootprint across{0.15, {0.9, 0.15}, M_PI / 2};
+  const FloorPath straight{{{0, 0}, {2, 0}}, 2.0, {}};
+  EXPECT_TRUE(FootprintMeets(straight, across, {1.0, 0.3}, 0.15));
+  // without a load it is the body's sweep alone
+  EXPECT_FALSE(FootprintMeets(straight, {0.15}, {1.0, 0.3}, 0.15));
+  EXPECT_TRUE(FootprintMeets(straight, {0.15}, {2.2, 0.0}, 0.15));
+}
+
+// FootprintMeets never misses: every point that a dense sampling of the
+// way (1000 poses a leg, the load turning by LoadTurn as the engine sweeps
+// it) finds within `other` of the body or the load, it says meets; and it
+// says so of nothing farther than the disc round the load.
+TEST(FloorPlanner, AFootprintOnAWayIsMetWhereverItsSweepIs) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int met = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    FloorPath way;
+    const int legs = 1 + trial % 3;
+    Eigen::Vector2d at(u(rng), u(rng));
+    for (int k = 0; k <= legs; ++k) {
+      way.points.push_back(at);
+      way.headings.push_back(M_PI * u(rng));
+      if (k % 2 == 0) at += Eigen::Vector2d(u(rng), u(rng));  // a move, or a turn in place
+    }
+    const WayFootprint fp{0.1 + 0.1 * std::abs(u(rng)), {0.3 + std::abs(u(rng)), 0.1 + 0.2 * std::abs(u(rng))}, 0.0};
+    const double other = 0.15;
+    for (int q = 0; q < 50; ++q) {
+      const Eigen::Vector2d p = way.points.front() + 1.5 * Eigen::Vector2d(u(rng), u(rng));
+      double nearest = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 1; k < way.points.size(); ++k) {
+        const double from = way.headings[k - 1], turn = LoadTurn(from, way.headings[k]);
+        for (int i = 0; i <= 1000; ++i) {
+          const double t = i / 1000.0, h = from + t * turn;
+          const Eigen::Vector2d c = way.points[k - 1] + t * (way.points[k] - way.points[k - 1]);
+          const Eigen::Vector2d local(std::cos(h) * (p - c).x() + std::sin(h) * (p - c).y(),
+                                      -std::sin(h) * (p - c).x() + std::cos(h) * (p - c).y());
+          const Eigen::AlignedBox2d rect(-0.5 * fp.load, 0.5 * fp.load);
+          nearest = std::min({nearest, (p - c).norm() - fp.body, models::BoxDistance(rect, local)});
+        }
+      }
+      const bool meets = FootprintMeets(way, fp, p, other);
+      if (nearest < other) {
+        EXPECT_TRUE(meets) << trial << " " << q << " " << nearest;
+        ++met;
+      }
+      if (DistanceToWay(p, way).distance >= fp.radius() + other) {
+        EXPECT_FALSE(meets) << trial << " " << q;
+      }
+    }
+  }
+  EXPECT_GT(met, 1000);
 }
 
 }  // namespace
