@@ -531,9 +531,23 @@ bool GroundTeam::WouldShutOut(PartIndex v) {
     const auto parents = bp_.GpParents(u);
     return std::all_of(parents.begin(), parents.end(), [&](PartIndex w) { return placed_[w] != 0; });
   };
+  auto parents_placeable = [&](PartIndex u) {
+    const auto parents = bp_.GpParents(u);
+    return std::all_of(parents.begin(), parents.end(), [&](PartIndex w) { return placed_[w] != 0 || parents_placed(w); });
+  };
   for (PartIndex u = 0; u < bp_.size() && !shut_out; ++u) {
     if (u == v || placed_[u]) continue;
     const bool near_cut = !cut.isEmpty() && cut.exteriorDistance(bp_.part(u).position.head<2>()) <= map_.robots.reach;
+    // a part near the cut one step from going down (its parents may go down
+    // now) is asked about as it will be then, with its parents down too: a
+    // slab put down before a frame's posts may leave the frame's beam no
+    // standing spot once the posts are up
+    if (near_cut && !parents_placed(u) && parents_placeable(u)) {
+      if (needs_v.empty()) needs_v = models::GpDescendantMask(bp_, v);
+      if (needs_v[u]) continue;
+      shut_out = ShutOutOnceItsParentsAreDown(u, v);
+      continue;
+    }
     // a part the disc reaches nowhere now is reached, if at all, by a robot
     // carrying it at the lattice's headings, through gaps v may narrow
     // wherever it stands: asked about when it may go down now
@@ -552,6 +566,33 @@ bool GroundTeam::WouldShutOut(PartIndex v) {
   }
   for (PartIndex u : going_down) placed_[u] = 0;
   loaded_planner_.SetPlaced(placed_);  // without the parts going down
+  planner_.SetPlaced(placed_);
+  return shut_out;
+}
+
+// WouldShutOut's question for part u, one step from going down, asked as it
+// will be then: with u's parents down (placed_ holds the parts counted as
+// down, and is as it was on return), whether v cuts u off from every
+// standing spot (the disc's, then a robot carrying u at the lattice's
+// headings) that it would have without v.
+bool GroundTeam::ShutOutOnceItsParentsAreDown(PartIndex u, PartIndex v) {
+  std::vector<PartIndex> raised;
+  for (PartIndex w : bp_.GpParents(u)) {
+    if (!placed_[w]) {
+      placed_[w] = 1;
+      raised.push_back(w);
+    }
+  }
+  const models::FloorShadow* keep = InTheWayOfRobots(part_bounds_[u]) ? &part_shadows_[u] : nullptr;
+  const Eigen::Vector2d target = bp_.part(u).position.head<2>();
+  const std::vector<char> before = FloorReachableNow();
+  const std::vector<char> after = loaded_planner_.ConnectedCells(map_.depot, part_shadows_[v]);
+  bool shut_out = false;
+  if (!loaded_planner_.AnyStandingSpot(after, target, map_.robots.reach, keep) && !CarriedThere(u, keep, v)) {
+    shut_out = loaded_planner_.AnyStandingSpot(before, target, map_.robots.reach, keep) || CarriedThere(u, keep, -1);
+  }
+  for (PartIndex w : raised) placed_[w] = 0;
+  loaded_planner_.SetPlaced(placed_);
   planner_.SetPlaced(placed_);
   return shut_out;
 }

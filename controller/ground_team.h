@@ -155,6 +155,7 @@ class GroundTeam : public Controller {
   bool WouldShutOut(PartIndex v);
   std::optional<FloorPath> TurnToHold(RobotId robot, PartIndex part);
   std::optional<Eigen::Vector2d> SpotToHold(const Eigen::Vector2d& near, double search, PartIndex part);
+  bool ShutOutOnceItsParentsAreDown(PartIndex u, PartIndex v);
   bool CarriedThere(PartIndex u, const models::FloorShadow* keep, PartIndex also);
   std::vector<PartIndex> PartsGoingDown(int except) const;
   bool ShutInByWorkInProgress(const Eigen::Vector2d& spot, int i);

@@ -65,6 +65,19 @@ TEST(Derive, WritesGraphsThatValidateAndBuild) {
   EXPECT_NE(diff.find("+ needs plank <- left: it rests on it and is not stable without it"), std::string::npos) << diff;
 }
 
+// tests/data/worlds/turned_corridor.yaml with derive's Gr: validate finds an
+// order and the run builds it (it stopped with a beam shut out, 7 of 8
+// parts placed, when a slab could go down before the beam's posts).
+TEST(Derive, TheCorridorWithDerivedGraphsValidatesAndBuilds) {
+  const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/turned_corridor.yaml");
+  const models::World derived = WithDerivedGraphs(world, DeriveGraphs(world));
+  PhysicalValidationOptions quick;
+  quick.random_orders = 2;
+  EXPECT_TRUE(ValidateWorld(derived, quick).ok);
+  const RunReport r = RunConstruction(derived, {});
+  EXPECT_TRUE(r.ok()) << RunSummary(r);
+}
+
 // A part that stands on nothing it touches is named, not given a support.
 TEST(Derive, NamesAPartThatStandsOnNothing) {
   const models::World world = models::LoadWorldText(R"(blueprint:

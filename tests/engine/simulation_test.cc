@@ -774,6 +774,18 @@ TEST(Run, ACorridorTurnedOffTheAxesIsTheCorridorItIs) {
   }
 }
 
+// The same corridor with more robots than parts can keep busy: a slab put
+// down before its frame's posts left the frame's beam no standing spot once
+// the posts were up (`no way to place b1`), and two robots each held a part
+// that shut out the other's. Each of these stopped stuck at 3 to 7 of the
+// 8 parts; a part one step from going down is now kept from being shut out
+// as it will be then, with its parents down, and the robots beside a beam
+// carried lengthwise stay put.
+TEST(Run, ASlabWaitsForTheBeamItWouldShutOutOnceThePostsAreUp) {
+  const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/turned_corridor.yaml");
+  for (const Team& team : {Team{2, 2, 3}, Team{2, 3, 1}, Team{3, 3, 1}, Team{4, 2, 3}}) ExpectBuilt(world, team);
+}
+
 // tests/data/worlds/post_before_a_wide_slab.yaml: a post that narrows the
 // way of a wide load far behind it (beyond the reach of the floor it cuts
 // off) waits for that load's part; validate and the run agree.
