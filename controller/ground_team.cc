@@ -850,7 +850,7 @@ std::vector<Eigen::Vector2d> GroundTeam::StayingPut() const {
 }
 
 // The robots at rest that `way` (the last asker's drive, with this
-// footprint radius) would run into move off it first, and off the ways of
+// footprint: FootprintMeets) would run into move off it first, and off the ways of
 // the robots they make way for: each to the nearest free spot on the lasting
 // floor within 3 m that is clear of all those ways, by a planned, swept and
 // timed step, the one furthest along the way first. One whose own step runs
@@ -914,7 +914,7 @@ double GroundTeam::FootprintRadius(RobotId r) const {
 }
 
 // " (a0, d1)": the robots but `driver` and assembly robot `met` (-1: none)
-// that `way` (with this footprint radius) runs into where they stand, or ""
+// that `way` (with this footprint) runs into where they stand, or ""
 // when none does.
 std::string GroundTeam::InTheWay(const FloorPath& way, const WayFootprint& footprint, RobotId driver, int met) const {
   std::string names;
@@ -930,8 +930,8 @@ std::string GroundTeam::InTheWay(const FloorPath& way, const WayFootprint& footp
 }
 
 // The idle assembly robots (not at work, not lost, not `met`: the one the
-// driver goes to meet) whose bodies the way, with this footprint radius,
-// runs into, by index.
+// driver goes to meet) whose bodies the way, with this footprint, runs
+// into, by index.
 std::vector<int> GroundTeam::IdleOnTheWay(const FloorPath& way, const WayFootprint& footprint, RobotId driver,
                                           int met) const {
   std::vector<int> out;
