@@ -527,6 +527,10 @@ bool GroundTeam::WouldShutOut(PartIndex v) {
   const Eigen::AlignedBox2d cut = loaded_planner_.CellBounds(lost);
   bool shut_out = false;
   std::vector<char> needs_v;  // the parts that need v (Gp), once a part is asked about
+  auto needs = [&](PartIndex u) {
+    if (needs_v.empty()) needs_v = models::GpDescendantMask(bp_, v);
+    return needs_v[u] != 0;
+  };
   auto parents_placed = [&](PartIndex u) {
     const auto parents = bp_.GpParents(u);
     return std::all_of(parents.begin(), parents.end(), [&](PartIndex w) { return placed_[w] != 0; });
@@ -543,26 +547,19 @@ bool GroundTeam::WouldShutOut(PartIndex v) {
     // slab put down before a frame's posts may leave the frame's beam no
     // standing spot once the posts are up
     if (near_cut && !parents_placed(u) && parents_placeable(u)) {
-      if (needs_v.empty()) needs_v = models::GpDescendantMask(bp_, v);
-      if (needs_v[u]) continue;
-      shut_out = ShutOutOnceItsParentsAreDown(u, v);
+      if (!needs(u)) shut_out = ShutOutOnceItsParentsAreDown(u, v);
       continue;
     }
     // a part the disc reaches nowhere now is reached, if at all, by a robot
     // carrying it at the lattice's headings, through gaps v may narrow
     // wherever it stands: asked about when it may go down now
     if (!near_cut && !parents_placed(u)) continue;
-    const Eigen::AlignedBox3d ub = part_bounds_[u];
-    const models::FloorShadow* keep = InTheWayOfRobots(ub) ? &part_shadows_[u] : nullptr;
-    const Eigen::Vector2d target = bp_.part(u).position.head<2>();
-    const bool disc_before = loaded_planner_.AnyStandingSpot(before, target, map_.robots.reach, keep);
+    const bool disc_before = loaded_planner_.AnyStandingSpot(before, bp_.part(u).position.head<2>(),
+                                                             map_.robots.reach, KeepClearOf(u));
     if (!near_cut && disc_before) continue;
     // a part that needs v goes down after it, whatever v waits for
-    if (needs_v.empty()) needs_v = models::GpDescendantMask(bp_, v);
-    if (needs_v[u]) continue;
-    if (near_cut && loaded_planner_.AnyStandingSpot(after, target, map_.robots.reach, keep)) continue;
-    if (CarriedThere(u, keep, v)) continue;
-    shut_out = disc_before || CarriedThere(u, keep, -1);
+    if (needs(u)) continue;
+    shut_out = LosesEverySpot(u, v, near_cut ? &after : nullptr, disc_before);
   }
   for (PartIndex u : going_down) placed_[u] = 0;
   loaded_planner_.SetPlaced(placed_);  // without the parts going down
@@ -583,18 +580,37 @@ bool GroundTeam::ShutOutOnceItsParentsAreDown(PartIndex u, PartIndex v) {
       raised.push_back(w);
     }
   }
-  const models::FloorShadow* keep = InTheWayOfRobots(part_bounds_[u]) ? &part_shadows_[u] : nullptr;
-  const Eigen::Vector2d target = bp_.part(u).position.head<2>();
   const std::vector<char> before = FloorReachableNow();
   const std::vector<char> after = loaded_planner_.ConnectedCells(map_.depot, part_shadows_[v]);
-  bool shut_out = false;
-  if (!loaded_planner_.AnyStandingSpot(after, target, map_.robots.reach, keep) && !CarriedThere(u, keep, v)) {
-    shut_out = loaded_planner_.AnyStandingSpot(before, target, map_.robots.reach, keep) || CarriedThere(u, keep, -1);
-  }
+  const bool disc_before =
+      loaded_planner_.AnyStandingSpot(before, bp_.part(u).position.head<2>(), map_.robots.reach, KeepClearOf(u));
+  const bool shut_out = LosesEverySpot(u, v, &after, disc_before);
   for (PartIndex w : raised) placed_[w] = 0;
   loaded_planner_.SetPlaced(placed_);
   planner_.SetPlaced(placed_);
   return shut_out;
+}
+
+// WouldShutOut's verdict for part u, reached by the disc from the floor
+// open now (`disc_before`) or not: whether v cuts u off from its last
+// standing spot. u keeps one when the disc reaches it on `after` (the floor
+// open with v down; not asked when null) or a robot carrying u gets there
+// with v down; else it had one to lose when the disc reached it or a robot
+// carrying u got there without v.
+bool GroundTeam::LosesEverySpot(PartIndex u, PartIndex v, const std::vector<char>* after, bool disc_before) {
+  const models::FloorShadow* keep = KeepClearOf(u);
+  if (after != nullptr &&
+      loaded_planner_.AnyStandingSpot(*after, bp_.part(u).position.head<2>(), map_.robots.reach, keep)) {
+    return false;
+  }
+  if (CarriedThere(u, keep, v)) return false;
+  return disc_before || CarriedThere(u, keep, -1);
+}
+
+// The footprint a robot putting u down keeps clear of: u's shadow when u is
+// in the robots' way, none when it is above them.
+const models::FloorShadow* GroundTeam::KeepClearOf(PartIndex u) const {
+  return InTheWayOfRobots(part_bounds_[u]) ? &part_shadows_[u] : nullptr;
 }
 
 // Whether a robot carrying u from the depot gets to a spot where it can put

@@ -156,6 +156,8 @@ class GroundTeam : public Controller {
   std::optional<FloorPath> TurnToHold(RobotId robot, PartIndex part);
   std::optional<Eigen::Vector2d> SpotToHold(const Eigen::Vector2d& near, double search, PartIndex part);
   bool ShutOutOnceItsParentsAreDown(PartIndex u, PartIndex v);
+  bool LosesEverySpot(PartIndex u, PartIndex v, const std::vector<char>* after, bool disc_before);
+  const models::FloorShadow* KeepClearOf(PartIndex u) const;
   bool CarriedThere(PartIndex u, const models::FloorShadow* keep, PartIndex also);
   std::vector<PartIndex> PartsGoingDown(int except) const;
   bool ShutInByWorkInProgress(const Eigen::Vector2d& spot, int i);
