@@ -64,9 +64,15 @@ struct Body {
   double done_at{0.0};          // when its action (doing) is done
   std::uint64_t done_seq{0};    // the event that says so (a step on the way moves it later)
   bool lost{false};             // stopped for good (a fault): it stands where it stopped
-  // the drive under way, kept when a robot may be lost (where it stops)
-  controller::FloorPath path;
-  double drive_start{0.0}, drive_time{0.0};
+  // its drives and steps, in order, the last one under way or still to come
+  // (where it is on the floor between its waypoints, at any time)
+  struct Motion {
+    controller::FloorPath path;
+    double start{0.0}, end{0.0};  // s
+    double heading{0.0};          // rad, where it sets off
+    PartIndex load{-1};           // what it carries on the way (its extent turns with it)
+  };
+  std::vector<Motion> motions;
 };
 
 class Simulation final : public controller::RobotWorld {
@@ -164,11 +170,7 @@ class Simulation final : public controller::RobotWorld {
     b.state.moving = true;
     b.state.destination = path.points.back();
     const double t = DriveTime(path, b.state.heading);
-    if (!world_.faults.lose_robot.empty()) {  // where it would stop on the way
-      b.path = path;
-      b.drive_start = Start(b);
-      b.drive_time = t;
-    }
+    Moves(b, path, Start(b), t, b.state.carrying);
     if (!path.headings.empty()) b.state.heading = path.headings.back();
     ScheduleDone(b, Start(b) + t + linger_s, r);
     return {};
@@ -186,6 +188,7 @@ class Simulation final : public controller::RobotWorld {
       }
     }
     const double t = DriveTime(path, b.state.heading);
+    Moves(b, path, b.doing == Body::Doing::kDriving ? b.done_at : Start(b), t, b.state.carrying);
     if (!path.headings.empty()) b.state.heading = path.headings.back();
     if (b.doing == Body::Doing::kDriving) {
       // on its way: the drive ends there instead, that much later
@@ -265,6 +268,7 @@ class Simulation final : public controller::RobotWorld {
     b.state.working_on = part;
     b.state.position = spot;  // its working spot, reserved from now on
     const double t = DriveTime(path, b.state.heading);
+    Moves(b, path, Start(b), t, part);
     if (!path.headings.empty()) b.state.heading = path.headings.back();
     ScheduleDone(b, Start(b) + t + world_.robots.place_time, r);
     return {};
@@ -282,6 +286,11 @@ class Simulation final : public controller::RobotWorld {
       b.held.push_back(v);
       return Refuse(r, "put down " + PartName(v), "it would meet " + PartName(load->second) + ", which " +
                                                      controller::RobotName(load->first) + " holds");
+    }
+    if (const auto driving = options_.physics ? DrivingThrough(v) : std::nullopt) {
+      b.held.push_back(v);
+      return Refuse(r, "put down " + PartName(v),
+                    "it would meet " + controller::RobotName(*driving) + " on the way it is driving now");
     }
     referee_.PartDown(v, placed_, now_);
     placed_[v] = 1;
@@ -515,20 +524,87 @@ class Simulation final : public controller::RobotWorld {
     return true;
   }
 
-  // Where a driving robot is now along its drive.
-  static Eigen::Vector2d PositionOnDrive(const Body& b, double now) {
-    const std::vector<Eigen::Vector2d>& p = b.path.points;
-    if (p.empty()) return b.state.position;
-    if (b.drive_time <= 0.0 || now >= b.drive_start + b.drive_time) return b.state.destination;
-    double length = 0.0;
-    for (std::size_t k = 1; k < p.size(); ++k) length += (p[k] - p[k - 1]).norm();
-    double to_go = std::max(0.0, (now - b.drive_start) / b.drive_time) * length;
+  // A drive, step or placement's drive of robot b from `start`, taking t s.
+  // Those that are over are forgotten.
+  void Moves(Body& b, const controller::FloorPath& path, double start, double t, PartIndex load) const {
+    std::erase_if(b.motions, [&](const Body::Motion& m) { return m.end <= now_; });
+    if (path.points.size() < 2) return;
+    b.motions.push_back({path, start, start + t, b.state.heading, load});
+  }
+
+  // What is left at `now` of a motion under way: the rest of its path from
+  // where the robot is, at the heading it has turned to there (the drive's
+  // timing: each leg takes its length at the robot's speed plus its turn at
+  // the turn rate, after the turn in place to the first heading), or nothing
+  // when it has not set off or has arrived.
+  std::optional<controller::FloorPath> Ahead(const Body::Motion& m, double now) const {
+    const std::vector<Eigen::Vector2d>& p = m.path.points;
+    const std::vector<double>& h = m.path.headings;
+    if (now < m.start || now >= m.end) return std::nullopt;
+    const double rate = world_.robots.turn_rate * M_PI / 180.0;
+    double heading = h.empty() ? m.heading : h.front();
+    double elapsed = now - m.start - (h.empty() ? 0.0 : std::abs(controller::LoadTurn(m.heading, heading)) / rate);
+    elapsed = std::max(0.0, elapsed);
     for (std::size_t k = 1; k < p.size(); ++k) {
-      const double segment = (p[k] - p[k - 1]).norm();
-      if (to_go <= segment && segment > 0.0) return p[k - 1] + (p[k] - p[k - 1]) * (to_go / segment);
-      to_go -= segment;
+      const double turn = h.empty() ? 0.0 : controller::LoadTurn(h[k - 1], h[k]);
+      const double leg = (p[k] - p[k - 1]).norm() / world_.robots.speed + std::abs(turn) / rate;
+      if (elapsed < leg || k + 1 == p.size()) {
+        const double f = leg > 0.0 ? std::clamp(elapsed / leg, 0.0, 1.0) : 1.0;
+        controller::FloorPath rest;
+        rest.points.push_back(p[k - 1] + f * (p[k] - p[k - 1]));
+        rest.points.insert(rest.points.end(), p.begin() + static_cast<std::ptrdiff_t>(k), p.end());
+        if (!h.empty()) {
+          rest.headings.push_back(h[k - 1] + f * turn);
+          rest.headings.insert(rest.headings.end(), h.begin() + static_cast<std::ptrdiff_t>(k), h.end());
+        }
+        return rest;
+      }
+      elapsed -= leg;
     }
-    return p.back();
+    return std::nullopt;
+  }
+
+  // Where a driving robot is now along its drive.
+  Eigen::Vector2d PositionOnDrive(const Body& b, double now) const {
+    for (const Body::Motion& m : b.motions) {
+      if (const auto rest = Ahead(m, now)) return rest->points.front();
+      if (now < m.start) return m.path.points.front();  // (steps it will take after this one)
+    }
+    return b.state.destination;
+  }
+
+  // A robot on its way now (driving, stepping, or driving to place a part)
+  // whose drive, from where it is to where it ends, part v once down would
+  // meet (with the load it carries): the part may not go down on it. Each
+  // drive was swept against the parts placed when it set off, and each part
+  // put down since was asked this: only v can meet it now.
+  std::optional<RobotId> DrivingThrough(PartIndex v) {
+    const models::FloorShadow foot = models::PartShadow(bp_, v);
+    std::vector<char> with_v(placed_.begin(), placed_.end());
+    with_v[v] = 1;
+    for (int t = 0; t < 2; ++t) {
+      std::vector<Body>& team = t == 0 ? assembly_ : delivery_;
+      for (std::size_t k = 0; k < team.size(); ++k) {
+        const Body& b = team[k];
+        if (b.lost) continue;
+        for (const Body::Motion& m : b.motions) {
+          const auto rest = Ahead(m, now_);
+          if (!rest) continue;
+          // nowhere near: the load's disc round the way's box misses the part
+          const double near = world_.robots.radius + 0.01 +
+                              (m.load >= 0 ? 0.5 * models::ShapeBounds(bp_.type_of(m.load).shape).sizes().head<2>().norm() : 0.0);
+          Eigen::AlignedBox2d way;
+          for (const Eigen::Vector2d& q : rest->points) way.extend(q);
+          if (models::BoxGap(way, foot.bounds()).norm() > near) continue;
+          const double heading = rest->headings.empty() ? m.heading : rest->headings.front();
+          if (referee_.CheckDrive(with_v, {}, *rest, m.load, heading) &&
+              !referee_.CheckDrive(placed_, {}, *rest, m.load, heading)) {
+            return RobotId{t == 0 ? Team::kAssembly : Team::kDelivery, static_cast<int>(k)};
+          }
+        }
+      }
+    }
+    return std::nullopt;
   }
 
   // Robot r stops for good (a fault): where it is now along what it was

@@ -522,6 +522,96 @@ TEST(Run, NoRobotDrivesThroughAnIdleOne) {
   EXPECT_EQ(r.refused[0].action, "step");
 }
 
+// A controller whose delivery robot d0 brings the part to a0, which waits
+// beside the part's place; as a0 sets to placing it, d1 sets off on a long
+// drive that crosses the place and goes on beyond it. a0 tries to put the
+// part down every time its placement is done.
+class CrossingDrive final : public ScriptedController {
+ public:
+  void Start(controller::RobotWorld& io) override {
+    io.WakeAt(controller::Assembler(0), 0.0);
+    io.WakeAt(controller::Deliverer(0), 0.0);
+  }
+  void Woken(controller::RobotId robot, controller::Wake, controller::RobotWorld& io) override {
+    using controller::Assembler, controller::Deliverer;
+    const Eigen::Vector2d at = io.robot(robot).position;
+    auto straight = [&](std::vector<Eigen::Vector2d> points) {
+      double length = 0.0;
+      for (std::size_t k = 1; k < points.size(); ++k) length += (points[k] - points[k - 1]).norm();
+      return controller::FloorPath{std::move(points), length, {}};
+    };
+    if (robot == Assembler(0)) {
+      if (!at_spot) {
+        at_spot = true;
+        drive_a0 = io.Drive(robot, straight({at, kSpot}));
+        return;
+      }
+      if (io.robot(robot).working) {  // its placement is done: put the part down
+        const controller::Outcome down = io.PutDown(robot);
+        put_downs.push_back({io.now(), down});
+        if (down) return;
+      }
+      if (!io.Place(robot, 0, straight({at}))) return;
+      if (!d1_set_off) {
+        d1_set_off = true;
+        const Eigen::Vector2d from = io.robot(Deliverer(1)).position;
+        drive_d1 = io.Drive(Deliverer(1), straight({from, {5.5, 0.85}, {5.5, -0.85}, {3.0, -0.85}}));
+        d1_ends = io.now() + drive_d1_length(from) / io.map().robots.speed;
+      }
+      return;
+    }
+    if (robot == Deliverer(0)) {
+      if (io.robot(robot).carrying < 0 && !loaded) {
+        loaded = true;
+        io.Load(robot, 0);
+      } else if (!delivering) {
+        delivering = true;
+        io.Drive(robot, straight({at, {4.6, -0.225}}));
+      } else if (io.HandOver(robot, Assembler(0))) {
+        io.WakeAt(Assembler(0), io.now());
+      }
+    }
+  }
+  static double drive_d1_length(const Eigen::Vector2d& from) {
+    return (Eigen::Vector2d(5.5, 0.85) - from).norm() + 1.7 + 2.5;
+  }
+
+  static inline const Eigen::Vector2d kSpot{5.0, 0.0};  // 0.5 m from the part: within reach
+  static inline bool at_spot = false, loaded = false, delivering = false, d1_set_off = false;
+  static inline controller::Outcome drive_a0, drive_d1;
+  static inline double d1_ends = 0.0;
+  static inline std::vector<std::pair<double, controller::Outcome>> put_downs;
+};
+
+// A part does not go down where a robot is driving through: the engine
+// refuses the put-down while the rest of a drive under way (from where the
+// robot is now, with its load) would meet the part, and allows it once the
+// drive has gone past, though the robot is still driving.
+TEST(Run, APartDoesNotGoDownOnADriveUnderWay) {
+  controller::RegisterController("test-crossing", [](const models::World&) { return std::make_unique<CrossingDrive>(); });
+  const models::World world = testing_worlds::Room("");
+  RunOptions options;
+  options.controller = "test-crossing";
+  options.assembly = 1;
+  options.delivery = 2;
+  options.log = true;
+  options.stall_limit_s = 60.0;
+  const RunReport r = RunConstruction(world, options);
+  ASSERT_TRUE(CrossingDrive::drive_a0.done) << CrossingDrive::drive_a0.why;
+  ASSERT_TRUE(CrossingDrive::drive_d1.done) << CrossingDrive::drive_d1.why;
+  const auto& tries = CrossingDrive::put_downs;
+  ASSERT_GE(tries.size(), 2u);
+  EXPECT_FALSE(tries.front().second.done);
+  EXPECT_EQ(tries.front().second.why, "it would meet d1 on the way it is driving now");
+  EXPECT_TRUE(tries.back().second.done) << tries.back().second.why;
+  // down while d1 still drives, on the last leg, past the part
+  EXPECT_LT(tries.back().first, CrossingDrive::d1_ends);
+  EXPECT_GT(tries.back().first, CrossingDrive::d1_ends - 2.5 / world.robots.speed);
+  for (std::size_t k = 0; k + 1 < tries.size(); ++k) EXPECT_FALSE(tries[k].second.done);
+  EXPECT_EQ(r.placed, 1);
+  EXPECT_TRUE(r.violations.empty());
+}
+
 TEST(Run, AnUnknownControllerIsABadInput) {
   const models::World world = models::LoadWorldOrBlueprintFile(kSource + "/worlds/examples/tower3.yaml");
   RunOptions options;
