@@ -141,6 +141,11 @@ class RobotWorld {
   virtual bool floor_checked() const = 0;
   /// The run's seed (for a controller's own random choices).
   virtual std::uint64_t seed() const = 0;
+  /// Where `other` drives from now on, as a robot on its way announces it:
+  /// the rest of its drive, its steps and its drive to place a part, from
+  /// where it is now, with the heading at each waypoint (its load turns with
+  /// it). Empty when it is not on its way.
+  virtual FloorPath WayAhead(RobotId other) const = 0;
 
   // ---- actions: each is carried out only when physically possible
   /// Drives `robot` along `path` (which starts where it stands, at the

@@ -333,9 +333,30 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
   const double heading = io_->robot(driver).heading;
   const Eigen::Vector2d extent = load >= 0 ? LoadExtent(bp_.type_of(load)) : Eigen::Vector2d::Zero();
   // the robot as it is: its body, and its load at the headings it takes
-  auto plan = [&](const std::vector<char>* goals) {
+  auto plan_now = [&](const std::vector<char>* goals) {
     return load >= 0 ? planner_.PlanCarrying(from, heading, extent, target, within, keep_clear, goals)
                      : planner_.Plan(from, target, within, keep_clear, goals);
+  };
+  // the parts other robots are putting down now count as down where the way
+  // would run into them (a part does not go down on a drive under way:
+  // planned across its place, the drive would hold it up), when that
+  // leaves a way
+  const std::vector<PartIndex> going_down = physics_ ? PartsGoingDown(except_assembly) : std::vector<PartIndex>{};
+  auto plan = [&](const std::vector<char>* goals) {
+    std::optional<FloorPath> way = plan_now(goals);
+    if (!way || going_down.empty()) return way;
+    const WayFootprint fp{map_.robots.radius, extent, heading};
+    std::vector<PartIndex> met;
+    for (PartIndex u : going_down) {
+      if (WayMeetsPart(*way, fp, u)) met.push_back(u);
+    }
+    if (met.empty()) return way;
+    for (PartIndex u : met) placed_[u] = 1;
+    planner_.SetPlaced(placed_);
+    std::optional<FloorPath> around = plan_now(goals);
+    for (PartIndex u : met) placed_[u] = 0;
+    planner_.SetPlaced(placed_);
+    return around ? around : way;
   };
   std::vector<Eigen::Vector2d> parked = Parked(except_assembly, except_delivery);
   // a delivery robot going to meet its assembly robot goes round it (and
@@ -374,7 +395,7 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
   // aside, the others on it step off it (PushOff, each by a drive of its own);
   // one that cannot is gone round, the way planned again with it parked
   for (int round = 0; path; ++round) {
-    StepAside(path->points.back(), footprint, except_assembly);
+    StepAside(path->points.back(), footprint, except_assembly >= 0 ? except_assembly : met);  // not the one it meets
     if (!IdleOnTheWay(*path, way_footprint, driver, met).empty()) {
       PushChain chain;
       if (met >= 0) chain.robots.push_back(Assembler(met));  // it stays: the driver meets it there
@@ -825,7 +846,9 @@ bool GroundTeam::ClearTheWay(const std::function<std::optional<FloorPath>()>& pl
     asked.push_back(j);
   }
   // each steps (or ends its drive) at the nearest free spot, if that is off
-  // the way; when none is, each at the nearest spot off the way within 2 m
+  // the way; when none is, each at the nearest spot off the way within 2 m;
+  // when none is either (a loaded robot's disc fits nowhere near: a narrow
+  // lane), at the nearest spot off the way where it fits as it is
   const auto off_the_way = [&](const Eigen::Vector2d& q) { return !on_the_way(q); };
   bool moved = false;
   for (const bool anywhere_off : {false, true}) {
@@ -840,9 +863,35 @@ bool GroundTeam::ClearTheWay(const std::function<std::optional<FloorPath>()>& pl
       if (!spot || !off_the_way(*spot)) continue;
       if (StepTo(Deliverer(j), *spot)) moved = true;
     }
-    if (moved) break;
+    if (moved) return true;
+  }
+  for (int j : asked) {
+    const RobotId r = Deliverer(j);
+    const Eigen::Vector2d position = Spot(D(j));
+    const auto clear = [&, own = FootprintRadius(r)](const Eigen::Vector2d& q) {
+      return !FootprintMeets(*way, footprint, q, own + 0.05);
+    };
+    if (clear(position)) continue;
+    const auto spot = SpotAsItIs(r, 2.0, clear);
+    if (spot && StepTo(r, *spot)) moved = true;
   }
   return moved;
+}
+
+// The nearest spot within `search` of where robot r stands (or is going)
+// that it fits on as it is (its body and the load it carries; the disc
+// round the widest load only when it carries one), on the floor it can
+// leave for the depot, in a straight line from it, clear of every other
+// robot and `accept`ed.
+std::optional<Eigen::Vector2d> GroundTeam::SpotAsItIs(RobotId r, double search,
+                                                      const std::function<bool(const Eigen::Vector2d&)>& accept) {
+  const RobotState& s = io_->robot(r);
+  const Eigen::Vector2d from = Spot(s);
+  const bool loaded = r.team == Team::kDelivery && s.carrying >= 0;
+  FloorPlanner& fits = loaded ? loaded_planner_ : planner_;
+  const std::vector<char>* lasting = loaded ? Lasting() : (lasting_empty_.empty() ? nullptr : &lasting_empty_);
+  fits.SetParked(r.team == Team::kDelivery ? Everyone(-1, r.index) : Everyone(r.index, -1));
+  return fits.NearestFree(from, search, lasting, &from, accept);
 }
 
 // Whether `robot` stands still and may be asked to move: an assembly robot
@@ -902,7 +951,8 @@ void GroundTeam::PushOff(const FloorPath& way, const WayFootprint& footprint, Pu
       return true;
     };
     loaded_planner_.SetParked(r.team == Team::kDelivery ? Everyone(-1, r.index) : Everyone(r.index, -1));
-    const auto spot = loaded_planner_.NearestFree(from, 3.0, Lasting(), &from, off_every_way);
+    std::optional<Eigen::Vector2d> spot = loaded_planner_.NearestFree(from, 3.0, Lasting(), &from, off_every_way);
+    if (!spot) spot = SpotAsItIs(r, 3.0, off_every_way);  // a loaded robot's disc fits nowhere near
     // its own step, past the robots that stay put; those at rest on it go first
     const PartIndex load = r.team == Team::kDelivery ? s.carrying : -1;
     const Eigen::Vector2d extent = load >= 0 ? LoadExtent(bp_.type_of(load)) : Eigen::Vector2d::Zero();
@@ -921,6 +971,51 @@ void GroundTeam::PushOff(const FloorPath& way, const WayFootprint& footprint, Pu
   }
   chain.ways.pop_back();
   chain.footprints.pop_back();
+}
+
+// Whether `way`, driven with this footprint, runs into part u's floor
+// shadow (u down): the body and the load swept along the way
+// (FootprintMeets) against discs that cover the shadow. A part above the
+// robots is in no way.
+bool GroundTeam::WayMeetsPart(const FloorPath& way, const WayFootprint& footprint, PartIndex u) const {
+  if (way.points.size() < 2 || !InTheWayOfRobots(part_bounds_[u])) return false;
+  const models::FloorShadow& foot = part_shadows_[u];
+  const Eigen::AlignedBox2d& box = foot.bounds();
+  // discs of radius r on a grid of r·√2 cover every point of the shadow
+  constexpr double kCover = 0.05;
+  const double spacing = kCover * std::sqrt(2.0);
+  Eigen::AlignedBox2d swept;
+  for (const Eigen::Vector2d& q : way.points) swept.extend(q);
+  if (models::BoxGap(swept, box).norm() > footprint.radius() + kCover) return false;
+  for (double y = box.min().y(); y < box.max().y() + spacing; y += spacing) {
+    for (double x = box.min().x(); x < box.max().x() + spacing; x += spacing) {
+      const Eigen::Vector2d c(std::min(x, box.max().x()), std::min(y, box.max().y()));
+      if (foot.Distance(c) <= kCover && FootprintMeets(way, footprint, c, kCover)) return true;
+    }
+  }
+  return false;
+}
+
+// A robot (not assembly robot `placer`) whose way ahead, as it announced
+// it, runs into part v once v is down (WayMeetsPart, with its load).
+std::optional<RobotId> GroundTeam::DrivingThrough(PartIndex v, int placer) const {
+  auto drives_through = [&](RobotId r) {
+    const RobotState& s = io_->robot(r);
+    if (Dead(r) || !(s.moving || s.stepping || s.working)) return false;
+    const FloorPath way = io_->WayAhead(r);
+    if (way.points.size() < 2) return false;
+    const PartIndex load = r.team == Team::kDelivery ? s.carrying : s.working_on;
+    const WayFootprint footprint{map_.robots.radius, load >= 0 ? LoadExtent(bp_.type_of(load)) : Eigen::Vector2d::Zero(),
+                                 way.headings.empty() ? s.heading : way.headings.front()};
+    return WayMeetsPart(way, footprint, v);
+  };
+  for (int k = 0; k < na(); ++k) {
+    if (k != placer && drives_through(Assembler(k))) return Assembler(k);
+  }
+  for (int j = 0; j < nd(); ++j) {
+    if (drives_through(Deliverer(j))) return Deliverer(j);
+  }
+  return std::nullopt;
 }
 
 // The radius of a robot's floor footprint: its body, and the load it carries.
@@ -1302,6 +1397,14 @@ void GroundTeam::AssemblyPlaced(int i) {
         return;
       }
     }
+  }
+  if (const auto driving = physics_ ? DrivingThrough(v, i) : std::nullopt) {
+    // a robot on its way drives where v goes: v waits until it has gone by
+    io_->HoldOn(Assembler(i));
+    assembly_[i].Receive(v);
+    blocked_a_[i] = "waits for " + RobotName(*driving) + " to drive past where " + bp_.part(v).id + " goes";
+    RetryLater(i);
+    return;
   }
   if (const Outcome down = io_->PutDown(Assembler(i)); !down) {
     // a robot did not get out of its way: it holds the part and tries again

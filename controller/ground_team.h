@@ -179,6 +179,10 @@ class GroundTeam : public Controller {
   // " (a0, d1)": the robots but the driver and the one it meets that a way runs into, or "".
   std::string InTheWay(const FloorPath& way, const WayFootprint& footprint, RobotId driver, int met) const;
   double FootprintRadius(RobotId r) const;
+  bool WayMeetsPart(const FloorPath& way, const WayFootprint& footprint, PartIndex u) const;
+  std::optional<RobotId> DrivingThrough(PartIndex v, int placer) const;
+  std::optional<Eigen::Vector2d> SpotAsItIs(RobotId r, double search,
+                                            const std::function<bool(const Eigen::Vector2d&)>& accept);
   std::optional<FloorPath> PlanPastNeighbours(const std::function<std::optional<FloorPath>()>& plan,
                                               const Eigen::Vector2d& from, double footprint,
                                               std::vector<Eigen::Vector2d> parked);

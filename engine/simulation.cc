@@ -155,6 +155,21 @@ class Simulation final : public controller::RobotWorld {
   std::span<const char> placed() const override { return placed_; }
   bool floor_checked() const override { return options_.physics; }
   std::uint64_t seed() const override { return report_.seed; }
+  controller::FloorPath WayAhead(RobotId other) const override {
+    controller::FloorPath way;
+    const Body& b = body(other);
+    if (b.lost) return way;
+    for (const Body::Motion& m : b.motions) {
+      std::optional<controller::FloorPath> rest = now_ < m.start ? std::optional(m.path) : Ahead(m, now_);
+      if (!rest) continue;
+      if (rest->headings.empty()) rest->headings.assign(rest->points.size(), m.heading);
+      const std::size_t skip = !way.points.empty() && (way.points.back() - rest->points.front()).norm() < 1e-9 ? 1 : 0;
+      way.points.insert(way.points.end(), rest->points.begin() + static_cast<std::ptrdiff_t>(skip), rest->points.end());
+      way.headings.insert(way.headings.end(), rest->headings.begin() + static_cast<std::ptrdiff_t>(skip), rest->headings.end());
+    }
+    for (std::size_t k = 1; k < way.points.size(); ++k) way.length += (way.points[k] - way.points[k - 1]).norm();
+    return way;
+  }
 
   // ---- RobotWorld: actions
   Outcome Drive(RobotId r, const controller::FloorPath& path, double linger_s) override {

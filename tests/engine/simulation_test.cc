@@ -889,5 +889,39 @@ TEST(Run, APostThatNarrowsAWideLoadsWayWaitsForIt) {
   }
 }
 
+// The same world with three delivery robots: the slab's carrier leaves the
+// corridor past robots waiting at its mouth and beside the walls, where the
+// disc round the slab (0.47 m) fits nowhere within reach. Asked to make way,
+// each steps aside to where it fits as it is (its body), off the loaded way.
+// Stuck before, with every robot named in the way.
+TEST(Run, RobotsInAWideLoadsWayStepAsideWhereTheyFitAsTheyAre) {
+  const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/post_before_a_wide_slab.yaml");
+  // (the post may go down first once the slab's carrier has driven past it)
+  for (const Team& team : {Team{1, 3, 1}, Team{3, 3, 3}, Team{2, 3, 1, "centralized"}, Team{3, 3, 2, "centralized"}}) {
+    EXPECT_EQ(ExpectBuilt(world, team).placements.size(), 2u);
+  }
+}
+
+// The ground team sees the way ahead of each robot on its way and holds a
+// part back while a robot still drives where it goes: in the two rooms, 3 + 2
+// robots, the engine refused four put-downs on a drive under way ("it would
+// meet d1 on the way it is driving now") before the controller waited for
+// them; now it asks for none.
+TEST(Run, APlacerWaitsForARobotDrivingWhereItsPartGoes) {
+  const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/two_rooms.yaml");
+  const RunReport r = ExpectBuilt(world, Team{3, 2, 1});
+  EXPECT_TRUE(r.refused.empty()) << r.refused.front().action << ": " << r.refused.front().why;
+}
+
+// A delivery robot driving to meet its assembly robot does not make that
+// robot step aside from where the drive ends: in the turned corridor, 1 + 5
+// robots (centralized, seed 1), a0 stepped away from d3 coming to hand it a
+// beam, stepped back onto the lasting floor 0.55 s later, and d3 waited for
+// it to finish a step every 2 s until the stall limit.
+TEST(Run, ARobotIsNotSentAsideByTheOneComingToMeetIt) {
+  const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/turned_corridor.yaml");
+  ExpectBuilt(world, Team{1, 5, 1, "centralized"});
+}
+
 }  // namespace
 }  // namespace cobuild::engine
