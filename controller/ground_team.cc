@@ -9,8 +9,6 @@
 namespace cobuild::controller {
 namespace {
 
-constexpr double kRetry = 2.0;  // s a blocked robot waits before it tries again
-
 // The direction of v, or `otherwise` when v is (nearly) zero.
 Eigen::Vector2d DirectionOr(const Eigen::Vector2d& v, const Eigen::Vector2d& otherwise) {
   return v.norm() > 1e-6 ? v.normalized() : otherwise;

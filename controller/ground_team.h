@@ -53,6 +53,7 @@ class GroundTeam : public Controller {
   TeamTimes times() const override { return times_; }
 
  protected:
+  static constexpr double kRetry = 2.0;  ///< s a blocked robot waits before it tries again
   // What a delivery robot does when it is woken next (Algorithm 3's steps).
   // kAwaitReply: it asked an assembly robot for a part and waits for the
   // answer (until reply_deadline: the controller's tick gives up then)

@@ -61,7 +61,13 @@ class Scheduler final : public GroundTeam {
       return Retreat(j, Step::kDecide);  // wait by the depot, out of the way
     }
     const Eigen::Vector2d at = bp_.part(*part).position.head<2>();
-    int best = 0;
+    if (std::all_of(lost_a_.begin(), lost_a_.end(), [](char lost) { return lost != 0; })) {
+      // nobody to deliver to: it waits (the run stops at the stall limit)
+      blocked_d_[j] = "every assembly robot is lost: no one to deliver a part to";
+      d.next = Step::kDecide;
+      return io_->WakeAt(Deliverer(j), io_->now() + kRetry);
+    }
+    int best = -1;
     double best_d = std::numeric_limits<double>::infinity();
     int best_queued = std::numeric_limits<int>::max();
     for (int i = 0; i < na(); ++i) {

@@ -147,22 +147,32 @@ TEST(FaultRuns, TheCentralizedSchedulerCopesToo) {
 }
 
 // With its only assembly robot lost, nothing can move forward: the run says
-// so (stuck, who is lost), and never claims the structure was built.
+// so (stuck, who is lost), and never claims the structure was built. The
+// centralized scheduler's delivery robots say they have no one to deliver
+// to (it used to hand them parts for the lost robot and take them back, at
+// the same instant, for ever: the run never ended).
 TEST(FaultRuns, NobodyLeftToPlaceIsStuckAndSaysWhy) {
   const models::World world = models::LoadWorldFile(kSource + "/worlds/examples/hallway_world.yaml");
-  RunOptions options;
-  options.assembly = 1;
-  options.delivery = 2;
-  options.lose_robot = {Lose("a0", 30.0)};
-  options.fault_cost = false;
-  const RunReport r = RunConstruction(world, options);
-  EXPECT_FALSE(r.complete);
-  EXPECT_TRUE(r.stuck);
-  EXPECT_FALSE(r.ok());
-  bool named = false;
-  for (const StuckRobot& s : r.stuck_detail) named = named || (s.robot == "a0" && s.blocked_by == "lost at t = 30.0 s");
-  EXPECT_TRUE(named);
-  ExpectNothingPlacedAfterLoss(r, 0, 30.0);
+  for (const char* controller : {"paper", "centralized"}) {
+    RunOptions options;
+    options.controller = controller;
+    options.assembly = 1;
+    options.delivery = 2;
+    options.lose_robot = {Lose("a0", 30.0)};
+    options.fault_cost = false;
+    const RunReport r = RunConstruction(world, options);
+    EXPECT_FALSE(r.complete) << controller;
+    EXPECT_TRUE(r.stuck) << controller;
+    EXPECT_FALSE(r.ok()) << controller;
+    bool named = false, nobody = false;
+    for (const StuckRobot& s : r.stuck_detail) {
+      named = named || (s.robot == "a0" && s.blocked_by == "lost at t = 30.0 s");
+      nobody = nobody || s.blocked_by == "every assembly robot is lost: no one to deliver a part to";
+    }
+    EXPECT_TRUE(named) << controller;
+    if (std::string(controller) == "centralized") EXPECT_TRUE(nobody) << RunSummary(r);
+    ExpectNothingPlacedAfterLoss(r, 0, 30.0);
+  }
 }
 
 TEST(FaultRuns, FaultsTheRunCannotHaveAreNamed) {
