@@ -594,7 +594,6 @@ TEST(Run, APartDoesNotGoDownOnADriveUnderWay) {
   options.controller = "test-crossing";
   options.assembly = 1;
   options.delivery = 2;
-  options.log = true;
   options.stall_limit_s = 60.0;
   const RunReport r = RunConstruction(world, options);
   ASSERT_TRUE(CrossingDrive::drive_a0.done) << CrossingDrive::drive_a0.why;
