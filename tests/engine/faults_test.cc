@@ -170,7 +170,9 @@ TEST(FaultRuns, NobodyLeftToPlaceIsStuckAndSaysWhy) {
       nobody = nobody || s.blocked_by == "every assembly robot is lost: no one to deliver a part to";
     }
     EXPECT_TRUE(named) << controller;
-    if (std::string(controller) == "centralized") EXPECT_TRUE(nobody) << RunSummary(r);
+    if (std::string(controller) == "centralized") {
+      EXPECT_TRUE(nobody) << RunSummary(r);
+    }
     ExpectNothingPlacedAfterLoss(r, 0, 30.0);
   }
 }
