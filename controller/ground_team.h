@@ -180,8 +180,11 @@ class GroundTeam : public Controller {
   // " (a0, d1)": the robots but the driver and the one it meets that a way runs into, or "".
   std::string InTheWay(const FloorPath& way, const WayFootprint& footprint, RobotId driver, int met) const;
   double FootprintRadius(RobotId r) const;
+  // Whether a way, driven with this footprint, runs into part u once u is down.
   bool WayMeetsPart(const FloorPath& way, const WayFootprint& footprint, PartIndex u) const;
+  // A robot (not assembly robot `placer`) whose way ahead runs into part v once v is down.
   std::optional<RobotId> DrivingThrough(PartIndex v, int placer) const;
+  // The nearest spot within `search` where robot r fits as it is (its body and its own load).
   std::optional<Eigen::Vector2d> SpotAsItIs(RobotId r, double search,
                                             const std::function<bool(const Eigen::Vector2d&)>& accept);
   std::optional<FloorPath> PlanPastNeighbours(const std::function<std::optional<FloorPath>()>& plan,

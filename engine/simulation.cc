@@ -589,8 +589,9 @@ class Simulation final : public controller::RobotWorld {
   }
 
   // A robot on its way now (driving, stepping, or driving to place a part)
-  // whose drive, from where it is to where it ends, part v once down would
-  // meet (with the load it carries): the part may not go down on it. Each
+  // whose drive, from where it is to where it ends, or a step it is to take
+  // next, part v once down would meet (with the load it carries): the part
+  // may not go down on it. Each
   // drive was swept against the parts placed when it set off, and each part
   // put down since was asked this: only v can meet it now.
   std::optional<RobotId> DrivingThrough(PartIndex v) {
@@ -603,7 +604,8 @@ class Simulation final : public controller::RobotWorld {
         const Body& b = team[k];
         if (b.lost) continue;
         for (const Body::Motion& m : b.motions) {
-          const auto rest = Ahead(m, now_);
+          // (a step it takes after this drive is swept whole: it has not set off)
+          const auto rest = now_ < m.start ? std::optional(m.path) : Ahead(m, now_);
           if (!rest) continue;
           // nowhere near: the load's disc round the way's box misses the part
           const double near = world_.robots.radius + 0.01 +
