@@ -329,7 +329,8 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
   ScopedTimer timed(times_.paths_s);
   const RobotId driver = except_delivery >= 0 ? Deliverer(except_delivery) : Assembler(std::max(0, except_assembly));
   const double heading = io_->robot(driver).heading;
-  const Eigen::Vector2d extent = load >= 0 ? LoadExtent(bp_.type_of(load)) : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d extent = ExtentOf(load);
+  const WayFootprint way_footprint{map_.robots.radius, extent, heading};
   // the robot as it is: its body, and its load at the headings it takes
   auto plan_now = [&](const std::vector<char>* goals) {
     return load >= 0 ? planner_.PlanCarrying(from, heading, extent, target, within, keep_clear, goals)
@@ -343,10 +344,9 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
   auto plan = [&](const std::vector<char>* goals) {
     std::optional<FloorPath> way = plan_now(goals);
     if (!way || going_down.empty()) return way;
-    const WayFootprint fp{map_.robots.radius, extent, heading};
     std::vector<PartIndex> met;
     for (PartIndex u : going_down) {
-      if (WayMeetsPart(*way, fp, u)) met.push_back(u);
+      if (WayMeetsPart(*way, way_footprint, u)) met.push_back(u);
     }
     if (met.empty()) return way;
     for (PartIndex u : met) placed_[u] = 1;
@@ -378,7 +378,6 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
   } else if (!path) {
     path = plan(nullptr);
   }
-  const WayFootprint way_footprint{map_.robots.radius, extent, heading};
   const double footprint = way_footprint.radius();
   if (!path && ClearTheWay([&] { return plan(goals); }, way_footprint, except_assembly, except_delivery)) {
     parked = Parked(except_assembly, except_delivery);  // where they stand now
@@ -953,7 +952,7 @@ void GroundTeam::PushOff(const FloorPath& way, const WayFootprint& footprint, Pu
     if (!spot) spot = SpotAsItIs(r, 3.0, off_every_way);  // a loaded robot's disc fits nowhere near
     // its own step, past the robots that stay put; those at rest on it go first
     const PartIndex load = r.team == Team::kDelivery ? s.carrying : -1;
-    const Eigen::Vector2d extent = load >= 0 ? LoadExtent(bp_.type_of(load)) : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d extent = ExtentOf(load);
     std::optional<FloorPath> step;
     if (spot) {
       planner_.SetParked(StayingPut());
@@ -1003,8 +1002,7 @@ std::optional<RobotId> GroundTeam::DrivingThrough(PartIndex v, int placer) const
     const FloorPath way = io_->WayAhead(r);
     if (way.points.size() < 2) return false;
     const PartIndex load = r.team == Team::kDelivery ? s.carrying : s.working_on;
-    const WayFootprint footprint{map_.robots.radius, load >= 0 ? LoadExtent(bp_.type_of(load)) : Eigen::Vector2d::Zero(),
-                                 way.headings.empty() ? s.heading : way.headings.front()};
+    const WayFootprint footprint{map_.robots.radius, ExtentOf(load), way.headings.empty() ? s.heading : way.headings.front()};
     return WayMeetsPart(way, footprint, v);
   };
   for (int k = 0; k < na(); ++k) {
@@ -1016,10 +1014,15 @@ std::optional<RobotId> GroundTeam::DrivingThrough(PartIndex v, int placer) const
   return std::nullopt;
 }
 
+// The floor extent of a load as a robot carries it (LoadExtent); none for no load (-1).
+Eigen::Vector2d GroundTeam::ExtentOf(PartIndex load) const {
+  return load >= 0 ? LoadExtent(bp_.type_of(load)) : Eigen::Vector2d::Zero();
+}
+
 // The radius of a robot's floor footprint: its body, and the load it carries.
 double GroundTeam::FootprintRadius(RobotId r) const {
   const PartIndex load = r.team == Team::kDelivery ? io_->robot(r).carrying : -1;
-  return load >= 0 ? EnclosingRadius(map_.robots.radius, LoadExtent(bp_.type_of(load))) : map_.robots.radius;
+  return EnclosingRadius(map_.robots.radius, ExtentOf(load));
 }
 
 // " (a0, d1)": the robots but `driver` and assembly robot `met` (-1: none)

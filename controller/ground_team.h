@@ -180,6 +180,7 @@ class GroundTeam : public Controller {
   // " (a0, d1)": the robots but the driver and the one it meets that a way runs into, or "".
   std::string InTheWay(const FloorPath& way, const WayFootprint& footprint, RobotId driver, int met) const;
   double FootprintRadius(RobotId r) const;
+  Eigen::Vector2d ExtentOf(PartIndex load) const;
   // Whether a way, driven with this footprint, runs into part u once u is down.
   bool WayMeetsPart(const FloorPath& way, const WayFootprint& footprint, PartIndex u) const;
   // A robot (not assembly robot `placer`) whose way ahead runs into part v once v is down.

@@ -160,7 +160,7 @@ class Simulation final : public controller::RobotWorld {
     const Body& b = body(other);
     if (b.lost) return way;
     for (const Body::Motion& m : b.motions) {
-      std::optional<controller::FloorPath> rest = now_ < m.start ? std::optional(m.path) : Ahead(m, now_);
+      std::optional<controller::FloorPath> rest = Ahead(m, now_);
       if (!rest) continue;
       if (rest->headings.empty()) rest->headings.assign(rest->points.size(), m.heading);
       const std::size_t skip = !way.points.empty() && (way.points.back() - rest->points.front()).norm() < 1e-9 ? 1 : 0;
@@ -547,15 +547,17 @@ class Simulation final : public controller::RobotWorld {
     b.motions.push_back({path, start, start + t, b.state.heading, load});
   }
 
-  // What is left at `now` of a motion under way: the rest of its path from
-  // where the robot is, at the heading it has turned to there (the drive's
-  // timing: each leg takes its length at the robot's speed plus its turn at
-  // the turn rate, after the turn in place to the first heading), or nothing
-  // when it has not set off or has arrived.
+  // What is left at `now` of a motion: all of it when it has not set off
+  // (a step queued after a drive), the rest of its path from where the robot
+  // is when it is under way, at the heading it has turned to there (the
+  // drive's timing: each leg takes its length at the robot's speed plus its
+  // turn at the turn rate, after the turn in place to the first heading),
+  // or nothing when it has arrived.
   std::optional<controller::FloorPath> Ahead(const Body::Motion& m, double now) const {
     const std::vector<Eigen::Vector2d>& p = m.path.points;
     const std::vector<double>& h = m.path.headings;
-    if (now < m.start || now >= m.end) return std::nullopt;
+    if (now >= m.end) return std::nullopt;
+    if (now < m.start) return m.path;
     const double rate = world_.robots.turn_rate * M_PI / 180.0;
     double heading = h.empty() ? m.heading : h.front();
     double elapsed = now - m.start - (h.empty() ? 0.0 : std::abs(controller::LoadTurn(m.heading, heading)) / rate);
@@ -583,7 +585,6 @@ class Simulation final : public controller::RobotWorld {
   Eigen::Vector2d PositionOnDrive(const Body& b, double now) const {
     for (const Body::Motion& m : b.motions) {
       if (const auto rest = Ahead(m, now)) return rest->points.front();
-      if (now < m.start) return m.path.points.front();  // (steps it will take after this one)
     }
     return b.state.destination;
   }
@@ -604,8 +605,7 @@ class Simulation final : public controller::RobotWorld {
         const Body& b = team[k];
         if (b.lost) continue;
         for (const Body::Motion& m : b.motions) {
-          // (a step it takes after this drive is swept whole: it has not set off)
-          const auto rest = now_ < m.start ? std::optional(m.path) : Ahead(m, now_);
+          const auto rest = Ahead(m, now_);
           if (!rest) continue;
           // nowhere near: the load's disc round the way's box misses the part
           const double near = world_.robots.radius + 0.01 +
