@@ -37,7 +37,7 @@ parent=$!
 # reaped still takes SIGKILL without dying of it. So each worker found is
 # stopped first and killed only once it shows as stopped (T), never when it
 # has exited (Z) or is gone; then the next worker is tried.
-state() { ps -o stat= -p "$1" 2> /dev/null | cut -c1; }
+state() { ps -o stat= -p "$1" 2> /dev/null | cut -c1 || true; }
 killed=
 for _ in $(seq 500); do
   for child in $(pgrep -P "$parent" || true); do
@@ -59,15 +59,35 @@ grep -q ',crashed,' "$work/k/runs.csv"
 grep -q 'sweep: 5 of 6 runs are finished' "$work/k2.err"
 cmp "$work/j1/runs.csv" "$work/k/runs.csv"
 
-# the whole sweep killed after its first run: the rest is done on resume
-"$cobuild" sweep "$world" "${args[@]}" --out "$work/w" -j 1 > /dev/null 2>&1 &
-parent=$!
-for _ in $(seq 500); do
-  [ -d "$work/w/runs/000000" ] && break
-  sleep 0.02
+# the whole sweep killed after its first run: the rest is done on resume.
+# On a loaded machine the sweep may finish all six runs before the kill
+# lands; then there is nothing to resume, and the kill is tried again.
+resumable=
+for _ in 1 2 3 4 5; do
+  rm -rf "$work/w"
+  "$cobuild" sweep "$world" "${args[@]}" --out "$work/w" -j 1 > /dev/null 2>&1 &
+  parent=$!
+  for _ in $(seq 500); do
+    [ -d "$work/w/runs/000000" ] && break
+    sleep 0.02
+  done
+  # the sweep stopped first, so it starts no more workers, then killed; the
+  # worker it leaves finishes its run (a killed one would leave a half-written
+  # directory that this test's last check forbids)
+  kill -STOP "$parent" 2> /dev/null || true
+  children=$(pgrep -P "$parent" || true)
+  kill -9 "$parent" 2> /dev/null || true
+  wait "$parent" || true
+  for child in $children; do
+    for _ in $(seq 1000); do
+      case "$(state "$child")" in Z|'') break ;; esac
+      sleep 0.02
+    done
+  done
+  done_runs=$(find "$work/w/runs" -maxdepth 1 -name '0*' | wc -l)
+  if [ "$done_runs" -ge 1 ] && [ "$done_runs" -lt 6 ]; then resumable=1; break; fi
 done
-kill -9 "$parent"
-wait "$parent" || true
+[ -n "$resumable" ] || { echo "sweep: no kill landed mid-sweep in 5 tries"; exit 1; }
 "$cobuild" sweep "$world" "${args[@]}" --out "$work/w" > /dev/null 2> "$work/w.err"
 grep -q 'sweep: [1-5] of 6 runs are finished' "$work/w.err"
 cmp "$work/j1/runs.csv" "$work/w/runs.csv"
