@@ -15,6 +15,7 @@ add_library(cobuild_controller
   paper/agents.cc
   paper/team.cc
   partition_geometry.cc
-  registry.cc)
+  registry.cc
+  traffic.cc)
 add_library(cobuild::controller ALIAS cobuild_controller)
 target_link_libraries(cobuild_controller PUBLIC cobuild::models Eigen3::Eigen)

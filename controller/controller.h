@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "controller/floor_planner.h"
+#include "controller/traffic.h"
 #include "models/world.h"
 
 namespace cobuild::controller {
@@ -141,11 +142,12 @@ class RobotWorld {
   virtual bool floor_checked() const = 0;
   /// The run's seed (for a controller's own random choices).
   virtual std::uint64_t seed() const = 0;
-  /// Where `other` drives from now on, as a robot on its way announces it:
-  /// the rest of its drive, its steps and its drive to place a part, from
-  /// where it is now, with the heading at each waypoint (its load turns with
-  /// it). Empty when it is not on its way.
-  virtual FloorPath WayAhead(RobotId other) const = 0;
+  /// How `other` drives from now on, as a robot on its way announces it:
+  /// its drive, its steps and its drive to place a part that are not over,
+  /// in order, each with its path, when it sets off and arrives, its heading
+  /// and load (controller/traffic.h: where it is at each moment, WayAhead
+  /// the rest of its way). Empty when it is not on its way or is lost.
+  virtual std::vector<Motion> MotionsAhead(RobotId other) const = 0;
 
   // ---- actions: each is carried out only when physically possible
   /// Drives `robot` along `path` (which starts where it stands, at the

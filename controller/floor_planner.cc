@@ -72,6 +72,35 @@ void ForEachStep(int at, int nx, int ny, double cell, const Open& open, const Vi
 // A heading as its (cos, sin), worked out once for the many offsets turned by it.
 Eigen::Vector2d HeadingOf(double heading) { return {std::cos(heading), std::sin(heading)}; }
 
+// How far a load at p along u (cos, sin) is from a held load: the widest
+// gap on one of their axes (separating axes of two rectangles; not above
+// `enough`, which it returns at once when their discs are that far apart).
+double LoadsGap(const Eigen::Vector2d& p, const Eigen::Vector2d& u, const Eigen::Vector2d& load,
+                const FloorPlanner::HeldLoad& o, double enough) {
+  const Eigen::Vector2d between = o.at - p;
+  const double far_apart = 0.5 * (load.norm() + o.extent.norm()) + enough;
+  if (between.squaredNorm() > far_apart * far_apart) return enough;
+  const Eigen::Vector2d v(-u.y(), u.x()), ov(-o.u.y(), o.u.x());
+  double gap = -std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& n : {u, v, o.u, ov}) {
+    const double ra = 0.5 * (load.x() * std::abs(u.dot(n)) + load.y() * std::abs(v.dot(n)));
+    const double rb = 0.5 * (o.extent.x() * std::abs(o.u.dot(n)) + o.extent.y() * std::abs(ov.dot(n)));
+    gap = std::max(gap, std::abs(between.dot(n)) - ra - rb);
+  }
+  return std::min(gap, enough);
+}
+
+// How far a disc of `radius` at p is from a held load (not above `enough`;
+// inside it, minus the radius).
+double DiscGap(const Eigen::Vector2d& p, double radius, const FloorPlanner::HeldLoad& o, double enough) {
+  const Eigen::Vector2d between = p - o.at;
+  const double far_apart = radius + 0.5 * o.extent.norm() + enough;
+  if (between.squaredNorm() > far_apart * far_apart) return enough;
+  const Eigen::Vector2d ov(-o.u.y(), o.u.x());
+  const Eigen::Vector2d local(std::abs(between.dot(o.u)) - 0.5 * o.extent.x(), std::abs(between.dot(ov)) - 0.5 * o.extent.y());
+  return std::min(local.cwiseMax(0.0).norm() - radius, enough);
+}
+
 // An offset from a robot in the frame of the load it carries at `heading`
 // (HeadingOf): turned by minus the heading.
 Eigen::Vector2d IntoLoadFrame(const Eigen::Vector2d& v, const Eigen::Vector2d& heading) {
@@ -663,6 +692,9 @@ FloorPlanner::KnownPlan FloorPlanner::Query(int kind, const Eigen::Vector2d& fro
     for (const Eigen::Vector2d& v : keep_clear->vertices()) q.numbers.insert(q.numbers.end(), {v.x(), v.y()});
   }
   for (const Eigen::Vector2d& r : parked_) q.numbers.insert(q.numbers.end(), {r.x(), r.y()});
+  if (kind == 1) {  // a carried load keeps clear of the held ones
+    for (const HeldLoad& o : parked_loads_) q.numbers.insert(q.numbers.end(), {o.at.x(), o.at.y(), o.heading, o.extent.x(), o.extent.y()});
+  }
   // FNV-1a over the numbers' bits (compared bit for bit, as the hash reads them)
   std::uint64_t h = 1469598103934665603ull;
   for (const double x : q.numbers) {
@@ -748,11 +780,44 @@ bool FloorPlanner::LoadParkedClear(const Eigen::Vector2d& p, double heading, con
   // any heading (1 nm spare for rounding): the turned test only for the near ones
   const double far = 0.5 * load.norm() + d + 1e-9;
   std::optional<Eigen::Vector2d> h;
-  return std::all_of(parked_.begin(), parked_.end(), [&](const Eigen::Vector2d& q) {
+  const bool bodies = std::all_of(parked_.begin(), parked_.end(), [&](const Eigen::Vector2d& q) {
     if ((q - p).squaredNorm() > far * far) return true;
     if (!h) h = HeadingOf(heading);
     return BoxDistance(rect, IntoLoadFrame(q - p, *h)) > d;
   });
+  if (!bodies) return false;
+  // the loads they hold
+  if (parked_loads_.empty()) return true;
+  const Eigen::Vector2d u = h ? *h : HeadingOf(heading);
+  return std::all_of(parked_loads_.begin(), parked_loads_.end(),
+                     [&](const HeldLoad& o) { return LoadsGap(p, u, load, o, o.gap) >= o.gap; });
+}
+
+bool FloorPlanner::HeldLoadsClear(const Eigen::Vector2d& p, double radius) const {
+  return std::all_of(parked_loads_.begin(), parked_loads_.end(),
+                     [&](const HeldLoad& o) { return DiscGap(p, radius, o, o.disc_gap) >= o.disc_gap; });
+}
+
+void FloorPlanner::SetParkedLoads(std::vector<HeldLoad> loads, const Eigen::Vector2d& from, double heading,
+                                  const Eigen::Vector2d& load, bool parting) {
+  parked_loads_.clear();
+  if (!(load.array() > 0.0).all()) return;  // an empty robot passes under them all
+  // kept the clearance from each, or what it keeps now when that is less
+  // (a hair less: it may part, not come closer)
+  constexpr double kHair = 1e-3;
+  const double enclosing = EnclosingRadius(settings_.radius, load);
+  const Eigen::Vector2d u = HeadingOf(heading);
+  // where it stands, and the centre of its cell, where the searches set off
+  const int x = CellOf(from.x(), 0), y = CellOf(from.y(), 1);
+  const Eigen::Vector2d centre = x >= 0 && y >= 0 && x < nx_ && y < ny_ ? Centre(x, y) : from;
+  for (HeldLoad& o : loads) {
+    o.u = HeadingOf(o.heading);
+    const double gap = std::min(LoadsGap(from, u, load, o, settings_.clearance), LoadsGap(centre, u, load, o, settings_.clearance));
+    const double disc = std::min(DiscGap(from, enclosing, o, settings_.clearance), DiscGap(centre, enclosing, o, settings_.clearance));
+    o.gap = parting ? std::min(settings_.clearance, gap - kHair) : settings_.clearance;
+    o.disc_gap = parting ? std::min(settings_.clearance, disc - kHair) : settings_.clearance;
+    parked_loads_.push_back(o);
+  }
 }
 
 bool FloorPlanner::FreeCarrying(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const {
@@ -869,7 +934,10 @@ std::optional<FloorPath> FloorPlanner::PlanCarryingOnce(const Eigen::Vector2d& f
   const double enclosing = EnclosingRadius(settings_.radius, load);
   // as a disc that holds the load at any heading
   const std::vector<char>& grid = StaticGrid(enclosing);
-  auto blocked = [&](int q) { return grid[q] || blocked_[q] || !ParkedClear(Centre(q % nx_, q / nx_), enclosing); };
+  auto blocked = [&](int q) {
+    const Eigen::Vector2d c = Centre(q % nx_, q / nx_);
+    return grid[q] || blocked_[q] || !ParkedClear(c, enclosing) || !HeldLoadsClear(c, enclosing);
+  };
   auto free = [&](const Eigen::Vector2d& p) {
     const int x = CellOf(p.x(), 0), y = CellOf(p.y(), 1);
     return x >= 0 && y >= 0 && x < nx_ && y < ny_ && !blocked(Index(x, y));

@@ -105,6 +105,28 @@ class FloorPlanner {
   void SetParked(std::vector<Eigen::Vector2d> robots);
   /// Robots that never move again (lost), parked in every plan from now on.
   void SetFixed(std::vector<Eigen::Vector2d> robots);
+  /// A load another robot holds where it stands (or where its drive ends).
+  struct HeldLoad {
+    Eigen::Vector2d at{Eigen::Vector2d::Zero()};
+    double heading{0.0};
+    Eigen::Vector2d extent{Eigen::Vector2d::Zero()};
+    // SetParkedLoads fills these: (cos, sin) of the heading, and the gaps a
+    // carried load and the disc round it keep from this one
+    Eigen::Vector2d u{Eigen::Vector2d::UnitX()};
+    double gap{0.0}, disc_gap{0.0};
+  };
+  /// The loads the parked robots hold, for plans of a robot at `from`
+  /// holding `load` at `heading`: a carried load keeps the clearance from
+  /// them (loads ride at one height, above the robots' bodies, so a body
+  /// passes under them), or from one it stands closer to already what it
+  /// keeps now (it may part from it, not come closer).
+  /// `parting` false: the load is to be taken up there, so it keeps the
+  /// clearance from every one.
+  void SetParkedLoads(std::vector<HeldLoad> loads, const Eigen::Vector2d& from, double heading,
+                      const Eigen::Vector2d& load, bool parting = true);
+  /// The held loads in force (after SetParkedLoads' choice), and back to them.
+  const std::vector<HeldLoad>& parked_loads() const { return parked_loads_; }
+  void RestoreParkedLoads(std::vector<HeldLoad> in_force) { parked_loads_ = std::move(in_force); }
 
   /// A shortest path (8-connected grid, then shortcut) from `from` to a free
   /// point within `reach` of `target`, which also keeps the footprint clear of
@@ -218,6 +240,8 @@ class FloorPlanner {
   // this footprint, come or gone, may meet.
   void ForgetLatticeNear(const Eigen::AlignedBox2d& box) const;
   bool ParkedClear(const Eigen::Vector2d& p, double radius) const;
+  // Whether a disc of `radius` at p (a load held at any heading) is clear of the held loads.
+  bool HeldLoadsClear(const Eigen::Vector2d& p, double radius) const;
   // Whether the grid cell whose centre is `offset` from a robot meets its
   // load at this heading (cos, sin); whether the load is clear of the parked robots.
   bool LoadCellTouched(const Eigen::Vector2d& offset, const Eigen::Vector2d& heading, const Eigen::Vector2d& load) const;
@@ -267,6 +291,7 @@ class FloorPlanner {
   std::vector<char> placed_;
   std::vector<Eigen::Vector2d> parked_;  // SetParked's, then the fixed ones
   std::vector<Eigen::Vector2d> fixed_;
+  std::vector<HeldLoad> parked_loads_;
   std::vector<char> blocked_;
   // ConnectedCellsNow's answer for `from` on the grid `blocked` (the same
   // floor: placements tried and taken back leave the grid as it was)

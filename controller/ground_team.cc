@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "controller/access_graph.h"
 #include "models/geometry.h"
@@ -328,6 +329,7 @@ std::optional<FloorPath> GroundTeam::PlanDrive(const Eigen::Vector2d& from, cons
   }
   ScopedTimer timed(times_.paths_s);
   const RobotId driver = except_delivery >= 0 ? Deliverer(except_delivery) : Assembler(std::max(0, except_assembly));
+  const HeldLoadsGuard held_loads(*this, planner_, driver, from, load);
   const double heading = io_->robot(driver).heading;
   const Eigen::Vector2d extent = ExtentOf(load);
   const WayFootprint way_footprint{map_.robots.radius, extent, heading};
@@ -437,8 +439,11 @@ bool GroundTeam::StepTo(RobotId robot, const Eigen::Vector2d& to) {
 bool GroundTeam::StepWithin(RobotId robot, const Eigen::Vector2d& to, double within, const std::vector<char>* goals) {
   const RobotState& s = io_->robot(robot);
   const Eigen::Vector2d from = Spot(s);
-  if (s.working || Dead(robot)) return false;  // at work (placing, loading), or lost: it stays
+  // at work (placing, loading), or lost: it stays; on a step already: it takes
+  // that one first (robots waiting for it to pass would wait for ever more steps)
+  if (s.working || s.stepping || Dead(robot)) return false;
   const PartIndex load = robot.team == Team::kDelivery ? s.carrying : -1;
+  const HeldLoadsGuard held_loads(*this, planner_, robot, from, load);
   auto plan = [&] {
     return load >= 0 ? planner_.PlanCarrying(from, s.heading, LoadExtent(bp_.type_of(load)), to, within, nullptr, goals)
                      : planner_.Plan(from, to, within, nullptr, goals);
@@ -450,7 +455,7 @@ bool GroundTeam::StepWithin(RobotId robot, const Eigen::Vector2d& to, double wit
   planner_.SetParked(others);
   std::optional<FloorPath> path = plan();
   if (!path) path = PlanPastNeighbours(plan, from, FootprintRadius(robot), others);
-  if (!path || path->points.size() < 2 || !io_->Step(robot, *path).done) return false;
+  if (!path || path->points.size() < 2 || ClearToGo(robot, *path, load) != 0.0 || !io_->Step(robot, *path).done) return false;
   // an assembly robot sent off the lasting floor comes back when it can (LeaveClosingFloor)
   if (robot.team == Team::kAssembly && !lasting_loaded_.empty() && !loaded_planner_.InCells(lasting_loaded_, Spot(s))) {
     RetryLater(robot.index);
@@ -993,13 +998,111 @@ bool GroundTeam::WayMeetsPart(const FloorPath& way, const WayFootprint& footprin
   return false;
 }
 
+std::vector<RobotId> GroundTeam::Robots() const {
+  std::vector<RobotId> all;
+  for (int i = 0; i < na(); ++i) all.push_back(Assembler(i));
+  for (int j = 0; j < nd(); ++j) all.push_back(Deliverer(j));
+  return all;
+}
+
+PartIndex GroundTeam::HeldBy(const RobotState& s) { return s.carrying >= 0 ? s.carrying : s.working_on; }
+
+Traveller GroundTeam::Announced(RobotId o, const std::vector<Motion>& ahead) const {
+  const RobotState& s = io_->robot(o);
+  return TravellerOf(Spot(s), s.heading, ExtentOf(HeldBy(s)), ahead, io_->now());
+}
+
+bool GroundTeam::ClearToTakeUp(RobotId r, PartIndex part, RobotId* who) const {
+  if (!physics_) return true;
+  const RobotState& me = io_->robot(r);
+  const Traveller holder = TravellerOf(me.position, me.heading, ExtentOf(part), {}, io_->now());
+  for (RobotId o : Robots()) {
+    if (o == r) continue;
+    const std::vector<Motion> ahead = io_->MotionsAhead(o);
+    if (TakingUpMeets(holder, Announced(o, ahead), io_->now(), map_.robots.radius, TimingOf(map_.robots))) {
+      *who = o;
+      return false;
+    }
+  }
+  return true;
+}
+
+GroundTeam::HeldLoadsGuard::HeldLoadsGuard(const GroundTeam& team, FloorPlanner& planner, RobotId driver,
+                                           const Eigen::Vector2d& from, PartIndex load, bool taking_up)
+    : planner_(planner), before_(planner.parked_loads()) {
+  std::vector<FloorPlanner::HeldLoad> loads;
+  for (RobotId o : team.physics_ ? team.Robots() : std::vector<RobotId>{}) {
+    const RobotState& s = team.io_->robot(o);
+    if (!(o == driver) && HeldBy(s) >= 0) loads.push_back({Spot(s), s.heading, team.ExtentOf(HeldBy(s))});
+  }
+  planner_.SetParkedLoads(std::move(loads), from, team.io_->robot(driver).heading, team.ExtentOf(load), !taking_up);
+}
+
+std::optional<RobotId> GroundTeam::StandingWhere(PartIndex v) const {
+  if (!InTheWayOfRobots(part_bounds_[v])) return std::nullopt;
+  const models::FloorShadow& foot = part_shadows_[v];
+  for (RobotId r : Robots()) {
+    const RobotState& s = io_->robot(r);
+    if (foot.Distance(s.position) < map_.robots.radius || foot.Distance(Spot(s)) < map_.robots.radius) return r;
+  }
+  return std::nullopt;
+}
+
+std::optional<double> GroundTeam::ClearToGo(RobotId r, const FloorPath& path, PartIndex load, Crossing* met) const {
+  if (!physics_ || path.points.size() < 2) return 0.0;  // no floor modelled: drives meet nothing
+  const double now = io_->now();
+  const Timing timing = TimingOf(map_.robots);
+  std::vector<std::vector<Motion>> ahead;
+  std::vector<RobotId> others;
+  for (RobotId o : Robots()) {
+    if (o == r) continue;
+    others.push_back(o);
+    ahead.push_back(io_->MotionsAhead(o));
+  }
+  const std::vector<Motion> mine = io_->MotionsAhead(r);
+  double start = now;
+  for (const Motion& m : mine) start = std::max(start, m.end);
+  const double heading = io_->robot(r).heading;
+  const double duration = DriveDuration(path, heading, timing);
+  const Eigen::Vector2d extent = ExtentOf(load);
+  // the starts tried: soon after one another at first, then further apart;
+  // none after every other robot has arrived (waiting longer changes nothing)
+  double last_end = now;
+  for (const std::vector<Motion>& a : ahead) {
+    for (const Motion& m : a) last_end = std::max(last_end, m.end);
+  }
+  for (double wait = 0.0; wait <= kTrafficWait + 1e-9; wait = wait < 2.0 ? wait + kTrafficStep : 2.0 * wait) {
+    const Motion next{path, start + wait, start + wait + duration, heading, load, extent};
+    Traveller me = Announced(r, mine);
+    me.motions.push_back(&next);
+    bool clear = true;
+    for (std::size_t k = 0; k < others.size() && clear; ++k) {
+      if (const auto meeting = FirstMeeting(me, Announced(others[k], ahead[k]), now, map_.robots.radius, timing)) {
+        clear = false;
+        if (met != nullptr) *met = {others[k], *meeting};
+      }
+    }
+    if (clear) return wait;
+    if (start + wait > last_end) break;
+  }
+  return std::nullopt;
+}
+
+std::string GroundTeam::TrafficWhy(const std::optional<double>& wait, const Crossing& met) const {
+  if (wait) return "waits for the robots on their way to pass";
+  char where[96];
+  std::snprintf(where, sizeof where, " (%s at (%.2f, %.2f))", met.where.loads ? "their loads" : "their bodies",
+                met.where.at.x(), met.where.at.y());
+  return "it would meet " + RobotName(met.who) + " on the way" + where;
+}
+
 // A robot (not assembly robot `placer`) whose way ahead, as it announced
 // it, runs into part v once v is down (WayMeetsPart, with its load).
 std::optional<RobotId> GroundTeam::DrivingThrough(PartIndex v, int placer) const {
   auto drives_through = [&](RobotId r) {
     const RobotState& s = io_->robot(r);
     if (Dead(r) || !(s.moving || s.stepping || s.working)) return false;
-    const FloorPath way = io_->WayAhead(r);
+    const FloorPath way = WayAhead(io_->MotionsAhead(r), io_->now(), TimingOf(map_.robots));
     if (way.points.size() < 2) return false;
     const PartIndex load = r.team == Team::kDelivery ? s.carrying : s.working_on;
     const WayFootprint footprint{map_.robots.radius, ExtentOf(load), way.headings.empty() ? s.heading : way.headings.front()};
@@ -1121,7 +1224,7 @@ void GroundTeam::Retreat(int j, Step again) {
   if ((position - map_.depot).norm() > 1.0) {
     std::string why;
     const auto back = PlanDrive(position, map_.depot, 1.0, -1, j, d.part, nullptr, &why);
-    if (back && io_->Drive(Deliverer(j), *back, kRetry)) {
+    if (back && ClearToGo(Deliverer(j), *back, D(j).carrying) == 0.0 && io_->Drive(Deliverer(j), *back, kRetry)) {
       d.next = again == Step::kLoaded ? Step::kBackedOff : Step::kBackedOffEmpty;
       d.after_backing_off = again;
       return;
@@ -1142,11 +1245,22 @@ double GroundTeam::MeetDistance(bool loaded) const {
 }
 
 // Starts delivery robot j's drive; false when it cannot go (`blocked_d_` says why).
-bool GroundTeam::StartDrive(int j, const Eigen::Vector2d& target, double within, PartIndex load, Step arrival) {
+bool GroundTeam::StartDrive(int j, const Eigen::Vector2d& target, double within, PartIndex load, Step arrival, Step again) {
   std::string why;
   const auto path = PlanDrive(D(j).position, target, within, -1, j, load, nullptr, &why);
   Outcome drove;
-  if (path) drove = io_->Drive(Deliverer(j), *path);
+  if (path) {
+    // robots on their way across it pass first: it tries again once they have
+    Crossing met;
+    const std::optional<double> wait = ClearToGo(Deliverer(j), *path, load, &met);
+    if (wait != 0.0) {
+      blocked_d_[j] = TrafficWhy(wait, met);
+      delivery_[j].next = again;
+      io_->WakeAt(Deliverer(j), io_->now() + (wait ? *wait : kRetry));
+      return true;
+    }
+    drove = io_->Drive(Deliverer(j), *path);
+  }
   if (!path || !drove) {
     blocked_d_[j] = path ? "the world refused the drive: " + drove.why : why;
     if (arrival == Step::kAtAssembler) unreached_d_[j][delivery_[j].assembler] = blocked_d_[j];
@@ -1159,7 +1273,7 @@ bool GroundTeam::StartDrive(int j, const Eigen::Vector2d& target, double within,
 }
 
 void GroundTeam::DeliveryToDepot(int j) {
-  if (!StartDrive(j, map_.depot, 0.5, -1, Step::kAtDepot)) {
+  if (!StartDrive(j, map_.depot, 0.5, -1, Step::kAtDepot, Step::kToDepot)) {
     delivery_[j].next = Step::kToDepot;
     io_->WakeAt(Deliverer(j), io_->now() + kRetry);
   }
@@ -1204,20 +1318,36 @@ std::optional<Eigen::Vector2d> GroundTeam::SpotToHold(const Eigen::Vector2d& nea
 void GroundTeam::DeliveryAtDepot(int j) {
   DeliveryRobot& d = delivery_[j];
   if (physics_) {
-    // it loads the part at a heading where the part, held, meets nothing:
-    // it turns first, or goes where near the depot some heading does
+    // it loads the part at a heading where the part, held, meets nothing
+    // (nor the loads other robots hold there): it turns first, or goes
+    // where near the depot some heading does
+    const HeldLoadsGuard held_loads(*this, planner_, Deliverer(j), D(j).position, d.part, true);
     const std::optional<FloorPath> turn = TurnToHold(Deliverer(j), d.part);
     if (!turn || !turn->points.empty()) {
       d.next = Step::kAtDepot;
-      if (turn && io_->Drive(Deliverer(j), *turn)) return;  // woken when it has turned
+      if (turn) {
+        Crossing met;
+        if (const std::optional<double> clear = ClearToGo(Deliverer(j), *turn, -1, &met); clear != 0.0) {
+          blocked_d_[j] = TrafficWhy(clear, met);
+          return io_->WakeAt(Deliverer(j), io_->now() + (clear ? *clear : kRetry));
+        }
+        if (io_->Drive(Deliverer(j), *turn)) return;  // woken when it has turned
+      }
       const auto spot = SpotToHold(map_.depot, 0.5 - PlannerSettings{}.cell, d.part);
       if (!spot || (*spot - D(j).position).norm() < 1e-6 ||
-          !StartDrive(j, *spot, 0.75 * PlannerSettings{}.cell, -1, Step::kAtDepot)) {
+          !StartDrive(j, *spot, 0.75 * PlannerSettings{}.cell, -1, Step::kAtDepot, Step::kAtDepot)) {
         blocked_d_[j] = "no spot by the depot where a heading holds " + bp_.part(d.part).id + " clear of the walls and placed parts";
         io_->WakeAt(Deliverer(j), io_->now() + kRetry);
       }
       return;
     }
+  }
+  if ((D(j).position - map_.depot).norm() > 0.5 + 1e-9) return DeliveryToDepot(j);  // sent off on a step: back first
+  if (RobotId who; !ClearToTakeUp(Deliverer(j), d.part, &who)) {
+    // held, the part would meet another robot's load: it waits for that one to go by
+    blocked_d_[j] = "waits for " + RobotName(who) + "'s load to go by to take up " + bp_.part(d.part).id;
+    d.next = Step::kAtDepot;
+    return io_->WakeAt(Deliverer(j), io_->now() + kTrafficStep);
   }
   const Outcome loaded = io_->Load(Deliverer(j), d.part);
   if (!loaded) {
@@ -1239,7 +1369,7 @@ void GroundTeam::DeliveryAtDepot(int j) {
 void GroundTeam::DeliveryLoaded(int j) {
   DeliveryRobot& d = delivery_[j];
   const Eigen::Vector2d target = A(d.assembler).position;  // it answered our request: we know where
-  if (!StartDrive(j, target, MeetDistance(true), d.part, Step::kHandOver)) Retreat(j, Step::kLoaded);
+  if (!StartDrive(j, target, MeetDistance(true), d.part, Step::kHandOver, Step::kLoaded)) Retreat(j, Step::kLoaded);
 }
 
 void GroundTeam::DeliveryHandOver(int j) {
@@ -1265,7 +1395,7 @@ void GroundTeam::DeliveryHandOver(int j) {
         d.next = Step::kLoaded;
         return io_->WakeAt(Deliverer(j), io_->now() + kRetry);
       }
-      const bool turning = turn && io_->Step(Assembler(d.assembler), *turn);
+      const bool turning = turn && ClearToGo(Assembler(d.assembler), *turn, -1) == 0.0 && io_->Step(Assembler(d.assembler), *turn);
       const std::string taker = RobotName(Assembler(d.assembler));
       blocked_d_[j] = turning ? "waits for " + taker + " to turn to take " + bp_.part(d.part).id
                       : turn  ? "the world refused " + taker + "'s turn to take " + bp_.part(d.part).id
@@ -1354,6 +1484,13 @@ void GroundTeam::TryPlace(int i) {
     // it: wait (idle robots are sent out before such a part goes down)
     return wait("a part another robot is putting down would shut it in where it would work");
   }
+  // robots on their way across its drive to work pass first
+  Crossing met;
+  if (const std::optional<double> clear = ClearToGo(Assembler(i), *path, *v, &met); clear != 0.0) {
+    blocked_a_[i] = TrafficWhy(clear, met);
+    a.Receive(*v);
+    return RetryAt(i, io_->now() + (clear ? *clear : kRetry));
+  }
   const Outcome placing = io_->Place(Assembler(i), *v, *path);
   if (!placing) {
     MakeWay(i);
@@ -1398,6 +1535,14 @@ void GroundTeam::AssemblyPlaced(int i) {
         return;
       }
     }
+  }
+  if (const auto under = physics_ ? StandingWhere(v) : std::nullopt) {
+    // a robot that could not step out of its way stands where v goes: v waits
+    io_->HoldOn(Assembler(i));
+    assembly_[i].Receive(v);
+    blocked_a_[i] = "waits for " + RobotName(*under) + " to leave where " + bp_.part(v).id + " goes";
+    RetryLater(i);
+    return;
   }
   if (const auto driving = physics_ ? DrivingThrough(v, i) : std::nullopt) {
     // a robot on its way drives where v goes: v waits until it has gone by
@@ -1474,10 +1619,11 @@ void GroundTeam::LeaveClosingFloor(int i) {
 }
 
 // Assembly robot i tries again in a while (one wake pending at a time).
-void GroundTeam::RetryLater(int i) {
-  const double now = io_->now();
-  if (retry_at_[i] > now) return;
-  retry_at_[i] = now + kRetry;
+void GroundTeam::RetryLater(int i) { RetryAt(i, io_->now() + kRetry); }
+
+void GroundTeam::RetryAt(int i, double t) {
+  if (retry_at_[i] > io_->now()) return;
+  retry_at_[i] = t;
   io_->WakeAt(Assembler(i), retry_at_[i]);
 }
 

@@ -54,6 +54,8 @@ class GroundTeam : public Controller {
 
  protected:
   static constexpr double kRetry = 2.0;  ///< s a blocked robot waits before it tries again
+  static constexpr double kTrafficStep = 0.5;  ///< s between the first starts ClearToGo tries (then twice as far each)
+  static constexpr double kTrafficWait = 16.0;  ///< s at most a robot waits for others to pass before it sets off
   // What a delivery robot does when it is woken next (Algorithm 3's steps).
   // kAwaitReply: it asked an assembly robot for a part and waits for the
   // answer (until reply_deadline: the controller's tick gives up then)
@@ -111,8 +113,10 @@ class GroundTeam : public Controller {
   static const Eigen::Vector2d& Spot(const RobotState& s) { return s.moving ? s.destination : s.position; }
   // how close a robot comes to another to talk and hand over: just outside its footprint
   double MeetDistance(bool loaded) const;
-  // Starts delivery robot j's drive; false when it cannot go (`blocked_d_` says why).
-  bool StartDrive(int j, const Eigen::Vector2d& target, double within, PartIndex load, Step arrival);
+  // Starts delivery robot j's drive (then `arrival` is its next step), or
+  // has it wait for robots on their way across it to pass (then it tries
+  // `again`); false when it cannot go (`blocked_d_` says why).
+  bool StartDrive(int j, const Eigen::Vector2d& target, double within, PartIndex load, Step arrival, Step again);
   void Retreat(int j, Step again);
   void DeliveryToDepot(int j);
   void CheckDeadlock();
@@ -180,11 +184,53 @@ class GroundTeam : public Controller {
   // " (a0, d1)": the robots but the driver and the one it meets that a way runs into, or "".
   std::string InTheWay(const FloorPath& way, const WayFootprint& footprint, RobotId driver, int met) const;
   double FootprintRadius(RobotId r) const;
+  // The loads every robot but `driver` holds, where it stands or where its
+  // drive ends: `load` (the driver's, or the part it is `taking_up`),
+  // carried from `from`, keeps clear of them (FloorPlanner::SetParkedLoads).
+  // Set for as long as the guard lives (plans nest: a drive's plan has
+  // others step aside).
+  class HeldLoadsGuard {
+   public:
+    HeldLoadsGuard(const GroundTeam& team, FloorPlanner& planner, RobotId driver, const Eigen::Vector2d& from,
+                   PartIndex load, bool taking_up = false);
+    ~HeldLoadsGuard() { planner_.RestoreParkedLoads(std::move(before_)); }
+    HeldLoadsGuard(const HeldLoadsGuard&) = delete;
+    HeldLoadsGuard& operator=(const HeldLoadsGuard&) = delete;
+
+   private:
+    FloorPlanner& planner_;
+    std::vector<FloorPlanner::HeldLoad> before_;
+  };
   Eigen::Vector2d ExtentOf(PartIndex load) const;
   // Whether a way, driven with this footprint, runs into part u once u is down.
   bool WayMeetsPart(const FloorPath& way, const WayFootprint& footprint, PartIndex u) const;
+  // Every robot, assembly robots first.
+  std::vector<RobotId> Robots() const;
+  // What a robot holds in the traffic's sense: its load, or the part it is placing.
+  static PartIndex HeldBy(const RobotState& s);
+  // Robot o as the traffic check sees it: where it stands (or where its drive
+  // ends), what it holds, and its motions `ahead` as it announces them.
+  Traveller Announced(RobotId o, const std::vector<Motion>& ahead) const;
+  // A robot whose body stands (or whose drive ends) where part v goes, v
+  // low enough to be in the robots' way.
+  std::optional<RobotId> StandingWhere(PartIndex v) const;
   // A robot (not assembly robot `placer`) whose way ahead runs into part v once v is down.
   std::optional<RobotId> DrivingThrough(PartIndex v, int placer) const;
+  // How long robot r waits before it sets off on `path` with `load`, after
+  // what it does now, so as to meet no robot on the way it announces
+  // (controller/traffic.h): 0 for at once; nothing when not within
+  // kTrafficWait (`who` then names one it would meet).
+  struct Crossing {
+    RobotId who;
+    Meeting where;
+  };
+  std::optional<double> ClearToGo(RobotId r, const FloorPath& path, PartIndex load, Crossing* met = nullptr) const;
+  // Whether robot r, standing, may take up `part` at its heading: held, the
+  // load meets no other robot's, where it stands or on its way (`who` else).
+  bool ClearToTakeUp(RobotId r, PartIndex part, RobotId* who) const;
+  // "waits for the robots on their way to pass" or "it would meet d1 on the
+  // way (their loads at ...)": why r does not set off.
+  std::string TrafficWhy(const std::optional<double>& wait, const Crossing& met) const;
   // The nearest spot within `search` where robot r fits as it is (its body and its own load).
   std::optional<Eigen::Vector2d> SpotAsItIs(RobotId r, double search,
                                             const std::function<bool(const Eigen::Vector2d&)>& accept);
@@ -195,6 +241,7 @@ class GroundTeam : public Controller {
   void StepBackOntoLastingFloor(int i);
   void LeaveClosingFloor(int i);
   void RetryLater(int i);
+  void RetryAt(int i, double t);
   void TakeForLost(RobotId robot);
   void FindLastingFloor();
   bool HandleLostAssembler(int j);

@@ -24,6 +24,7 @@ namespace cobuild::engine {
 namespace {
 
 using controller::Message;
+using controller::Motion;
 using controller::Outcome;
 using controller::RobotId;
 using controller::RobotState;
@@ -66,12 +67,6 @@ struct Body {
   bool lost{false};             // stopped for good (a fault): it stands where it stopped
   // its drives and steps, in order, the last one under way or still to come
   // (where it is on the floor between its waypoints, at any time)
-  struct Motion {
-    controller::FloorPath path;
-    double start{0.0}, end{0.0};  // s
-    double heading{0.0};          // rad, where it sets off
-    PartIndex load{-1};           // what it carries on the way (its extent turns with it)
-  };
   std::vector<Motion> motions;
 };
 
@@ -155,20 +150,14 @@ class Simulation final : public controller::RobotWorld {
   std::span<const char> placed() const override { return placed_; }
   bool floor_checked() const override { return options_.physics; }
   std::uint64_t seed() const override { return report_.seed; }
-  controller::FloorPath WayAhead(RobotId other) const override {
-    controller::FloorPath way;
+  std::vector<controller::Motion> MotionsAhead(RobotId other) const override {
     const Body& b = body(other);
-    if (b.lost) return way;
-    for (const Body::Motion& m : b.motions) {
-      std::optional<controller::FloorPath> rest = Ahead(m, now_);
-      if (!rest) continue;
-      if (rest->headings.empty()) rest->headings.assign(rest->points.size(), m.heading);
-      const std::size_t skip = !way.points.empty() && (way.points.back() - rest->points.front()).norm() < 1e-9 ? 1 : 0;
-      way.points.insert(way.points.end(), rest->points.begin() + static_cast<std::ptrdiff_t>(skip), rest->points.end());
-      way.headings.insert(way.headings.end(), rest->headings.begin() + static_cast<std::ptrdiff_t>(skip), rest->headings.end());
+    std::vector<controller::Motion> ahead;
+    if (b.lost) return ahead;
+    for (const Motion& m : b.motions) {
+      if (m.end > now_) ahead.push_back(m);
     }
-    for (std::size_t k = 1; k < way.points.size(); ++k) way.length += (way.points[k] - way.points[k - 1]).norm();
-    return way;
+    return ahead;
   }
 
   // ---- RobotWorld: actions
@@ -180,6 +169,7 @@ class Simulation final : public controller::RobotWorld {
       if (const auto hit = referee_.CheckDrive(placed_, OtherRobots(r), path, b.state.carrying, b.state.heading)) {
         return Refuse(r, "drive", *hit);
       }
+      if (const auto met = MeetsOnTheWay(r, path, Start(b), b.state.carrying)) return Refuse(r, "drive", *met);
     }
     b.doing = Body::Doing::kDriving;
     b.state.moving = true;
@@ -201,9 +191,10 @@ class Simulation final : public controller::RobotWorld {
       if (const auto hit = referee_.CheckDrive(placed_, OtherRobots(r), path, b.state.carrying, b.state.heading)) {
         return Refuse(r, "step", *hit);
       }
+      if (const auto met = MeetsOnTheWay(r, path, StepStart(b), b.state.carrying)) return Refuse(r, "step", *met);
     }
     const double t = DriveTime(path, b.state.heading);
-    Moves(b, path, b.doing == Body::Doing::kDriving ? b.done_at : Start(b), t, b.state.carrying);
+    Moves(b, path, StepStart(b), t, b.state.carrying);
     if (!path.headings.empty()) b.state.heading = path.headings.back();
     if (b.doing == Body::Doing::kDriving) {
       // on its way: the drive ends there instead, that much later
@@ -230,6 +221,7 @@ class Simulation final : public controller::RobotWorld {
     if (placed_[part] || InUse(part)) return Refuse(r, action, "the part is placed or on its way already");
     if (options_.physics) {
       if (const auto hit = referee_.CheckHold(placed_, b.state.position, part, b.state.heading)) return Refuse(r, action, *hit);
+      if (const auto met = TakingUpMeets(r, part)) return Refuse(r, action, *met);
     }
     b.doing = Body::Doing::kLoading;
     b.state.working = true;
@@ -276,6 +268,7 @@ class Simulation final : public controller::RobotWorld {
     if (!in_reach) return Refuse(r, action, "the part is out of reach from where the path ends");
     if (options_.physics) {
       if (const auto hit = referee_.CheckDrive(placed_, OtherRobots(r), path, part, b.state.heading)) return Refuse(r, action, *hit);
+      if (const auto met = MeetsOnTheWay(r, path, Start(b), part)) return Refuse(r, action, *met);
     }
     b.held.erase(held);
     b.doing = Body::Doing::kPlacing;
@@ -388,6 +381,13 @@ class Simulation final : public controller::RobotWorld {
   }
   // When an action asked for now starts: after the robot's steps.
   double Start(const Body& b) const { return std::max(now_, b.busy_until); }
+  // When a step asked for now starts: after the robot's steps, and for a
+  // robot on its way once it has arrived (before it lingers there, if it
+  // was to: it lingers after the step), as its announced motions say.
+  double StepStart(const Body& b) const {
+    if (b.doing != Body::Doing::kDriving || b.motions.empty()) return Start(b);
+    return std::max(now_, b.motions.back().end);
+  }
 
   // What is wrong with a path for a robot at `from`, if anything.
   static std::optional<std::string> BadPath(const controller::FloorPath& path, const Eigen::Vector2d& from) {
@@ -400,13 +400,7 @@ class Simulation final : public controller::RobotWorld {
   // its length at the robots' speed and its turns (of the robot's load,
   // from `heading`) at their turn rate.
   double DriveTime(const controller::FloorPath& path, double heading) const {
-    double length = 0.0, turn = 0.0;
-    for (std::size_t k = 1; k < path.points.size(); ++k) length += (path.points[k] - path.points[k - 1]).norm();
-    for (double h : path.headings) {
-      turn += std::abs(controller::LoadTurn(heading, h));
-      heading = h;
-    }
-    return length / world_.robots.speed + turn / (world_.robots.turn_rate * M_PI / 180.0);
+    return controller::DriveDuration(path, heading, timing_);
   }
 
   static_assert(sizeof(LogEvent) == 32, "the run log's events stay compact");
@@ -514,6 +508,70 @@ class Simulation final : public controller::RobotWorld {
     return out;
   }
 
+  // A robot from now on, as the traffic check sees it: a lost one stands
+  // where it stopped.
+  controller::Traveller TravellerOf(const Body& b) const {
+    const PartIndex load = b.state.carrying >= 0 ? b.state.carrying : b.state.working_on;
+    const Eigen::Vector2d extent = load >= 0 ? controller::LoadExtent(bp_.type_of(load)) : Eigen::Vector2d::Zero();
+    return controller::TravellerOf(b.state.moving ? b.state.destination : b.state.position, b.state.heading, extent,
+                                   b.lost ? std::span<const Motion>{} : std::span<const Motion>(b.motions), now_);
+  }
+
+  // Another robot that robot r, on its way with `next` after what it does
+  // now, would meet on the way (bodies or loads), and where.
+  std::optional<std::pair<RobotId, controller::Meeting>> MeetsOnTheWay(RobotId r, const Motion& next) const {
+    controller::Traveller me = TravellerOf(body(r));
+    me.motions.push_back(&next);
+    for (int t = 0; t < 2; ++t) {
+      const Team team = t == 0 ? Team::kAssembly : Team::kDelivery;
+      for (int k = 0; k < team_size(team); ++k) {
+        const RobotId o{team, k};
+        if (o == r) continue;
+        if (const auto meeting = controller::FirstMeeting(me, TravellerOf(body(o)), now_, world_.robots.radius, timing_)) {
+          return std::pair{o, *meeting};
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
+  // Why robot r, standing, may not take up `part` at its heading: the load
+  // would meet another robot's, where it stands or on its way.
+  std::optional<std::string> TakingUpMeets(RobotId r, PartIndex part) const {
+    const Body& b = body(r);
+    const controller::Traveller me = controller::TravellerOf(b.state.position, b.state.heading,
+                                                             controller::LoadExtent(bp_.type_of(part)), {}, now_);
+    for (int t = 0; t < 2; ++t) {
+      const Team team = t == 0 ? Team::kAssembly : Team::kDelivery;
+      for (int k = 0; k < team_size(team); ++k) {
+        const RobotId o{team, k};
+        if (o == r) continue;
+        if (const auto m = controller::TakingUpMeets(me, TravellerOf(body(o)), now_, world_.robots.radius, timing_)) {
+          char why[160];
+          std::snprintf(why, sizeof why, "held, it would meet %s's load at (%.3f, %.3f) at t = %.2f s",
+                        controller::RobotName(o).c_str(), m->at.x(), m->at.y(), m->t);
+          return std::string(why);
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
+  // Why robot r may not set off now on `path` (from `start`, with `load`)
+  // after what it does now: another robot it would meet on the way, if any.
+  std::optional<std::string> MeetsOnTheWay(RobotId r, const controller::FloorPath& path, double start, PartIndex load) const {
+    const Body& b = body(r);
+    const Motion next{path, start, start + DriveTime(path, b.state.heading), b.state.heading, load,
+                      load >= 0 ? controller::LoadExtent(bp_.type_of(load)) : Eigen::Vector2d::Zero()};
+    const auto met = MeetsOnTheWay(r, next);
+    if (!met) return std::nullopt;
+    char why[160];
+    std::snprintf(why, sizeof why, "it would meet %s on the way: %s at (%.3f, %.3f) at t = %.2f s",
+                  controller::RobotName(met->first).c_str(), met->second.loads ? "their loads" : "their bodies",
+                  met->second.at.x(), met->second.at.y(), met->second.t);
+    return std::string(why);
+  }
+
   // A message on its way from `from` to `to` (counted by the caller): heard
   // now, or after the radio's delay, or never (lost on the way, or its
   // receiver is lost). Whether it arrives (now or later). A handover's
@@ -542,9 +600,10 @@ class Simulation final : public controller::RobotWorld {
   // A drive, step or placement's drive of robot b from `start`, taking t s.
   // Those that are over are forgotten.
   void Moves(Body& b, const controller::FloorPath& path, double start, double t, PartIndex load) const {
-    std::erase_if(b.motions, [&](const Body::Motion& m) { return m.end <= now_; });
+    std::erase_if(b.motions, [&](const Motion& m) { return m.end <= now_; });
     if (path.points.size() < 2) return;
-    b.motions.push_back({path, start, start + t, b.state.heading, load});
+    b.motions.push_back({path, start, start + t, b.state.heading, load,
+                         load >= 0 ? controller::LoadExtent(bp_.type_of(load)) : Eigen::Vector2d::Zero()});
   }
 
   // What is left at `now` of a motion: all of it when it has not set off
@@ -553,37 +612,11 @@ class Simulation final : public controller::RobotWorld {
   // drive's timing: each leg takes its length at the robot's speed plus its
   // turn at the turn rate, after the turn in place to the first heading),
   // or nothing when it has arrived.
-  std::optional<controller::FloorPath> Ahead(const Body::Motion& m, double now) const {
-    const std::vector<Eigen::Vector2d>& p = m.path.points;
-    const std::vector<double>& h = m.path.headings;
-    if (now >= m.end) return std::nullopt;
-    if (now < m.start) return m.path;
-    const double rate = world_.robots.turn_rate * M_PI / 180.0;
-    double heading = h.empty() ? m.heading : h.front();
-    double elapsed = now - m.start - (h.empty() ? 0.0 : std::abs(controller::LoadTurn(m.heading, heading)) / rate);
-    elapsed = std::max(0.0, elapsed);
-    for (std::size_t k = 1; k < p.size(); ++k) {
-      const double turn = h.empty() ? 0.0 : controller::LoadTurn(h[k - 1], h[k]);
-      const double leg = (p[k] - p[k - 1]).norm() / world_.robots.speed + std::abs(turn) / rate;
-      if (elapsed < leg || k + 1 == p.size()) {
-        const double f = leg > 0.0 ? std::clamp(elapsed / leg, 0.0, 1.0) : 1.0;
-        controller::FloorPath rest;
-        rest.points.push_back(p[k - 1] + f * (p[k] - p[k - 1]));
-        rest.points.insert(rest.points.end(), p.begin() + static_cast<std::ptrdiff_t>(k), p.end());
-        if (!h.empty()) {
-          rest.headings.push_back(h[k - 1] + f * turn);
-          rest.headings.insert(rest.headings.end(), h.begin() + static_cast<std::ptrdiff_t>(k), h.end());
-        }
-        return rest;
-      }
-      elapsed -= leg;
-    }
-    return std::nullopt;
-  }
+  std::optional<controller::FloorPath> Ahead(const Motion& m, double now) const { return controller::RestOf(m, now, timing_); }
 
   // Where a driving robot is now along its drive.
   Eigen::Vector2d PositionOnDrive(const Body& b, double now) const {
-    for (const Body::Motion& m : b.motions) {
+    for (const Motion& m : b.motions) {
       if (const auto rest = Ahead(m, now)) return rest->points.front();
     }
     return b.state.destination;
@@ -604,7 +637,7 @@ class Simulation final : public controller::RobotWorld {
       for (std::size_t k = 0; k < team.size(); ++k) {
         const Body& b = team[k];
         if (b.lost) continue;
-        for (const Body::Motion& m : b.motions) {
+        for (const Motion& m : b.motions) {
           const auto rest = Ahead(m, now_);
           if (!rest) continue;
           // nowhere near: the load's disc round the way's box misses the part
@@ -798,6 +831,7 @@ class Simulation final : public controller::RobotWorld {
   std::optional<controller::FloorPlanner> floor_;  // physics on: the walls an arm does not reach across
   std::vector<Eigen::AlignedBox3d> part_bounds_;
   double handover_reach_;           // m between two robots' centres for a handover
+  controller::Timing timing_{controller::TimingOf(world_.robots)};
   double stall_limit_s_;
   std::vector<Body> assembly_, delivery_;
   std::vector<char> placed_;

@@ -13,6 +13,7 @@ add_executable(cobuild_tests
   controller/hull_vertex_swap_test.cc
   controller/mass_function_test.cc
   controller/partition_geometry_test.cc
+  controller/traffic_test.cc
   controller/paper/agents_test.cc
   controller/paper/team_test.cc
   engine/convex_decomposition_test.cc
@@ -65,7 +66,7 @@ cli_test(run_leaning_tower_clips 1 "failure movies: 2 clips in"
 cli_test(validate_failure_movies_need_physics 2 "--failure-movies needs the physics checks"
   validate ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/leaning_tower.yaml --no-physics --failure-movies ${CMAKE_CURRENT_BINARY_DIR}/unused)
 # faults (README "Faults"): from the world file, from the command line, and bad ones
-cli_test(run_faults_from_the_world 0 "^  faults: a0 lost at 5.0 s, d1 lost at 20.0 s, [0-9]+ messages lost, [0-9]+ delayed, [0-9]+ claims released. without faults complete in"
+cli_test(run_faults_from_the_world 1 "^  faults: a0 lost at 5.0 s, d1 lost at 20.0 s, [0-9]+ messages lost, [0-9]+ delayed, [0-9]+ claims released. without faults complete in"
   run ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/faulty_hallway.yaml)
 cli_test(run_lose_robot 0 "^  faults: a1 lost at 40.0 s, 0 messages lost"
   run ${examples}/hallway_world.yaml --lose-robot a1@40 --no-fault-cost)

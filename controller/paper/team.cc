@@ -195,7 +195,7 @@ void PaperTeam::DeliveryDecide(int j) {
   }
   d.assembler = *r;
   const Eigen::Vector2d target = *choosers_[j].LastKnownPosition(*r);
-  if (!StartDrive(j, target, MeetDistance(false), -1, Step::kAtAssembler)) Retreat(j, Step::kDecide);
+  if (!StartDrive(j, target, MeetDistance(false), -1, Step::kAtAssembler, Step::kDecide)) Retreat(j, Step::kDecide);
 }
 
 // Algorithm 3 line 3: ask for the highest-mass unclaimed part of its

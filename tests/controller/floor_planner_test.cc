@@ -285,6 +285,25 @@ TEST(FloorPlanner, ALongLoadGoesThroughACorridorLengthwise) {
   EXPECT_FALSE(disc.Plan(w.depot, {2.5, 0.0}, w.robots.reach).has_value());
 }
 
+// A load another robot holds stands in the way of a carried one (loads ride
+// at one height, above the bodies): a board held across the room at x = 3
+// (y from -0.8 to 0.8) leaves 0.2 m by each wall, too little for a crate of
+// 0.4 m; the body alone passes under it. A robot already closer to it than
+// the clearance parts from it, and comes no closer.
+TEST(FloorPlanner, ACarriedLoadKeepsClearOfTheLoadsOthersHold) {
+  const models::World w = Room("");
+  FloorPlanner planner(w);
+  const Eigen::Vector2d crate(0.4, 0.4);
+  const std::vector<FloorPlanner::HeldLoad> board{{{3.0, 0.0}, M_PI / 2, {1.6, 0.1}}};
+  ASSERT_TRUE(planner.PlanCarrying({1.0, 0.0}, 0.0, crate, {5.0, 0.0}, 0.1).has_value());
+  planner.SetParkedLoads(board, {1.0, 0.0}, 0.0, crate);
+  EXPECT_FALSE(planner.PlanCarrying({1.0, 0.0}, 0.0, crate, {5.0, 0.0}, 0.1).has_value());
+  EXPECT_TRUE(planner.Plan({1.0, 0.0}, {5.0, 0.0}, 0.1).has_value());
+  planner.SetParkedLoads(board, {2.73, 0.0}, 0.0, crate);  // 2 cm off, within the clearance
+  EXPECT_TRUE(planner.PlanCarrying({2.73, 0.0}, 0.0, crate, {1.0, 0.0}, 0.1).has_value());
+  EXPECT_FALSE(planner.PlanCarrying({2.73, 0.0}, 0.0, crate, {5.0, 0.0}, 0.1).has_value());
+}
+
 // Narrower than the plank's width: an empty robot passes, a loaded one
 // cannot at any heading.
 TEST(FloorPlanner, ACorridorNarrowerThanTheLoadIsClosedToIt) {

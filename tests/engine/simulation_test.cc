@@ -611,6 +611,81 @@ TEST(Run, APartDoesNotGoDownOnADriveUnderWay) {
   EXPECT_TRUE(r.violations.empty());
 }
 
+// A controller that sends a0 off to the wall and drives d0 and d1 head on
+// along the room's axis, each to turn off it past the other's start: d0
+// from (1, 0) to (4, 0) and up to (4, 0.8), d1 from (5, 0) to (2, 0) and
+// down to (2, -0.8). Where each ends is clear of the other's way; they would
+// meet halfway, at t0 + 3.7 s (the gap, 4 - 0.5 (t - t0) - 0.5 (t - t0),
+// down to two radii).
+class HeadOn final : public ScriptedController {
+ public:
+  void Woken(controller::RobotId robot, controller::Wake, controller::RobotWorld& io) override {
+    using controller::Assembler, controller::Deliverer;
+    auto straight = [](std::vector<Eigen::Vector2d> points) {
+      double length = 0.0;
+      for (std::size_t k = 1; k < points.size(); ++k) length += (points[k] - points[k - 1]).norm();
+      return controller::FloorPath{std::move(points), length, {}};
+    };
+    (void)robot;
+    switch (stage++) {
+      case 0: {  // a0 out of the way, by the wall
+        const Eigen::Vector2d a0 = io.robot(Assembler(0)).position;
+        setup.push_back(io.Drive(Assembler(0), straight({a0, {a0.x(), -0.75}, {3.0, -0.75}})));
+        return;
+      }
+      case 1: {  // d0 to its start
+        const Eigen::Vector2d d0 = io.robot(Deliverer(0)).position;
+        setup.push_back(io.Drive(Deliverer(0), straight({d0, {1.0, 0.0}})));
+        return;
+      }
+      case 2: {  // d0 is there: d1 to its own, by the side of the room
+        const Eigen::Vector2d d1 = io.robot(Deliverer(1)).position;
+        setup.push_back(io.Drive(Deliverer(1), straight({d1, {d1.x(), 0.7}, {5.0, 0.7}, {5.0, 0.0}})));
+        return;
+      }
+      case 3:  // both stand at their starts: head on
+        t0 = io.now();
+        first = io.Drive(Deliverer(0), straight({{1.0, 0.0}, {4.0, 0.0}, {4.0, 0.8}}));
+        second = io.Drive(Deliverer(1), straight({{5.0, 0.0}, {2.0, 0.0}, {2.0, -0.8}}));
+        return;
+      case 4:  // d0 is there: d1 goes now
+        after = io.Drive(Deliverer(1), straight({{5.0, 0.0}, {2.0, 0.0}, {2.0, -0.8}}));
+        return;
+      default:
+        return;
+    }
+  }
+  static inline int stage = 0;
+  static inline double t0 = 0.0;
+  static inline controller::Outcome first, second, after;
+  static inline std::vector<controller::Outcome> setup;
+};
+
+// Two robots on their ways at the same time are checked against each other:
+// the engine refuses the second head-on drive where the two would meet
+// (each alone is clear of the other where it stands and where it ends), and
+// carries it out once the first has arrived.
+TEST(Run, TwoRobotsDrivingAtTheSameTimeDoNotPassThroughEachOther) {
+  controller::RegisterController("test-head-on", [](const models::World&) { return std::make_unique<HeadOn>(); });
+  const models::World world = testing_worlds::Room("");
+  RunOptions options;
+  options.controller = "test-head-on";
+  options.assembly = 1;
+  options.delivery = 2;
+  options.stall_limit_s = 30.0;
+  const RunReport r = RunConstruction(world, options);
+  for (const controller::Outcome& o : HeadOn::setup) ASSERT_TRUE(o.done) << o.why;
+  ASSERT_GE(HeadOn::stage, 5) << RunSummary(r) << " first: " << HeadOn::first.why << " second: " << HeadOn::second.why;
+  EXPECT_TRUE(HeadOn::first.done) << HeadOn::first.why;
+  EXPECT_FALSE(HeadOn::second.done);
+  char expected[96];
+  std::snprintf(expected, sizeof expected, "it would meet d0 on the way: their bodies at (3.000, 0.000) at t = %.2f s",
+                HeadOn::t0 + 3.7);
+  EXPECT_EQ(HeadOn::second.why, expected);
+  EXPECT_TRUE(HeadOn::after.done) << HeadOn::after.why;
+  EXPECT_TRUE(r.violations.empty());
+}
+
 TEST(Run, AnUnknownControllerIsABadInput) {
   const models::World world = models::LoadWorldOrBlueprintFile(kSource + "/worlds/examples/tower3.yaml");
   RunOptions options;
@@ -719,7 +794,8 @@ walls:
 
 // A controller that has a0 put a post down into a rail d0 holds: d0 brings
 // a0 the post, fetches the rail and stops with the rail held across the
-// post's place; then a0 places the post from the other side.
+// post's place (y from -0.3 to 1.3); then a0 places the post from the other
+// side, its carried post (y up to -0.35) clear of the rail's end.
 class IntoALoad final : public ScriptedController {
  public:
   void Start(controller::RobotWorld& io) override { io.WakeAt(controller::Deliverer(0), 0.0); }
@@ -735,7 +811,7 @@ class IntoALoad final : public ScriptedController {
       case 1: ok &= drive(a + Eigen::Vector2d(0.0, 0.4)); break;                 // to a0
       case 2: ok &= io.HandOver(robot, a0).done && drive(io.map().depot); break;  // and back
       case 3: ok &= io.Load(robot, 1).done; break;                              // the rail
-      case 4: ok &= drive({2.0, 0.4}, {0.0, M_PI / 2}); break;                  // across the post's place
+      case 4: ok &= drive({2.0, 0.5}, {0.0, M_PI / 2}); break;                  // across the post's place
       case 5: {
         const Eigen::Vector2d spot(2.0, -0.45);
         place = io.Place(a0, 0, {{a, {a.x(), -1.5}, {2.0, -1.5}, spot}, 0.0, {}});

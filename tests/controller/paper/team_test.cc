@@ -28,7 +28,7 @@ class FakeWorld final : public RobotWorld {
   std::span<const char> placed() const override { return placed_; }
   bool floor_checked() const override { return false; }
   std::uint64_t seed() const override { return 7; }
-  FloorPath WayAhead(RobotId) const override { return {}; }  // drives are done at once
+  std::vector<Motion> MotionsAhead(RobotId) const override { return {}; }  // drives are done at once
 
   Outcome Drive(RobotId r, const FloorPath& path, double) override {
     Note(RobotName(r) + " drives to " + Point(path.points.back()));

@@ -1,6 +1,8 @@
 # The hallway world with faults (README "Faults"): an assembly robot stops
 # for good at 5 s, a delivery robot at 20 s, and the radio loses one message
-# in five and delivers the rest 0.3 s late. The other two robots build it.
+# in five and delivers the rest 0.3 s late. The other two robots build what
+# the lost ones leave room for: with seed 1, d1 stops where h0 goes, and the
+# run ends stuck at 4 of 5 parts, saying so.
 format_version: 1
 name: faulty-hallway
 blueprint: ../../../worlds/examples/hallway.yaml
