@@ -4,7 +4,8 @@
 # Prints one line per run that is not complete without violations, a count,
 # and the mean makespan and messages per world (for comparing controllers).
 #   CONTROLLER=paper|centralized (default paper)
-#   WORLDS="a.yaml b.yaml" runs only those; CSV=FILE keeps every run's row
+#   WORLDS="a.yaml b.yaml" runs only those; CSV=FILE keeps every run's row;
+#   RUN_TIMEOUT=S stops a run after S s of wall time (default 900), counted as not complete
 set -uo pipefail
 cd "$(dirname "$0")/.."
 cobuild=${COBUILD:-./build/cli/cobuild}
@@ -14,7 +15,8 @@ echo "world,assembly,delivery,seed,ok,makespan_s,messages,refused" > "$csv"
 runs=0; bad=0
 for w in ${WORLDS:-worlds/airplane.yaml worlds/solid_box.yaml worlds/empty_box.yaml worlds/board_box.yaml worlds/board_rows.yaml worlds/examples/hallway_world.yaml tests/data/worlds/two_rooms.yaml}; do
   for a in 1 2 3 4 5; do for d in 1 2 3 4 5; do for s in 1 2 3; do
-    out=$($cobuild run "$w" --assembly $a --delivery $d --seed $s --controller "$controller" | head -n 1)
+    out=$(timeout "${RUN_TIMEOUT:-900}" $cobuild run "$w" --assembly $a --delivery $d --seed $s --controller "$controller" | head -n 1)
+    [ -n "$out" ] || out="no report within ${RUN_TIMEOUT:-900} s"
     runs=$((runs + 1))
     ok=1
     if ! grep -q "complete .*, 0 violations" <<< "$out"; then ok=0; bad=$((bad + 1)); echo "$w $a/$d seed $s: $out"; fi

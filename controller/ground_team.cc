@@ -1333,16 +1333,28 @@ void GroundTeam::DeliveryAtDepot(int j) {
         }
         if (io_->Drive(Deliverer(j), *turn)) return;  // woken when it has turned
       }
+      // (one within the drive's tolerance of where it stands is no other spot:
+      // driving there would end where it is)
+      const double within = 0.75 * PlannerSettings{}.cell;
       const auto spot = SpotToHold(map_.depot, 0.5 - PlannerSettings{}.cell, d.part);
-      if (!spot || (*spot - D(j).position).norm() < 1e-6 ||
-          !StartDrive(j, *spot, 0.75 * PlannerSettings{}.cell, -1, Step::kAtDepot, Step::kAtDepot)) {
-        blocked_d_[j] = "no spot by the depot where a heading holds " + bp_.part(d.part).id + " clear of the walls and placed parts";
+      if (!spot || (*spot - D(j).position).norm() <= within ||
+          !StartDrive(j, *spot, within, -1, Step::kAtDepot, Step::kAtDepot)) {
+        blocked_d_[j] = "no spot by the depot where a heading holds " + bp_.part(d.part).id +
+                        " clear of the walls, the placed parts and the loads other robots hold";
         io_->WakeAt(Deliverer(j), io_->now() + kRetry);
       }
       return;
     }
   }
-  if ((D(j).position - map_.depot).norm() > 0.5 + 1e-9) return DeliveryToDepot(j);  // sent off on a step: back first
+  if ((D(j).position - map_.depot).norm() > 0.5 + 1e-9) {
+    // sent off on a step: back first, nearer than a cell inside the depot's
+    // reach (the planner's goal test is a cell's centre)
+    if (!StartDrive(j, map_.depot, 0.5 - PlannerSettings{}.cell, -1, Step::kAtDepot, Step::kAtDepot)) {
+      d.next = Step::kAtDepot;
+      io_->WakeAt(Deliverer(j), io_->now() + kRetry);
+    }
+    return;
+  }
   if (RobotId who; !ClearToTakeUp(Deliverer(j), d.part, &who)) {
     // held, the part would meet another robot's load: it waits for that one to go by
     blocked_d_[j] = "waits for " + RobotName(who) + "'s load to go by to take up " + bp_.part(d.part).id;

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cobuild::controller {
 namespace {
 
-constexpr double kLoadStep = 0.005;  // m: the loads are tested this often along their corners' motion
+constexpr double kLoadMargin = 0.005;  // m: loads this close count as meeting, so that none is missed between tests
 constexpr double kTouch = 1e-6;      // m: bodies this much closer than touching meet
 
 double FinalHeading(const Motion& m) { return m.path.headings.empty() ? m.heading : m.path.headings.back(); }
@@ -50,17 +51,19 @@ void Breakpoints(const Traveller& r, const Timing& timing, std::vector<double>* 
   }
 }
 
-// The loads' rectangles, each grown by its margin, overlap (separating axes).
-bool LoadsOverlap(const Pose& a, double grow_a, const Pose& b, double grow_b) {
+// How far apart two loads' rectangles are: the widest gap on one of their
+// axes (separating axes; negative when they overlap).
+double LoadsGap(const Pose& a, const Pose& b) {
   const Eigen::Vector2d ua(std::cos(a.heading), std::sin(a.heading)), va(-ua.y(), ua.x());
   const Eigen::Vector2d ub(std::cos(b.heading), std::sin(b.heading)), vb(-ub.y(), ub.x());
   const Eigen::Vector2d d = b.at - a.at;
+  double gap = -std::numeric_limits<double>::infinity();
   for (const Eigen::Vector2d& n : {ua, va, ub, vb}) {
-    const double ra = 0.5 * (a.load.x() * std::abs(ua.dot(n)) + a.load.y() * std::abs(va.dot(n))) + grow_a;
-    const double rb = 0.5 * (b.load.x() * std::abs(ub.dot(n)) + b.load.y() * std::abs(vb.dot(n))) + grow_b;
-    if (std::abs(d.dot(n)) > ra + rb) return false;
+    const double ra = 0.5 * (a.load.x() * std::abs(ua.dot(n)) + a.load.y() * std::abs(va.dot(n)));
+    const double rb = 0.5 * (b.load.x() * std::abs(ub.dot(n)) + b.load.y() * std::abs(vb.dot(n)));
+    gap = std::max(gap, std::abs(d.dot(n)) - ra - rb);
   }
-  return true;
+  return gap;
 }
 
 bool HasLoad(const Eigen::Vector2d& extent) { return extent.x() > 0.0 && extent.y() > 0.0; }
@@ -159,13 +162,14 @@ std::optional<Meeting> FirstMeeting(const Traveller& a, const Traveller& b, doub
   // part: that is no meeting, until they have been apart
   const Pose a_from = PoseAt(a, from, timing), b_from = PoseAt(b, from, timing);
   bool bodies_in = (b_from.at - a_from.at).norm() < touch;
-  // loads: overlapping at `from` (ignored until apart), near (closer than
-  // the sampling margin: only a true overlap at a sample meets, until they
-  // are apart by the margin), or apart
+  // loads: overlapping at `from` (ignored until apart by the margin), near
+  // (closer than the margin: only a true overlap meets, until they are apart
+  // by the margin), or apart
   enum class Loads { kOverlap, kNear, kApart } loads = Loads::kApart;
   if (HasLoad(a_from.load) && HasLoad(b_from.load)) {
-    if (LoadsOverlap(a_from, 0.0, b_from, 0.0)) loads = Loads::kOverlap;
-    else if (LoadsOverlap(a_from, 0.5 * kLoadStep, b_from, 0.5 * kLoadStep)) loads = Loads::kNear;
+    const double gap = LoadsGap(a_from, b_from);
+    if (gap < 0.0) loads = Loads::kOverlap;
+    else if (gap <= kLoadMargin) loads = Loads::kNear;
   }
   for (std::size_t i = 0; i + 1 < times.size(); ++i) {
     const double t0 = times[i], t1 = times[i + 1];
@@ -196,21 +200,29 @@ std::optional<Meeting> FirstMeeting(const Traveller& a, const Traveller& b, doub
     }
     // the loads, where both carry one in [t0, t1]
     const double reach = 0.5 * (am.load.norm() + bm.load.norm());
-    if (!HasLoad(am.load) || !HasLoad(bm.load) || nearest > reach + kLoadStep) {
+    if (!HasLoad(am.load) || !HasLoad(bm.load) || nearest > reach + kLoadMargin) {
       loads = Loads::kApart;  // apart all the while
       continue;
     }
-    const double speed_a = am.moving ? timing.speed + timing.turn_rate * 0.5 * am.load.norm() : 0.0;
-    const double speed_b = bm.moving ? timing.speed + timing.turn_rate * 0.5 * bm.load.norm() : 0.0;
-    const int n = std::max(1, static_cast<int>(std::ceil((t1 - t0) * (speed_a + speed_b) / kLoadStep)));
-    const double dt = (t1 - t0) / n;
-    for (int k = 0; k < n; ++k) {
-      const double t = t0 + (k + 0.5) * dt;
+    // how fast their corners move at most (each moves and turns at a steady
+    // rate in [t0, t1]): a gap g cannot close in less than g over that
+    auto corner_speed = [&](const Pose& p0, const Pose& mid) {
+      if (!mid.moving) return 0.0;
+      const double half = 0.5 * (t1 - t0);
+      return ((mid.at - p0.at).norm() + std::abs(LoadTurn(p0.heading, mid.heading)) * 0.5 * mid.load.norm()) / half;
+    };
+    const double closing = corner_speed(a0, am) + corner_speed(b0, bm);
+    for (double t = t0; t < t1;) {
       const Pose pa = PoseAt(a, t, timing), pb = PoseAt(b, t, timing);
-      const bool within_margin = LoadsOverlap(pa, 0.5 * speed_a * dt, pb, 0.5 * speed_b * dt);
-      if (loads == Loads::kApart && within_margin) return Meeting{t, 0.5 * (pa.at + pb.at), true};
-      if (loads == Loads::kNear && LoadsOverlap(pa, 0.0, pb, 0.0)) return Meeting{t, 0.5 * (pa.at + pb.at), true};
-      if (!within_margin) loads = Loads::kApart;
+      const double gap = LoadsGap(pa, pb);
+      if ((loads == Loads::kApart && gap <= kLoadMargin) || (loads == Loads::kNear && gap < 0.0)) {
+        return Meeting{t, 0.5 * (pa.at + pb.at), true};
+      }
+      if (gap > kLoadMargin) loads = Loads::kApart;
+      if (closing <= 0.0) break;
+      // on to where the gap may have closed to the margin, or a margin's
+      // closing on while they are that near
+      t += std::max(gap - kLoadMargin, kLoadMargin) / closing;
     }
   }
   return std::nullopt;
@@ -219,7 +231,7 @@ std::optional<Meeting> FirstMeeting(const Traveller& a, const Traveller& b, doub
 std::optional<Meeting> TakingUpMeets(const Traveller& a, const Traveller& b, double from, double radius,
                                      const Timing& timing) {
   const Pose pa = PoseAt(a, from, timing), pb = PoseAt(b, from, timing);
-  if (HasLoad(pa.load) && HasLoad(pb.load) && LoadsOverlap(pa, 0.0, pb, 0.0)) return Meeting{from, 0.5 * (pa.at + pb.at), true};
+  if (HasLoad(pa.load) && HasLoad(pb.load) && LoadsGap(pa, pb) < 0.0) return Meeting{from, 0.5 * (pa.at + pb.at), true};
   return FirstMeeting(a, b, from, radius, timing);
 }
 

@@ -92,11 +92,13 @@ struct Meeting {
 /// when robots a and b meet: their bodies (discs of `radius`) closer than
 /// 2 radius, or their loads (rectangles of their extents, turned with the
 /// robots; both ride at the same height on top of the bodies, above the
-/// other's body) overlapping. Exact for the bodies (each moves linearly
-/// between waypoints); the loads are tested every few millimetres of
-/// their corners' motion, each grown by half that, so a meeting is never
-/// missed (a pass closer than that may be taken for one). Both standing
-/// the whole time: nothing (the drive checker has them).
+/// other's body) closer than 5 mm. Exact for the bodies (each moves
+/// linearly between waypoints); the loads are tested as often as their gap
+/// could close by the margin (their corners' speeds between waypoints), so
+/// an overlap is never missed. Two that overlap (or are nearer than the
+/// margin) at `from` meet only once they have been apart (or when they
+/// truly overlap). Both standing the whole time: nothing (the drive checker
+/// has them).
 std::optional<Meeting> FirstMeeting(const Traveller& a, const Traveller& b, double from, double radius,
                                     const Timing& timing);
 

@@ -34,6 +34,9 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kDepotReach = 0.5;  // m: a part is picked up this close to the depot
 constexpr std::size_t kRefusalsKept = 100;
+// More events than this at one instant: the controller loops without ever
+// letting time pass (a few hundred is a busy instant of a large team).
+constexpr std::int64_t kEventsAtOneInstant = 100000;
 
 RobotId LostId(const models::FaultsConfig::LostRobot& lost) {
   return {lost.delivery ? Team::kDelivery : Team::kAssembly, lost.index};
@@ -110,10 +113,19 @@ class Simulation final : public controller::RobotWorld {
     }
     controller_->Start(*this);
     if (options_.timeline) RecordTimeline();
+    std::int64_t at_this_instant = 0;
     while (!events_.empty() && !finished_) {
       const Event e = events_.top();
       events_.pop();
+      at_this_instant = e.t > now_ ? 0 : at_this_instant + 1;
       now_ = e.t;
+      if (at_this_instant > kEventsAtOneInstant) {
+        // the robots keep acting and never let time pass: nothing moves forward
+        char why[96];
+        std::snprintf(why, sizeof why, "%lld events at t = %.3f s and time never passed", static_cast<long long>(at_this_instant), now_);
+        Stop(why);
+        break;
+      }
       ++report_.events;
       Handle(e);
       if (placed_now_) {
@@ -498,12 +510,9 @@ class Simulation final : public controller::RobotWorld {
   // a robot).
   std::vector<Eigen::Vector2d> OtherRobots(RobotId driver) const {
     std::vector<Eigen::Vector2d> out;
-    auto add = [&](const RobotState& s) { out.push_back(s.moving ? s.destination : s.position); };
-    for (int i = 0; i < report_.assembly; ++i) {
-      if (!(driver == controller::Assembler(i))) add(assembly_[i].state);
-    }
-    for (int j = 0; j < report_.delivery; ++j) {
-      if (!(driver == controller::Deliverer(j))) add(delivery_[j].state);
+    for (const RobotId o : OthersThan(driver)) {
+      const RobotState& s = body(o).state;
+      out.push_back(s.moving ? s.destination : s.position);
     }
     return out;
   }
@@ -522,17 +531,24 @@ class Simulation final : public controller::RobotWorld {
   std::optional<std::pair<RobotId, controller::Meeting>> MeetsOnTheWay(RobotId r, const Motion& next) const {
     controller::Traveller me = TravellerOf(body(r));
     me.motions.push_back(&next);
-    for (int t = 0; t < 2; ++t) {
-      const Team team = t == 0 ? Team::kAssembly : Team::kDelivery;
-      for (int k = 0; k < team_size(team); ++k) {
-        const RobotId o{team, k};
-        if (o == r) continue;
-        if (const auto meeting = controller::FirstMeeting(me, TravellerOf(body(o)), now_, world_.robots.radius, timing_)) {
-          return std::pair{o, *meeting};
-        }
+    for (const RobotId o : OthersThan(r)) {
+      if (const auto meeting = controller::FirstMeeting(me, TravellerOf(body(o)), now_, world_.robots.radius, timing_)) {
+        return std::pair{o, *meeting};
       }
     }
     return std::nullopt;
+  }
+
+  // Every robot but r.
+  std::vector<RobotId> OthersThan(RobotId r) const {
+    std::vector<RobotId> out;
+    for (int i = 0; i < report_.assembly; ++i) {
+      if (!(controller::Assembler(i) == r)) out.push_back(controller::Assembler(i));
+    }
+    for (int j = 0; j < report_.delivery; ++j) {
+      if (!(controller::Deliverer(j) == r)) out.push_back(controller::Deliverer(j));
+    }
+    return out;
   }
 
   // Why robot r, standing, may not take up `part` at its heading: the load
@@ -541,17 +557,12 @@ class Simulation final : public controller::RobotWorld {
     const Body& b = body(r);
     const controller::Traveller me = controller::TravellerOf(b.state.position, b.state.heading,
                                                              controller::LoadExtent(bp_.type_of(part)), {}, now_);
-    for (int t = 0; t < 2; ++t) {
-      const Team team = t == 0 ? Team::kAssembly : Team::kDelivery;
-      for (int k = 0; k < team_size(team); ++k) {
-        const RobotId o{team, k};
-        if (o == r) continue;
-        if (const auto m = controller::TakingUpMeets(me, TravellerOf(body(o)), now_, world_.robots.radius, timing_)) {
-          char why[160];
-          std::snprintf(why, sizeof why, "held, it would meet %s's load at (%.3f, %.3f) at t = %.2f s",
-                        controller::RobotName(o).c_str(), m->at.x(), m->at.y(), m->t);
-          return std::string(why);
-        }
+    for (const RobotId o : OthersThan(r)) {
+      if (const auto m = controller::TakingUpMeets(me, TravellerOf(body(o)), now_, world_.robots.radius, timing_)) {
+        char why[160];
+        std::snprintf(why, sizeof why, "held, it would meet %s's load at (%.3f, %.3f) at t = %.2f s",
+                      controller::RobotName(o).c_str(), m->at.x(), m->at.y(), m->t);
+        return std::string(why);
       }
     }
     return std::nullopt;

@@ -89,10 +89,10 @@ TEST(Traffic, WaysThatCrossAtDifferentTimesDoNotMeet) {
 
 // Loads ride above the bodies: a board 1.0 x 0.1 m held along x at the
 // origin spans x in [-0.5, 0.5]; b drives down x = 0.8 holding the same
-// board along x (x in [0.3, 1.3]), its body 0.8 m off: the boards meet when
-// b is 0.1 m from the axis, at y = 2 - 0.5 t = 0.1, t = 3.8 s (the test
-// grows each board by under 2.5 mm). Held across (x in [0.75, 0.85]) it
-// passes.
+// board along x (x in [0.3, 1.3]), its body 0.8 m off: the boards touch when
+// b is 0.1 m from the axis, at y = 2 - 0.5 t = 0.1, t = 3.8 s, and count as
+// meeting from 5 mm before (t = 3.79 s), found by t = 3.80 s (tests a
+// margin's closing apart). Held across (x in [0.75, 0.85]) it passes.
 TEST(Traffic, HeldLoadsMeetWhereTheyOverlapAndPassWhereTheyDoNot) {
   const Eigen::Vector2d board(1.0, 0.1);
   const Traveller a = Standing({0, 0}, 0.0, board);
@@ -100,7 +100,8 @@ TEST(Traffic, HeldLoadsMeetWhereTheyOverlapAndPassWhereTheyDoNot) {
   const auto met = FirstMeeting(a, Driving(along), 0.0, kRadius, kTiming);
   ASSERT_TRUE(met);
   EXPECT_TRUE(met->loads);
-  EXPECT_NEAR(met->t, 3.8, 0.011);
+  EXPECT_GE(met->t, 3.79 - 1e-9);
+  EXPECT_LE(met->t, 3.80 + 1e-9);
   const Motion across = Straight({{0.8, 2}, {0.8, -2}}, 0.0, M_PI / 2.0, board);
   EXPECT_FALSE(FirstMeeting(a, Driving(across), 0.0, kRadius, kTiming));
   // without a load of its own, a's body is passed under

@@ -686,6 +686,29 @@ TEST(Run, TwoRobotsDrivingAtTheSameTimeDoNotPassThroughEachOther) {
   EXPECT_TRUE(r.violations.empty());
 }
 
+// A controller that wakes its robot again at the same instant, for ever.
+class NoTimePasses final : public ScriptedController {
+ public:
+  void Woken(controller::RobotId robot, controller::Wake, controller::RobotWorld& io) override {
+    io.WakeAt(robot, io.now());
+  }
+};
+
+// A run whose robots never let time pass is stopped, stuck, saying so,
+// instead of running for ever.
+TEST(Run, ARunInWhichTimeNeverPassesIsStopped) {
+  controller::RegisterController("test-no-time", [](const models::World&) { return std::make_unique<NoTimePasses>(); });
+  const models::World world = testing_worlds::Room("");
+  RunOptions options;
+  options.controller = "test-no-time";
+  const RunReport r = RunConstruction(world, options);
+  EXPECT_TRUE(r.stuck);
+  EXPECT_FALSE(r.complete);
+  ASSERT_FALSE(r.stuck_detail.empty());
+  EXPECT_NE(r.stuck_detail[0].blocked_by.find("events at t = 0.000 s and time never passed"), std::string::npos)
+      << r.stuck_detail[0].blocked_by;
+}
+
 TEST(Run, AnUnknownControllerIsABadInput) {
   const models::World world = models::LoadWorldOrBlueprintFile(kSource + "/worlds/examples/tower3.yaml");
   RunOptions options;
