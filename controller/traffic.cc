@@ -206,10 +206,10 @@ std::optional<Meeting> FirstMeeting(const Traveller& a, const Traveller& b, doub
     }
     // how fast their corners move at most (each moves and turns at a steady
     // rate in [t0, t1]): a gap g cannot close in less than g over that
-    auto corner_speed = [&](const Pose& p0, const Pose& mid) {
-      if (!mid.moving) return 0.0;
+    auto corner_speed = [&](const Pose& start, const Pose& halfway) {
+      if (!halfway.moving) return 0.0;
       const double half = 0.5 * (t1 - t0);
-      return ((mid.at - p0.at).norm() + std::abs(LoadTurn(p0.heading, mid.heading)) * 0.5 * mid.load.norm()) / half;
+      return ((halfway.at - start.at).norm() + std::abs(LoadTurn(start.heading, halfway.heading)) * 0.5 * halfway.load.norm()) / half;
     };
     const double closing = corner_speed(a0, am) + corner_speed(b0, bm);
     for (double t = t0; t < t1;) {
