@@ -1104,7 +1104,7 @@ std::optional<RobotId> GroundTeam::DrivingThrough(PartIndex v, int placer) const
     if (Dead(r) || !(s.moving || s.stepping || s.working)) return false;
     const FloorPath way = WayAhead(io_->MotionsAhead(r), io_->now(), TimingOf(map_.robots));
     if (way.points.size() < 2) return false;
-    const PartIndex load = r.team == Team::kDelivery ? s.carrying : s.working_on;
+    const PartIndex load = HeldBy(s);
     const WayFootprint footprint{map_.robots.radius, ExtentOf(load), way.headings.empty() ? s.heading : way.headings.front()};
     return WayMeetsPart(way, footprint, v);
   };
