@@ -566,8 +566,10 @@ std::vector<int> FloorPlanner::Search(int start, const BlockedFn& blocked, const
   // the cells' costs, heuristics and parents, reused between searches: a
   // cell's are this search's when its stamp is
   if (search_.size() != n) search_.assign(n, {});
+  if (flood_.size() != n) flood_.assign(n, 0);
   if (++search_stamp_ == 0) {  // the stamps wrapped round: forget them all
     search_.assign(n, {});
+    flood_.assign(n, 0);
     search_stamp_ = 1;
   }
   // a cell of this search: on first sight, cost infinite and its heuristic
@@ -584,6 +586,46 @@ std::vector<int> FloorPlanner::Search(int start, const BlockedFn& blocked, const
   SearchCell& first = cell(start);
   first.cost = 0.0;
   open.push(first.h, start);
+  // A search that finds no goal pops every cell it reaches. When the goal
+  // cells are shut in a smaller pocket (behind robots, or parts), a flood
+  // from them runs out first: once the search has popped kFloodAfter cells,
+  // a flood back from the goals (the same steps, taken back; the start
+  // counts as open) takes a cell a pop beside it, and its running out
+  // without meeting the start ends the search, with the answer it would
+  // have given. A flood that meets the start stops; the search goes on.
+  constexpr int kFloodAfter = 2048;
+  constexpr int kMostGoalCells = 4096;  // more to seed from: no flood
+  int popped = 0;
+  bool flooding = false;
+  std::size_t flooded = 0;  // flood_queue_[flooded..] are yet to take their steps
+  auto seed_flood = [&] {
+    const CellSpan near = CellsNear(Eigen::AlignedBox2d(target, target), reach);
+    if (static_cast<std::int64_t>(near.x1 - near.x0 + 1) * (near.y1 - near.y0 + 1) > kMostGoalCells) return false;
+    flood_queue_.clear();
+    flooded = 0;
+    for (int y = near.y0; y <= near.y1; ++y) {
+      for (int x = near.x0; x <= near.x1; ++x) {
+        const int at = Index(x, y);
+        if (DistanceBeyond(at, target, reach) != 0.0 || !is_goal(at)) continue;
+        if (at == start) return false;  // (the search ended at its first pop) never flood from the start
+        if (blocked(at)) continue;
+        flood_[at] = search_stamp_;
+        flood_queue_.push_back(at);
+      }
+    }
+    return true;
+  };
+  // one cell of the flood takes its steps; met_start once one reaches the start
+  bool met_start = false;
+  auto flood_step = [&] {
+    const int at = flood_queue_[flooded++];
+    ForEachStep(at, nx_, ny_, settings_.cell, [&](int q) { return q == start || !blocked(q); }, [&](int q, double) {
+      if (q == start) met_start = true;
+      if (flood_[q] == search_stamp_) return;
+      flood_[q] = search_stamp_;
+      flood_queue_.push_back(q);
+    });
+  };
   int goal = -1;
   while (!open.empty()) {
     const auto top = open.pop();
@@ -593,6 +635,12 @@ std::vector<int> FloorPlanner::Search(int start, const BlockedFn& blocked, const
     if (here.h == 0.0 && is_goal(at)) {  // a goal is within reach: its heuristic is 0
       goal = at;
       break;
+    }
+    if (++popped == kFloodAfter) flooding = seed_flood();
+    if (flooding) {
+      if (flooded == flood_queue_.size()) break;  // the goals' pocket is all flooded: the start is not in it
+      flood_step();
+      if (met_start) flooding = false;
     }
     const double base = here.cost;
     ForEachStep(at, nx_, ny_, settings_.cell, [&](int q) { return !blocked(q); }, [&](int q, double step) {
@@ -774,23 +822,23 @@ bool FloorPlanner::LoadCellTouched(const Eigen::Vector2d& offset, const Eigen::V
 }
 
 bool FloorPlanner::LoadParkedClear(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const {
+  return (parked_.empty() && parked_loads_.empty()) || LoadParkedClear(p, HeadingOf(heading), load);
+}
+
+bool FloorPlanner::LoadParkedClear(const Eigen::Vector2d& p, const Eigen::Vector2d& heading,
+                                   const Eigen::Vector2d& load) const {
   const Eigen::AlignedBox2d rect(-0.5 * load, 0.5 * load);
   const double d = world_->robots.radius + settings_.clearance;
   // a robot farther than the load's half diagonal and d is clear of it at
   // any heading (1 nm spare for rounding): the turned test only for the near ones
   const double far = 0.5 * load.norm() + d + 1e-9;
-  std::optional<Eigen::Vector2d> h;
   const bool bodies = std::all_of(parked_.begin(), parked_.end(), [&](const Eigen::Vector2d& q) {
-    if ((q - p).squaredNorm() > far * far) return true;
-    if (!h) h = HeadingOf(heading);
-    return BoxDistance(rect, IntoLoadFrame(q - p, *h)) > d;
+    return (q - p).squaredNorm() > far * far || BoxDistance(rect, IntoLoadFrame(q - p, heading)) > d;
   });
-  if (!bodies) return false;
-  // the loads they hold
-  if (parked_loads_.empty()) return true;
-  const Eigen::Vector2d u = h ? *h : HeadingOf(heading);
-  return std::all_of(parked_loads_.begin(), parked_loads_.end(),
-                     [&](const HeldLoad& o) { return LoadsGap(p, u, load, o, o.gap) >= o.gap; });
+  // and the loads they hold
+  return bodies && std::all_of(parked_loads_.begin(), parked_loads_.end(), [&](const HeldLoad& o) {
+           return LoadsGap(p, heading, load, o, o.gap) >= o.gap;
+         });
 }
 
 bool FloorPlanner::HeldLoadsClear(const Eigen::Vector2d& p, double radius) const {
@@ -934,9 +982,21 @@ std::optional<FloorPath> FloorPlanner::PlanCarryingOnce(const Eigen::Vector2d& f
   const double enclosing = EnclosingRadius(settings_.radius, load);
   // as a disc that holds the load at any heading
   const std::vector<char>& grid = StaticGrid(enclosing);
+  // the robots' tests once a cell a plan: the search asks a cell again from each of its neighbours
+  const std::size_t n = static_cast<std::size_t>(nx_) * ny_;
+  if (disc_memo_.size() != n || disc_stamp_ == (std::numeric_limits<std::uint32_t>::max() >> 1)) {
+    disc_memo_.assign(n, 0);
+    disc_stamp_ = 0;
+  }
+  const std::uint32_t stamp = ++disc_stamp_ << 1;
   auto blocked = [&](int q) {
-    const Eigen::Vector2d c = Centre(q % nx_, q / nx_);
-    return grid[q] || blocked_[q] || !ParkedClear(c, enclosing) || !HeldLoadsClear(c, enclosing);
+    if (grid[q] || blocked_[q]) return true;
+    std::uint32_t& memo = disc_memo_[static_cast<std::size_t>(q)];
+    if ((memo & ~1u) != stamp) {
+      const Eigen::Vector2d c = Centre(q % nx_, q / nx_);
+      memo = stamp | (ParkedClear(c, enclosing) && HeldLoadsClear(c, enclosing) ? 0u : 1u);
+    }
+    return (memo & 1u) != 0;
   };
   auto free = [&](const Eigen::Vector2d& p) {
     const int x = CellOf(p.x(), 0), y = CellOf(p.y(), 1);
@@ -958,6 +1018,23 @@ std::optional<FloorPath> FloorPlanner::PlanCarryingOnce(const Eigen::Vector2d& f
   return PlanLattice(from, heading, load, target, reach, keep_clear, goal_cells);
 }
 
+template <class FreeFn>
+bool FloorPlanner::AnyFreeGoalState(const Eigen::Vector2d& target, double reach, const models::FloorShadow* keep_clear,
+                                    const std::vector<char>* goal_cells, const FreeFn& free_state) const {
+  // the goal cells lie within reach of the target (IsGoal)
+  const CellSpan near = CellsNear(Eigen::AlignedBox2d(target, target), reach);
+  for (int y = near.y0; y <= near.y1; ++y) {
+    for (int x = near.x0; x <= near.x1; ++x) {
+      const int at = Index(x, y);
+      if (!IsGoal(at, target, reach, keep_clear, goal_cells)) continue;
+      for (int k = 0; k < kHeadings; ++k) {
+        if (free_state(at, k)) return true;
+      }
+    }
+  }
+  return false;
+}
+
 std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, double heading,
                                                    const Eigen::Vector2d& load, const Eigen::Vector2d& target,
                                                    double reach, const models::FloorShadow* keep_clear,
@@ -973,8 +1050,11 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   const int span = static_cast<int>(std::ceil((0.5 * load.norm() + settings_.cell) / settings_.cell));
   std::vector<std::vector<std::pair<int, int>>> stamps(static_cast<std::size_t>(K * S));
   std::vector<CellSpan> stamp_bounds(static_cast<std::size_t>(K * S), {0, -1, 0, -1});  // offsets, empty: none
+  std::vector<Eigen::Vector2d> fine(static_cast<std::size_t>(K * S));  // the fine headings' (cos, sin)
+  std::array<Eigen::Vector2d, K> lattice_headings;                      // and the lattice's
+  for (int k = 0; k < K; ++k) lattice_headings[k] = HeadingOf(k * step);
   for (int j = 0; j < K * S; ++j) {
-    const Eigen::Vector2d h = HeadingOf(j * step / S);
+    const Eigen::Vector2d& h = fine[j] = HeadingOf(j * step / S);
     CellSpan& b = stamp_bounds[j];
     for (int dy = -span; dy <= span; ++dy) {
       for (int dx = -span; dx <= span; ++dx) {
@@ -1039,7 +1119,7 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   auto free_state = [&](int at, int k) {
     LatticeState& st = state(static_cast<std::int64_t>(at) * K + k);
     if (st.free == 0) {
-      st.free = static_free(at, k) && !blocked_[at] && LoadParkedClear(Centre(at % nx_, at / nx_), k * step, load) ? 1 : 2;
+      st.free = static_free(at, k) && !blocked_[at] && LoadParkedClear(Centre(at % nx_, at / nx_), lattice_headings[k], load) ? 1 : 2;
     }
     return st.free == 1;
   };
@@ -1053,12 +1133,12 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
       f = static_cast<std::uint8_t>(f | kTurnTested | (ok ? kTurnFree : 0));
     }
     if (!(f & kTurnFree) || !free_state(at, (k + dk + K) % K)) return false;
-    if (parked_.empty()) return true;
+    if (parked_.empty() && parked_loads_.empty()) return true;
     LatticeState& st = state(static_cast<std::int64_t>(at) * K + lower);
     if (st.turn == 0) {
       const Eigen::Vector2d c = Centre(at % nx_, at / nx_);
       bool ok = true;
-      for (int m = 1; m < S && ok; ++m) ok = LoadParkedClear(c, (lower * S + m) * step / S, load);
+      for (int m = 1; m < S && ok; ++m) ok = LoadParkedClear(c, fine[lower * S + m], load);
       st.turn = ok ? 1 : 2;
     }
     return st.turn == 1;
@@ -1106,6 +1186,11 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     }
     return true;
   };
+  // no goal cell where the load stands free at some lattice heading: no way
+  // (every state the search reaches is free), found without the search
+  if (!AnyFreeGoalState(target, reach, keep_clear, goal_cells, [&](int at, int k) { return free_state(at, k); })) {
+    return std::nullopt;
+  }
   // the start: on to its cell's centre at its own heading (a few
   // centimetres at most), then the lattice headings it turns to in place
   // there with its load meeting nothing on the way; the others, turning
@@ -1125,6 +1210,18 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     any_start = true;
   }
   if (!any_start) return std::nullopt;  // its load turns to no lattice heading there
+  // A lattice way passes through cells where the load stands free at some
+  // heading: when the cell search through such cells finds no goal (held
+  // loads or parts closing the way round), neither would the lattice's,
+  // which would first try every heading of every cell it reaches.
+  auto no_free_heading = [&](int at) {
+    for (int k = 0; k < K; ++k) {
+      if (free_state(at, k)) return false;
+    }
+    return true;
+  };
+  auto is_goal = [&](int at) { return IsGoal(at, target, reach, keep_clear, goal_cells); };
+  if (Search(start_cell, no_free_heading, is_goal, target, reach).empty()) return std::nullopt;
   std::int64_t goal = -1;
   while (!open.empty()) {
     const auto top = open.pop();
@@ -1133,7 +1230,7 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     const double g = state(s).cost;
     if (f > g + heuristic(s) + 1e-6) continue;  // stale
     const int at = static_cast<int>(s / K), k = static_cast<int>(s % K);
-    if (heuristic(s) == 0.0 && IsGoal(at, target, reach, keep_clear, goal_cells)) {  // as in Search
+    if (heuristic(s) == 0.0 && is_goal(at)) {  // as in Search
       goal = s;
       break;
     }

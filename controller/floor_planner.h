@@ -246,6 +246,7 @@ class FloorPlanner {
   // load at this heading (cos, sin); whether the load is clear of the parked robots.
   bool LoadCellTouched(const Eigen::Vector2d& offset, const Eigen::Vector2d& heading, const Eigen::Vector2d& load) const;
   bool LoadParkedClear(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const;
+  bool LoadParkedClear(const Eigen::Vector2d& p, const Eigen::Vector2d& heading, const Eigen::Vector2d& load) const;
   int CellOf(double v, int axis) const;
   // The grid cells (inclusive index ranges, clamped to the grid) whose
   // centres may lie within `grow` of `box`; empty ranges when none does.
@@ -278,6 +279,10 @@ class FloorPlanner {
                                             const Eigen::Vector2d& target, double reach,
                                             const models::FloorShadow* keep_clear, const std::vector<char>* goal_cells,
                                             bool* lattice) const;
+  // Whether some cell IsGoal holds at has a lattice heading free_state(cell, k) holds at.
+  template <class FreeFn>
+  bool AnyFreeGoalState(const Eigen::Vector2d& target, double reach, const models::FloorShadow* keep_clear,
+                        const std::vector<char>* goal_cells, const FreeFn& free_state) const;
   std::optional<FloorPath> PlanLattice(const Eigen::Vector2d& from, double heading, const Eigen::Vector2d& load,
                                        const Eigen::Vector2d& target, double reach,
                                        const models::FloorShadow* keep_clear, const std::vector<char>* goal_cells) const;
@@ -330,8 +335,15 @@ class FloorPlanner {
   };
   mutable std::vector<SearchCell> search_;
   mutable std::vector<std::pair<double, int>> open_;  // Search's heap, its storage reused
+  // Search's flood back from the goals: per cell the search's stamp once flooded, and its queue
+  mutable std::vector<std::uint32_t> flood_;
+  mutable std::vector<int> flood_queue_;
   mutable std::vector<std::pair<double, std::int64_t>> lattice_open_;  // PlanLattice's
   mutable std::uint32_t search_stamp_{0};
+  // PlanCarryingOnce's: per cell, the plan's stamp (shifted left by one) and
+  // whether the robots block it there
+  mutable std::vector<std::uint32_t> disc_memo_;
+  mutable std::uint32_t disc_stamp_{0};
   // Per load extent (LoadExtent) and state, whether the load fits there and
   // turns on to the next heading among the walls and placed parts
   // (kTested/kFree/kTurnTested/kTurnFree bits): kept while the placed parts

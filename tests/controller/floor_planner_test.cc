@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -199,6 +200,91 @@ TEST(FloorPlanner, ConnectedCellsAnswersAsAFloodOfTheWholeFloor) {
   EXPECT_GT(asked, 300);
   EXPECT_GT(cut, 100) << cut;     // parts that take cells out of the reached floor
   EXPECT_GT(split, 10) << split;  // parts that cut it in two
+}
+
+// A search finds a way exactly when a flood of the floor from its start
+// reaches a free cell within reach of the goal: in a room split lengthwise
+// by a wall open at its left end, with robots parked across the upper lane
+// or not. Ways from one lane to the other go the long way round (the search
+// pops many cells first), and where the robots shut the goal in, the search
+// stops once a flood back from the goal's cells runs out.
+TEST(FloorPlanner, ASearchFindsAWayExactlyWhenAFloodOfTheFloorDoes) {
+  const models::World w = models::LoadWorldText(R"(blueprint:
+  types:
+    b: {box: [0.2, 0.2, 0.2], mass: 1.0}
+  parts:
+    - {id: goal, type: b, at: [11.5, 0.5, 0.1]}
+site: {min: [0, -1], max: [12, 1]}
+depot: [0.3, 0]
+robots: {radius: 0.15, reach: 0.5}
+walls:
+  - {box: [12, 0.1, 1], at: [6, -1.05, 0.5]}
+  - {box: [12, 0.1, 1], at: [6, 1.05, 0.5]}
+  - {box: [0.1, 2.2, 1], at: [-0.05, 0, 0.5]}
+  - {box: [0.1, 2.2, 1], at: [12.05, 0, 0.5]}
+  - {box: [11.2, 0.1, 1], at: [6.4, 0, 0.5]}
+)",
+                                                "split_room.yaml", ".");
+  FloorPlanner planner(w);
+  std::vector<Eigen::Vector2d> centres;
+  planner.CellsWhere([&](const Eigen::Vector2d& c) {
+    centres.push_back(c);
+    return false;
+  });
+  const int n = static_cast<int>(centres.size());
+  const int nx = static_cast<int>(std::count_if(centres.begin(), centres.end(), [&](const Eigen::Vector2d& c) {
+    return c.y() == centres.front().y();
+  }));
+  const int ny = n / nx;
+  const double cell = centres[1].x() - centres[0].x();
+  auto index = [&](const Eigen::Vector2d& p) {
+    const int x = static_cast<int>(std::floor((p.x() - centres[0].x()) / cell + 0.5));
+    const int y = static_cast<int>(std::floor((p.y() - centres[0].y()) / cell + 0.5));
+    return y * nx + x;
+  };
+  // the reference: a 4-connected flood of the free cells from the start's
+  // (a diagonal step needs both its sides free, so the 8 steps reach no
+  // other cell)
+  auto reference = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach) {
+    std::vector<char> reached(n, 0);
+    std::vector<int> stack{index(from)};
+    while (!stack.empty()) {
+      const int at = stack.back();
+      stack.pop_back();
+      // the robot sets off from its own cell, even where that cell's centre is not free
+      if (reached[at] || (at != index(from) && !planner.Free(centres[at]))) continue;
+      reached[at] = 1;
+      if ((centres[at] - target).norm() <= reach) return true;
+      const int x = at % nx, y = at / nx;
+      if (x > 0) stack.push_back(at - 1);
+      if (x + 1 < nx) stack.push_back(at + 1);
+      if (y > 0) stack.push_back(at - nx);
+      if (y + 1 < ny) stack.push_back(at + nx);
+    }
+    return false;
+  };
+  // robots across the upper lane at x = 9 (it is shut), one of them at the
+  // wall (there is room above it), or none
+  const std::vector<std::vector<Eigen::Vector2d>> parked{{{9.0, 0.2}, {9.0, 0.5}, {9.0, 0.8}}, {{9.0, 0.2}}, {}};
+  const std::vector<Eigen::Vector2d> targets{{11.5, 0.5}, {11.5, -0.5}, {0.3, 0.0}, {6.0, 0.5}};
+  int ways = 0, none = 0;
+  for (const std::vector<Eigen::Vector2d>& robots : parked) {
+    planner.SetParked(robots);
+    for (double x = 0.3; x < 12.0; x += 0.53) {
+      for (double y = -0.75; y < 0.8; y += 0.3) {
+        const Eigen::Vector2d from(x, y);
+        if (!planner.Free(from)) continue;
+        for (const Eigen::Vector2d& target : targets) {
+          const bool way = planner.Plan(from, target, w.robots.reach).has_value();
+          EXPECT_EQ(way, reference(from, target, w.robots.reach))
+              << "from " << from.transpose() << " to " << target.transpose() << " past " << robots.size() << " robots";
+          (way ? ways : none) += 1;
+        }
+      }
+    }
+  }
+  EXPECT_GT(ways, 200);
+  EXPECT_GT(none, 100);
 }
 
 // Where a carried load fits follows the placed parts, both ways: a robot
