@@ -58,6 +58,27 @@ bool Encode(const Image& image, int compression, std::string& out) {
   return true;
 }
 
+// Decodes the PNG `file` into `image` as RGBA. libpng reports an error by
+// a longjmp back to the setjmp here: nothing in this frame is changed after
+// it (so nothing can be clobbered) and nothing in it has a destructor.
+bool Decode(png_structp png, png_infop info, std::FILE* file, Image* image) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_init_io(png, file);
+  png_read_info(png, info);
+  png_set_expand(png);
+  png_set_strip_16(png);
+  png_set_gray_to_rgb(png);
+  png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
+  png_read_update_info(png, info);
+  image->width = static_cast<int>(png_get_image_width(png, info));
+  image->height = static_cast<int>(png_get_image_height(png, info));
+  image->rgba.assign(static_cast<std::size_t>(image->width) * image->height * 4, 0);
+  for (int y = 0; y < image->height; ++y) {
+    png_read_row(png, image->rgba.data() + static_cast<std::size_t>(y) * image->width * 4, nullptr);
+  }
+  return true;
+}
+
 }  // namespace
 
 bool WritePng(const std::string& path, const Image& image, int compression, std::string* error) {
@@ -82,25 +103,9 @@ bool ReadPng(const std::string& path, Image* image, std::string* error) {
     return false;
   }
   PngRead r;
-  bool ok = false;
   r.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (r.png != nullptr) r.info = png_create_info_struct(r.png);
-  if (r.info != nullptr && !setjmp(png_jmpbuf(r.png))) {
-    png_init_io(r.png, file);
-    png_read_info(r.png, r.info);
-    png_set_expand(r.png);
-    png_set_strip_16(r.png);
-    png_set_gray_to_rgb(r.png);
-    png_set_add_alpha(r.png, 0xff, PNG_FILLER_AFTER);
-    png_read_update_info(r.png, r.info);
-    image->width = static_cast<int>(png_get_image_width(r.png, r.info));
-    image->height = static_cast<int>(png_get_image_height(r.png, r.info));
-    image->rgba.assign(static_cast<std::size_t>(image->width) * image->height * 4, 0);
-    for (int y = 0; y < image->height; ++y) {
-      png_read_row(r.png, image->rgba.data() + static_cast<std::size_t>(y) * image->width * 4, nullptr);
-    }
-    ok = true;
-  }
+  const bool ok = r.info != nullptr && Decode(r.png, r.info, file, image);
   std::fclose(file);
   if (!ok && error) *error = "cannot decode PNG '" + path + "'";
   return ok;

@@ -11,8 +11,10 @@ cd "$(dirname "$0")/.."
 seconds=${FUZZ_SECONDS:-20}
 names=("$@")
 [ ${#names[@]} -gt 0 ] || names=(world mesh points runlog)
+# -O1 -g1, as libFuzzer's docs build their harnesses (-g -O1), line tables only
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCOBUILD_FUZZ=ON -DCOBUILD_BUILD_BENCH=OFF \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo > build-fuzz.log
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" > build-fuzz.log
 targets=()
 for n in "${names[@]}"; do targets+=("fuzz_${n}_fuzzer"); done
 cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]}" >> build-fuzz.log

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -25,6 +26,54 @@ models::World ClosingBox() {
       worlds::GenerateWorld("empty-box", {.size = 6, .layers = 1, .hallway_width = 1.2});
   if (!generated) throw std::runtime_error("empty-box 6 x 1 not generated");
   return models::LoadWorldText(generated->yaml, "box.yaml", ".");
+}
+
+// The planner's grid as CellsWhere lists it: cell centres in index order, rows of nx.
+struct Grid {
+  std::vector<Eigen::Vector2d> centres;
+  int nx{0}, ny{0};
+  double cell{0.0};
+  int size() const { return static_cast<int>(centres.size()); }
+  // the cell p lies in, clamped to the grid
+  int IndexOf(const Eigen::Vector2d& p) const {
+    const int x = std::clamp(static_cast<int>(std::floor((p.x() - centres[0].x()) / cell + 0.5)), 0, nx - 1);
+    const int y = std::clamp(static_cast<int>(std::floor((p.y() - centres[0].y()) / cell + 0.5)), 0, ny - 1);
+    return y * nx + x;
+  }
+};
+
+Grid GridOf(const FloorPlanner& planner) {
+  Grid g;
+  planner.CellsWhere([&](const Eigen::Vector2d& c) {
+    g.centres.push_back(c);
+    return false;
+  });
+  if (g.centres.size() < 2) throw std::runtime_error("a grid of fewer than 2 cells");
+  g.nx = static_cast<int>(std::count_if(g.centres.begin(), g.centres.end(),
+                                        [&](const Eigen::Vector2d& c) { return c.y() == g.centres.front().y(); }));
+  g.ny = g.size() / g.nx;
+  g.cell = g.centres[1].x() - g.centres[0].x();
+  return g;
+}
+
+// The cells a 4-connected flood from cell `start` reaches through the cells
+// `open` accepts (a search's diagonal step needs both its sides open, so its
+// 8 steps reach no other cell).
+std::vector<char> Flood(const Grid& g, int start, const std::function<bool(int)>& open) {
+  std::vector<char> reached(g.size(), 0);
+  std::vector<int> stack{start};
+  while (!stack.empty()) {
+    const int at = stack.back();
+    stack.pop_back();
+    if (!open(at) || reached[at]) continue;
+    reached[at] = 1;
+    const int x = at % g.nx, y = at / g.nx;
+    if (x > 0) stack.push_back(at - 1);
+    if (x + 1 < g.nx) stack.push_back(at + 1);
+    if (y > 0) stack.push_back(at - g.nx);
+    if (y + 1 < g.ny) stack.push_back(at + g.nx);
+  }
+  return reached;
 }
 
 TEST(FloorPlanner, StraightPathInAnEmptyRoom) {
@@ -135,37 +184,14 @@ TEST(FloorPlanner, ReachableAnswersAsTheSearchWhileTheFloorCloses) {
 TEST(FloorPlanner, ConnectedCellsAnswersAsAFloodOfTheWholeFloor) {
   const models::World w = ClosingBox();
   FloorPlanner planner(w);
-  // the grid: cell centres in index order (rows of nx), from CellsWhere
-  std::vector<Eigen::Vector2d> centres;
-  planner.CellsWhere([&](const Eigen::Vector2d& c) {
-    centres.push_back(c);
-    return false;
-  });
-  ASSERT_GT(centres.size(), 2u);
-  const int nx = static_cast<int>(std::count_if(centres.begin(), centres.end(), [&](const Eigen::Vector2d& c) {
-    return c.y() == centres.front().y();
-  }));
-  const int n = static_cast<int>(centres.size()), ny = n / nx;
-  const double cell = centres[1].x() - centres[0].x();
+  const Grid grid = GridOf(planner);
+  const std::vector<Eigen::Vector2d>& centres = grid.centres;
+  const int n = grid.size();
   const double grow = planner.radius() + PlannerSettings{}.clearance;
   auto reference = [&](const Eigen::Vector2d& from, const models::FloorShadow& extra) {
-    std::vector<char> open(n), reached(n, 0);
+    std::vector<char> open(n);
     for (int i = 0; i < n; ++i) open[i] = planner.Free(centres[i]) && extra.Distance(centres[i]) > grow;
-    const int sx = std::clamp(static_cast<int>(std::floor((from.x() - centres[0].x()) / cell + 0.5)), 0, nx - 1);
-    const int sy = std::clamp(static_cast<int>(std::floor((from.y() - centres[0].y()) / cell + 0.5)), 0, ny - 1);
-    std::vector<int> stack{sy * nx + sx};
-    while (!stack.empty()) {
-      const int at = stack.back();
-      stack.pop_back();
-      if (!open[at] || reached[at]) continue;
-      reached[at] = 1;
-      const int x = at % nx, y = at / nx;
-      if (x > 0) stack.push_back(at - 1);
-      if (x + 1 < nx) stack.push_back(at + 1);
-      if (y > 0) stack.push_back(at - nx);
-      if (y + 1 < ny) stack.push_back(at + nx);
-    }
-    return reached;
+    return Flood(grid, grid.IndexOf(from), [&](int i) { return open[i] != 0; });
   };
   std::vector<char> placed(w.blueprint->size(), 0);
   const std::vector<Eigen::Vector2d> froms{w.depot, {0.6, 0.6}, {-1.5, 0.6}};
@@ -226,40 +252,15 @@ walls:
 )",
                                                 "split_room.yaml", ".");
   FloorPlanner planner(w);
-  std::vector<Eigen::Vector2d> centres;
-  planner.CellsWhere([&](const Eigen::Vector2d& c) {
-    centres.push_back(c);
-    return false;
-  });
-  const int n = static_cast<int>(centres.size());
-  const int nx = static_cast<int>(std::count_if(centres.begin(), centres.end(), [&](const Eigen::Vector2d& c) {
-    return c.y() == centres.front().y();
-  }));
-  const int ny = n / nx;
-  const double cell = centres[1].x() - centres[0].x();
-  auto index = [&](const Eigen::Vector2d& p) {
-    const int x = static_cast<int>(std::floor((p.x() - centres[0].x()) / cell + 0.5));
-    const int y = static_cast<int>(std::floor((p.y() - centres[0].y()) / cell + 0.5));
-    return y * nx + x;
-  };
-  // the reference: a 4-connected flood of the free cells from the start's
-  // (a diagonal step needs both its sides free, so the 8 steps reach no
-  // other cell)
+  const Grid grid = GridOf(planner);
+  // the reference: the flood from the start's cell (the robot sets off from
+  // it even where its centre is not free)
   auto reference = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& target, double reach) {
-    std::vector<char> reached(n, 0);
-    std::vector<int> stack{index(from)};
-    while (!stack.empty()) {
-      const int at = stack.back();
-      stack.pop_back();
-      // the robot sets off from its own cell, even where that cell's centre is not free
-      if (reached[at] || (at != index(from) && !planner.Free(centres[at]))) continue;
-      reached[at] = 1;
-      if ((centres[at] - target).norm() <= reach) return true;
-      const int x = at % nx, y = at / nx;
-      if (x > 0) stack.push_back(at - 1);
-      if (x + 1 < nx) stack.push_back(at + 1);
-      if (y > 0) stack.push_back(at - nx);
-      if (y + 1 < ny) stack.push_back(at + nx);
+    const int start = grid.IndexOf(from);
+    const std::vector<char> reached =
+        Flood(grid, start, [&](int i) { return i == start || planner.Free(grid.centres[i]); });
+    for (int i = 0; i < grid.size(); ++i) {
+      if (reached[i] && (grid.centres[i] - target).norm() <= reach) return true;
     }
     return false;
   };

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 
 #include "render/frame_writer.h"
@@ -196,6 +198,31 @@ TEST(Renderer, FramesAreOpaqueAndTheirPngIsRgb) {
   EXPECT_EQ(color_type(clear), 6);  // RGBA
   ASSERT_TRUE(ReadPng(clear, &back, &error)) << error;
   EXPECT_EQ(back.rgba, see_through.rgba);
+}
+
+// A PNG cut short, or with its header's bytes spoiled, is an error named
+// by the reader (libpng's longjmp back to it), not a crash.
+TEST(PngWriter, ABrokenPngIsAnErrorNotACrash) {
+  Image frame;
+  frame.width = 16;
+  frame.height = 8;
+  frame.rgba.assign(16 * 8 * 4, 200);
+  const std::string whole = testing::TempDir() + "/whole.png";
+  std::string error;
+  ASSERT_TRUE(WritePng(whole, frame, 1, &error)) << error;
+  std::ifstream in(whole, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 40u);
+  std::string spoiled = bytes;
+  spoiled[20] = static_cast<char>(0xff);  // the width's high byte: far too wide, and the header's CRC fails
+  for (const std::string& broken : {bytes.substr(0, bytes.size() / 2), spoiled}) {
+    const std::string path = testing::TempDir() + "/broken.png";
+    std::ofstream(path, std::ios::binary) << broken;
+    Image back;
+    error.clear();
+    EXPECT_FALSE(ReadPng(path, &back, &error));
+    EXPECT_EQ(error, "cannot decode PNG '" + path + "'");
+  }
 }
 
 TEST(Renderer, OverlayWritesText) {
