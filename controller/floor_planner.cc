@@ -593,7 +593,7 @@ std::vector<int> FloorPlanner::Search(int start, const BlockedFn& blocked, const
   // counts as open) takes a cell a pop beside it, and its running out
   // without meeting the start ends the search, with the answer it would
   // have given. A flood that meets the start stops; the search goes on.
-  constexpr int kFloodAfter = 2048;
+  constexpr int kFloodAfter = 4096;
   constexpr int kMostGoalCells = 4096;  // more to seed from: no flood
   int popped = 0;
   bool flooding = false;
