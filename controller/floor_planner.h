@@ -261,7 +261,9 @@ class FloorPlanner {
   // The shortest 8-connected way over free cells (no corner cutting) from
   // `start` to a goal cell, as cell indices, start first; empty when none.
   // blocked(cell) and is_goal(cell) say which cells are free and which end it;
-  // a goal is within `reach` of `target` (is_goal is asked only there).
+  // a goal is within `reach` of `target` (is_goal is asked only there). Both
+  // must answer the same throughout a search: a long one floods back from
+  // the goals too, and ends when that flood runs out.
   template <class BlockedFn, class GoalFn>
   std::vector<int> Search(int start, const BlockedFn& blocked, const GoalFn& is_goal, const Eigen::Vector2d& target,
                           double reach) const;
