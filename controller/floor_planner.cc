@@ -813,12 +813,12 @@ bool FloorPlanner::Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d&
 }
 
 bool FloorPlanner::LoadCellTouched(const Eigen::Vector2d& offset, const Eigen::Vector2d& heading,
-                                   const Eigen::Vector2d& load) const {
+                                   const Eigen::Vector2d& load, double grow) const {
   // the cell (its centre at `offset` from the robot) meets the load when its
   // centre is within half a cell diagonal of the load's rectangle; an
   // obstacle in that cell is then within the grid's clearance of the centre
   const Eigen::AlignedBox2d rect(-0.5 * load, 0.5 * load);
-  return BoxDistance(rect, IntoLoadFrame(offset, heading)) <= std::sqrt(0.5) * settings_.cell;
+  return BoxDistance(rect, IntoLoadFrame(offset, heading)) <= std::sqrt(0.5) * settings_.cell + grow;
 }
 
 bool FloorPlanner::LoadParkedClear(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const {
@@ -868,17 +868,18 @@ void FloorPlanner::SetParkedLoads(std::vector<HeldLoad> loads, const Eigen::Vect
   }
 }
 
-bool FloorPlanner::FreeCarrying(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const {
+bool FloorPlanner::FreeCarrying(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load,
+                                double grow, bool load_among_robots) const {
   if (!Free(p)) return false;
   if (EnclosingRadius(settings_.radius, load) <= settings_.radius) return true;
   const StaticLayer& layer = Layer(0.0);
   const std::vector<char>& raw = layer.grid;
-  const double reach = 0.5 * load.norm() + settings_.cell;
+  const double reach = 0.5 * load.norm() + settings_.cell + grow;
   const int x0 = CellOf(p.x() - reach, 0), x1 = CellOf(p.x() + reach, 0);
   const int y0 = CellOf(p.y() - reach, 1), y1 = CellOf(p.y() + reach, 1);
   // no obstacle near: nothing for the load to meet but the parked robots
   const bool inside = x0 >= 0 && y0 >= 0 && x1 < nx_ && y1 < ny_;
-  if (inside && !AnyObstacle(layer, x0, x1, y0, y1)) return LoadParkedClear(p, heading, load);
+  if (inside && !AnyObstacle(layer, x0, x1, y0, y1)) return !load_among_robots || LoadParkedClear(p, heading, load);
   const Eigen::Vector2d h = HeadingOf(heading);
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
@@ -887,15 +888,17 @@ bool FloorPlanner::FreeCarrying(const Eigen::Vector2d& p, double heading, const 
       const bool outside = x < 0 || y < 0 || x >= nx_ || y >= ny_;
       if (outside || !raw[Index(x, y)]) continue;
       const Eigen::Vector2d c = origin_ + settings_.cell * Eigen::Vector2d(x + 0.5, y + 0.5);
-      if (LoadCellTouched(c - p, h, load)) return false;
+      if (LoadCellTouched(c - p, h, load, grow)) return false;
     }
   }
-  return LoadParkedClear(p, heading, load);
+  return !load_among_robots || LoadParkedClear(p, heading, load);
 }
 
-bool FloorPlanner::FreeCarryingAmongRobots(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const {
+bool FloorPlanner::FreeCarryingAmongRobots(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load,
+                                           bool load_among_robots) const {
   if (!Free(p)) return false;
-  return EnclosingRadius(settings_.radius, load) <= settings_.radius || LoadParkedClear(p, heading, load);
+  return EnclosingRadius(settings_.radius, load) <= settings_.radius || !load_among_robots ||
+         LoadParkedClear(p, heading, load);
 }
 
 bool FloorPlanner::SweepClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double heading,
@@ -950,6 +953,67 @@ bool FloorPlanner::SweepClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b
     if (!(lo <= hi)) continue;
     const auto [x0, x1] = cells(lo, hi, 0, nx_);
     if (x0 <= x1 && AnyObstacle(layer, x0, x1, y, y)) return false;
+  }
+  return true;
+}
+
+bool FloorPlanner::MoveClearExactly(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double heading,
+                                    const Eigen::Vector2d& load, double margin) const {
+  const Eigen::Vector2d u = HeadingOf(heading), v(-u.y(), u.x()), d = b - a;
+  // the load's corners at both ends: their hull is the swept rectangle
+  std::array<Eigen::Vector2d, 8> corners;
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2d c = ((k & 1) ? 0.5 : -0.5) * load.x() * u + ((k & 2) ? 0.5 : -0.5) * load.y() * v;
+    corners[k] = a + c;
+    corners[k + 4] = b + c;
+  }
+  std::array<Eigen::Vector2d, 3> load_axes{u, v, Eigen::Vector2d(-d.y(), d.x())};
+  const std::size_t load_axis_count = d.squaredNorm() > 0.0 ? 3 : 2;
+  const double reach = 0.5 * load.norm() + d.norm() + margin;
+  Eigen::AlignedBox2d near(a, a);
+  near.extend(b);
+  near.min() -= Eigen::Vector2d::Constant(std::max(reach, settings_.radius + margin));
+  near.max() += Eigen::Vector2d::Constant(std::max(reach, settings_.radius + margin));
+  auto clear_of = [&](const models::FloorShadow& shadow) {
+    if (!near.intersects(shadow.bounds())) return true;
+    const std::span<const Eigen::Vector2d> poly = shadow.vertices();
+    // the body: its disc swept along a-b is apart by more than the margin
+    double body = shadow.SegmentCrosses(a, b) ? 0.0 : std::min(shadow.Distance(a), shadow.Distance(b));
+    for (const Eigen::Vector2d& q : poly) {
+      const double t = d.squaredNorm() > 0.0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+      body = std::min(body, (q - (a + t * d)).norm());
+    }
+    if (body <= settings_.radius + margin) return false;
+    if (EnclosingRadius(settings_.radius, load) <= settings_.radius) return true;
+    // the load: some axis (the swept rectangle's sides, the shadow's) parts them by more than the margin
+    auto apart_along = [&](Eigen::Vector2d n) {
+      if (n.squaredNorm() == 0.0) return false;
+      n.normalize();
+      constexpr double kInf = std::numeric_limits<double>::infinity();
+      double lo = kInf, hi = -kInf, plo = kInf, phi = -kInf;
+      for (const Eigen::Vector2d& c : corners) {
+        lo = std::min(lo, n.dot(c));
+        hi = std::max(hi, n.dot(c));
+      }
+      for (const Eigen::Vector2d& q : poly) {
+        plo = std::min(plo, n.dot(q));
+        phi = std::max(phi, n.dot(q));
+      }
+      return plo - hi > margin || lo - phi > margin;
+    };
+    for (std::size_t k = 0; k < load_axis_count; ++k) {
+      if (apart_along(load_axes[k])) return true;
+    }
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const Eigen::Vector2d e = poly[(k + 1) % poly.size()] - poly[k];
+      if (apart_along(Eigen::Vector2d(-e.y(), e.x()))) return true;
+    }
+    return false;
+  };
+  if (!std::all_of(walls_.begin(), walls_.end(), clear_of)) return false;
+  for (std::size_t w = 0; w < placed_.size(); ++w) {
+    if (!placed_[w] || !InTheWayOfRobots(bounds_[w]) || !near.intersects(models::Footprint(bounds_[w]))) continue;
+    if (!clear_of(models::PartShadow(*world_->blueprint, static_cast<PartIndex>(w)))) return false;
   }
   return true;
 }
@@ -1044,40 +1108,53 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   // fine headings: S between two lattice headings, so that the load's far
   // corner moves at most half a cell from one to the next
   const int S = std::max(1, static_cast<int>(std::ceil(step * 0.5 * load.norm() / (0.5 * settings_.cell))));
-  // per fine heading, the cells (offsets from the robot's) its load meets
+  // per fine heading, the cells (offsets from the robot's) its load meets:
+  // at the lattice's headings as FreeCarrying finds them, and during a turn
+  // grown by how far the load moves between two fine headings' halfway
+  // (its far corner a quarter cell), so that the samples of a turn cover
+  // the whole of it
   const StaticLayer& raw_layer = Layer(0.0);  // obstacles grown by the clearance only
   const std::vector<char>& raw = raw_layer.grid;
-  const int span = static_cast<int>(std::ceil((0.5 * load.norm() + settings_.cell) / settings_.cell));
-  std::vector<std::vector<std::pair<int, int>>> stamps(static_cast<std::size_t>(K * S));
-  std::vector<CellSpan> stamp_bounds(static_cast<std::size_t>(K * S), {0, -1, 0, -1});  // offsets, empty: none
+  const double turn_grow = 0.25 * settings_.cell;
+  const int span = static_cast<int>(std::ceil((0.5 * load.norm() + settings_.cell + turn_grow) / settings_.cell));
+  struct Stamps {
+    std::vector<std::vector<std::pair<int, int>>> cells;
+    std::vector<CellSpan> bounds;  // offsets, empty: none
+  };
   std::vector<Eigen::Vector2d> fine(static_cast<std::size_t>(K * S));  // the fine headings' (cos, sin)
   std::array<Eigen::Vector2d, K> lattice_headings;                      // and the lattice's
   for (int k = 0; k < K; ++k) lattice_headings[k] = HeadingOf(k * step);
-  for (int j = 0; j < K * S; ++j) {
-    const Eigen::Vector2d& h = fine[j] = HeadingOf(j * step / S);
-    CellSpan& b = stamp_bounds[j];
-    for (int dy = -span; dy <= span; ++dy) {
-      for (int dx = -span; dx <= span; ++dx) {
-        if (!LoadCellTouched(settings_.cell * Eigen::Vector2d(dx, dy), h, load)) continue;
-        if (stamps[j].empty()) b = {dx, dx, dy, dy};
-        b = {std::min(b.x0, dx), std::max(b.x1, dx), std::min(b.y0, dy), std::max(b.y1, dy)};
-        stamps[j].push_back({dx, dy});
+  for (int j = 0; j < K * S; ++j) fine[j] = HeadingOf(j * step / S);
+  auto stamps_for = [&](double grow) {
+    Stamps out{std::vector<std::vector<std::pair<int, int>>>(static_cast<std::size_t>(K * S)),
+               std::vector<CellSpan>(static_cast<std::size_t>(K * S), {0, -1, 0, -1})};
+    for (int j = 0; j < K * S; ++j) {
+      CellSpan& b = out.bounds[j];
+      for (int dy = -span; dy <= span; ++dy) {
+        for (int dx = -span; dx <= span; ++dx) {
+          if (!LoadCellTouched(settings_.cell * Eigen::Vector2d(dx, dy), fine[j], load, grow)) continue;
+          if (out.cells[j].empty()) b = {dx, dx, dy, dy};
+          b = {std::min(b.x0, dx), std::max(b.x1, dx), std::min(b.y0, dy), std::max(b.y1, dy)};
+          out.cells[j].push_back({dx, dy});
+        }
       }
     }
-  }
+    return out;
+  };
+  const Stamps at_rest = stamps_for(0.0), turning = stamps_for(turn_grow);
   // whether the load at cell `at` is clear of walls and placed parts at fine
   // heading j: at once when no obstacle stands in the box round its cells
   // (on the grid: nothing stands off it), else cell by cell
   const std::vector<char>& body = StaticGrid(settings_.radius);
-  auto clear = [&](int at, int j) {
+  auto clear = [&](int at, int j, const Stamps& stamps) {
     if (body[at]) return false;
     j = ((j % (K * S)) + K * S) % (K * S);
     const int x = at % nx_, y = at / nx_;
-    const CellSpan& b = stamp_bounds[j];
+    const CellSpan& b = stamps.bounds[j];
     const int x0 = std::max(0, x + b.x0), x1 = std::min(nx_ - 1, x + b.x1);
     const int y0 = std::max(0, y + b.y0), y1 = std::min(ny_ - 1, y + b.y1);
     if (x0 > x1 || y0 > y1 || !AnyObstacle(raw_layer, x0, x1, y0, y1)) return true;
-    for (const auto& [dx, dy] : stamps[j]) {
+    for (const auto& [dx, dy] : stamps.cells[j]) {
       const int qx = x + dx, qy = y + dy;
       const bool outside = qx < 0 || qy < 0 || qx >= nx_ || qy >= ny_;  // nothing stands off the grid
       if (!outside && raw[Index(qx, qy)]) return false;
@@ -1100,15 +1177,20 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   enum : std::uint8_t { kTested = 1, kFree = 2, kTurnTested = 4, kTurnFree = 8 };
   auto static_free = [&](int at, int k) {
     std::uint8_t& f = flags[static_cast<std::size_t>(at) * K + k];
-    if (!(f & kTested)) f = static_cast<std::uint8_t>(f | kTested | (clear(at, k * S) ? kFree : 0));
+    if (!(f & kTested)) f = static_cast<std::uint8_t>(f | kTested | (clear(at, k * S, at_rest) ? kFree : 0));
     return (f & kFree) != 0;
   };
   if (lattice_.size() != states) lattice_.assign(states, {});
-  if (++lattice_stamp_ == 0) {
-    std::fill(lattice_.begin(), lattice_.end(), LatticeState{});
-    lattice_h_.clear();
-    lattice_stamp_ = 1;
-  }
+  if (lattice_h_.size() != static_cast<std::size_t>(nx_) * ny_) lattice_h_.assign(static_cast<std::size_t>(nx_) * ny_, {});
+  // a new stamp: every state and heuristic of the last search is stale
+  auto new_search = [&] {
+    if (++lattice_stamp_ == 0) {
+      std::fill(lattice_.begin(), lattice_.end(), LatticeState{});
+      std::fill(lattice_h_.begin(), lattice_h_.end(), std::pair<std::uint32_t, double>{});
+      lattice_stamp_ = 1;
+    }
+  };
+  new_search();
   auto state = [&](std::int64_t s) -> LatticeState& {
     LatticeState& st = lattice_[static_cast<std::size_t>(s)];
     if (st.stamp != lattice_stamp_) st = {lattice_stamp_, std::numeric_limits<float>::infinity(), -1};
@@ -1129,7 +1211,7 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     std::uint8_t& f = flags[static_cast<std::size_t>(at) * K + lower];
     if (!(f & kTurnTested)) {
       bool ok = true;
-      for (int m = 1; m < S && ok; ++m) ok = clear(at, lower * S + m);
+      for (int m = 0; m <= S && ok; ++m) ok = clear(at, lower * S + m, turning);
       f = static_cast<std::uint8_t>(f | kTurnTested | (ok ? kTurnFree : 0));
     }
     if (!(f & kTurnFree) || !free_state(at, (k + dk + K) % K)) return false;
@@ -1154,11 +1236,7 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     sx = CellOf(start->x(), 0);
     sy = CellOf(start->y(), 1);
   }
-  const int start_cell = Index(sx, sy);
-  // the open states by (cost + heuristic, index), as in Search
-  OpenList<std::int64_t> open(lattice_open_);
-  // the heuristic by cell (the same at every heading): worked out once a plan
-  if (lattice_h_.size() != static_cast<std::size_t>(nx_) * ny_) lattice_h_.assign(static_cast<std::size_t>(nx_) * ny_, {});
+  // the heuristic by cell (the same at every heading): worked out once a search
   auto heuristic = [&](std::int64_t s) {
     const int at = static_cast<int>(s / K);
     auto& [stamp, h] = lattice_h_[static_cast<std::size_t>(at)];
@@ -1168,19 +1246,25 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     }
     return h;
   };
-  // shortcuts and the turn at the start: the straight move from one pose to the
-  // other, turning evenly on the way, is free at every sample
-  auto move_free = [&](const std::pair<Eigen::Vector2d, double>& a, const std::pair<Eigen::Vector2d, double>& b) {
+  // The moves of a path: the straight move from one pose to the other,
+  // turning evenly on the way, meets nothing, for sure. Its samples lie a
+  // quarter cell apart (the load's far corner moves no more from one to the
+  // next), and each is tested with the load grown by half that, so that
+  // together they cover the whole move. A move without a turn whose sweep
+  // meets no wall or placed part (SweepClear, which covers it whole) asks
+  // each sample only the robot's cell and the parked robots.
+  const double spacing = 0.25 * settings_.cell;
+  auto move_free = [&](const std::pair<Eigen::Vector2d, double>& a, const std::pair<Eigen::Vector2d, double>& b,
+                       bool load_among_robots = true) {
     const double turn = LoadTurn(a.second, b.second);
     const double sweep = (b.first - a.first).norm() + std::abs(turn) * 0.5 * load.norm();
-    const int n = std::max(1, static_cast<int>(std::ceil(sweep / (0.25 * settings_.cell))));
-    // a move without a turn whose sweep meets no wall or placed part asks
-    // each sample only the robot's cell and the parked robots (the same answer)
+    const int n = std::max(1, static_cast<int>(std::ceil(sweep / spacing)));
     const bool swept_clear = turn == 0.0 && SweepClear(a.first, b.first, a.second, load);
-    for (int m = 1; m <= n; ++m) {
+    for (int m = 0; m <= n; ++m) {
       const double t = static_cast<double>(m) / n;
       const Eigen::Vector2d p = a.first + t * (b.first - a.first);
-      if (swept_clear ? !FreeCarryingAmongRobots(p, a.second, load) : !FreeCarrying(p, a.second + t * turn, load)) {
+      if (swept_clear ? !FreeCarryingAmongRobots(p, a.second, load, load_among_robots)
+                      : !FreeCarrying(p, a.second + t * turn, load, 0.5 * spacing, load_among_robots)) {
         return false;
       }
     }
@@ -1191,25 +1275,49 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   if (!AnyFreeGoalState(target, reach, keep_clear, goal_cells, [&](int at, int k) { return free_state(at, k); })) {
     return std::nullopt;
   }
-  // the start: on to its cell's centre at its own heading (a few
-  // centimetres at most), then the lattice headings it turns to in place
-  // there with its load meeting nothing on the way; the others, turning
-  // from there as the search does. A load that already stands within the
-  // grid's clearance of something (a part put down beside it since) turns
-  // to any heading free there: the engine's sweep of the turn decides.
-  const Eigen::Vector2d start_centre = Centre(start_cell % nx_, start_cell / nx_);
-  const bool start_clear = FreeCarrying(start_centre, heading, load);
-  bool any_start = false;
-  for (int k = 0; k < K; ++k) {
-    if (!free_state(start_cell, k)) continue;
-    if (start_clear && !move_free({start_centre, heading}, {start_centre, k * step})) continue;
-    const std::int64_t s = static_cast<std::int64_t>(start_cell) * K + k;
-    const double c = std::abs(LoadTurn(heading, k * step)) / step * turn_cost;
-    state(s).cost = static_cast<float>(c);
-    open.push(c + heuristic(s), s);
-    any_start = true;
+  // The start: on to a cell's centre at its own heading, its own cell's or,
+  // when that move is not surely free, the nearest of the cells round it
+  // whose is (by the grid, or exactly where the grid cannot tell); then the
+  // lattice headings it turns to in place there with its load meeting
+  // nothing on the way; the others, turning from there as the search does.
+  // A load that surely moves to no centre (it stands within the grid's
+  // clearance of a wall or part, one put down beside it since) moves to its
+  // own cell's and turns to any heading free there: the engine's sweep of
+  // those first moves decides. A robot that came up beside it since may
+  // stand under its load, or nearer it than the clearance kept from robots
+  // (loads pass over robots): then the first moves keep the load clear of
+  // the walls and placed parts only, and the body clear of everything.
+  const bool start_among_robots = LoadParkedClear(from, heading, load);
+  int start_cell = Index(sx, sy);
+  bool start_clear = false;
+  {
+    std::array<std::pair<double, int>, 9> round{};
+    std::size_t count = 0;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = sx + dx, y = sy + dy;
+        if (x < 0 || y < 0 || x >= nx_ || y >= ny_ || blocked_[Index(x, y)]) continue;
+        round[count++] = {(dx == 0 && dy == 0) ? -1.0 : (Centre(x, y) - from).squaredNorm(), Index(x, y)};
+      }
+    }
+    std::sort(round.begin(), round.begin() + static_cast<std::ptrdiff_t>(count));
+    // the grid's test of the move, or, for a load closer to something than
+    // the grid tells, the exact one of the shapes it perceives, on to where
+    // the grid's tests of the next moves hold (the parked robots keep more
+    // clearance than the move is long)
+    constexpr double kExactMargin = 0.002;  // m: more than the engine's collision margins
+    for (std::size_t c = 0; c < count && !start_clear; ++c) {
+      const int at = round[c].second;
+      const Eigen::Vector2d centre = Centre(at % nx_, at / nx_);
+      if (move_free({from, heading}, {centre, heading}, start_among_robots) ||
+          (FreeCarrying(centre, heading, load, 0.5 * spacing, start_among_robots) &&
+           MoveClearExactly(from, centre, heading, load, kExactMargin))) {
+        start_cell = at;
+        start_clear = true;
+      }
+    }
   }
-  if (!any_start) return std::nullopt;  // its load turns to no lattice heading there
+  const Eigen::Vector2d start_centre = Centre(start_cell % nx_, start_cell / nx_);
   // A lattice way passes through cells where the load stands free at some
   // heading: when the cell search through such cells finds no goal (held
   // loads or parts closing the way round), neither would the lattice's,
@@ -1222,55 +1330,96 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   };
   auto is_goal = [&](int at) { return IsGoal(at, target, reach, keep_clear, goal_cells); };
   if (Search(start_cell, no_free_heading, is_goal, target, reach).empty()) return std::nullopt;
-  std::int64_t goal = -1;
-  while (!open.empty()) {
-    const auto top = open.pop();
-    const double f = top.first;
-    const std::int64_t s = top.second;  // not a structured binding: a lambda below uses it
-    const double g = state(s).cost;
-    if (f > g + heuristic(s) + 1e-6) continue;  // stale
-    const int at = static_cast<int>(s / K), k = static_cast<int>(s % K);
-    if (heuristic(s) == 0.0 && is_goal(at)) {  // as in Search
-      goal = s;
-      break;
+  // The search, and the path's check of the lattice's own steps: a step
+  // between two lattice states that the check does not find surely free is
+  // left out of the next search (rarely needed: the search's tests of the
+  // load standing at a state and turning at a cell leave little between two
+  // states untested), up to kRepairs times.
+  constexpr int kRepairs = 16;
+  std::vector<std::pair<std::int64_t, std::int64_t>> left_out;
+  for (int attempt = 0; attempt <= kRepairs; ++attempt) {
+    if (attempt > 0) new_search();
+    // the open states by (cost + heuristic, index), as in Search
+    OpenList<std::int64_t> open(lattice_open_);
+    bool any_start = false;
+    for (int k = 0; k < K; ++k) {
+      if (!free_state(start_cell, k)) continue;
+      if (start_clear && !move_free({start_centre, heading}, {start_centre, k * step}, start_among_robots)) continue;
+      const std::int64_t s = static_cast<std::int64_t>(start_cell) * K + k;
+      const double c = std::abs(LoadTurn(heading, k * step)) / step * turn_cost;
+      state(s).cost = static_cast<float>(c);
+      open.push(c + heuristic(s), s);
+      any_start = true;
     }
-    auto relax = [&](std::int64_t q, double c) {
-      LatticeState& st = state(q);
-      const float cf = static_cast<float>(c);  // compared as stored: a rounding never looks like a gain
-      if (st.cost <= cf) return;
-      st.cost = cf;
-      st.parent = static_cast<std::int32_t>(s);
-      open.push(c + heuristic(q), q);
-    };
-    for (int dk : {-1, 1}) {
-      if (turn_free(at, k, dk)) relax(static_cast<std::int64_t>(at) * K + (k + dk + K) % K, g + turn_cost);
+    if (!any_start) return std::nullopt;  // its load turns to no lattice heading there
+    std::int64_t goal = -1;
+    while (!open.empty()) {
+      const auto top = open.pop();
+      const double f = top.first;
+      const std::int64_t s = top.second;  // not a structured binding: a lambda below uses it
+      const double g = state(s).cost;
+      if (f > g + heuristic(s) + 1e-6) continue;  // stale
+      const int at = static_cast<int>(s / K), k = static_cast<int>(s % K);
+      if (heuristic(s) == 0.0 && is_goal(at)) {  // as in Search
+        goal = s;
+        break;
+      }
+      auto relax = [&](std::int64_t q, double c) {
+        LatticeState& st = state(q);
+        const float cf = static_cast<float>(c);  // compared as stored: a rounding never looks like a gain
+        if (st.cost <= cf) return;
+        if (!left_out.empty() && std::find(left_out.begin(), left_out.end(), std::pair{s, q}) != left_out.end()) return;
+        st.cost = cf;
+        st.parent = static_cast<std::int32_t>(s);
+        open.push(c + heuristic(q), q);
+      };
+      for (int dk : {-1, 1}) {
+        if (turn_free(at, k, dk)) relax(static_cast<std::int64_t>(at) * K + (k + dk + K) % K, g + turn_cost);
+      }
+      ForEachStep(at, nx_, ny_, settings_.cell, [&](int q) { return free_state(q, k); },
+                  [&](int q, double length) { relax(static_cast<std::int64_t>(q) * K + k, g + length); });
     }
-    ForEachStep(at, nx_, ny_, settings_.cell, [&](int q) { return free_state(q, k); },
-                [&](int q, double length) { relax(static_cast<std::int64_t>(q) * K + k, g + length); });
+    if (goal < 0) return std::nullopt;
+    // the poses, each with its lattice state (-1: the robot's own and the turn at the start)
+    std::vector<std::pair<Eigen::Vector2d, double>> poses;
+    std::vector<std::int64_t> of_state;
+    for (std::int64_t s = goal; s >= 0; s = state(s).parent) {
+      const int at = static_cast<int>(s / K);
+      poses.push_back({Centre(at % nx_, at / nx_), static_cast<double>(s % K) * step});
+      of_state.push_back(s);
+    }
+    if (std::abs(LoadTurn(heading, poses.back().second)) > 1e-9) {  // the turn at the start
+      poses.push_back({poses.back().first, heading});
+      of_state.push_back(-1);
+    }
+    poses.push_back({from, heading});
+    of_state.push_back(-1);
+    std::reverse(poses.begin(), poses.end());
+    std::reverse(of_state.begin(), of_state.end());
+    // shortcuts: from each kept pose, as far along as the straight move is
+    // free; a lattice step kept as it is, checked the same way
+    FloorPath path;
+    path.points.push_back(poses.front().first);
+    path.headings.push_back(poses.front().second);
+    bool repaired = false;
+    std::size_t i = 0;
+    while (i + 1 < poses.size()) {
+      std::size_t j = i + 1;
+      while (j + 1 < poses.size() && move_free(poses[i], poses[j + 1])) ++j;
+      if (j == i + 1 && of_state[i] >= 0 && !move_free(poses[i], poses[j])) {
+        left_out.push_back({of_state[i], of_state[j]});
+        repaired = true;
+        break;
+      }
+      path.points.push_back(poses[j].first);
+      path.headings.push_back(poses[j].second);
+      i = j;
+    }
+    if (repaired) continue;
+    for (std::size_t k = 1; k < path.points.size(); ++k) path.length += (path.points[k] - path.points[k - 1]).norm();
+    return path;
   }
-  if (goal < 0) return std::nullopt;
-  std::vector<std::pair<Eigen::Vector2d, double>> poses;
-  for (std::int64_t s = goal; s >= 0; s = state(s).parent) {
-    const int at = static_cast<int>(s / K);
-    poses.push_back({Centre(at % nx_, at / nx_), static_cast<double>(s % K) * step});
-  }
-  if (std::abs(LoadTurn(heading, poses.back().second)) > 1e-9) poses.push_back({poses.back().first, heading});  // the turn at the start
-  poses.push_back({from, heading});
-  std::reverse(poses.begin(), poses.end());
-  // shortcuts: from each kept pose, as far along as the straight move stays free
-  FloorPath path;
-  path.points.push_back(poses.front().first);
-  path.headings.push_back(poses.front().second);
-  std::size_t i = 0;
-  while (i + 1 < poses.size()) {
-    std::size_t j = i + 1;
-    while (j + 1 < poses.size() && move_free(poses[i], poses[j + 1])) ++j;
-    path.points.push_back(poses[j].first);
-    path.headings.push_back(poses[j].second);
-    i = j;
-  }
-  for (std::size_t k = 1; k < path.points.size(); ++k) path.length += (path.points[k] - path.points[k - 1]).norm();
-  return path;
+  return std::nullopt;  // no way whose every step is surely free
 }
 
 }  // namespace cobuild::controller

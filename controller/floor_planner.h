@@ -173,8 +173,13 @@ class FloorPlanner {
                                         const models::FloorShadow* keep_clear = nullptr,
                                         const std::vector<char>* goal_cells = nullptr) const;
   /// Whether a robot at p with this heading and load is clear of every
-  /// obstacle (the lattice's test).
-  bool FreeCarrying(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const;
+  /// obstacle (the lattice's test). Exact to the grid's clearance: an
+  /// obstacle within the load's rectangle is found. With `grow`, also one
+  /// within `grow` of it: a load that moves at most `grow` from this pose
+  /// (a sample of a motion) still meets nothing.
+  /// Without `load_among_robots`, the load is not tested against the parked robots.
+  bool FreeCarrying(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load, double grow = 0.0,
+                    bool load_among_robots = true) const;
   /// Whether a load of this extent at `heading`, moved straight from a to b
   /// by its robot, stays clear of the walls and placed parts: no obstacle
   /// cell whose centre comes within FreeCarrying's reach of the load on the
@@ -185,7 +190,8 @@ class FloorPlanner {
                   const Eigen::Vector2d& load) const;
   /// FreeCarrying for a load known to be clear of the walls and placed parts
   /// (SweepClear): the same answer, from the robot's cell and the parked robots.
-  bool FreeCarryingAmongRobots(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const;
+  bool FreeCarryingAmongRobots(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load,
+                               bool load_among_robots = true) const;
   /// Whether FreeCarrying holds at p at some heading of the lattice.
   bool FreeCarryingAtSomeHeading(const Eigen::Vector2d& p, const Eigen::Vector2d& load) const;
   /// Headings of the lattice over pi (a load's footprint repeats after pi).
@@ -240,11 +246,20 @@ class FloorPlanner {
   // this footprint, come or gone, may meet.
   void ForgetLatticeNear(const Eigen::AlignedBox2d& box) const;
   bool ParkedClear(const Eigen::Vector2d& p, double radius) const;
+  // Whether a robot moved straight from a to b holding its load at
+  // `heading` stays more than `margin` from every wall and placed part,
+  // exactly: its body's disc and its load's rectangle swept along a-b
+  // against each shadow (separating axes), for the short moves where the
+  // grid's clearance cannot tell.
+  bool MoveClearExactly(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double heading, const Eigen::Vector2d& load,
+                        double margin) const;
   // Whether a disc of `radius` at p (a load held at any heading) is clear of the held loads.
   bool HeldLoadsClear(const Eigen::Vector2d& p, double radius) const;
   // Whether the grid cell whose centre is `offset` from a robot meets its
-  // load at this heading (cos, sin); whether the load is clear of the parked robots.
-  bool LoadCellTouched(const Eigen::Vector2d& offset, const Eigen::Vector2d& heading, const Eigen::Vector2d& load) const;
+  // load at this heading (cos, sin), grown by `grow`; whether the load is
+  // clear of the parked robots.
+  bool LoadCellTouched(const Eigen::Vector2d& offset, const Eigen::Vector2d& heading, const Eigen::Vector2d& load,
+                       double grow = 0.0) const;
   bool LoadParkedClear(const Eigen::Vector2d& p, double heading, const Eigen::Vector2d& load) const;
   bool LoadParkedClear(const Eigen::Vector2d& p, const Eigen::Vector2d& heading, const Eigen::Vector2d& load) const;
   int CellOf(double v, int axis) const;

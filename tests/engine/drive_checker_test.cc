@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+#include <sstream>
+
 #include "models/load.h"
 #include "test_worlds.h"
 
@@ -54,6 +58,67 @@ TEST(PathSweep, ALoadStandingInAWallIsCaught) {
   EXPECT_EQ(FirstCollidingSegment(w, placed, {}, FloorPath{{at, at}, 0.0, {0.0, 0.0}}, plank), 0);
   EXPECT_EQ(FirstCollidingSegment(w, placed, {}, FloorPath{{at, at}, 0.0, {M_PI / 2, M_PI / 2}}, plank), -1);
   EXPECT_EQ(FirstCollidingSegment(w, placed, {}, FloorPath{{at, at}, 0.0, {M_PI / 2, 0.0}}, plank), 0);
+}
+
+// Whatever way the planner finds for a long load, the engine's exact sweep
+// of the robot and its load along it meets nothing. A pillar stands in the
+// room at a random place and angle, or pointing at the robot with its end
+// just inside the circle the load's far corner sweeps as it turns (a
+// corner between two of the headings the planner samples, where a sampled
+// test misses it by millimetres). The robot starts where its load stands
+// clear of the walls by the planner's own test, at a lattice heading or
+// another; in every other trial a robot has come up beside it since, under
+// its load (loads pass over robots: the planner keeps them apart, the
+// engine's sweep does not ask).
+TEST(PathSweep, TheWaysThePlannerFindsForALongLoadAreClearOfWhatTheySweep) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Eigen::Vector3d beam(0.95, 0.15, 0.1);
+  const double corner = 0.5 * beam.head<2>().norm();
+  int planned = 0, hit = 0;
+  std::ostringstream hits;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Eigen::Vector2d from(1.5 + 3.0 * unit(rng), -0.4 + 0.8 * unit(rng));
+    const double heading = unit(rng) < 0.5 ? std::round(8.0 * unit(rng)) * M_PI / 8.0 : M_PI * unit(rng);
+    const double angle = 2.0 * M_PI * unit(rng), length = 0.3 + 0.5 * unit(rng);
+    const Eigen::Vector2d out(std::cos(angle), std::sin(angle));
+    Eigen::Vector2d pillar;
+    double turned;
+    if (trial % 2 == 0) {
+      pillar = from + (corner - 0.02 * unit(rng) + 0.5 * length) * out;  // its end face just inside the circle
+      turned = angle * 180.0 / M_PI + 90.0;
+    } else {
+      pillar = from + (0.3 + 0.4 * unit(rng)) * out;
+      turned = 180.0 * unit(rng);
+    }
+    std::ostringstream walls;
+    walls << "  - {box: [0.1, " << length << ", 1], at: [" << pillar.x() << ", " << pillar.y() << ", 0.5], rot: [0, 0, "
+          << turned << "]}\n";
+    const models::World w = Room(walls.str());
+    controller::FloorPlanner planner(w);
+    if (!planner.FreeCarrying(from, heading, beam.head<2>())) continue;
+    std::vector<Eigen::Vector2d> parked;
+    if (trial % 4 < 2) {
+      const Eigen::Vector2d side(-std::sin(heading), std::cos(heading));
+      parked.push_back(from + (unit(rng) < 0.5 ? 0.32 : -0.32) * side + 0.2 * (unit(rng) - 0.5) * side.unitOrthogonal());
+      planner.SetParked(parked);
+      if (!planner.Free(from)) continue;
+    }
+    const Eigen::Vector2d target = unit(rng) < 0.5 ? Eigen::Vector2d(5.4, 0.0) : Eigen::Vector2d(0.6, 0.0);
+    const auto path = planner.PlanCarrying(from, heading, beam.head<2>(), target, w.robots.reach);
+    if (!path) continue;
+    ++planned;
+    const std::vector<char> placed(w.blueprint->size(), 0);
+    Eigen::Vector3d at = Eigen::Vector3d::Zero();
+    const int segment = FirstCollidingSegment(w, placed, parked, *path, beam, heading, 0.3, &at);
+    if (segment >= 0) {
+      ++hit;
+      hits << "trial " << trial << ": segment " << segment << " of " << path->points.size() - 1 << " hits at "
+           << at.transpose() << "\n";
+    }
+  }
+  EXPECT_GT(planned, 100);
+  EXPECT_EQ(hit, 0) << hits.str();
 }
 
 }  // namespace

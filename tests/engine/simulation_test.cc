@@ -962,6 +962,20 @@ TEST(Run, ACorridorTurnedOffTheAxesIsTheCorridorItIs) {
   }
 }
 
+// tests/data/worlds/beam_by_a_door.yaml: the beam's carrier stands in a
+// door turned 45 degrees with an assembly robot under the beam's end. Its
+// first turn, untested against the walls when its load stood too near a
+// robot, swept the beam through the door post: refused 588 times, stuck.
+// Now its first moves are tested against the walls and placed parts
+// whatever robots stand near.
+TEST(Run, ABeamHeldOverARobotTurnsClearOfTheDoorPost) {
+  const models::World world = models::LoadWorldFile(kSource + "/tests/data/worlds/beam_by_a_door.yaml");
+  for (const Team& team : {Team{2, 1, 2}, Team{1, 1, 2}, Team{3, 2, 1}, Team{2, 1, 2, "centralized"}}) {
+    const RunReport r = ExpectBuilt(world, team);
+    EXPECT_EQ(r.refusals, 0) << RunSummary(r);
+  }
+}
+
 // The same corridor with more robots than parts can keep busy: a slab put
 // down before its frame's posts left the frame's beam no standing spot once
 // the posts were up (`no way to place b1`), and two robots each held a part
