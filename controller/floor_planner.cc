@@ -1303,14 +1303,23 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     std::sort(round.begin(), round.begin() + static_cast<std::ptrdiff_t>(count));
     // the grid's test of the move, or, for a load closer to something than
     // the grid tells, the exact one of the shapes it perceives, on to where
-    // the grid's tests of the next moves hold (the parked robots keep more
-    // clearance than the move is long)
+    // the grid's tests of the next moves hold
     constexpr double kExactMargin = 0.002;  // m: more than the engine's collision margins
     for (std::size_t c = 0; c < count && !start_clear; ++c) {
       const int at = round[c].second;
       const Eigen::Vector2d centre = Centre(at % nx_, at / nx_);
+      // the robots, at samples a quarter cell apart (they keep more
+      // clearance than that from the body and the load)
+      auto among_robots = [&] {
+        const int n = std::max(1, static_cast<int>(std::ceil((centre - from).norm() / spacing)));
+        for (int m = 0; m <= n; ++m) {
+          const Eigen::Vector2d p = from + (centre - from) * (static_cast<double>(m) / n);
+          if (!ParkedClear(p, settings_.radius) || (start_among_robots && !LoadParkedClear(p, heading, load))) return false;
+        }
+        return true;
+      };
       if (move_free({from, heading}, {centre, heading}, start_among_robots) ||
-          (FreeCarrying(centre, heading, load, 0.5 * spacing, start_among_robots) &&
+          (FreeCarrying(centre, heading, load, 0.5 * spacing, start_among_robots) && among_robots() &&
            MoveClearExactly(from, centre, heading, load, kExactMargin))) {
         start_cell = at;
         start_clear = true;
