@@ -1276,14 +1276,14 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     return std::nullopt;
   }
   // The start: on to a cell's centre at its own heading, its own cell's or,
-  // when that move is not surely free, the nearest of the cells round it
-  // whose is (by the grid, or exactly where the grid cannot tell); then the
+  // when that move is not surely free, the nearest of the cells up to two
+  // away whose is (by the grid, or exactly where the grid cannot tell); then the
   // lattice headings it turns to in place there with its load meeting
   // nothing on the way; the others, turning from there as the search does.
-  // A load that surely moves to no centre (it stands within the grid's
-  // clearance of a wall or part, one put down beside it since) moves to its
-  // own cell's and turns to any heading free there: the engine's sweep of
-  // those first moves decides. A robot that came up beside it since may
+  // A load that surely moves to no such centre (it stands hemmed in within
+  // the grid's clearance of walls or parts, one put down beside it since)
+  // moves to its own cell's and turns to any heading free there: the
+  // engine's sweep of those first moves decides. A robot that came up beside it since may
   // stand under its load, or nearer it than the clearance kept from robots
   // (loads pass over robots): then the first moves keep the load clear of
   // the walls and placed parts only, and the body clear of everything.
@@ -1291,10 +1291,13 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   int start_cell = Index(sx, sy);
   bool start_clear = false;
   {
-    std::array<std::pair<double, int>, 9> round{};
+    // the cells two or fewer from its own: a load the grid cannot vouch
+    // for backs off a cell or two to where it can
+    constexpr int kRing = 2;
+    std::array<std::pair<double, int>, (2 * kRing + 1) * (2 * kRing + 1)> round{};
     std::size_t count = 0;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -kRing; dy <= kRing; ++dy) {
+      for (int dx = -kRing; dx <= kRing; ++dx) {
         const int x = sx + dx, y = sy + dy;
         if (x < 0 || y < 0 || x >= nx_ || y >= ny_ || blocked_[Index(x, y)]) continue;
         round[count++] = {(dx == 0 && dy == 0) ? -1.0 : (Centre(x, y) - from).squaredNorm(), Index(x, y)};

@@ -121,5 +121,25 @@ TEST(PathSweep, TheWaysThePlannerFindsForALongLoadAreClearOfWhatTheySweep) {
   EXPECT_EQ(hit, 0) << hits.str();
 }
 
+// A robot whose load stands nearer a wall than the grid's clearance (a beam
+// held lengthwise with its end 2 cm from the wall's face) cannot be vouched
+// for by the grid at its own pose or any cell centre round it; it first
+// backs off to a cell centre by an exact test of the wall's shape, and its
+// way is clear by the engine's sweep from the first move on.
+TEST(PathSweep, ALoadTooNearAWallForTheGridBacksOffByAnExactTest) {
+  const models::World w = Room("  - {box: [0.1, 1.4, 1], at: [3, -0.3, 0.5]}\n");
+  controller::FloorPlanner planner(w);
+  const Eigen::Vector3d beam(0.95, 0.15, 0.1);
+  const Eigen::Vector2d from(3.0 - 0.05 - 0.475 - 0.02, -0.3);
+  ASSERT_FALSE(planner.FreeCarrying(from, 0.0, beam.head<2>()));  // the grid cannot tell
+  const std::vector<char> placed(w.blueprint->size(), 0);
+  ASSERT_EQ(FirstCollidingSegment(w, placed, {}, FloorPath{{from, from}, 0.0, {0.0, 0.0}}, beam), -1);  // it is clear
+  const auto path = planner.PlanCarrying(from, 0.0, beam.head<2>(), {0.6, 0.0}, w.robots.reach);
+  ASSERT_TRUE(path.has_value());
+  ASSERT_GE(path->points.size(), 2u);
+  EXPECT_LT(path->points[1].x(), from.x());  // away from the wall
+  EXPECT_EQ(FirstCollidingSegment(w, placed, {}, *path, beam, 0.0), -1);
+}
+
 }  // namespace
 }  // namespace cobuild::engine
