@@ -166,7 +166,9 @@ class FloorPlanner {
   /// holds the load at any heading (the heading is kept); when no such way
   /// exists, on a lattice of positions and headings (kHeadings over pi),
   /// turning in place where there is room, so that a long part goes through
-  /// a corridor lengthwise. The goal test is Plan's (`keep_clear` with the
+  /// a corridor lengthwise; every move of such a path is tested whole, not
+  /// only at its samples (a load hemmed in within the grid's clearance at
+  /// its start excepted: README). The goal test is Plan's (`keep_clear` with the
   /// robot's own radius: the load is the part it puts down there).
   std::optional<FloorPath> PlanCarrying(const Eigen::Vector2d& from, double heading, const Eigen::Vector2d& load,
                                         const Eigen::Vector2d& target, double reach,
