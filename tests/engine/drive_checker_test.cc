@@ -69,7 +69,9 @@ TEST(PathSweep, ALoadStandingInAWallIsCaught) {
 // clear of the walls by the planner's own test, at a lattice heading or
 // another; in every other trial a robot has come up beside it since, under
 // its load (loads pass over robots: the planner keeps them apart, the
-// engine's sweep does not ask).
+// engine's sweep does not ask). A guard, not a reproduction: the planner
+// of 8759a9d, which tested a move only at its samples, passes it too
+// (Run.ABeamHeldOverARobotTurnsClearOfTheDoorPost is the run it failed).
 TEST(PathSweep, TheWaysThePlannerFindsForALongLoadAreClearOfWhatTheySweep) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
