@@ -208,11 +208,12 @@ void FloorPlanner::SetPlaced(std::span<const char> placed) {
 }
 
 void FloorPlanner::ForgetLatticeNear(const Eigen::AlignedBox2d& box) const {
-  for (auto& [load, flags] : lattice_static_) {
+  for (LatticeLoad& entry : lattice_static_) {
     // a state's load meets the cells within its half diagonal and a cell of
     // the robot's (PlanLattice's stamps), and the box marks the cells within
     // the clearance of it: a cell more to spare for the cells' own extent
-    const double grow = settings_.clearance + 0.5 * load.norm() + 3 * settings_.cell;
+    std::vector<std::uint8_t>& flags = entry.flags;
+    const double grow = settings_.clearance + 0.5 * entry.load.norm() + 3 * settings_.cell;
     const CellSpan span = CellsNear(box, grow);
     for (int y = span.y0; y <= span.y1; ++y) {
       for (int x = span.x0; x <= span.x1; ++x) {
@@ -1117,17 +1118,13 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
   const std::vector<char>& raw = raw_layer.grid;
   const double turn_grow = 0.25 * settings_.cell;
   const int span = static_cast<int>(std::ceil((0.5 * load.norm() + settings_.cell + turn_grow) / settings_.cell));
-  struct Stamps {
-    std::vector<std::vector<std::pair<int, int>>> cells;
-    std::vector<CellSpan> bounds;  // offsets, empty: none
-  };
   std::vector<Eigen::Vector2d> fine(static_cast<std::size_t>(K * S));  // the fine headings' (cos, sin)
   std::array<Eigen::Vector2d, K> lattice_headings;                      // and the lattice's
   for (int k = 0; k < K; ++k) lattice_headings[k] = HeadingOf(k * step);
   for (int j = 0; j < K * S; ++j) fine[j] = HeadingOf(j * step / S);
   auto stamps_for = [&](double grow) {
-    Stamps out{std::vector<std::vector<std::pair<int, int>>>(static_cast<std::size_t>(K * S)),
-               std::vector<CellSpan>(static_cast<std::size_t>(K * S), {0, -1, 0, -1})};
+    LoadStamps out{std::vector<std::vector<std::pair<int, int>>>(static_cast<std::size_t>(K * S)),
+                   std::vector<CellSpan>(static_cast<std::size_t>(K * S), {0, -1, 0, -1})};
     for (int j = 0; j < K * S; ++j) {
       CellSpan& b = out.bounds[j];
       for (int dy = -span; dy <= span; ++dy) {
@@ -1141,12 +1138,27 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     }
     return out;
   };
-  const Stamps at_rest = stamps_for(0.0), turning = stamps_for(turn_grow);
+  const std::size_t states = static_cast<std::size_t>(nx_) * ny_ * K;
+  auto cached = std::find_if(lattice_static_.begin(), lattice_static_.end(),
+                             [&](const LatticeLoad& entry) { return entry.load == load; });
+  if (cached == lattice_static_.end()) {
+    // a few loads at a time (a byte per state each): the one used longest ago goes first
+    constexpr std::size_t kLoadsKept = 8;
+    if (lattice_static_.size() >= kLoadsKept) lattice_static_.erase(lattice_static_.begin());
+    cached = lattice_static_.insert(lattice_static_.end(),
+                                    {load, stamps_for(0.0), stamps_for(turn_grow), std::vector<std::uint8_t>(states, 0)});
+  } else if (cached + 1 != lattice_static_.end()) {
+    std::rotate(cached, cached + 1, lattice_static_.end());  // the most recent last
+    cached = lattice_static_.end() - 1;
+  }
+  std::vector<std::uint8_t>& flags = cached->flags;
+  const LoadStamps& at_rest = cached->at_rest;
+  const LoadStamps& turning = cached->turning;
   // whether the load at cell `at` is clear of walls and placed parts at fine
   // heading j: at once when no obstacle stands in the box round its cells
   // (on the grid: nothing stands off it), else cell by cell
   const std::vector<char>& body = StaticGrid(settings_.radius);
-  auto clear = [&](int at, int j, const Stamps& stamps) {
+  auto clear = [&](int at, int j, const LoadStamps& stamps) {
     if (body[at]) return false;
     j = ((j % (K * S)) + K * S) % (K * S);
     const int x = at % nx_, y = at / nx_;
@@ -1161,19 +1173,6 @@ std::optional<FloorPath> FloorPlanner::PlanLattice(const Eigen::Vector2d& from, 
     }
     return true;
   };
-  const std::size_t states = static_cast<std::size_t>(nx_) * ny_ * K;
-  auto cached = std::find_if(lattice_static_.begin(), lattice_static_.end(),
-                             [&](const auto& entry) { return entry.first == load; });
-  if (cached == lattice_static_.end()) {
-    // a few loads at a time (a byte per state each): the one used longest ago goes first
-    constexpr std::size_t kLoadsKept = 8;
-    if (lattice_static_.size() >= kLoadsKept) lattice_static_.erase(lattice_static_.begin());
-    cached = lattice_static_.insert(lattice_static_.end(), {load, std::vector<std::uint8_t>(states, 0)});
-  } else if (cached + 1 != lattice_static_.end()) {
-    std::rotate(cached, cached + 1, lattice_static_.end());  // the most recent last
-    cached = lattice_static_.end() - 1;
-  }
-  std::vector<std::uint8_t>& flags = cached->second;
   enum : std::uint8_t { kTested = 1, kFree = 2, kTurnTested = 4, kTurnFree = 8 };
   auto static_free = [&](int at, int k) {
     std::uint8_t& f = flags[static_cast<std::size_t>(at) * K + k];

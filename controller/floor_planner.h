@@ -363,12 +363,23 @@ class FloorPlanner {
   // whether the robots block it there
   mutable std::vector<std::uint32_t> disc_memo_;
   mutable std::uint32_t disc_stamp_{0};
-  // Per load extent (LoadExtent) and state, whether the load fits there and
-  // turns on to the next heading among the walls and placed parts
-  // (kTested/kFree/kTurnTested/kTurnFree bits): kept while the placed parts
-  // stay (SetPlaced drops them near the parts that changed), for the 8 loads
-  // planned with last, the most recent last.
-  mutable std::vector<std::pair<Eigen::Vector2d, std::vector<std::uint8_t>>> lattice_static_;
+  // Per load extent (LoadExtent): the cells (offsets from the robot's) its
+  // load meets at each fine heading, at rest and grown for a turn (they
+  // depend on the load alone), and per state whether the load fits there
+  // and turns on to the next heading among the walls and placed parts
+  // (kTested/kFree/kTurnTested/kTurnFree bits), kept while the placed
+  // parts stay (SetPlaced drops them near the parts that changed); for the
+  // 8 loads planned with last, the most recent last.
+  struct LoadStamps {
+    std::vector<std::vector<std::pair<int, int>>> cells;  // per fine heading
+    std::vector<CellSpan> bounds;                         // their offsets' box (empty: none)
+  };
+  struct LatticeLoad {
+    Eigen::Vector2d load;
+    LoadStamps at_rest, turning;
+    std::vector<std::uint8_t> flags;
+  };
+  mutable std::vector<LatticeLoad> lattice_static_;
   // The last costly plans asked (none found, or found on the lattice), each
   // with its answer and everything that answer depends on: the query, the
   // parked robots, the placed parts and the goal cells. The same plan asked
